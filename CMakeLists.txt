@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.16)
+project(FlowCert VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options (all prefixed FLOWCERT_, printed below) ------------------------------------------
+set(FLOWCERT_SANITIZE "" CACHE STRING "Comma-separated sanitizers, e.g. address,undefined")
+option(FLOWCERT_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(FLOWCERT_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(FLOWCERT_USE_CCACHE "Use ccache when it is installed" ON)
+option(FLOWCERT_WERROR "Treat warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+message(STATUS "FlowCert options:")
+message(STATUS "  CMAKE_BUILD_TYPE      = ${CMAKE_BUILD_TYPE}")
+message(STATUS "  FLOWCERT_SANITIZE     = '${FLOWCERT_SANITIZE}'")
+message(STATUS "  FLOWCERT_BUILD_TESTS  = ${FLOWCERT_BUILD_TESTS}")
+message(STATUS "  FLOWCERT_BUILD_BENCH  = ${FLOWCERT_BUILD_BENCH}")
+message(STATUS "  FLOWCERT_USE_CCACHE   = ${FLOWCERT_USE_CCACHE}")
+message(STATUS "  FLOWCERT_WERROR       = ${FLOWCERT_WERROR}")
+
+if(FLOWCERT_USE_CCACHE)
+  find_program(FLOWCERT_CCACHE ccache)
+  if(FLOWCERT_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${FLOWCERT_CCACHE}")
+  endif()
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# ---- dependencies: Debian packages only (scripts/install-deps.sh) -----------------------------
+find_package(CGAL 5.5 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(FLOWCERT_MPFI_LIBRARY mpfi REQUIRED)
+find_library(FLOWCERT_MPFR_LIBRARY mpfr REQUIRED)
+find_library(FLOWCERT_GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(FLOWCERT_GMP_LIBRARY gmp REQUIRED)
+
+# Common compile settings, attached to every FlowCert target (no global add_definitions).
+add_library(flowcert_settings INTERFACE)
+target_compile_options(flowcert_settings INTERFACE -Wall -Wextra
+  $<$<BOOL:${FLOWCERT_WERROR}>:-Werror>)
+# CGAL's interval filters need the FPU to honour rounding modes.
+target_compile_options(flowcert_settings INTERFACE -frounding-math)
+target_include_directories(flowcert_settings INTERFACE ${PROJECT_SOURCE_DIR})
+if(FLOWCERT_SANITIZE)
+  target_compile_options(flowcert_settings INTERFACE -fsanitize=${FLOWCERT_SANITIZE}
+    -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(flowcert_settings INTERFACE -fsanitize=${FLOWCERT_SANITIZE})
+endif()
+
+add_subdirectory(kernel)
+add_subdirectory(algorithms)
+add_subdirectory(proofs)
+add_subdirectory(apps)
+
+if(FLOWCERT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(fuzz)
+endif()
+if(FLOWCERT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

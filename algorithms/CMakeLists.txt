@@ -1,0 +1,8 @@
+# flowcert_algorithms: triangulation adaptors and the algorithms built on the kernel.
+add_library(flowcert_algorithms
+  critical_points.cpp
+  critical_points_2.cpp
+  critical_points_3.cpp
+  random_samples.cpp
+)
+target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)

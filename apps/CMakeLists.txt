@@ -1,0 +1,10 @@
+# flowcert_apps: the subcommands (a library so tests can drive them); `flowcert`: the program.
+add_library(flowcert_apps
+  output.cpp
+  critical_report.cpp
+  critical_command.cpp
+)
+target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms nlohmann_json::nlohmann_json CLI11::CLI11)
+
+add_executable(flowcert main.cpp)
+target_link_libraries(flowcert PRIVATE flowcert_apps)

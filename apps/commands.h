@@ -1,0 +1,15 @@
+// Subcommands of the `flowcert` program. Each registers itself on the CLI11 app and returns
+// the callback that runs it; exit codes: 0 work done, 2 bad input or usage, 1 internal error.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace flowcert::app {
+
+using Command = std::function<int()>;
+
+Command register_critical(CLI::App& app);
+
+}  // namespace flowcert::app

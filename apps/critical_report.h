@@ -1,0 +1,25 @@
+// Presentation of a critical-point analysis: human summary, JSON document, exact listing.
+#pragma once
+
+#include "algorithms/critical_points.h"
+#include "kernel/power_kernel.h"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <string>
+
+namespace flowcert::app {
+
+/// The JSON document of `flowcert critical --json` (keys documented in docs/cli.md).
+nlohmann::json critical_to_json(const CriticalAnalysis& analysis, const std::string& input_name,
+                                std::size_t duplicates_merged);
+
+void print_critical_summary(std::ostream& out, const CriticalAnalysis& analysis,
+                            const std::string& input_name, std::size_t duplicates_merged);
+
+/// One line per critical point: index, vertex ids, exact coordinates (p/q), exact h.
+///   index <TAB> v0,v1,... <TAB> x y [z] <TAB> h
+void write_critical_list(std::ostream& out, const Kernel& kernel, const CriticalAnalysis& analysis);
+
+}  // namespace flowcert::app

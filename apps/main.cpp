@@ -1,0 +1,44 @@
+// flowcert: the one program (DESIGN.md, "Command-line conventions").
+#include "apps/commands.h"
+#include "kernel/point_io.h"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"FlowCert: exact flow-complex engine and thesis theorem checker"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "flowcert 0.1.0");
+  std::vector<std::pair<CLI::App*, flowcert::app::Command>> commands;
+  auto add = [&](flowcert::app::Command (*registrar)(CLI::App&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    flowcert::app::Command run = registrar(app);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+  };
+  add(flowcert::app::register_critical);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    for (auto& [subcommand, run] : commands)
+      if (subcommand->parsed()) return run();
+    std::cerr << "flowcert: no subcommand\n";
+    return 2;
+  } catch (const flowcert::InputError& e) {
+    std::cerr << "flowcert: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "flowcert: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "flowcert: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,9 @@
+# flowcert_kernel: number types, exact + filtered predicates and constructions.
+add_library(flowcert_kernel
+  arithmetic.cpp
+  point_set.cpp
+  power_kernel.cpp
+  point_io.cpp
+)
+target_link_libraries(flowcert_kernel PUBLIC flowcert_settings CGAL::CGAL
+  ${FLOWCERT_GMPXX_LIBRARY} ${FLOWCERT_MPFR_LIBRARY} ${FLOWCERT_GMP_LIBRARY})

@@ -1,0 +1,410 @@
+#include "kernel/power_kernel.h"
+
+#include <CGAL/Gmpq.h>
+
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+namespace flowcert {
+
+bool GeneralizedGradient::critical() const {
+  for (const Rational& c : vector)
+    if (c != 0) return false;
+  return true;
+}
+
+namespace {
+
+constexpr int kMax = kMaxDimension;
+
+// Reads site data as FT: Interval for the filter, Rational for the exact stage.
+struct IntervalReader {
+  const PointSet& sites;
+  Interval coordinate(SiteId s, int axis) const { return sites.interval(s, axis); }
+  Interval weight(SiteId s) const { return sites.interval_weight(s); }
+};
+struct ExactReader {
+  const PointSet& sites;
+  Rational coordinate(SiteId s, int axis) const { return sites.exact(s, axis); }
+  Rational weight(SiteId s) const { return sites.exact_weight(s); }
+};
+
+template <class FT>
+FT from_rational(const Rational& value);
+template <>
+Interval from_rational<Interval>(const Rational& value) {
+  const auto range = CGAL::to_interval(CGAL::Gmpq(value.get_mpq_t()));
+  return Interval(range.first, range.second);
+}
+template <>
+Rational from_rational<Rational>(const Rational& value) {
+  return value;
+}
+
+template <class FT>
+using Matrix = std::array<std::array<FT, kMax>, kMax>;
+
+// det of the leading k×k block, k ≤ 3 written out (cofactor expansion generalises to dD).
+template <class FT>
+FT determinant(const Matrix<FT>& m, int k) {
+  switch (k) {
+    case 0: return FT(1);
+    case 1: return m[0][0];
+    case 2: return m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    case 3:
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    default: throw std::logic_error("determinant: k > kMaxDimension");
+  }
+}
+
+// The Gram system of σ: u_j, G, and Cramer numerators N_j of G λ = rhs, with D = det G.
+template <class FT>
+struct GramSystem {
+  int k = 0, n = 0;
+  std::array<std::array<FT, kMax>, kMax> u;  // u[j][axis]
+  Matrix<FT> gram;
+  FT det;
+  std::array<FT, kMax> numerators;
+
+  template <class Reader>
+  void set_edges(const Reader& read, const Simplex& sigma, int dimension) {
+    k = sigma.dimension();
+    n = dimension;
+    for (int j = 0; j < k; ++j)
+      for (int a = 0; a < n; ++a)
+        u[j][a] = read.coordinate(sigma[j + 1], a) - read.coordinate(sigma[0], a);
+    for (int i = 0; i < k; ++i)
+      for (int j = i; j < k; ++j) {
+        FT dot(0);
+        for (int a = 0; a < n; ++a) dot += u[i][a] * u[j][a];
+        gram[i][j] = gram[j][i] = dot;
+      }
+    det = determinant(gram, k);
+  }
+
+  void solve(const std::array<FT, kMax>& rhs) {
+    for (int j = 0; j < k; ++j) {
+      Matrix<FT> replaced = gram;
+      for (int i = 0; i < k; ++i) replaced[i][j] = rhs[i];
+      numerators[j] = determinant(replaced, k);
+    }
+  }
+
+  // rhs = 2b, b_j = ½(‖u_j‖² + w_0 − w_j): the weighted circumcenter system.
+  template <class Reader>
+  void solve_circumcenter(const Reader& read, const Simplex& sigma) {
+    std::array<FT, kMax> rhs;
+    const FT w0 = read.weight(sigma[0]);
+    for (int j = 0; j < k; ++j) rhs[j] = gram[j][j] + w0 - read.weight(sigma[j + 1]);
+    solve(rhs);
+  }
+
+  // rhs_j = ⟨x − p̃_0, u_j⟩: the orthogonal projection of x onto aff σ.
+  template <class Reader, class PointFT>
+  void solve_projection(const Reader& read, const Simplex& sigma, const std::vector<PointFT>& x) {
+    std::array<FT, kMax> rhs;
+    for (int j = 0; j < k; ++j) {
+      FT dot(0);
+      for (int a = 0; a < n; ++a) dot += (from_rational<FT>(x[a]) - read.coordinate(sigma[0], a)) * u[j][a];
+      rhs[j] = dot;
+    }
+    solve(rhs);
+  }
+
+  // Barycentric numerators (common positive denominator scale·D): β_0 = scale·D − Σ N_j.
+  std::array<FT, kMax + 1> barycentric_numerators(int scale) const {
+    std::array<FT, kMax + 1> beta;
+    FT rest = det * FT(scale);
+    for (int j = 0; j < k; ++j) {
+      beta[j + 1] = numerators[j];
+      rest -= numerators[j];
+    }
+    beta[0] = rest;
+    return beta;
+  }
+};
+
+// Sign of an interval, or nullopt when it straddles zero.
+std::optional<CGAL::Sign> certain_sign(const Interval& value) {
+  if (value.inf() > 0) return CGAL::POSITIVE;
+  if (value.sup() < 0) return CGAL::NEGATIVE;
+  if (value.inf() == 0 && value.sup() == 0) return CGAL::ZERO;
+  return std::nullopt;
+}
+CGAL::Sign exact_sign(const Rational& value) { return sign_of(value); }
+
+// Runs `evaluate` with interval arithmetic; if any sign is uncertain, again with rationals.
+// `evaluate(reader, sign_of_value)` returns the result or nullopt if a sign was undecided.
+template <class Result, class Evaluate>
+Result filtered(const PointSet& sites, Evaluation evaluation, FilterStats& stats,
+                Evaluate&& evaluate) {
+  if (evaluation == Evaluation::Filtered) {
+    ++stats.evaluations;
+    RoundingGuard rounding;
+    std::optional<Result> fast =
+        evaluate.template operator()<Interval>(IntervalReader{sites}, certain_sign);
+    if (fast) return *fast;
+    ++stats.failures;
+  }
+  std::optional<Result> exact = evaluate.template operator()<Rational>(
+      ExactReader{sites},
+      [](const Rational& v) { return std::optional<CGAL::Sign>(exact_sign(v)); });
+  if (!exact) throw std::logic_error("exact evaluation left a sign undecided");
+  return *exact;
+}
+
+}  // namespace
+
+Kernel::Kernel(const PointSet& sites, Evaluation evaluation)
+    : sites_(sites), evaluation_(evaluation) {}
+
+namespace {
+
+struct FlatTest {
+  const Simplex& sigma;
+  int n;
+  template <class FT, class Reader, class SignOf>
+  std::optional<bool> operator()(const Reader& read, SignOf sign_of_value) const {
+    GramSystem<FT> system;
+    system.set_edges(read, sigma, n);
+    const auto s = sign_of_value(system.det);
+    if (!s) return std::nullopt;
+    return *s == CGAL::ZERO;
+  }
+};
+
+template <bool Projection>
+struct BarycentricTest {
+  const Simplex& sigma;
+  int n;
+  const ExactPoint* x;  // Projection only
+  template <class FT, class Reader, class SignOf>
+  std::optional<BarycentricSigns> operator()(const Reader& read, SignOf sign_of_value) const {
+    GramSystem<FT> system;
+    system.set_edges(read, sigma, n);
+    const auto det_sign = sign_of_value(system.det);
+    if (!det_sign) return std::nullopt;
+    if (*det_sign != CGAL::POSITIVE) throw std::invalid_argument("barycentric signs of a flat simplex");
+    int scale = 1;
+    if constexpr (Projection) {
+      system.solve_projection(read, sigma, *x);
+    } else {
+      system.solve_circumcenter(read, sigma);
+      scale = 2;
+    }
+    const auto beta = system.barycentric_numerators(scale);
+    BarycentricSigns result;
+    result.size = sigma.size();
+    for (int i = 0; i < result.size; ++i) {
+      const auto s = sign_of_value(beta[i]);
+      if (!s) return std::nullopt;
+      result.signs[i] = *s;
+    }
+    return result;
+  }
+};
+
+struct OrthogonalSphereTest {
+  const Simplex& sigma;
+  SiteId p;
+  int n;
+  template <class FT, class Reader, class SignOf>
+  std::optional<CGAL::Bounded_side> operator()(const Reader& read, SignOf sign_of_value) const {
+    GramSystem<FT> system;
+    system.set_edges(read, sigma, n);
+    const auto det_sign = sign_of_value(system.det);
+    if (!det_sign) return std::nullopt;
+    if (*det_sign != CGAL::POSITIVE) throw std::invalid_argument("orthogonal sphere of a flat simplex");
+    system.solve_circumcenter(read, sigma);
+    std::array<FT, kMax> v;
+    FT v_norm2(0);
+    for (int a = 0; a < n; ++a) {
+      v[a] = read.coordinate(p, a) - read.coordinate(sigma[0], a);
+      v_norm2 += v[a] * v[a];
+    }
+    FT s = system.det * (v_norm2 - read.weight(p) + read.weight(sigma[0]));
+    for (int i = 0; i < system.k; ++i) {
+      FT dot(0);
+      for (int a = 0; a < n; ++a) dot += system.u[i][a] * v[a];
+      s -= system.numerators[i] * dot;
+    }
+    const auto sign = sign_of_value(s);
+    if (!sign) return std::nullopt;
+    return *sign == CGAL::NEGATIVE ? CGAL::ON_BOUNDED_SIDE
+                                   : (*sign == CGAL::ZERO ? CGAL::ON_BOUNDARY : CGAL::ON_UNBOUNDED_SIDE);
+  }
+};
+
+}  // namespace
+
+bool Kernel::is_flat(const Simplex& sigma) const {
+  if (sigma.dimension() > sites_.dimension()) return true;
+  return filtered<bool>(sites_, evaluation_, stats_, FlatTest{sigma, sites_.dimension()});
+}
+
+BarycentricSigns Kernel::circumcenter_barycentric_signs(const Simplex& sigma) const {
+  return filtered<BarycentricSigns>(sites_, evaluation_, stats_,
+                                    BarycentricTest<false>{sigma, sites_.dimension(), nullptr});
+}
+
+BarycentricSigns Kernel::barycentric_signs(const Simplex& sigma, const ExactPoint& x) const {
+  if (static_cast<int>(x.size()) != sites_.dimension())
+    throw std::invalid_argument("barycentric_signs: point of the wrong dimension");
+  // The point is exact; the interval stage encloses it.
+  return filtered<BarycentricSigns>(sites_, evaluation_, stats_,
+                                    BarycentricTest<true>{sigma, sites_.dimension(), &x});
+}
+
+CGAL::Bounded_side Kernel::side_of_orthogonal_sphere(const Simplex& sigma, SiteId p) const {
+  return filtered<CGAL::Bounded_side>(sites_, evaluation_, stats_,
+                                      OrthogonalSphereTest{sigma, p, sites_.dimension()});
+}
+
+namespace {
+
+// Exact barycentric coordinates of z(σ) (circumcenter) or of the projection of x onto aff σ.
+std::vector<Rational> exact_barycentric(const PointSet& sites, const Simplex& sigma,
+                                        const ExactPoint* x) {
+  GramSystem<Rational> system;
+  ExactReader read{sites};
+  system.set_edges(read, sigma, sites.dimension());
+  if (system.det == 0) throw std::invalid_argument("construction on a flat simplex");
+  int scale = 1;
+  if (x) {
+    system.solve_projection(read, sigma, *x);
+  } else {
+    system.solve_circumcenter(read, sigma);
+    scale = 2;
+  }
+  const auto beta = system.barycentric_numerators(scale);
+  std::vector<Rational> lambda(static_cast<std::size_t>(sigma.size()));
+  const Rational denominator = system.det * scale;
+  for (int i = 0; i < sigma.size(); ++i) lambda[i] = beta[i] / denominator;
+  return lambda;
+}
+
+ExactPoint combine(const PointSet& sites, const Simplex& sigma, const std::vector<Rational>& lambda) {
+  ExactPoint point(static_cast<std::size_t>(sites.dimension()), Rational(0));
+  for (int i = 0; i < sigma.size(); ++i)
+    for (int a = 0; a < sites.dimension(); ++a) point[a] += lambda[i] * sites.exact(sigma[i], a);
+  return point;
+}
+
+}  // namespace
+
+ExactPoint Kernel::weighted_circumcenter(const Simplex& sigma) const {
+  return combine(sites_, sigma, exact_barycentric(sites_, sigma, nullptr));
+}
+
+Rational Kernel::power(SiteId q, const ExactPoint& x) const {
+  Rational value = -sites_.exact_weight(q);
+  for (int a = 0; a < sites_.dimension(); ++a) {
+    const Rational d = x[a] - sites_.exact(q, a);
+    value += d * d;
+  }
+  return value;
+}
+
+Rational Kernel::circumcenter_power(const Simplex& sigma) const {
+  return power(sigma[0], weighted_circumcenter(sigma));
+}
+
+Driver Kernel::closest_point_of_hull(const std::vector<SiteId>& hull_sites,
+                                     const ExactPoint& x) const {
+  const std::size_t m = hull_sites.size();
+  if (m == 0) throw std::invalid_argument("closest_point_of_hull: empty set");
+  if (m > 16) throw std::invalid_argument("closest_point_of_hull: more than 16 sites");
+  const int n = sites_.dimension();
+  // The closest point y lies in rel int of some affinely independent subset T, is the
+  // projection of x onto aff T, and satisfies ⟨x − y, s − y⟩ ≤ 0 for every other site s (KKT).
+  // Subsets by increasing size, so the face reported is a smallest one.
+  for (int size = 1; size <= std::min<int>(static_cast<int>(m), n + 1); ++size) {
+    for (std::uint32_t mask = 1; mask < (1u << m); ++mask) {
+      if (__builtin_popcount(mask) != size) continue;
+      std::vector<SiteId> members;
+      for (std::size_t i = 0; i < m; ++i)
+        if (mask & (1u << i)) members.push_back(hull_sites[i]);
+      const Simplex tau(members);
+      if (size > 1 && is_flat(tau)) continue;
+      const std::vector<Rational> lambda = exact_barycentric(sites_, tau, &x);
+      bool interior = true;
+      for (const Rational& l : lambda) interior = interior && l > 0;
+      if (!interior) continue;
+      const ExactPoint y = combine(sites_, tau, lambda);
+      bool optimal = true;
+      for (SiteId s : hull_sites) {
+        if (tau.contains(s)) continue;
+        Rational dot(0);
+        for (int a = 0; a < n; ++a) dot += (x[a] - y[a]) * (sites_.exact(s, a) - y[a]);
+        if (dot > 0) {
+          optimal = false;
+          break;
+        }
+      }
+      if (optimal) return Driver{tau, y};
+    }
+  }
+  throw std::logic_error("closest_point_of_hull: no face satisfies the optimality conditions");
+}
+
+Driver Kernel::driver(const Simplex& sigma) const {
+  // d(σ) is the closest point of σ to z(σ) (Prop. 2.1 and DESIGN.md).
+  return closest_point_of_hull(sigma.vertices(), weighted_circumcenter(sigma));
+}
+
+GeneralizedGradient Kernel::generalized_gradient(const ExactPoint& x) const {
+  const int n = sites_.dimension();
+  if (static_cast<int>(x.size()) != n)
+    throw std::invalid_argument("generalized_gradient: point of the wrong dimension");
+  if (sites_.empty()) throw std::invalid_argument("generalized_gradient: no sites");
+  // Filter: interval powers; only sites whose lower bound reaches the smallest upper bound can
+  // be minimisers; those are compared exactly.
+  std::vector<SiteId> candidates;
+  {
+    RoundingGuard rounding;
+    std::vector<Interval> x_interval;
+    for (const Rational& c : x) x_interval.push_back(from_rational<Interval>(c));
+    std::vector<Interval> powers(sites_.size());
+    double best_upper = std::numeric_limits<double>::infinity();
+    for (std::uint32_t i = 0; i < sites_.size(); ++i) {
+      Interval value = -sites_.interval_weight(SiteId(i));
+      for (int a = 0; a < n; ++a) {
+        const Interval d = x_interval[a] - sites_.interval(SiteId(i), a);
+        value += d * d;
+      }
+      powers[i] = value;
+      best_upper = std::min(best_upper, value.sup());
+    }
+    for (std::uint32_t i = 0; i < sites_.size(); ++i)
+      if (!(powers[i].inf() > best_upper)) candidates.push_back(SiteId(i));
+  }
+  stats_.evaluations += 1;
+  if (candidates.size() > 1) stats_.failures += 1;
+  GeneralizedGradient result;
+  bool first = true;
+  for (SiteId q : candidates) {
+    const Rational value = power(q, x);
+    if (first || value < result.h) {
+      result.h = value;
+      result.closest_sites.assign(1, q);
+      first = false;
+    } else if (value == result.h) {
+      result.closest_sites.push_back(q);
+    }
+  }
+  const int count = static_cast<int>(result.closest_sites.size());
+  result.affinely_independent =
+      count <= n + 1 && (count == 1 || !is_flat(Simplex(result.closest_sites)));
+  result.voronoi_face_dimension = n + 1 - count;
+  const Driver d = closest_point_of_hull(result.closest_sites, x);
+  result.driver_face = d.face;
+  result.driver = d.point;
+  result.vector.resize(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a) result.vector[a] = 2 * (x[a] - d.point[a]);
+  return result;
+}
+
+}  // namespace flowcert

@@ -1,0 +1,90 @@
+// Exact predicates and constructions on simplices of weighted point sets (DESIGN.md, "The
+// mathematics the kernel encodes"; thesis Sec. 1.4 and 2.1).
+//
+// For σ = {p_0..p_k} put u_j = p̃_j − p̃_0 and let G = (⟨u_i, u_j⟩) be its Gram matrix. The
+// weighted circumcenter z(σ) = p̃_0 + Σ λ_j u_j is the point of aff σ with equal power to all
+// vertices: G λ = b with b_j = ½(‖u_j‖² + w_0 − w_j). With D = det G (> 0 iff σ is not flat) and
+// N_j the Cramer numerators of G λ' = 2b, the barycentric coordinates of z(σ) are
+//     β_0 = (2D − Σ N_j) / 2D,   β_j = N_j / 2D,
+// and for a further site p, with v = p̃ − p̃_0,
+//     sign(π_p(z) − π_σ(z)) = sign( D(‖v‖² − w_p + w_0) − Σ_i N_i ⟨u_i, v⟩ ).
+// Every sign is evaluated on intervals first, on exact rationals when the interval straddles 0.
+#pragma once
+
+#include "kernel/arithmetic.h"
+#include "kernel/point_set.h"
+#include "kernel/simplex.h"
+
+#include <vector>
+
+namespace flowcert {
+
+/// d(σ) = the closest point of σ to z(σ), lying in rel int of the face τ*(σ) (Prop. 2.1).
+struct Driver {
+  Simplex face;      ///< τ*(σ); equals σ iff σ is centred
+  ExactPoint point;  ///< z(τ*(σ)), exact
+};
+
+/// v_Q(x) = 2(x − d_Q(x)) with the data it is made of (thesis eq. (2.1)).
+struct GeneralizedGradient {
+  std::vector<SiteId> closest_sites;  ///< A_Q(x), sorted
+  Rational h;                         ///< h_Q(x) = min_q π_q(x)
+  /// dim V_Q(x) = n + 1 − |A_Q(x)| when A_Q(x) is affinely independent (general position).
+  int voronoi_face_dimension = 0;
+  bool affinely_independent = true;  ///< false: conv A_Q(x) is not a simplex (degenerate)
+  Simplex driver_face;               ///< face of conv A_Q(x) whose rel int holds d_Q(x)
+  ExactPoint driver;                 ///< d_Q(x)
+  ExactPoint vector;                 ///< v_Q(x)
+  bool critical() const;             ///< v_Q(x) = 0
+};
+
+class Kernel {
+ public:
+  explicit Kernel(const PointSet& sites, Evaluation evaluation = Evaluation::Filtered);
+
+  const PointSet& sites() const { return sites_; }
+  Evaluation evaluation() const { return evaluation_; }
+  /// Filter statistics accumulated by this kernel's filtered predicates.
+  const FilterStats& stats() const { return stats_; }
+  void reset_stats() { stats_ = FilterStats(); }
+
+  /// True iff the vertices of σ are affinely dependent (D = 0): a flat simplex.
+  bool is_flat(const Simplex& sigma) const;
+
+  /// Signs of the barycentric coordinates of z(σ) in σ, in vertex order. Requires σ not flat.
+  /// All positive: z(σ) ∈ rel int σ; a zero: z(σ) on the relative boundary of σ.
+  BarycentricSigns circumcenter_barycentric_signs(const Simplex& sigma) const;
+
+  /// Signs of the barycentric coordinates, in σ, of the orthogonal projection of x onto aff σ.
+  BarycentricSigns barycentric_signs(const Simplex& sigma, const ExactPoint& x) const;
+
+  /// The three-valued test of site p against the smallest orthogonal sphere of σ (the sphere
+  /// centred at z(σ) orthogonal to all vertices): ON_BOUNDED_SIDE if π_p(z) < π_σ(z) (p is in
+  /// conflict: z(σ) ∉ V(σ) side of p), ON_BOUNDARY if equal, ON_UNBOUNDED_SIDE otherwise.
+  /// Unweighted, this is p against the smallest circumsphere of σ.
+  CGAL::Bounded_side side_of_orthogonal_sphere(const Simplex& sigma, SiteId p) const;
+
+  /// z(σ), exact. Requires σ not flat.
+  ExactPoint weighted_circumcenter(const Simplex& sigma) const;
+  /// π_σ(z(σ)) — the value of h at z(σ) if z(σ) ∈ V(σ).
+  Rational circumcenter_power(const Simplex& sigma) const;
+  /// π_q(x), exact.
+  Rational power(SiteId q, const ExactPoint& x) const;
+
+  /// The driver d(σ) and its face τ*(σ). Requires σ not flat.
+  Driver driver(const Simplex& sigma) const;
+
+  /// Closest point to x of the convex hull of `sites` (any finite set, e.g. A_Q(x)), and a
+  /// smallest face whose relative interior holds it. Exact.
+  Driver closest_point_of_hull(const std::vector<SiteId>& sites, const ExactPoint& x) const;
+
+  /// v_Q(x) at an exact point x, by exact comparison of the powers of all sites (filtered).
+  GeneralizedGradient generalized_gradient(const ExactPoint& x) const;
+
+ private:
+  const PointSet& sites_;
+  Evaluation evaluation_;
+  mutable FilterStats stats_;
+};
+
+}  // namespace flowcert

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs FlowCert's build dependencies from Debian packages. Idempotent: packages already
+# present are skipped. Works as root or through sudo.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ccache pkg-config
+  libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev
+  catch2 libgudhi-dev libeigen3-dev libboost-dev
+  nlohmann-json3-dev libcli11-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  as_root=()
+elif command -v sudo >/dev/null 2>&1; then
+  as_root=(sudo)
+else
+  echo "install-deps: need root or sudo to install: ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -121,11 +121,16 @@ PointReadResult parse_points(const std::string& text, const std::string& name,
     if (off_header_pending) {
       std::vector<std::string> counts(fields.begin() + (fields[0] == "OFF" ? 1 : 0), fields.end());
       if (counts.size() < 2) fail(name, line_number, "OFF header needs vertex and face counts");
-      char* end = nullptr;
-      errno = 0;
-      const long nv = std::strtol(counts[0].c_str(), &end, 10);
-      if (*end != '\0' || errno != 0 || nv < 0 || nv > 100000000)
-        fail(name, line_number, "bad OFF vertex count '" + counts[0] + "'");
+      long parsed[3] = {0, 0, 0};
+      const char* what[3] = {"vertex", "face", "edge"};
+      for (std::size_t c = 0; c < std::min<std::size_t>(counts.size(), 3); ++c) {
+        char* end = nullptr;
+        errno = 0;
+        parsed[c] = std::strtol(counts[c].c_str(), &end, 10);
+        if (*end != '\0' || errno != 0 || parsed[c] < 0 || parsed[c] > 100000000)
+          fail(name, line_number, std::string("bad OFF ") + what[c] + " count '" + counts[c] + "'");
+      }
+      const long nv = parsed[0];
       off_vertices_left = nv;
       off_header_pending = false;
       if (nv == 0) break;

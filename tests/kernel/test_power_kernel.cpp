@@ -1,0 +1,147 @@
+// Kernel predicates and constructions against hand-derived values (DESIGN.md, thesis 2.1).
+#include "kernel/power_kernel.h"
+
+#include <catch2/catch.hpp>
+
+using namespace flowcert;
+
+namespace {
+PointSet exact_points(int dimension, const std::vector<std::vector<Rational>>& rows,
+                      const std::vector<Rational>& weights = {}) {
+  PointSet sites(dimension, !weights.empty(), ArithmeticMode::ExactRational);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    sites.add_exact(rows[i], weights.empty() ? Rational(0) : weights[i]);
+  return sites;
+}
+const Simplex edge01{SiteId(0), SiteId(1)};
+const Simplex triangle012{SiteId(0), SiteId(1), SiteId(2)};
+}  // namespace
+
+TEST_CASE("weighted circumcenter and barycentric signs", "[kernel]") {
+  // Obtuse (0,0), (4,0), (1,1): circumcenter (2, −1) by hand (x = 2 from the first bisector,
+  // then 2x + 2y = 2).
+  const PointSet sites = exact_points(2, {{0, 0}, {4, 0}, {1, 1}});
+  const Kernel kernel(sites);
+  REQUIRE(kernel.weighted_circumcenter(triangle012) == ExactPoint{2, -1});
+  const BarycentricSigns signs = kernel.circumcenter_barycentric_signs(triangle012);
+  REQUIRE(signs.size == 3);
+  REQUIRE(signs.signs[2] == CGAL::NEGATIVE);  // opposite the obtuse vertex... (1,1) side
+  REQUIRE(signs.signs[0] == CGAL::POSITIVE);
+  REQUIRE(signs.signs[1] == CGAL::POSITIVE);
+  REQUIRE(kernel.circumcenter_power(triangle012) == 5);  // ‖(2,−1)‖²
+  // Weighted edge: (0,0) w 1 and (2,0) w 0 have equal power at x₁ = 5/4.
+  const PointSet weighted = exact_points(2, {{0, 0}, {2, 0}, {0, -50}}, {1, 0, 0});
+  const Kernel wk(weighted);
+  REQUIRE(wk.weighted_circumcenter(edge01) == ExactPoint{Rational(5, 4), 0});
+  REQUIRE(wk.circumcenter_power(edge01) == Rational(25, 16) - 1);
+  // Projection of an arbitrary point: (3, 7) projects onto the edge's line at x₁ = 3 > 2.
+  const BarycentricSigns outside = wk.barycentric_signs(edge01, ExactPoint{3, 7});
+  REQUIRE(outside.signs[0] == CGAL::NEGATIVE);
+  REQUIRE(outside.signs[1] == CGAL::POSITIVE);
+  const BarycentricSigns at_vertex = wk.barycentric_signs(edge01, ExactPoint{2, 7});
+  REQUIRE(at_vertex.signs[0] == CGAL::ZERO);
+}
+
+TEST_CASE("side of the smallest orthogonal sphere is three-valued", "[kernel]") {
+  // Edge (0,0)-(2,0): diametral circle centre (1,0), radius 1.
+  const PointSet sites = exact_points(2, {{0, 0}, {2, 0}, {1, 1}, {1, Rational(1, 2)}, {1, 2}});
+  const Kernel kernel(sites);
+  REQUIRE(kernel.side_of_orthogonal_sphere(edge01, SiteId(2)) == CGAL::ON_BOUNDARY);
+  REQUIRE(kernel.side_of_orthogonal_sphere(edge01, SiteId(3)) == CGAL::ON_BOUNDED_SIDE);
+  REQUIRE(kernel.side_of_orthogonal_sphere(edge01, SiteId(4)) == CGAL::ON_UNBOUNDED_SIDE);
+  // Weighted vertex: site 1 with weight 5 makes (0,0) lie outside its own cell:
+  // π_1((0,0)) = 4 − 5 < 0 = π_0((0,0)).
+  const PointSet weighted = exact_points(2, {{0, 0}, {2, 0}, {0, 9}}, {0, 5, 0});
+  const Kernel wk(weighted);
+  REQUIRE(wk.side_of_orthogonal_sphere(Simplex{SiteId(0)}, SiteId(1)) == CGAL::ON_BOUNDED_SIDE);
+  REQUIRE(wk.side_of_orthogonal_sphere(Simplex{SiteId(0)}, SiteId(2)) == CGAL::ON_UNBOUNDED_SIDE);
+}
+
+TEST_CASE("flat simplices are detected exactly", "[kernel]") {
+  const PointSet sites = exact_points(3, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
+  const Kernel kernel(sites);
+  REQUIRE(kernel.is_flat(triangle012));  // collinear
+  REQUIRE(kernel.is_flat(Simplex{SiteId(0), SiteId(3), SiteId(4), SiteId(5)}));  // coplanar
+  REQUIRE_FALSE(kernel.is_flat(Simplex{SiteId(0), SiteId(1), SiteId(3), SiteId(4)}));
+  REQUIRE_THROWS_AS(kernel.circumcenter_barycentric_signs(triangle012), std::invalid_argument);
+}
+
+TEST_CASE("driver: the closest point of σ to z(σ) and its face", "[kernel][driver]") {
+  // Obtuse triangle: z = (2,−1), closest point of the triangle is the midpoint (2,0) of the
+  // long edge {0,1}.
+  const PointSet obtuse = exact_points(2, {{0, 0}, {4, 0}, {1, 1}});
+  const Driver d = Kernel(obtuse).driver(triangle012);
+  REQUIRE(d.face == edge01);
+  REQUIRE(d.point == ExactPoint{2, 0});
+  // Acute triangle: centred, d(σ) = z(σ).
+  const PointSet acute = exact_points(2, {{0, 0}, {4, 0}, {2, 3}});
+  const Kernel acute_kernel(acute);
+  const Driver centred = acute_kernel.driver(triangle012);
+  REQUIRE(centred.face == triangle012);
+  REQUIRE(centred.point == acute_kernel.weighted_circumcenter(triangle012));
+  // Corner tetrahedron: circumcenter (1/2,1/2,1/2) lies beyond the face x+y+z = 1, whose
+  // circumcenter (1/3,1/3,1/3) is the closest point.
+  const PointSet corner = exact_points(3, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+  const Kernel corner_kernel(corner);
+  const Simplex tet{SiteId(0), SiteId(1), SiteId(2), SiteId(3)};
+  REQUIRE(corner_kernel.weighted_circumcenter(tet) == ExactPoint{Rational(1, 2), Rational(1, 2), Rational(1, 2)});
+  const Driver face = corner_kernel.driver(tet);
+  REQUIRE(face.face == Simplex{SiteId(1), SiteId(2), SiteId(3)});
+  REQUIRE(face.point == ExactPoint{Rational(1, 3), Rational(1, 3), Rational(1, 3)});
+}
+
+TEST_CASE("generalized gradient v_Q(x) = 2(x − d_Q(x))", "[kernel][gradient]") {
+  const PointSet sites = exact_points(2, {{0, 0}, {2, 0}, {0, 10}});
+  const Kernel kernel(sites);
+  SECTION("inside a cell: the ordinary gradient") {
+    const GeneralizedGradient g = kernel.generalized_gradient({Rational(1, 3), Rational(-1)});
+    REQUIRE(g.closest_sites == std::vector<SiteId>{SiteId(0)});
+    REQUIRE(g.voronoi_face_dimension == 2);
+    REQUIRE(g.vector == ExactPoint{Rational(2, 3), -2});
+    REQUIRE(g.h == Rational(1, 9) + 1);
+  }
+  SECTION("on a Voronoi edge: driven by the closest point of the Delaunay edge") {
+    const GeneralizedGradient g = kernel.generalized_gradient({1, Rational(1, 2)});
+    REQUIRE(g.closest_sites == std::vector<SiteId>{SiteId(0), SiteId(1)});
+    REQUIRE(g.voronoi_face_dimension == 1);
+    REQUIRE(g.driver == ExactPoint{1, 0});
+    REQUIRE(g.driver_face == edge01);
+    REQUIRE(g.vector == ExactPoint{0, 1});
+    REQUIRE_FALSE(g.critical());
+  }
+  SECTION("at the critical point of a Gabriel edge") {
+    const GeneralizedGradient g = kernel.generalized_gradient({1, 0});
+    REQUIRE(g.critical());
+  }
+  SECTION("at the Voronoi vertex of an obtuse triangle: not critical") {
+    const PointSet obtuse = exact_points(2, {{0, 0}, {4, 0}, {1, 1}});
+    const GeneralizedGradient g = Kernel(obtuse).generalized_gradient({2, -1});
+    REQUIRE(g.closest_sites.size() == 3);
+    REQUIRE(g.voronoi_face_dimension == 0);
+    REQUIRE(g.driver == ExactPoint{2, 0});
+    REQUIRE(g.vector == ExactPoint{0, -2});
+  }
+  SECTION("weighted sites") {
+    const PointSet weighted = exact_points(2, {{0, 0}, {2, 0}, {0, -50}}, {1, 0, 0});
+    const GeneralizedGradient g = Kernel(weighted).generalized_gradient({Rational(5, 4), 3});
+    REQUIRE(g.closest_sites == std::vector<SiteId>{SiteId(0), SiteId(1)});
+    REQUIRE(g.driver == ExactPoint{Rational(5, 4), 0});
+    REQUIRE(g.vector == ExactPoint{0, 6});
+  }
+}
+
+TEST_CASE("filter failures are counted and fall back to the exact answer", "[kernel][filter]") {
+  // Decimal coordinates make the double circle test round off near zero.
+  PointSet sites(2, false, ArithmeticMode::DoubleInput);
+  sites.add_double({0.1, 0.1}, 0);
+  sites.add_double({1.1, 0.1}, 0);
+  sites.add_double({0.1, 1.1}, 0);
+  sites.add_double({1.1, 1.1}, 0);
+  const Kernel filtered(sites, Evaluation::Filtered);
+  const Kernel exact(sites, Evaluation::ExactOnly);
+  const CGAL::Bounded_side a = filtered.side_of_orthogonal_sphere(triangle012, SiteId(3));
+  REQUIRE(filtered.stats().evaluations == 1);
+  REQUIRE(filtered.stats().failures == 1);
+  REQUIRE(a == exact.side_of_orthogonal_sphere(triangle012, SiteId(3)));
+  REQUIRE(exact.stats().evaluations == 0);
+}

@@ -4,6 +4,7 @@
 #include "algorithms/critical_points.h"
 #include "kernel/power_kernel.h"
 
+#include <chrono>
 #include <unordered_set>
 
 namespace flowcert::detail {
@@ -13,28 +14,54 @@ class CriticalCollector {
  public:
   CriticalCollector(const Kernel& kernel, CriticalAnalysis& out) : kernel_(kernel), out_(out) {}
 
-  /// Classifies σ given the sites whose bisectors bound V(σ) (the link of σ; duplicates and
-  /// members of σ are ignored). `centred_shortcut`: the caller knows z(σ) ∈ rel int σ.
-  template <class LinkRange>
-  void classify(const Simplex& sigma, const LinkRange& link, bool centred_shortcut = false) {
+  /// Classifies σ. `for_each_link(visit)` must call visit(p) for the sites p whose bisectors
+  /// bound V(σ) (the link of σ; repeats and members of σ are harmless) and stop when visit
+  /// returns false. `centred_shortcut`: the caller knows z(σ) ∈ rel int σ.
+  template <class ForEachLinkSite>
+  void classify_streaming(const Simplex& sigma, ForEachLinkSite&& for_each_link, bool centred_shortcut = false) {
     ++out_.delaunay_simplices[static_cast<std::size_t>(sigma.dimension())];
+    const bool weighted = kernel_.sites().weighted();
     bool on_simplex_boundary = false;
     if (!centred_shortcut && sigma.dimension() > 0) {
-      const BarycentricSigns signs = kernel_.circumcenter_barycentric_signs(sigma);
+      BarycentricSigns signs;
+      if (!weighted && sigma.dimension() == 2) {
+        // Unweighted triangle: barycentric signs of the circumcenter = signs of its angles.
+        signs.size = 3;
+        for (int i = 0; i < 3; ++i) {
+          signs.signs[i] = kernel_.angle_sign(sigma[(i + 1) % 3], sigma[i], sigma[(i + 2) % 3]);
+          if (signs.signs[i] == CGAL::NEGATIVE) return;  // obtuse: z(σ) ∉ σ
+        }
+      } else {
+        signs = kernel_.circumcenter_barycentric_signs(sigma);
+      }
       if (signs.any_negative()) return;  // z(σ) ∉ σ: regular
       on_simplex_boundary = signs.any_zero();
     }
     SiteId on_sphere{};
-    bool any_on_sphere = false;
-    for (SiteId p : link) {
-      if (sigma.contains(p)) continue;
-      const CGAL::Bounded_side side = kernel_.side_of_orthogonal_sphere(sigma, p);
-      if (side == CGAL::ON_BOUNDED_SIDE) return;  // z(σ) ∉ V(σ): regular
+    bool any_on_sphere = false, regular = false;
+    for_each_link([&](SiteId p) {
+      if (sigma.contains(p)) return true;
+      CGAL::Bounded_side side;
+      if (!weighted && sigma.dimension() == 1) {
+        // Unweighted edge ab: p inside / on / outside the diametral sphere iff the angle apb
+        // is obtuse / right / acute.
+        const CGAL::Sign angle = kernel_.angle_sign(sigma[0], p, sigma[1]);
+        side = angle == CGAL::NEGATIVE ? CGAL::ON_BOUNDED_SIDE
+                                       : (angle == CGAL::ZERO ? CGAL::ON_BOUNDARY : CGAL::ON_UNBOUNDED_SIDE);
+      } else {
+        side = kernel_.side_of_orthogonal_sphere(sigma, p);
+      }
+      if (side == CGAL::ON_BOUNDED_SIDE) {
+        regular = true;  // z(σ) ∉ V(σ)
+        return false;
+      }
       if (side == CGAL::ON_BOUNDARY && !any_on_sphere) {
         any_on_sphere = true;
         on_sphere = p;
       }
-    }
+      return true;
+    });
+    if (regular) return;
     if (!on_simplex_boundary && !any_on_sphere) {
       ++out_.critical_counts[static_cast<std::size_t>(sigma.dimension())];
       out_.critical.push_back(sigma);
@@ -54,6 +81,18 @@ class CriticalCollector {
     out_.degeneracies.push_back(std::move(d));
   }
 
+  /// Same, with the link given as a range.
+  template <class LinkRange>
+  void classify(const Simplex& sigma, const LinkRange& link, bool centred_shortcut = false) {
+    classify_streaming(
+        sigma,
+        [&](auto&& visit) {
+          for (SiteId p : link)
+            if (!visit(p)) return;
+        },
+        centred_shortcut);
+  }
+
  private:
   const Kernel& kernel_;
   CriticalAnalysis& out_;
@@ -68,6 +107,21 @@ class CosphericalGroups {
 
  private:
   std::vector<std::vector<SiteId>> pairs_;
+};
+
+/// Records the wall-clock time of consecutive phases into CriticalAnalysis::phase_seconds.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(CriticalAnalysis& out) : out_(out), start_(std::chrono::steady_clock::now()) {}
+  void lap(const std::string& phase) {
+    const auto now = std::chrono::steady_clock::now();
+    out_.phase_seconds.emplace_back(phase, std::chrono::duration<double>(now - start_).count());
+    start_ = now;
+  }
+
+ private:
+  CriticalAnalysis& out_;
+  std::chrono::steady_clock::time_point start_;
 };
 
 void finish_analysis(const Kernel& kernel, CriticalAnalysis& out);

@@ -19,6 +19,8 @@ std::vector<SiteId> face_sites(const Tr& tr, typename Tr::Face_handle f) {
 template <class Tr, class K, bool Weighted>
 CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) {
   using Point = typename Tr::Point;
+  CriticalAnalysis out;
+  PhaseTimer timer(out);
   std::vector<std::pair<Point, std::uint32_t>> input;
   input.reserve(sites.size());
   for (std::uint32_t i = 0; i < sites.size(); ++i) {
@@ -36,7 +38,7 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     throw std::invalid_argument(Weighted ? "the non-hidden sites do not span the plane"
                                          : "the sites do not span the plane (all collinear)");
 
-  CriticalAnalysis out;
+  timer.lap("triangulation");
   out.dimension = 2;
   out.points = sites.size();
   out.weighted = Weighted;
@@ -63,6 +65,7 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   }
   for (std::uint32_t i = 0; i < sites.size(); ++i)
     if (!present[i]) out.hidden_sites.emplace_back(i);
+  timer.lap("index 0");
 
   // Index 1: edges; V(e) is bounded by the bisectors with the two opposite vertices.
   for (auto e = tr.finite_edges_begin(); e != tr.finite_edges_end(); ++e) {
@@ -77,6 +80,8 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     // Unweighted: the midpoint is always inside the edge.
     collect.classify(edge, link, !Weighted);
   }
+
+  timer.lap("index 1");
 
   // Index 2: triangles; V(σ) is the Voronoi vertex itself.
   const std::vector<SiteId> no_link;
@@ -115,6 +120,7 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   cocircular.report(out, Weighted ? "sites with a common orthogonal circle (a non-simplicial regular cell)"
                                   : "cocircular sites on an empty circle (a non-simplicial Delaunay cell)");
   collinear_hull.report(out, "collinear sites on the convex hull (a circle through infinity)");
+  timer.lap("index 2 + assumption 1.3");
   finish_analysis(kernel, out);
   return out;
 }

@@ -19,6 +19,8 @@ std::vector<SiteId> cell_sites(const Tr& tr, typename Tr::Cell_handle c) {
 template <class Tr, class K, bool Weighted>
 CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) {
   using Point = typename Tr::Point;
+  CriticalAnalysis out;
+  PhaseTimer timer(out);
   std::vector<std::pair<Point, std::uint32_t>> input;
   input.reserve(sites.size());
   for (std::uint32_t i = 0; i < sites.size(); ++i) {
@@ -36,7 +38,7 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     throw std::invalid_argument(Weighted ? "the non-hidden sites do not span space"
                                          : "the sites do not span space (all coplanar)");
 
-  CriticalAnalysis out;
+  timer.lap("triangulation");
   out.dimension = 3;
   out.points = sites.size();
   out.weighted = Weighted;
@@ -62,24 +64,30 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   }
   for (std::uint32_t i = 0; i < sites.size(); ++i)
     if (!present[i]) out.hidden_sites.emplace_back(i);
+  timer.lap("index 0");
 
   // Index 1: V(e) is bounded by the bisectors with the vertices of the ring around e.
+  // The ring is visited lazily, so a non-Gabriel edge stops at its first conflicting site.
   for (auto e = tr.finite_edges_begin(); e != tr.finite_edges_end(); ++e) {
     const auto a = e->first->vertex(e->second), b = e->first->vertex(e->third);
     const Simplex edge{SiteId(a->info()), SiteId(b->info())};
-    link.clear();
-    auto cell = tr.incident_cells(*e), done = cell;
-    do {
-      // Consecutive cells share a ring vertex; a repeat costs one more exact-filtered test.
-      for (int i = 0; i < 4; ++i) {
-        const auto w = cell->vertex(i);
-        if (w == a || w == b || tr.is_infinite(w)) continue;
-        const SiteId id(w->info());
-        if (link.empty() || (link.back() != id && link.front() != id)) link.push_back(id);
-      }
-    } while (++cell != done);
-    collect.classify(edge, link, !Weighted);
+    collect.classify_streaming(
+        edge,
+        [&](auto&& visit) {
+          auto cell = tr.incident_cells(*e), done = cell;
+          typename Tr::Vertex_handle previous;
+          do {
+            for (int i = 0; i < 4; ++i) {
+              const auto w = cell->vertex(i);
+              if (w == a || w == b || w == previous || tr.is_infinite(w)) continue;
+              if (!visit(SiteId(w->info()))) return;
+              previous = w;
+            }
+          } while (++cell != done);
+        },
+        !Weighted);
   }
+  timer.lap("index 1");
 
   // Index 2: V(t) is bounded by the bisectors with the two opposite vertices.
   for (auto f = tr.finite_facets_begin(); f != tr.finite_facets_end(); ++f) {
@@ -94,6 +102,8 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     if (!tr.is_infinite(mirror)) link.emplace_back(mirror->info());
     collect.classify(Simplex(ids), link);
   }
+
+  timer.lap("index 2");
 
   // Index 3 and Assumption 1.3.
   const std::vector<SiteId> no_link;
@@ -134,6 +144,7 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   cospherical.report(out, Weighted ? "sites with a common orthogonal sphere (a non-simplicial regular cell)"
                                    : "cospherical sites on an empty sphere (a non-simplicial Delaunay cell)");
   coplanar_hull.report(out, "coplanar sites on the convex hull (a sphere through infinity)");
+  timer.lap("index 3 + assumption 1.3");
   finish_analysis(kernel, out);
   return out;
 }

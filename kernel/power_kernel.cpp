@@ -2,6 +2,7 @@
 
 #include <CGAL/Gmpq.h>
 
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -239,6 +240,46 @@ struct OrthogonalSphereTest {
 };
 
 }  // namespace
+
+namespace {
+
+struct AngleTest {
+  SiteId a, apex, b;
+  int n;
+  template <class FT, class Reader, class SignOf>
+  std::optional<CGAL::Sign> operator()(const Reader& read, SignOf sign_of_value) const {
+    FT dot(0);
+    for (int axis = 0; axis < n; ++axis)
+      dot += (read.coordinate(a, axis) - read.coordinate(apex, axis)) *
+             (read.coordinate(b, axis) - read.coordinate(apex, axis));
+    return sign_of_value(dot);
+  }
+};
+
+}  // namespace
+
+CGAL::Sign Kernel::angle_sign(SiteId a, SiteId apex, SiteId b) const {
+  if (evaluation_ == Evaluation::Filtered && sites_.mode() == ArithmeticMode::DoubleInput) {
+    // Semi-static stage. Each term (a−o)(b−o) carries ≤ 3 roundings, the sum ≤ n − 1 ≤ 2 more:
+    // |fl(s) − s| ≤ γ₅/(1−γ₅)·fl(Σ|terms|) with γ₅ ≈ 5u (u = 2⁻⁵³ round-to-nearest, 2u if the
+    // FPU rounds upward), below 2⁻⁴⁹·fl(Σ|terms|). Tiny or non-finite bounds go to the intervals.
+    double sum = 0, magnitude = 0;
+    for (int axis = 0; axis < sites_.dimension(); ++axis) {
+      const double term = (sites_.approx(a, axis) - sites_.approx(apex, axis)) *
+                          (sites_.approx(b, axis) - sites_.approx(apex, axis));
+      sum += term;
+      magnitude += std::fabs(term);
+    }
+    ++stats_.evaluations;
+    if (magnitude > 0x1.0p-900 && magnitude < 0x1.0p+1000) {
+      const double bound = magnitude * 0x1.0p-49;
+      if (sum > bound) return CGAL::POSITIVE;
+      if (sum < -bound) return CGAL::NEGATIVE;
+    }
+    --stats_.evaluations;  // counted again by the interval stage below
+  }
+  return filtered<CGAL::Sign>(sites_, evaluation_, stats_, AngleTest{a, apex, b, sites_.dimension()});
+}
 
 bool Kernel::is_flat(const Simplex& sigma) const {
   if (sigma.dimension() > sites_.dimension()) return true;

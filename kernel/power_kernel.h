@@ -64,6 +64,13 @@ class Kernel {
   /// Unweighted, this is p against the smallest circumsphere of σ.
   CGAL::Bounded_side side_of_orthogonal_sphere(const Simplex& sigma, SiteId p) const;
 
+  /// sign⟨ã − õ, b̃ − õ⟩: the angle at `apex` between a and b is acute (+), right (0) or obtuse (−).
+  /// Unweighted, apex p is outside / on / inside the diametral sphere of edge ab, and the signs
+  /// at the three corners of a triangle are the signs of its circumcenter's barycentric
+  /// coordinates. A semi-static double filter (round-off bound 2⁻⁴⁹·Σ|terms|, valid in any
+  /// rounding mode) runs before the interval and exact stages.
+  CGAL::Sign angle_sign(SiteId a, SiteId apex, SiteId b) const;
+
   /// z(σ), exact. Requires σ not flat.
   ExactPoint weighted_circumcenter(const Simplex& sigma) const;
   /// π_σ(z(σ)) — the value of h at z(σ) if z(σ) ∈ V(σ).

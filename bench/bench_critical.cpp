@@ -1,0 +1,79 @@
+// bench_critical: the full exact critical-point analysis against CGAL's own Delaunay
+// triangulation of the same points, in the same process (issue [kernel] item 6).
+//
+//   bench_critical [N ...]     default: 100000 1000000
+// For each N and each input (torus R = 2, r = 0.7; uniform in a cube) it prints the baseline
+// time (Delaunay_triangulation_3 construction alone), the analysis time (construction
+// included), their ratio, the per-phase split, the filter-failure rate and peak memory.
+#include "algorithms/critical_points.h"
+#include "algorithms/random_samples.h"
+#include "kernel/triangulations.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace flowcert;
+
+namespace {
+
+double peak_memory_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double baseline_delaunay_seconds(const PointSet& sites) {
+  using K = triangulation::DoubleKernel;
+  std::vector<std::pair<K::Point_3, std::uint32_t>> points;
+  points.reserve(sites.size());
+  for (std::uint32_t i = 0; i < sites.size(); ++i)
+    points.emplace_back(K::Point_3(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1), sites.approx(SiteId(i), 2)), i);
+  const auto start = std::chrono::steady_clock::now();
+  triangulation::Delaunay3<K> tr(points.begin(), points.end());
+  const double elapsed = seconds_since(start);
+  if (tr.number_of_vertices() != sites.size()) std::abort();
+  return elapsed;
+}
+
+void run(const std::string& name, const PointSet& sites) {
+  const double baseline = baseline_delaunay_seconds(sites);
+  const double memory_after_baseline = peak_memory_mib();
+  const auto start = std::chrono::steady_clock::now();
+  const CriticalAnalysis analysis = find_critical_points(sites);
+  const double full = seconds_since(start);
+  std::printf("%-6s N=%-8zu  CGAL Delaunay_3: %7.3f s   critical (incl. construction): %7.3f s   ratio %.2f\n",
+              name.c_str(), sites.size(), baseline, full, full / baseline);
+  std::printf("       phases:");
+  for (const auto& [phase, seconds] : analysis.phase_seconds) std::printf("  %s %.3f s", phase.c_str(), seconds);
+  std::printf("\n       counts c0..c3 =");
+  for (auto c : analysis.critical_counts) std::printf(" %llu", static_cast<unsigned long long>(c));
+  std::printf("  euler_sum %lld  general_position %s\n", analysis.euler_sum(),
+              analysis.general_position() ? "true" : "false");
+  std::printf("       filter: %llu evaluations, %llu exact fallbacks (rate %.2e)   peak RSS: %.0f MiB after baseline, %.0f MiB after analysis\n",
+              static_cast<unsigned long long>(analysis.filter.evaluations),
+              static_cast<unsigned long long>(analysis.filter.failures), analysis.filter.failure_rate(),
+              memory_after_baseline, peak_memory_mib());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> sizes;
+  for (int i = 1; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+  if (sizes.empty()) sizes = {100000, 1000000};
+  for (std::size_t n : sizes) {
+    run("torus", random_torus_points(n, 2.0, 0.7, 7));
+    run("cube", random_cube_points(n, 3, 7));
+  }
+  return 0;
+}

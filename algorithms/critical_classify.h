@@ -4,7 +4,7 @@
 #include "algorithms/critical_points.h"
 #include "kernel/power_kernel.h"
 
-#include <chrono>
+#include <time.h>
 #include <unordered_set>
 
 namespace flowcert::detail {
@@ -109,19 +109,25 @@ class CosphericalGroups {
   std::vector<std::vector<SiteId>> pairs_;
 };
 
-/// Records the wall-clock time of consecutive phases into CriticalAnalysis::phase_seconds.
+/// Records the CPU time of consecutive phases into CriticalAnalysis::phase_seconds (thread CPU
+/// time, so that other processes on the machine do not distort the split).
 class PhaseTimer {
  public:
-  explicit PhaseTimer(CriticalAnalysis& out) : out_(out), start_(std::chrono::steady_clock::now()) {}
+  explicit PhaseTimer(CriticalAnalysis& out) : out_(out), start_(now()) {}
   void lap(const std::string& phase) {
-    const auto now = std::chrono::steady_clock::now();
-    out_.phase_seconds.emplace_back(phase, std::chrono::duration<double>(now - start_).count());
-    start_ = now;
+    const double t = now();
+    out_.phase_seconds.emplace_back(phase, t - start_);
+    start_ = t;
   }
 
  private:
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
   CriticalAnalysis& out_;
-  std::chrono::steady_clock::time_point start_;
+  double start_;
 };
 
 void finish_analysis(const Kernel& kernel, CriticalAnalysis& out);

@@ -39,7 +39,7 @@ struct CriticalAnalysis {
   std::vector<SiteId> hidden_sites;  ///< weighted sites whose power cell is empty
   std::vector<std::uint64_t> delaunay_simplices;  ///< finite Delaunay k-simplices examined
   FilterStats filter;  ///< FlowCert's own filtered predicates (CGAL's are not counted)
-  /// Wall-clock seconds per phase ("triangulation", "index 0", ..., "assumption 1.3").
+  /// CPU seconds per phase ("triangulation", "index 0", ..., "assumption 1.3").
   std::vector<std::pair<std::string, double>> phase_seconds;
 
   /// Σ_k (−1)^k c_k; 1 in general position (the Morse relation).

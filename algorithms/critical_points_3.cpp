@@ -105,15 +105,18 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
 
   timer.lap("index 2");
 
-  // Index 3 and Assumption 1.3.
+  // Index 3: V(σ) is the Voronoi vertex itself.
   const std::vector<SiteId> no_link;
+  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    collect.classify(Simplex{SiteId(c->vertex(0)->info()), SiteId(c->vertex(1)->info()),
+                             SiteId(c->vertex(2)->info()), SiteId(c->vertex(3)->info())},
+                     no_link);
+  timer.lap("index 3");
+
+  // Assumption 1.3: adjacent cells sharing their circumsphere, coplanar hull facets.
   CosphericalGroups cospherical, coplanar_hull;
   for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) {
     const bool finite = !tr.is_infinite(c);
-    if (finite)
-      collect.classify(Simplex{SiteId(c->vertex(0)->info()), SiteId(c->vertex(1)->info()),
-                               SiteId(c->vertex(2)->info()), SiteId(c->vertex(3)->info())},
-                       no_link);
     for (int i = 0; i < 4; ++i) {
       const auto n = c->neighbor(i);
       if (&*n < &*c) continue;  // each adjacency once
@@ -144,7 +147,7 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   cospherical.report(out, Weighted ? "sites with a common orthogonal sphere (a non-simplicial regular cell)"
                                    : "cospherical sites on an empty sphere (a non-simplicial Delaunay cell)");
   coplanar_hull.report(out, "coplanar sites on the convex hull (a sphere through infinity)");
-  timer.lap("index 3 + assumption 1.3");
+  timer.lap("assumption 1.3");
   finish_analysis(kernel, out);
   return out;
 }

@@ -11,7 +11,7 @@
 
 #include <sys/resource.h>
 
-#include <chrono>
+#include <time.h>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -27,8 +27,11 @@ double peak_memory_mib() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+// Thread CPU time: robust to other processes on a shared 2-core machine.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double baseline_delaunay_seconds(const PointSet& sites) {
@@ -37,9 +40,9 @@ double baseline_delaunay_seconds(const PointSet& sites) {
   points.reserve(sites.size());
   for (std::uint32_t i = 0; i < sites.size(); ++i)
     points.emplace_back(K::Point_3(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1), sites.approx(SiteId(i), 2)), i);
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   triangulation::Delaunay3<K> tr(points.begin(), points.end());
-  const double elapsed = seconds_since(start);
+  const double elapsed = cpu_seconds() - start;
   if (tr.number_of_vertices() != sites.size()) std::abort();
   return elapsed;
 }
@@ -47,19 +50,22 @@ double baseline_delaunay_seconds(const PointSet& sites) {
 void run(const std::string& name, const PointSet& sites) {
   const double baseline = baseline_delaunay_seconds(sites);
   const double memory_after_baseline = peak_memory_mib();
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   const CriticalAnalysis analysis = find_critical_points(sites);
-  const double full = seconds_since(start);
-  std::printf("%-6s N=%-8zu  CGAL Delaunay_3: %7.3f s   critical (incl. construction): %7.3f s   ratio %.2f\n",
+  const double full = cpu_seconds() - start;
+  std::printf("%-6s N=%-8zu  CGAL Delaunay_3: %7.3f s   critical (incl. construction): %7.3f s   ratio %.2f   (CPU time)\n",
               name.c_str(), sites.size(), baseline, full, full / baseline);
-  std::printf("       phases:");
+  std::printf("       phases (CPU):");
   for (const auto& [phase, seconds] : analysis.phase_seconds) std::printf("  %s %.3f s", phase.c_str(), seconds);
   std::printf("\n       counts c0..c3 =");
   for (auto c : analysis.critical_counts) std::printf(" %llu", static_cast<unsigned long long>(c));
+  std::printf("  simplices examined:");
+  for (auto c : analysis.delaunay_simplices) std::printf(" %llu", static_cast<unsigned long long>(c));
   std::printf("  euler_sum %lld  general_position %s\n", analysis.euler_sum(),
               analysis.general_position() ? "true" : "false");
-  std::printf("       filter: %llu evaluations, %llu exact fallbacks (rate %.2e)   peak RSS: %.0f MiB after baseline, %.0f MiB after analysis\n",
+  std::printf("       filter: %llu evaluations, %llu past the semi-static stage, %llu exact fallbacks (rate %.2e)   peak RSS: %.0f MiB after baseline, %.0f MiB after analysis\n",
               static_cast<unsigned long long>(analysis.filter.evaluations),
+              static_cast<unsigned long long>(analysis.filter.semi_static_misses),
               static_cast<unsigned long long>(analysis.filter.failures), analysis.filter.failure_rate(),
               memory_after_baseline, peak_memory_mib());
   std::fflush(stdout);

@@ -35,9 +35,11 @@ std::string to_string(ArithmeticMode mode);  // "exact-rational" | "double-input
 /// Counts filtered sign evaluations and those the interval filter could not decide.
 struct FilterStats {
   std::uint64_t evaluations = 0;
-  std::uint64_t failures = 0;  ///< fell back to exact rational arithmetic
+  std::uint64_t semi_static_misses = 0;  ///< undecided by the error-bounded doubles
+  std::uint64_t failures = 0;            ///< undecided by the intervals too: exact rationals
   void merge(const FilterStats& other) {
     evaluations += other.evaluations;
+    semi_static_misses += other.semi_static_misses;
     failures += other.failures;
   }
   double failure_rate() const {

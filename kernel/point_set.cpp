@@ -2,6 +2,7 @@
 
 #include <CGAL/Gmpq.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace flowcert {
@@ -21,6 +22,11 @@ PointSet::PointSet(int dimension, bool weighted, ArithmeticMode mode)
                                 std::to_string(kMaxDimension));
 }
 
+void PointSet::note_magnitudes(const std::vector<double>& coordinates, double weight) {
+  for (double c : coordinates) moderate_ = moderate_ && std::fabs(c) <= 0x1.0p+100;
+  moderate_ = moderate_ && std::fabs(weight) <= 0x1.0p+200;
+}
+
 void PointSet::add_exact(const std::vector<Rational>& coordinates, const Rational& weight) {
   if (mode_ != ArithmeticMode::ExactRational)
     throw std::logic_error("PointSet::add_exact on a double-input set");
@@ -35,6 +41,7 @@ void PointSet::add_exact(const std::vector<Rational>& coordinates, const Rationa
   exact_weight_.push_back(weighted_ ? weight : Rational(0));
   interval_weight_.push_back(enclose(exact_weight_.back()));
   approx_weight_.push_back(exact_weight_.back().get_d());
+  note_magnitudes(std::vector<double>(approx_.end() - dimension_, approx_.end()), approx_weight_.back());
 }
 
 void PointSet::add_double(const std::vector<double>& coordinates, double weight) {
@@ -44,6 +51,7 @@ void PointSet::add_double(const std::vector<double>& coordinates, double weight)
     throw std::invalid_argument("PointSet::add_double: wrong number of coordinates");
   approx_.insert(approx_.end(), coordinates.begin(), coordinates.end());
   approx_weight_.push_back(weighted_ ? weight : 0.0);
+  note_magnitudes(coordinates, approx_weight_.back());
 }
 
 Interval PointSet::interval(SiteId site, int axis) const {

@@ -45,6 +45,8 @@ class PointSet {
   Rational exact(SiteId site, int axis) const;
   Rational exact_weight(SiteId site) const;
   ExactPoint exact_point(SiteId site) const;
+  /// All |coordinates| ≤ 2¹⁰⁰ and |weights| ≤ 2²⁰⁰: the error-bounded double stage applies.
+  bool moderate_magnitudes() const { return moderate_; }
 
  private:
   std::size_t index(SiteId site, int axis) const {
@@ -59,6 +61,8 @@ class PointSet {
   // Exact-rational mode only: the rationals and their enclosing intervals.
   std::vector<Rational> exact_, exact_weight_;
   std::vector<Interval> interval_, interval_weight_;
+  bool moderate_ = true;
+  void note_magnitudes(const std::vector<double>& coordinates, double weight);
 };
 
 }  // namespace flowcert

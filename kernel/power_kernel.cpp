@@ -1,5 +1,7 @@
 #include "kernel/power_kernel.h"
 
+#include "kernel/error_bounded_double.h"
+
 #include <CGAL/Gmpq.h>
 
 #include <cmath>
@@ -25,6 +27,15 @@ struct IntervalReader {
   Interval coordinate(SiteId s, int axis) const { return sites.interval(s, axis); }
   Interval weight(SiteId s) const { return sites.interval_weight(s); }
 };
+struct BoundedReader {
+  const PointSet& sites;
+  // Double-input coordinates are exact doubles; exact-rational ones were rounded (≤ 2 ulp).
+  int input_depth() const { return sites.mode() == ArithmeticMode::DoubleInput ? 0 : 2; }
+  ErrorBoundedDouble coordinate(SiteId s, int axis) const {
+    return ErrorBoundedDouble(sites.approx(s, axis), input_depth());
+  }
+  ErrorBoundedDouble weight(SiteId s) const { return ErrorBoundedDouble(sites.approx_weight(s), input_depth()); }
+};
 struct ExactReader {
   const PointSet& sites;
   Rational coordinate(SiteId s, int axis) const { return sites.exact(s, axis); }
@@ -37,6 +48,10 @@ template <>
 Interval from_rational<Interval>(const Rational& value) {
   const auto range = CGAL::to_interval(CGAL::Gmpq(value.get_mpq_t()));
   return Interval(range.first, range.second);
+}
+template <>
+ErrorBoundedDouble from_rational<ErrorBoundedDouble>(const Rational& value) {
+  return ErrorBoundedDouble(value.get_d(), 2);  // mpq_get_d truncates: ≤ 1 ulp
 }
 template <>
 Rational from_rational<Rational>(const Rational& value) {
@@ -137,17 +152,26 @@ std::optional<CGAL::Sign> certain_sign(const Interval& value) {
 }
 CGAL::Sign exact_sign(const Rational& value) { return sign_of(value); }
 
-// Runs `evaluate` with interval arithmetic; if any sign is uncertain, again with rationals.
-// `evaluate(reader, sign_of_value)` returns the result or nullopt if a sign was undecided.
+// Runs `evaluate` in three stages: error-bounded doubles (when the input magnitudes allow),
+// intervals, exact rationals. `evaluate(reader, sign_of_value)` returns the result, or nullopt
+// when sign_of_value could not decide a sign it needed.
 template <class Result, class Evaluate>
 Result filtered(const PointSet& sites, Evaluation evaluation, FilterStats& stats,
-                Evaluate&& evaluate) {
+                Evaluate&& evaluate, bool semi_static = true) {
   if (evaluation == Evaluation::Filtered) {
     ++stats.evaluations;
-    RoundingGuard rounding;
-    std::optional<Result> fast =
-        evaluate.template operator()<Interval>(IntervalReader{sites}, certain_sign);
-    if (fast) return *fast;
+    if (semi_static && sites.moderate_magnitudes()) {
+      std::optional<Result> fast = evaluate.template operator()<ErrorBoundedDouble>(
+          BoundedReader{sites}, [](const ErrorBoundedDouble& v) { return certain_sign(v); });
+      if (fast) return *fast;
+    }
+    ++stats.semi_static_misses;
+    {
+      RoundingGuard rounding;
+      std::optional<Result> interval =
+          evaluate.template operator()<Interval>(IntervalReader{sites}, [](const Interval& v) { return certain_sign(v); });
+      if (interval) return *interval;
+    }
     ++stats.failures;
   }
   std::optional<Result> exact = evaluate.template operator()<Rational>(
@@ -259,25 +283,6 @@ struct AngleTest {
 }  // namespace
 
 CGAL::Sign Kernel::angle_sign(SiteId a, SiteId apex, SiteId b) const {
-  if (evaluation_ == Evaluation::Filtered && sites_.mode() == ArithmeticMode::DoubleInput) {
-    // Semi-static stage. Each term (a−o)(b−o) carries ≤ 3 roundings, the sum ≤ n − 1 ≤ 2 more:
-    // |fl(s) − s| ≤ γ₅/(1−γ₅)·fl(Σ|terms|) with γ₅ ≈ 5u (u = 2⁻⁵³ round-to-nearest, 2u if the
-    // FPU rounds upward), below 2⁻⁴⁹·fl(Σ|terms|). Tiny or non-finite bounds go to the intervals.
-    double sum = 0, magnitude = 0;
-    for (int axis = 0; axis < sites_.dimension(); ++axis) {
-      const double term = (sites_.approx(a, axis) - sites_.approx(apex, axis)) *
-                          (sites_.approx(b, axis) - sites_.approx(apex, axis));
-      sum += term;
-      magnitude += std::fabs(term);
-    }
-    ++stats_.evaluations;
-    if (magnitude > 0x1.0p-900 && magnitude < 0x1.0p+1000) {
-      const double bound = magnitude * 0x1.0p-49;
-      if (sum > bound) return CGAL::POSITIVE;
-      if (sum < -bound) return CGAL::NEGATIVE;
-    }
-    --stats_.evaluations;  // counted again by the interval stage below
-  }
   return filtered<CGAL::Sign>(sites_, evaluation_, stats_, AngleTest{a, apex, b, sites_.dimension()});
 }
 
@@ -296,7 +301,7 @@ BarycentricSigns Kernel::barycentric_signs(const Simplex& sigma, const ExactPoin
     throw std::invalid_argument("barycentric_signs: point of the wrong dimension");
   // The point is exact; the interval stage encloses it.
   return filtered<BarycentricSigns>(sites_, evaluation_, stats_,
-                                    BarycentricTest<true>{sigma, sites_.dimension(), &x});
+                                    BarycentricTest<true>{sigma, sites_.dimension(), &x}, false);
 }
 
 CGAL::Bounded_side Kernel::side_of_orthogonal_sphere(const Simplex& sigma, SiteId p) const {

@@ -3,8 +3,9 @@ add_library(flowcert_apps
   output.cpp
   critical_report.cpp
   critical_command.cpp
+  prove_command.cpp
 )
-target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms flowcert_proofs nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(flowcert main.cpp)
 target_link_libraries(flowcert PRIVATE flowcert_apps)

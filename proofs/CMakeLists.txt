@@ -1,4 +1,9 @@
 # flowcert_proofs: surfaces, theorem checks and certified claims (issues [surfaces], [claims],
-# [ch3-checks]). It has no sources yet; the target exists so the layout is one library per folder.
-add_library(flowcert_proofs INTERFACE)
-target_link_libraries(flowcert_proofs INTERFACE flowcert_algorithms)
+# [ch3-checks]). claims/ holds only MPFI/MPFR code (no triangulation headers): it compiles fast.
+add_library(flowcert_proofs
+  claims/interval.cpp
+  claims/prover.cpp
+  claims/thesis_claims.cpp
+)
+target_link_libraries(flowcert_proofs PUBLIC flowcert_algorithms nlohmann_json::nlohmann_json
+  ${FLOWCERT_MPFI_LIBRARY} ${FLOWCERT_MPFR_LIBRARY})

@@ -7,6 +7,9 @@ add_executable(flowcert_tests
   kernel/test_point_io.cpp
   algorithms/test_critical_points.cpp
   apps/test_cli.cpp
+  proofs/claims/test_interval.cpp
+  proofs/claims/test_prover.cpp
+  proofs/claims/test_thesis_claims.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2)

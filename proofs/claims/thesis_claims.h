@@ -1,0 +1,15 @@
+// The thesis's numeric claims, each encoded as the text states it (docs/claims.md lists them).
+#pragma once
+
+#include "proofs/claims/claim.h"
+
+#include <vector>
+
+namespace flowcert::claims {
+
+/// Every encoded claim, in thesis order.
+const std::vector<Claim>& thesis_claims();
+/// The claim with this id, or nullptr.
+const Claim* find_claim(const std::string& id);
+
+}  // namespace flowcert::claims

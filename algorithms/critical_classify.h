@@ -5,7 +5,7 @@
 #include "kernel/power_kernel.h"
 
 #include <time.h>
-#include <unordered_set>
+#include <optional>
 
 namespace flowcert::detail {
 
@@ -19,50 +19,62 @@ class CriticalCollector {
   /// returns false. `centred_shortcut`: the caller knows z(σ) ∈ rel int σ.
   template <class ForEachLinkSite>
   void classify_streaming(const Simplex& sigma, ForEachLinkSite&& for_each_link, bool centred_shortcut = false) {
-    ++out_.delaunay_simplices[static_cast<std::size_t>(sigma.dimension())];
-    const bool weighted = kernel_.sites().weighted();
+    count_examined(sigma);
     bool on_simplex_boundary = false;
-    if (!centred_shortcut && sigma.dimension() > 0) {
-      BarycentricSigns signs;
-      if (!weighted && sigma.dimension() == 2) {
-        // Unweighted triangle: barycentric signs of the circumcenter = signs of its angles.
-        signs.size = 3;
-        for (int i = 0; i < 3; ++i) {
-          signs.signs[i] = kernel_.angle_sign(sigma[(i + 1) % 3], sigma[i], sigma[(i + 2) % 3]);
-          if (signs.signs[i] == CGAL::NEGATIVE) return;  // obtuse: z(σ) ∉ σ
-        }
-      } else {
-        signs = kernel_.circumcenter_barycentric_signs(sigma);
-      }
-      if (signs.any_negative()) return;  // z(σ) ∉ σ: regular
-      on_simplex_boundary = signs.any_zero();
-    }
-    SiteId on_sphere{};
-    bool any_on_sphere = false, regular = false;
+    if (!centred_shortcut && !circumcenter_in_simplex(sigma, on_simplex_boundary)) return;
+    std::optional<SiteId> on_sphere;
+    bool regular = false;
     for_each_link([&](SiteId p) {
       if (sigma.contains(p)) return true;
-      CGAL::Bounded_side side;
-      if (!weighted && sigma.dimension() == 1) {
-        // Unweighted edge ab: p inside / on / outside the diametral sphere iff the angle apb
-        // is obtuse / right / acute.
-        const CGAL::Sign angle = kernel_.angle_sign(sigma[0], p, sigma[1]);
-        side = angle == CGAL::NEGATIVE ? CGAL::ON_BOUNDED_SIDE
-                                       : (angle == CGAL::ZERO ? CGAL::ON_BOUNDARY : CGAL::ON_UNBOUNDED_SIDE);
-      } else {
-        side = kernel_.side_of_orthogonal_sphere(sigma, p);
-      }
+      const CGAL::Bounded_side side = link_side(sigma, p);
       if (side == CGAL::ON_BOUNDED_SIDE) {
         regular = true;  // z(σ) ∉ V(σ)
         return false;
       }
-      if (side == CGAL::ON_BOUNDARY && !any_on_sphere) {
-        any_on_sphere = true;
-        on_sphere = p;
-      }
+      if (side == CGAL::ON_BOUNDARY && !on_sphere) on_sphere = p;
       return true;
     });
-    if (regular) return;
-    if (!on_simplex_boundary && !any_on_sphere) {
+    if (!regular) record(sigma, on_simplex_boundary, on_sphere);
+  }
+
+  void count_examined(const Simplex& sigma) {
+    ++out_.delaunay_simplices[static_cast<std::size_t>(sigma.dimension())];
+  }
+
+  /// False iff z(σ) ∉ σ; `on_boundary` is set when z(σ) lies on the relative boundary of σ.
+  bool circumcenter_in_simplex(const Simplex& sigma, bool& on_boundary) const {
+    if (sigma.dimension() == 0) return true;
+    BarycentricSigns signs;
+    if (!kernel_.sites().weighted() && sigma.dimension() == 2) {
+      // Unweighted triangle: barycentric signs of the circumcenter = signs of its angles.
+      signs.size = 3;
+      for (int i = 0; i < 3; ++i) {
+        signs.signs[i] = kernel_.angle_sign(sigma[(i + 1) % 3], sigma[i], sigma[(i + 2) % 3]);
+        if (signs.signs[i] == CGAL::NEGATIVE) return false;  // obtuse: z(σ) ∉ σ
+      }
+    } else {
+      signs = kernel_.circumcenter_barycentric_signs(sigma);
+    }
+    if (signs.any_negative()) return false;
+    on_boundary = signs.any_zero();
+    return true;
+  }
+
+  /// Site p against the smallest orthogonal sphere of σ (ON_BOUNDED_SIDE: z(σ) ∉ V(σ)).
+  CGAL::Bounded_side link_side(const Simplex& sigma, SiteId p) const {
+    if (!kernel_.sites().weighted() && sigma.dimension() == 1) {
+      // Unweighted edge ab: p inside / on / outside the diametral sphere iff the angle apb is
+      // obtuse / right / acute.
+      const CGAL::Sign angle = kernel_.angle_sign(sigma[0], p, sigma[1]);
+      return angle == CGAL::NEGATIVE ? CGAL::ON_BOUNDED_SIDE
+                                     : (angle == CGAL::ZERO ? CGAL::ON_BOUNDARY : CGAL::ON_UNBOUNDED_SIDE);
+    }
+    return kernel_.side_of_orthogonal_sphere(sigma, p);
+  }
+
+  /// Records σ, whose z(σ) lies in σ ∩ V(σ): critical, or a degeneracy (Assumption 2.2).
+  void record(const Simplex& sigma, bool on_simplex_boundary, std::optional<SiteId> on_sphere) {
+    if (!on_simplex_boundary && !on_sphere) {
       ++out_.critical_counts[static_cast<std::size_t>(sigma.dimension())];
       out_.critical.push_back(sigma);
       return;
@@ -73,10 +85,10 @@ class CriticalCollector {
     if (on_simplex_boundary)
       d.detail = "critical point z(σ) of this " + std::to_string(sigma.dimension()) +
                  "-simplex lies on its relative boundary (a zero barycentric coordinate)";
-    if (any_on_sphere) {
+    if (on_sphere) {
       if (!d.detail.empty()) d.detail += "; ";
-      d.detail += "site " + std::to_string(on_sphere.value()) +
-                  " lies on the smallest orthogonal sphere: z(σ) on the relative boundary of V(σ)";
+      d.detail += "the witness site lies on the smallest orthogonal sphere: z(σ) on the relative boundary of V(σ)";
+      d.witness = on_sphere;
     }
     out_.degeneracies.push_back(std::move(d));
   }
@@ -131,6 +143,8 @@ class PhaseTimer {
 };
 
 void finish_analysis(const Kernel& kernel, CriticalAnalysis& out);
+/// Canonical order: critical simplices sorted, degeneracies by assumption then sites.
+void sort_results(CriticalAnalysis& out);
 
 CriticalAnalysis find_critical_points_2(const PointSet& sites, const CriticalOptions& options);
 CriticalAnalysis find_critical_points_3(const PointSet& sites, const CriticalOptions& options);

@@ -2,6 +2,12 @@
 
 #include "algorithms/critical_classify.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
+
 #include <algorithm>
 #include <map>
 #include <numeric>
@@ -17,14 +23,76 @@ long long CriticalAnalysis::euler_sum() const {
   return sum;
 }
 
-CriticalAnalysis find_critical_points(const PointSet& sites, const CriticalOptions& options) {
-  switch (sites.dimension()) {
-    case 2: return detail::find_critical_points_2(sites, options);
-    case 3: return detail::find_critical_points_3(sites, options);
-    default:
-      throw std::invalid_argument("find_critical_points: dimension " +
-                                  std::to_string(sites.dimension()) + " is not supported (2 or 3)");
+namespace {
+
+// Site order along a Hilbert curve: the analysis runs on renumbered sites so that consecutive
+// ids are near in space, and the flat per-site and per-cell arrays are read with locality.
+std::vector<std::uint32_t> spatial_order(const PointSet& sites) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<std::size_t> order(sites.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (sites.dimension() == 2) {
+    std::vector<K::Point_2> points;
+    for (std::uint32_t i = 0; i < sites.size(); ++i)
+      points.emplace_back(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1));
+    CGAL::hilbert_sort(order.begin(), order.end(),
+                       CGAL::Spatial_sort_traits_adapter_2<K, CGAL::Pointer_property_map<K::Point_2>::type>(
+                           CGAL::make_property_map(points)));
+  } else {
+    std::vector<K::Point_3> points;
+    for (std::uint32_t i = 0; i < sites.size(); ++i)
+      points.emplace_back(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1), sites.approx(SiteId(i), 2));
+    CGAL::hilbert_sort(order.begin(), order.end(),
+                       CGAL::Spatial_sort_traits_adapter_3<K, CGAL::Pointer_property_map<K::Point_3>::type>(
+                           CGAL::make_property_map(points)));
   }
+  return std::vector<std::uint32_t>(order.begin(), order.end());
+}
+
+PointSet permuted(const PointSet& sites, const std::vector<std::uint32_t>& order) {
+  PointSet out(sites.dimension(), sites.weighted(), sites.mode());
+  for (std::uint32_t original : order) {
+    const SiteId s(original);
+    if (sites.mode() == ArithmeticMode::ExactRational) {
+      out.add_exact(sites.exact_point(s), sites.exact_weight(s));
+    } else {
+      std::vector<double> x(static_cast<std::size_t>(sites.dimension()));
+      for (int a = 0; a < sites.dimension(); ++a) x[a] = sites.approx(s, a);
+      out.add_double(x, sites.approx_weight(s));
+    }
+  }
+  return out;
+}
+
+// Maps every site id of `a` through `original` (renumbered id → input id) and re-sorts.
+void restore_site_ids(CriticalAnalysis& a, const std::vector<std::uint32_t>& original) {
+  auto back = [&](SiteId s) { return SiteId(original[s.value()]); };
+  for (Simplex& sigma : a.critical) {
+    std::vector<SiteId> v;
+    for (SiteId s : sigma) v.push_back(back(s));
+    sigma = Simplex(v);
+  }
+  for (Degeneracy& d : a.degeneracies) {
+    for (SiteId& s : d.simplex) s = back(s);
+    std::sort(d.simplex.begin(), d.simplex.end());
+    if (d.witness) d.witness = back(*d.witness);
+  }
+  for (SiteId& s : a.hidden_sites) s = back(s);
+}
+
+}  // namespace
+
+CriticalAnalysis find_critical_points(const PointSet& sites, const CriticalOptions& options) {
+  if (sites.dimension() != 2 && sites.dimension() != 3)
+    throw std::invalid_argument("find_critical_points: dimension " + std::to_string(sites.dimension()) +
+                                " is not supported (2 or 3)");
+  const std::vector<std::uint32_t> order = spatial_order(sites);
+  const PointSet renumbered = permuted(sites, order);
+  CriticalAnalysis a = sites.dimension() == 2 ? detail::find_critical_points_2(renumbered, options)
+                                              : detail::find_critical_points_3(renumbered, options);
+  restore_site_ids(a, order);
+  detail::sort_results(a);
+  return a;
 }
 
 namespace detail {
@@ -59,8 +127,9 @@ void CosphericalGroups::report(CriticalAnalysis& out, const std::string& detail)
   }
 }
 
-void finish_analysis(const Kernel& kernel, CriticalAnalysis& out) {
-  out.filter.merge(kernel.stats());
+void finish_analysis(const Kernel& kernel, CriticalAnalysis& out) { out.filter.merge(kernel.stats()); }
+
+void sort_results(CriticalAnalysis& out) {
   std::sort(out.critical.begin(), out.critical.end());
   // Assumption 1.3 (the sites) before 2.2 (the critical points), each in simplex order.
   std::stable_sort(out.degeneracies.begin(), out.degeneracies.end(),

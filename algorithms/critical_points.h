@@ -13,15 +13,17 @@
 #include "kernel/simplex.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace flowcert {
 
 struct Degeneracy {
-  std::string assumption;       ///< "1.3" or "2.2"
-  std::vector<SiteId> simplex;  ///< the offending sites (a simplex or a cospherical group)
+  std::string assumption;         ///< "1.3" or "2.2"
+  std::vector<SiteId> simplex;    ///< the offending sites (a simplex or a cospherical group)
   std::string detail;
+  std::optional<SiteId> witness;  ///< 2.2: a site on the smallest orthogonal sphere of the simplex
 };
 
 struct CriticalOptions {

@@ -2,6 +2,9 @@
 #include "algorithms/critical_classify.h"
 #include "kernel/triangulations.h"
 
+#include <algorithm>
+#include <array>
+#include <limits>
 #include <stdexcept>
 
 namespace flowcert::detail {
@@ -66,52 +69,137 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     if (!present[i]) out.hidden_sites.emplace_back(i);
   timer.lap("index 0");
 
-  // Index 1: V(e) is bounded by the bisectors with the vertices of the ring around e.
-  // The ring is visited lazily, so a non-Gabriel edge stops at its first conflicting site.
-  for (auto e = tr.finite_edges_begin(); e != tr.finite_edges_end(); ++e) {
-    const auto a = e->first->vertex(e->second), b = e->first->vertex(e->third);
-    const Simplex edge{SiteId(a->info()), SiteId(b->info())};
-    collect.classify_streaming(
-        edge,
-        [&](auto&& visit) {
-          auto cell = tr.incident_cells(*e), done = cell;
-          typename Tr::Vertex_handle previous;
-          do {
-            for (int i = 0; i < 4; ++i) {
-              const auto w = cell->vertex(i);
-              if (w == a || w == b || w == previous || tr.is_infinite(w)) continue;
-              if (!visit(SiteId(w->info()))) return;
-              previous = w;
+
+  // A flat copy of the cells: site ids (kInfinite for the infinite vertex), neighbour indices.
+  constexpr std::uint32_t kInfinite = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::array<std::uint32_t, 4>> cells, neighbours_of;
+  cells.reserve(tr.number_of_cells());
+  neighbours_of.reserve(tr.number_of_cells());
+  {
+    std::uint32_t index = 0;
+    for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) c->info() = index++;
+    for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) {
+      std::array<std::uint32_t, 4> ids, adjacent;
+      for (int i = 0; i < 4; ++i) {
+        ids[i] = tr.is_infinite(c->vertex(i)) ? kInfinite : c->vertex(i)->info();
+        adjacent[i] = c->neighbor(i)->info();
+      }
+      cells.push_back(ids);
+      neighbours_of.push_back(adjacent);
+    }
+  }
+  auto is_finite_cell = [&](std::uint32_t ci) {
+    const auto& c = cells[ci];
+    return c[0] != kInfinite && c[1] != kInfinite && c[2] != kInfinite && c[3] != kInfinite;
+  };
+
+  // Index 1: V(e) is bounded by the bisectors with the sites of the ring around e. Edges are
+  // visited star by star from a flat copy of the finite cells and a site → cells index: each
+  // finite cell containing edge vw (v < w) names two ring sites of vw, and every finite ring
+  // site is named by some finite cell. This avoids CGAL's edge iterator and circulators, the
+  // costliest part of the analysis otherwise; a non-Gabriel edge stops at its first conflict.
+  {
+    std::vector<std::size_t> star_begin(sites.size() + 1, 0);
+    for (const auto& c : cells)
+      if (c[0] != kInfinite && c[1] != kInfinite && c[2] != kInfinite && c[3] != kInfinite)
+        for (std::uint32_t v : c) ++star_begin[v + 1];
+    for (std::size_t i = 0; i < sites.size(); ++i) star_begin[i + 1] += star_begin[i];
+    std::vector<std::uint32_t> star(star_begin.back());
+    {
+      std::vector<std::size_t> fill(star_begin.begin(), star_begin.end() - 1);
+      for (std::uint32_t ci = 0; ci < cells.size(); ++ci)
+        if (is_finite_cell(ci))
+          for (std::uint32_t v : cells[ci]) star[fill[v]++] = ci;
+    }
+    struct EdgeState {
+      std::uint32_t other;
+      bool regular, on_boundary;
+      std::optional<SiteId> on_sphere;
+    };
+    std::vector<EdgeState> around;
+    for (std::uint32_t v = 0; v < sites.size(); ++v) {
+      around.clear();
+      for (std::size_t s = star_begin[v]; s < star_begin[v + 1]; ++s) {
+        const auto& c = cells[star[s]];
+        for (std::uint32_t w : c) {
+          if (w <= v) continue;
+          const Simplex edge{SiteId(v), SiteId(w)};
+          auto state = std::find_if(around.begin(), around.end(), [w](const EdgeState& e) { return e.other == w; });
+          if (state == around.end()) {
+            EdgeState fresh{w, false, false, std::nullopt};
+            // Unweighted: the midpoint is always inside the edge.
+            if constexpr (Weighted) fresh.regular = !collect.circumcenter_in_simplex(edge, fresh.on_boundary);
+            around.push_back(fresh);
+            state = around.end() - 1;
+          }
+          if (state->regular) continue;
+          for (std::uint32_t x : c) {
+            if (x == v || x == w) continue;
+            const CGAL::Bounded_side side = collect.link_side(edge, SiteId(x));
+            if (side == CGAL::ON_BOUNDED_SIDE) {
+              state->regular = true;
+              break;
             }
-          } while (++cell != done);
-        },
-        !Weighted);
+            if (side == CGAL::ON_BOUNDARY && !state->on_sphere) state->on_sphere = SiteId(x);
+          }
+        }
+      }
+      for (const EdgeState& e : around) {
+        const Simplex edge{SiteId(v), SiteId(e.other)};
+        collect.count_examined(edge);
+        if (!e.regular) collect.record(edge, e.on_boundary, e.on_sphere);
+      }
+    }
   }
   timer.lap("index 1");
 
-  // Index 2: V(t) is bounded by the bisectors with the two opposite vertices.
-  for (auto f = tr.finite_facets_begin(); f != tr.finite_facets_end(); ++f) {
-    const auto c = f->first;
-    const int i = f->second;
-    std::vector<SiteId> ids;
-    for (int j = 0; j < 4; ++j)
-      if (j != i) ids.emplace_back(c->vertex(j)->info());
-    link.clear();
-    if (!tr.is_infinite(c->vertex(i))) link.emplace_back(c->vertex(i)->info());
-    const auto mirror = tr.mirror_vertex(c, i);
-    if (!tr.is_infinite(mirror)) link.emplace_back(mirror->info());
-    collect.classify(Simplex(ids), link);
+  // Index 3: V(σ) is the Voronoi vertex z(σ) itself, critical iff z(σ) ∈ rel int σ. The signs
+  // are kept per cell: the barycentric coordinate of z(σ) at vertex v has the sign of
+  // π_v(z(F)) − π_F(z(F)), F the facet opposite v (both are sign(h), h the signed height of
+  // z(σ) over F toward v, since π_F(x) − |x − z(σ)|² + π_σ(z(σ)) is affine and vanishes on
+  // aff F). So they are also the link tests of every facet, done once here.
+  std::vector<std::array<CGAL::Sign, 4>> circumcenter_signs(cells.size());
+  for (std::uint32_t ci = 0; ci < cells.size(); ++ci) {
+    if (!is_finite_cell(ci)) continue;
+    const auto& c = cells[ci];
+    const Simplex tet{SiteId(c[0]), SiteId(c[1]), SiteId(c[2]), SiteId(c[3])};
+    collect.count_examined(tet);
+    const BarycentricSigns sorted = kernel.circumcenter_barycentric_signs(tet);
+    for (int i = 0; i < 4; ++i)  // back from the simplex's sorted order to the cell's order
+      circumcenter_signs[ci][i] = sorted.signs[std::find(tet.begin(), tet.end(), SiteId(c[i])) - tet.begin()];
+    if (!sorted.any_negative()) collect.record(tet, sorted.any_zero(), std::nullopt);
   }
-
-  timer.lap("index 2");
-
-  // Index 3: V(σ) is the Voronoi vertex itself.
-  const std::vector<SiteId> no_link;
-  for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
-    collect.classify(Simplex{SiteId(c->vertex(0)->info()), SiteId(c->vertex(1)->info()),
-                             SiteId(c->vertex(2)->info()), SiteId(c->vertex(3)->info())},
-                     no_link);
   timer.lap("index 3");
+
+  // Index 2: V(t) is bounded by the bisectors with the two opposite sites, whose tests are the
+  // cached signs above; only then is z(t) ∈ t tested.
+  for (std::uint32_t ci = 0; ci < cells.size(); ++ci) {
+    if (!is_finite_cell(ci)) continue;
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t ni = neighbours_of[ci][i];
+      const bool neighbour_finite = is_finite_cell(ni);
+      if (neighbour_finite && ni < ci) continue;  // each facet once
+      const auto& c = cells[ci];
+      const Simplex facet{SiteId(c[(i + 1) % 4]), SiteId(c[(i + 2) % 4]), SiteId(c[(i + 3) % 4])};
+      collect.count_examined(facet);
+      CGAL::Sign near = circumcenter_signs[ci][i], far = CGAL::POSITIVE;
+      std::uint32_t mirror = kInfinite;
+      if (neighbour_finite) {
+        const int j = static_cast<int>(std::find(neighbours_of[ni].begin(), neighbours_of[ni].end(), ci) -
+                                       neighbours_of[ni].begin());
+        far = circumcenter_signs[ni][j];
+        mirror = cells[ni][j];
+      }
+      if (near == CGAL::NEGATIVE || far == CGAL::NEGATIVE) continue;  // z(t) ∉ V(t)
+      bool on_boundary = false;
+      if (!collect.circumcenter_in_simplex(facet, on_boundary)) continue;
+      std::optional<SiteId> on_sphere;
+      if (near == CGAL::ZERO) on_sphere = SiteId(cells[ci][i]);
+      else if (far == CGAL::ZERO) on_sphere = SiteId(mirror);
+      collect.record(facet, on_boundary, on_sphere);
+    }
+  }
+  timer.lap("index 2");
 
   // Assumption 1.3: adjacent cells sharing their circumsphere, coplanar hull facets.
   CosphericalGroups cospherical, coplanar_hull;

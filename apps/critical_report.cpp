@@ -27,7 +27,11 @@ nlohmann::json critical_to_json(const CriticalAnalysis& a, const std::string& in
   doc["general_position"] = a.general_position();
   nlohmann::json degeneracies = nlohmann::json::array();
   for (const Degeneracy& d : a.degeneracies)
-    degeneracies.push_back({{"assumption", d.assumption}, {"simplex", ids(d.simplex)}, {"detail", d.detail}});
+  {
+    nlohmann::json entry{{"assumption", d.assumption}, {"simplex", ids(d.simplex)}, {"detail", d.detail}};
+    if (d.witness) entry["witness"] = d.witness->value();
+    degeneracies.push_back(entry);
+  }
   doc["degeneracies"] = degeneracies;
   doc["hidden_sites"] = ids(a.hidden_sites);
   doc["delaunay_simplices"] = a.delaunay_simplices;
@@ -55,7 +59,9 @@ void print_critical_summary(std::ostream& out, const CriticalAnalysis& a, const 
     const Degeneracy& d = a.degeneracies[i];
     out << "    Assumption " << d.assumption << " at {";
     for (std::size_t j = 0; j < d.simplex.size(); ++j) out << (j ? "," : "") << d.simplex[j];
-    out << "}: " << d.detail << "\n";
+    out << "}: " << d.detail;
+    if (d.witness) out << " (witness site " << *d.witness << ")";
+    out << "\n";
   }
   if (a.degeneracies.size() > shown)
     out << "    ... and " << (a.degeneracies.size() - shown) << " more (see --json)\n";

@@ -184,7 +184,10 @@ Result filtered(const PointSet& sites, Evaluation evaluation, FilterStats& stats
 }  // namespace
 
 Kernel::Kernel(const PointSet& sites, Evaluation evaluation)
-    : sites_(sites), evaluation_(evaluation) {}
+    : sites_(sites),
+      evaluation_(evaluation),
+      plain_doubles_(evaluation == Evaluation::Filtered && sites.mode() == ArithmeticMode::DoubleInput &&
+                     sites.moderate_magnitudes()) {}
 
 namespace {
 
@@ -282,7 +285,7 @@ struct AngleTest {
 
 }  // namespace
 
-CGAL::Sign Kernel::angle_sign(SiteId a, SiteId apex, SiteId b) const {
+CGAL::Sign Kernel::angle_sign_staged(SiteId a, SiteId apex, SiteId b) const {
   return filtered<CGAL::Sign>(sites_, evaluation_, stats_, AngleTest{a, apex, b, sites_.dimension()});
 }
 

@@ -69,7 +69,28 @@ class Kernel {
   /// at the three corners of a triangle are the signs of its circumcenter's barycentric
   /// coordinates. A semi-static double filter (round-off bound 2⁻⁴⁹·Σ|terms|, valid in any
   /// rounding mode) runs before the interval and exact stages.
-  CGAL::Sign angle_sign(SiteId a, SiteId apex, SiteId b) const;
+  CGAL::Sign angle_sign(SiteId a, SiteId apex, SiteId b) const {
+    if (plain_doubles_) {
+      // Inline semi-static stage on the exact input doubles: each term (a−o)(b−o) carries ≤ 3
+      // roundings, the sum ≤ 2 more, so |fl(s) − s| ≤ γ₅/(1−γ₅)·fl(Σ|terms|) < 2⁻⁴⁹·fl(Σ|terms|)
+      // with u ≤ 2⁻⁵² in any rounding mode; magnitudes outside [2⁻⁶⁰⁰, 2⁹⁰⁰] go on.
+      double sum = 0, magnitude = 0;
+      for (int axis = 0; axis < sites_.dimension(); ++axis) {
+        const double term = (sites_.approx(a, axis) - sites_.approx(apex, axis)) *
+                            (sites_.approx(b, axis) - sites_.approx(apex, axis));
+        sum += term;
+        magnitude += term < 0 ? -term : term;
+      }
+      if (magnitude >= 0x1.0p-600 && magnitude <= 0x1.0p+900) {
+        const double bound = magnitude * 0x1.0p-49;
+        if (sum > bound || sum < -bound) {
+          ++stats_.evaluations;
+          return sum > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+        }
+      }
+    }
+    return angle_sign_staged(a, apex, b);
+  }
 
   /// z(σ), exact. Requires σ not flat.
   ExactPoint weighted_circumcenter(const Simplex& sigma) const;
@@ -89,8 +110,11 @@ class Kernel {
   GeneralizedGradient generalized_gradient(const ExactPoint& x) const;
 
  private:
+  CGAL::Sign angle_sign_staged(SiteId a, SiteId apex, SiteId b) const;
+
   const PointSet& sites_;
   Evaluation evaluation_;
+  bool plain_doubles_;  ///< filtered, double input, moderate magnitudes: inline fast paths apply
   mutable FilterStats stats_;
 };
 

@@ -1,7 +1,8 @@
 // CGAL triangulation types FlowCert builds on, one place for every kernel choice (STYLE.md 2).
 //
 // Double-input mode triangulates with Epick (exact predicates on the doubles); exact-rational
-// mode with Epeck (lazy exact rationals). Each vertex carries the SiteId of its input site.
+// mode with Epeck (lazy exact rationals). Each vertex carries the SiteId of its input site; each
+// 3D cell an index the analyses use for flat per-cell arrays.
 #pragma once
 
 #include "kernel/arithmetic.h"
@@ -16,6 +17,7 @@
 #include <CGAL/Regular_triangulation_face_base_2.h>
 #include <CGAL/Regular_triangulation_vertex_base_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <cstdint>
@@ -42,14 +44,16 @@ template <class K>
 using Delaunay3 = CGAL::Delaunay_triangulation_3<
     K, CGAL::Triangulation_data_structure_3<
            CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>,
-           CGAL::Delaunay_triangulation_cell_base_3<K>>>;
+           CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, K,
+                                                     CGAL::Delaunay_triangulation_cell_base_3<K>>>>;
 
 template <class K>
 using Regular3 = CGAL::Regular_triangulation_3<
     K, CGAL::Triangulation_data_structure_3<
            CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K,
                                                        CGAL::Regular_triangulation_vertex_base_3<K>>,
-           CGAL::Regular_triangulation_cell_base_3<K>>>;
+           CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, K,
+                                                     CGAL::Regular_triangulation_cell_base_3<K>>>>;
 
 /// A kernel's field number built from an exact rational (Epeck) or the site's double (Epick).
 template <class K>

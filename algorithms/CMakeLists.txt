@@ -6,3 +6,8 @@ add_library(flowcert_algorithms
   random_samples.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)
+
+# Topology of outputs (Euler characteristic, homology, surface tests): its own target so later
+# algorithms (Reconstruct, Wrap) and the apps can use it.
+add_subdirectory(topology)
+target_link_libraries(flowcert_algorithms PUBLIC flowcert_topology)

@@ -3,6 +3,8 @@ add_library(flowcert_apps
   output.cpp
   critical_report.cpp
   critical_command.cpp
+  homology_report.cpp
+  homology_command.cpp
 )
 target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms nlohmann_json::nlohmann_json CLI11::CLI11)
 

@@ -11,5 +11,6 @@ namespace flowcert::app {
 using Command = std::function<int()>;
 
 Command register_critical(CLI::App& app);
+Command register_homology(CLI::App& app);
 
 }  // namespace flowcert::app

@@ -7,9 +7,18 @@ add_executable(flowcert_tests
   kernel/test_point_io.cpp
   algorithms/test_critical_points.cpp
   apps/test_cli.cpp
+  algorithms/topology/standard_complexes.cpp
+  algorithms/topology/integer_homology.cpp
+  algorithms/topology/test_surfaces.cpp
+  algorithms/topology/test_complexes.cpp
+  algorithms/topology/test_integer_homology.cpp
+  algorithms/topology/test_mesh_io.cpp
+  apps/test_homology_command.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2)
-target_compile_definitions(flowcert_tests PRIVATE FLOWCERT_BINARY="$<TARGET_FILE:flowcert>")
+# The CLI tests run the real program; the homology tests also read the small meshes in data/.
+target_compile_definitions(flowcert_tests PRIVATE FLOWCERT_BINARY="$<TARGET_FILE:flowcert>"
+  FLOWCERT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(flowcert_tests flowcert)
 catch_discover_tests(flowcert_tests)

@@ -22,7 +22,8 @@ class MeshAssembler {
  public:
   explicit MeshAssembler(MeshFormat format) { result_.format = format; }
 
-  void add_vertex(const ExactPoint& p, const std::string& where) {
+  // `where` locates the vertex in messages about it, `label` in messages about faces using it.
+  void add_vertex(const ExactPoint& p, const std::string& where, const std::string& label) {
     if (!file_to_vertex_.empty() && p.size() != builder_.position(VertexId(0)).size())
       throw InputError(where + ": vertex has " + std::to_string(p.size()) + " coordinates, earlier ones " +
                        std::to_string(builder_.position(VertexId(0)).size()));
@@ -33,7 +34,7 @@ class MeshAssembler {
     else
       result_.vertex_source.push_back(file_to_vertex_.size());
     file_to_vertex_.push_back(id);
-    vertex_where_.push_back(where);
+    vertex_where_.push_back(label);
   }
 
   std::size_t file_vertices() const { return file_to_vertex_.size(); }
@@ -197,7 +198,7 @@ MeshReadResult parse_off(const std::string& text, const std::string& name) {
     ExactPoint p;
     for (std::size_t i = 0; i < 3; ++i) p.push_back(parse_coordinate(line.fields[i], at(line.number)));
     for (std::size_t i = 3; i < n; ++i) parse_coordinate(line.fields[i], at(line.number));  // finite numbers only
-    mesh.add_vertex(p, "line " + std::to_string(line.number));
+    mesh.add_vertex(p, at(line.number), "line " + std::to_string(line.number));
   }
   for (long long f = 0; f < nf; ++f, ++next) {
     if (next == lines.size())
@@ -340,7 +341,7 @@ MeshReadResult parse_ply(const std::string& text, const std::string& name) {
       if (element.name == "vertex") {
         ExactPoint p;
         for (int axis : {x, y, z}) p.push_back(parse_coordinate(values[static_cast<std::size_t>(axis)][0], at(line.number)));
-        mesh.add_vertex(p, "line " + std::to_string(line.number));
+        mesh.add_vertex(p, at(line.number), "line " + std::to_string(line.number));
       } else if (element.name == "face") {
         const std::vector<std::string>& list = values[static_cast<std::size_t>(indices)];
         std::vector<long long> face;
@@ -410,7 +411,7 @@ MeshReadResult parse_json_complex(const std::string& text, const std::string& na
       else
         throw InputError(where + ": a coordinate is a number or a string such as \"1/3\", not " + c.dump());
     }
-    mesh.add_vertex(p, "vertices[" + std::to_string(v) + "]");
+    mesh.add_vertex(p, where, "vertices[" + std::to_string(v) + "]");
   }
   if (document.contains("simplices")) {
     const Json& simplices = document["simplices"];

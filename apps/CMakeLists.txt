@@ -4,6 +4,8 @@ add_library(flowcert_apps
   critical_report.cpp
   critical_command.cpp
   prove_command.cpp
+  homology_report.cpp
+  homology_command.cpp
 )
 target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms flowcert_proofs nlohmann_json::nlohmann_json CLI11::CLI11)
 

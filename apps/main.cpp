@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   };
   add(flowcert::app::register_critical);
   add(flowcert::app::register_prove);
+  add(flowcert::app::register_homology);
 
   try {
     app.parse(argc, argv);

@@ -117,6 +117,8 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
       std::optional<SiteId> on_sphere;
     };
     std::vector<EdgeState> around;
+    // slot_of[w]: position of edge vw in `around` while visiting v (valid iff seen_by[w] == v+1).
+    std::vector<std::uint32_t> slot_of(sites.size()), seen_by(sites.size(), 0);
     for (std::uint32_t v = 0; v < sites.size(); ++v) {
       around.clear();
       for (std::size_t s = star_begin[v]; s < star_begin[v + 1]; ++s) {
@@ -124,14 +126,15 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
         for (std::uint32_t w : c) {
           if (w <= v) continue;
           const Simplex edge{SiteId(v), SiteId(w)};
-          auto state = std::find_if(around.begin(), around.end(), [w](const EdgeState& e) { return e.other == w; });
-          if (state == around.end()) {
+          if (seen_by[w] != v + 1) {
             EdgeState fresh{w, false, false, std::nullopt};
             // Unweighted: the midpoint is always inside the edge.
             if constexpr (Weighted) fresh.regular = !collect.circumcenter_in_simplex(edge, fresh.on_boundary);
+            seen_by[w] = v + 1;
+            slot_of[w] = static_cast<std::uint32_t>(around.size());
             around.push_back(fresh);
-            state = around.end() - 1;
           }
+          EdgeState* state = &around[slot_of[w]];
           if (state->regular) continue;
           for (std::uint32_t x : c) {
             if (x == v || x == w) continue;

@@ -235,6 +235,48 @@ struct BarycentricTest {
   }
 };
 
+// Unweighted tetrahedron in R³, straight-line: with a, b, c = p̃₁ − p̃₀, p̃₂ − p̃₀, p̃₃ − p̃₀,
+// X = b×c, Y = c×a, Z = a×b, D = a·X and N = ‖a‖²X + ‖b‖²Y + ‖c‖²Z, the circumcenter is
+// p̃₀ + N/(2D) and its barycentric coordinates are (2D² − N·(X+Y+Z), N·X, N·Y, N·Z) / 2D².
+// Same signs as the Gram form, about half the operations.
+struct TetrahedronCircumcenterTest {
+  const Simplex& sigma;
+  template <class FT, class Reader, class SignOf>
+  std::optional<BarycentricSigns> operator()(const Reader& read, SignOf sign_of_value) const {
+    std::array<std::array<FT, 3>, 3> e;
+    for (int j = 0; j < 3; ++j)
+      for (int axis = 0; axis < 3; ++axis)
+        e[j][axis] = read.coordinate(sigma[j + 1], axis) - read.coordinate(sigma[0], axis);
+    auto cross = [](const std::array<FT, 3>& u, const std::array<FT, 3>& v) -> std::array<FT, 3> {
+      return std::array<FT, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    };
+    auto dot = [](const std::array<FT, 3>& u, const std::array<FT, 3>& v) -> FT {  // FT, not a gmpxx expression template
+      return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    };
+    const std::array<std::array<FT, 3>, 3> normal{cross(e[1], e[2]), cross(e[2], e[0]), cross(e[0], e[1])};
+    const FT volume = dot(e[0], normal[0]);
+    const auto volume_sign = sign_of_value(volume);
+    if (!volume_sign) return std::nullopt;
+    if (*volume_sign == CGAL::ZERO) throw std::invalid_argument("barycentric signs of a flat simplex");
+    std::array<FT, 3> n;
+    const FT a2 = dot(e[0], e[0]), b2 = dot(e[1], e[1]), c2 = dot(e[2], e[2]);
+    for (int axis = 0; axis < 3; ++axis) n[axis] = a2 * normal[0][axis] + b2 * normal[1][axis] + c2 * normal[2][axis];
+    std::array<FT, 4> beta;
+    beta[1] = dot(n, normal[0]);
+    beta[2] = dot(n, normal[1]);
+    beta[3] = dot(n, normal[2]);
+    beta[0] = FT(2) * volume * volume - (beta[1] + beta[2] + beta[3]);
+    BarycentricSigns result;
+    result.size = 4;
+    for (int i = 0; i < 4; ++i) {
+      const auto s = sign_of_value(beta[i]);
+      if (!s) return std::nullopt;
+      result.signs[i] = *s;
+    }
+    return result;
+  }
+};
+
 struct OrthogonalSphereTest {
   const Simplex& sigma;
   SiteId p;
@@ -295,6 +337,8 @@ bool Kernel::is_flat(const Simplex& sigma) const {
 }
 
 BarycentricSigns Kernel::circumcenter_barycentric_signs(const Simplex& sigma) const {
+  if (!sites_.weighted() && sites_.dimension() == 3 && sigma.dimension() == 3)
+    return filtered<BarycentricSigns>(sites_, evaluation_, stats_, TetrahedronCircumcenterTest{sigma});
   return filtered<BarycentricSigns>(sites_, evaluation_, stats_,
                                     BarycentricTest<false>{sigma, sites_.dimension(), nullptr});
 }

@@ -11,14 +11,6 @@ namespace flowcert::detail {
 
 namespace {
 
-template <class Tr>
-std::vector<SiteId> cell_sites(const Tr& tr, typename Tr::Cell_handle c) {
-  std::vector<SiteId> ids;
-  for (int i = 0; i < 4; ++i)
-    if (!tr.is_infinite(c->vertex(i))) ids.emplace_back(c->vertex(i)->info());
-  return ids;
-}
-
 template <class Tr, class K, bool Weighted>
 CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) {
   using Point = typename Tr::Point;
@@ -204,34 +196,46 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   }
   timer.lap("index 2");
 
-  // Assumption 1.3: adjacent cells sharing their circumsphere, coplanar hull facets.
+  // Assumption 1.3: adjacent cells sharing their circumsphere (or orthogonal sphere), and
+  // adjacent hull facets on a common plane — from the flat arrays, each adjacency once.
   CosphericalGroups cospherical, coplanar_hull;
-  for (auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) {
-    const bool finite = !tr.is_infinite(c);
+  auto point_of = [&](std::uint32_t site) -> const Point& { return input[site].first; };
+  auto finite_sites = [&](std::uint32_t ci) {
+    std::vector<SiteId> ids;
+    for (std::uint32_t v : cells[ci])
+      if (v != kInfinite) ids.emplace_back(v);
+    return ids;
+  };
+  const auto& traits = tr.geom_traits();
+  for (std::uint32_t ci = 0; ci < cells.size(); ++ci) {
+    const auto& c = cells[ci];
+    const bool finite = is_finite_cell(ci);
     for (int i = 0; i < 4; ++i) {
-      const auto n = c->neighbor(i);
-      if (&*n < &*c) continue;  // each adjacency once
-      const auto mirror = tr.mirror_vertex(c, i);
-      if (finite && !tr.is_infinite(n)) {
-        CGAL::Bounded_side side;
+      const std::uint32_t ni = neighbours_of[ci][i];
+      if (ni < ci) continue;
+      const int j = static_cast<int>(std::find(neighbours_of[ni].begin(), neighbours_of[ni].end(), ci) -
+                                     neighbours_of[ni].begin());
+      const std::uint32_t mirror = cells[ni][j];
+      if (finite && is_finite_cell(ni)) {
+        // The cell is positively oriented (CGAL's convention), so the oriented test applies.
+        CGAL::Oriented_side side;
         if constexpr (Weighted)
-          side = tr.side_of_power_sphere(c, mirror->point());
+          side = traits.power_side_of_oriented_power_sphere_3_object()(point_of(c[0]), point_of(c[1]), point_of(c[2]),
+                                                                        point_of(c[3]), point_of(mirror));
         else
-          side = tr.side_of_sphere(c, mirror->point());
-        if (side == CGAL::ON_BOUNDARY) cospherical.add_pair(cell_sites(tr, c), cell_sites(tr, n));
-      } else if (!finite && tr.is_infinite(n) && !tr.is_infinite(c->vertex(i)) &&
-                 !tr.is_infinite(mirror)) {
+          side = traits.side_of_oriented_sphere_3_object()(point_of(c[0]), point_of(c[1]), point_of(c[2]),
+                                                           point_of(c[3]), point_of(mirror));
+        if (side == CGAL::ON_ORIENTED_BOUNDARY) cospherical.add_pair(finite_sites(ci), finite_sites(ni));
+      } else if (!finite && !is_finite_cell(ni) && c[i] != kInfinite && mirror != kInfinite) {
         // Two hull facets sharing an edge: coplanar hull sites (a sphere through infinity).
-        const std::vector<SiteId> facet = cell_sites(tr, c);
-        const auto& p = c->vertex(i)->point();
-        std::vector<typename Tr::Vertex_handle> others;
-        for (int j = 0; j < 4; ++j)
-          if (j != i && !tr.is_infinite(c->vertex(j))) others.push_back(c->vertex(j));
-        if (others.size() == 2 &&
-            CGAL::orientation(triangulation::bare<Weighted>(p), triangulation::bare<Weighted>(others[0]->point()),
-                              triangulation::bare<Weighted>(others[1]->point()),
-                              triangulation::bare<Weighted>(mirror->point())) == CGAL::COPLANAR)
-          coplanar_hull.add_pair(facet, cell_sites(tr, n));
+        std::vector<std::uint32_t> others;
+        for (int k = 0; k < 4; ++k)
+          if (k != i && c[k] != kInfinite) others.push_back(c[k]);
+        if (CGAL::orientation(triangulation::bare<Weighted>(point_of(c[i])),
+                              triangulation::bare<Weighted>(point_of(others[0])),
+                              triangulation::bare<Weighted>(point_of(others[1])),
+                              triangulation::bare<Weighted>(point_of(mirror))) == CGAL::COPLANAR)
+          coplanar_hull.add_pair(finite_sites(ci), finite_sites(ni));
       }
     }
   }

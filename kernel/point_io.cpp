@@ -221,13 +221,17 @@ PointReadResult parse_points(const std::string& text, const std::string& name,
   return result;
 }
 
-PointReadResult read_points(const std::string& path, const PointReadOptions& options) {
+std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path + ": read error");
-  return parse_points(text.str(), path, options);
+  return text.str();
+}
+
+PointReadResult read_points(const std::string& path, const PointReadOptions& options) {
+  return parse_points(read_text_file(path), path, options);
 }
 
 int affine_rank(const PointSet& sites) {

@@ -30,6 +30,9 @@ struct PointReadResult {
   std::string format;  ///< "xyz" or "off"
 };
 
+/// The whole content of `path`; throws InputError if it cannot be opened or read.
+std::string read_text_file(const std::string& path);
+
 /// Reads `path`; throws InputError on any malformed, non-finite, overflowing or duplicate entry.
 PointReadResult read_points(const std::string& path, const PointReadOptions& options);
 /// Same, from text already in memory (`name` is used in messages).

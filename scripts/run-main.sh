@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start, command one: install dependencies, build, run the main job.
-# The main job (until the theorem-check suite lands): exact critical points of built-in samples,
-# with the Morse relation and general-position verdicts.
+# The main job (until the theorem-check suite on surfaces lands): exact critical points of
+# built-in samples with the Morse relation and general-position verdicts, then the certified
+# verdicts on the thesis's numeric claims (flowcert prove --all, about a minute).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
@@ -11,3 +12,4 @@ for sample in torus square weighted-square grid; do
   "$flowcert" critical --builtin "$sample"
   echo
 done
+"$flowcert" prove --all

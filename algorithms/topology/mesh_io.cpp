@@ -468,12 +468,7 @@ MeshReadResult parse_mesh(const std::string& text, const std::string& name, Mesh
 
 MeshReadResult read_mesh(const std::string& path) {
   const MeshFormat format = mesh_format_of(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return parse_mesh(text.str(), path, format);
+  return parse_mesh(read_text_file(path), path, format);
 }
 
 }  // namespace flowcert::topology

@@ -4,23 +4,19 @@
 #include "algorithms/random_samples.h"
 #include "support/brute_force.h"
 
+#include "support/point_sets.h"
+
 #include <catch2/catch.hpp>
 
 #include <iostream>
 
 using namespace flowcert;
+using flowcert::testing::exact_points;
 using flowcert::testing::brute_force_critical_simplices;
 using flowcert::testing::brute_force_is_critical;
 
 namespace {
 
-PointSet exact_points(int dimension, const std::vector<std::vector<Rational>>& rows,
-                      const std::vector<Rational>& weights = {}) {
-  PointSet sites(dimension, !weights.empty(), ArithmeticMode::ExactRational);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    sites.add_exact(rows[i], weights.empty() ? Rational(0) : weights[i]);
-  return sites;
-}
 
 // Random input for the property tests; the seed is printed by Catch on failure via INFO.
 PointSet random_input(int dimension, bool weighted, std::uint64_t seed) {

@@ -1,18 +1,14 @@
 // Kernel predicates and constructions against hand-derived values (DESIGN.md, thesis 2.1).
 #include "kernel/power_kernel.h"
 
+#include "support/point_sets.h"
+
 #include <catch2/catch.hpp>
 
 using namespace flowcert;
+using flowcert::testing::exact_points;
 
 namespace {
-PointSet exact_points(int dimension, const std::vector<std::vector<Rational>>& rows,
-                      const std::vector<Rational>& weights = {}) {
-  PointSet sites(dimension, !weights.empty(), ArithmeticMode::ExactRational);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    sites.add_exact(rows[i], weights.empty() ? Rational(0) : weights[i]);
-  return sites;
-}
 const Simplex edge01{SiteId(0), SiteId(1)};
 const Simplex triangle012{SiteId(0), SiteId(1), SiteId(2)};
 }  // namespace

@@ -4,6 +4,9 @@ add_library(flowcert_algorithms
   critical_points_2.cpp
   critical_points_3.cpp
   random_samples.cpp
+  delaunay_complex.cpp
+  delaunay_complex_build.cpp
+  flow.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)
 

@@ -13,5 +13,6 @@ using Command = std::function<int()>;
 Command register_critical(CLI::App& app);
 Command register_prove(CLI::App& app);
 Command register_homology(CLI::App& app);
+Command register_flow(CLI::App& app);
 
 }  // namespace flowcert::app

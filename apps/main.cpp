@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_critical);
   add(flowcert::app::register_prove);
   add(flowcert::app::register_homology);
+  add(flowcert::app::register_flow);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@ add_executable(flowcert_tests
   kernel/test_power_kernel.cpp
   kernel/test_point_io.cpp
   algorithms/test_critical_points.cpp
+  algorithms/test_flow.cpp
   apps/test_cli.cpp
   proofs/claims/test_interval.cpp
   proofs/claims/test_prover.cpp

@@ -218,3 +218,17 @@ TEST_CASE("critical reads OFF vertices", "[apps][cli]") {
   const auto doc = nlohmann::json::parse(run.out);
   REQUIRE(doc["critical_counts"] == nlohmann::json::array({4, 6, 4, 1}));
 }
+
+TEST_CASE("flow: the hand-traced path as JSON, and bad start points", "[apps][cli][flow]") {
+  const fs::path file = write_file("flow.xy", "0 0\n2 0\n-1 8\n");
+  const Run run = run_flowcert("flow " + file.string() + " --exact-input --from 1/2,1/10 --json -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["end"] == "infinity");
+  REQUIRE(doc["pieces"].size() == 3);
+  REQUIRE(doc["pieces"][1]["end"] == nlohmann::json::array({"1", "67/16"}));
+  REQUIRE(doc["pieces"][2]["end"].is_null());
+  REQUIRE(run_flowcert("flow " + file.string() + " --from 1").status == 2);
+  REQUIRE(run_flowcert("flow " + file.string() + " --from 1,nan").status == 2);
+  REQUIRE(run_flowcert("flow " + file.string()).status == 2);
+}

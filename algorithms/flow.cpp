@@ -1,0 +1,141 @@
+#include "algorithms/flow.h"
+
+#include <CGAL/Interval_nt.h>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace flowcert {
+
+namespace {
+
+Rational dot(const ExactPoint& a, const ExactPoint& b) {
+  Rational sum(0);
+  for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+ExactPoint minus(const ExactPoint& a, const ExactPoint& b) {
+  ExactPoint r(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) r[i] = a[i] - b[i];
+  return r;
+}
+
+// Certified enclosure of ½ ln s for a rational s ≥ 1 (MPFR with directed rounding).
+void half_log(const Rational& s, double& lower, double& upper) {
+  mpfr_t x, y;
+  mpfr_inits2(80, x, y, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_q(x, s.get_mpq_t(), MPFR_RNDD);
+  mpfr_log(y, x, MPFR_RNDD);
+  lower = mpfr_get_d(y, MPFR_RNDD) / 2;  // division by 2 is exact
+  mpfr_set_q(x, s.get_mpq_t(), MPFR_RNDU);
+  mpfr_log(y, x, MPFR_RNDU);
+  upper = mpfr_get_d(y, MPFR_RNDU) / 2;
+  mpfr_clears(x, y, static_cast<mpfr_ptr>(nullptr));
+}
+
+}  // namespace
+
+FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
+                    std::size_t max_pieces) {
+  const PointSet& sites = kernel.sites();
+  if (static_cast<int>(x0.size()) != sites.dimension())
+    throw std::invalid_argument("trace_flow: the start point has the wrong dimension");
+  FlowLine line;
+  CGAL::Interval_nt<true> total(0);
+
+  // A_Q(x) and the driver at the start, by comparing all sites (filtered, exact on ties).
+  GeneralizedGradient g = kernel.generalized_gradient(x0);
+  ExactPoint x = x0;
+  std::vector<SiteId> closest = g.closest_sites;
+  Driver driver{g.driver_face, g.driver};
+
+  while (line.pieces.size() < max_pieces) {
+    const ExactPoint u = minus(x, driver.point);  // v_Q(x) / 2
+    if (std::all_of(u.begin(), u.end(), [](const Rational& c) { return c == 0; })) {
+      line.end = FlowEnd::CriticalPoint;
+      line.critical = driver.face;
+      break;
+    }
+    // The sites that stay closest just after x: argmin over A_Q(x) of ⟨x − q̃, u⟩.
+    std::vector<SiteId> staying;
+    Rational best;
+    for (SiteId q : closest) {
+      const Rational rate = dot(minus(x, sites.exact_point(q)), u);
+      if (staying.empty() || rate < best) {
+        staying.assign(1, q);
+        best = rate;
+      } else if (rate == best) {
+        staying.push_back(q);
+      }
+    }
+    std::sort(staying.begin(), staying.end());
+    FlowPiece piece;
+    piece.start = x;
+    piece.driver = driver.point;
+    piece.driver_face = driver.face;
+    piece.voronoi_face = staying;
+    const SiteId q = staying.front();
+    piece.h_start = kernel.power(q, x);
+
+    // Candidates that can end the piece: the link of the face (all sites if it is not a
+    // simplex of the triangulation — a degenerate configuration).
+    std::optional<std::vector<SiteId>> link = complex.link(staying);
+    std::vector<SiteId> candidates;
+    if (link) {
+      candidates = *link;
+    } else {
+      line.degeneracies.push_back("the sites {" + [&] {
+        std::string s;
+        for (SiteId v : staying) s += (s.empty() ? "" : ",") + std::to_string(v.value());
+        return s;
+      }() + "} equidistant on a piece form no simplex of the triangulation; all sites were tested");
+      for (std::uint32_t i = 0; i < sites.size(); ++i) candidates.emplace_back(i);
+    }
+    // Along x(s) = d + s·u: π_p − π_q = value(1) + slope·(s − 1) with slope = 2⟨u, q̃ − p̃⟩.
+    const ExactPoint q_point = sites.exact_point(q);
+    std::optional<Rational> exit_ratio;
+    std::vector<SiteId> entering;
+    for (SiteId p : candidates) {
+      if (std::find(staying.begin(), staying.end(), p) != staying.end()) continue;
+      const Rational slope = 2 * dot(u, minus(q_point, sites.exact_point(p)));
+      if (slope >= 0) continue;
+      const Rational value = kernel.power(p, x) - piece.h_start;
+      const Rational s = 1 - value / slope;
+      if (!exit_ratio || s < *exit_ratio) {
+        exit_ratio = s;
+        entering.assign(1, p);
+      } else if (s == *exit_ratio) {
+        entering.push_back(p);
+      }
+    }
+    if (!exit_ratio) {
+      line.pieces.push_back(std::move(piece));
+      line.end = FlowEnd::Infinity;
+      break;
+    }
+    if (*exit_ratio <= 1) throw std::logic_error("trace_flow: a piece of non-positive length");
+    piece.ratio = *exit_ratio;
+    piece.end.resize(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) piece.end[i] = driver.point[i] + *exit_ratio * u[i];
+    piece.h_end = kernel.power(q, piece.end);
+    half_log(*exit_ratio, piece.time_lower, piece.time_upper);
+    total += CGAL::Interval_nt<true>(piece.time_lower, piece.time_upper);
+    if (entering.size() > 1)
+      line.degeneracies.push_back("piece " + std::to_string(line.pieces.size()) + " ends where " +
+                                  std::to_string(entering.size()) +
+                                  " sites become equidistant at once (a lower-dimensional Voronoi face)");
+    x = piece.end;
+    line.pieces.push_back(std::move(piece));
+    closest = staying;
+    closest.insert(closest.end(), entering.begin(), entering.end());
+    std::sort(closest.begin(), closest.end());
+    driver = kernel.closest_point_of_hull(closest, x);
+  }
+  line.total_time_lower = total.inf();
+  line.total_time_upper = total.sup();
+  return line;
+}
+
+}  // namespace flowcert

@@ -1,0 +1,145 @@
+// flowcert flow FILE --from x,y[,z] [--weighted] [--exact-input] [--dim 2|3] [--json FILE]
+#include "algorithms/flow.h"
+#include "apps/commands.h"
+#include "apps/output.h"
+#include "kernel/point_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace flowcert::app {
+
+namespace {
+
+struct FlowArguments {
+  std::string file, from, json;
+  int dimension = 0;
+  bool weighted = false, exact_input = false;
+  std::size_t max_pieces = 100000;
+};
+
+nlohmann::json exact_json(const ExactPoint& p) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Rational& c : p) a.push_back(to_exact_string(c));
+  return a;
+}
+
+nlohmann::json ids_json(const std::vector<SiteId>& ids) {
+  nlohmann::json a = nlohmann::json::array();
+  for (SiteId s : ids) a.push_back(s.value());
+  return a;
+}
+
+std::string point_text(const ExactPoint& p) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < p.size(); ++i) s += (i ? ", " : "") + to_exact_string(p[i]);
+  return s + ")";
+}
+
+int run_flow(const FlowArguments& args) {
+  PointReadOptions options;
+  options.dimension = args.dimension;
+  options.weighted = args.weighted;
+  options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
+  const PointReadResult input = read_points(args.file, options);
+  const PointSet& sites = input.sites;
+  if (affine_rank(sites) < sites.dimension())
+    throw InputError(args.file + ": the points do not span R^" + std::to_string(sites.dimension()));
+  // The start point is always read exactly: it is a rational point of R^n.
+  ExactPoint start;
+  {
+    std::string field;
+    std::istringstream in(args.from);
+    while (std::getline(in, field, ',')) {
+      Rational value;
+      std::string error;
+      if (!parse_exact_rational(field, value, error)) throw InputError("--from: " + error);
+      start.push_back(value);
+    }
+  }
+  if (static_cast<int>(start.size()) != sites.dimension())
+    throw InputError("--from needs " + std::to_string(sites.dimension()) + " coordinates, got " +
+                     std::to_string(start.size()));
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const FlowLine line = trace_flow(kernel, complex, start, args.max_pieces);
+
+  const char* end_name = line.end == FlowEnd::CriticalPoint ? "critical-point"
+                         : line.end == FlowEnd::Infinity    ? "infinity"
+                                                            : "piece-limit";
+  if (!args.json.empty()) {
+    nlohmann::json doc;
+    doc["input"] = args.file;
+    doc["arithmetic"] = to_string(sites.mode());
+    doc["from"] = exact_json(start);
+    doc["end"] = end_name;
+    if (line.end == FlowEnd::CriticalPoint) {
+      doc["critical_simplex"] = ids_json(line.critical.vertices());
+      doc["critical_index"] = line.critical.dimension();
+    }
+    doc["time"] = {line.total_time_lower, line.total_time_upper};
+    doc["degeneracies"] = line.degeneracies;
+    nlohmann::json pieces = nlohmann::json::array();
+    for (const FlowPiece& p : line.pieces) {
+      nlohmann::json j{{"start", exact_json(p.start)},
+                       {"driver", exact_json(p.driver)},
+                       {"driver_face", ids_json(p.driver_face.vertices())},
+                       {"voronoi_face", ids_json(p.voronoi_face)},
+                       {"h_start", to_exact_string(p.h_start)}};
+      if (p.end.empty()) {
+        j["end"] = nullptr;
+      } else {
+        j["end"] = exact_json(p.end);
+        j["ratio"] = to_exact_string(p.ratio);
+        j["time"] = {p.time_lower, p.time_upper};
+        j["h_end"] = to_exact_string(p.h_end);
+      }
+      pieces.push_back(j);
+    }
+    doc["pieces"] = pieces;
+    write_output(args.json, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.json != "-") {
+    std::cout << "flowcert flow: " << args.file << " (" << to_string(sites.mode()) << "), from "
+              << point_text(start) << "\n";
+    for (std::size_t i = 0; i < line.pieces.size(); ++i) {
+      const FlowPiece& p = line.pieces[i];
+      std::cout << "  piece " << i << ": Voronoi face {";
+      for (std::size_t k = 0; k < p.voronoi_face.size(); ++k) std::cout << (k ? "," : "") << p.voronoi_face[k];
+      std::cout << "}, driver " << point_text(p.driver) << ", to "
+                << (p.end.empty() ? std::string("infinity") : point_text(p.end));
+      if (!p.end.empty()) std::cout << ", t in [" << p.time_lower << ", " << p.time_upper << "]";
+      std::cout << "\n";
+    }
+    std::cout << "  ends at " << end_name;
+    if (line.end == FlowEnd::CriticalPoint) {
+      std::cout << ": index-" << line.critical.dimension() << " critical point of {";
+      for (int k = 0; k < line.critical.size(); ++k) std::cout << (k ? "," : "") << line.critical[k];
+      std::cout << "}";
+    }
+    std::cout << "; total time in [" << line.total_time_lower << ", " << line.total_time_upper << "]\n";
+    for (const std::string& d : line.degeneracies) std::cout << "  degenerate: " << d << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command register_flow(CLI::App& app) {
+  auto args = std::make_shared<FlowArguments>();
+  CLI::App* sub = app.add_subcommand("flow", "Trace the exact flow line of the generalized gradient from a point");
+  sub->add_option("FILE", args->file, "sites (the format of flowcert critical)")->required();
+  sub->add_option("--from", args->from, "start point x,y[,z] (decimals or p/q, read exactly)")->required();
+  sub->add_option("--dim", args->dimension, "ambient dimension (default: from the first line)")
+      ->check(CLI::IsMember({2, 3}));
+  sub->add_flag("--weighted", args->weighted, "last column is the weight");
+  sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
+  sub->add_option("--max-pieces", args->max_pieces, "stop after this many pieces");
+  sub->add_option("--json", args->json, "write the JSON document to FILE ('-' for stdout)");
+  return [args] { return run_flow(*args); };
+}
+
+}  // namespace flowcert::app

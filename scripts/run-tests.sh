@@ -7,7 +7,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
 if [ "${1:-}" = "--sanitize" ]; then
   export BUILD_DIR=${BUILD_DIR:-$root/build-asan}
-  BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" -DFLOWCERT_SANITIZE=address,undefined -DFLOWCERT_BUILD_BENCH=OFF
+  # Release (-O3, no debug info): CGAL compiles much faster without -g; frame pointers are kept.
+  BUILD_TYPE=Release "$root/scripts/build.sh" -DFLOWCERT_SANITIZE=address,undefined -DFLOWCERT_BUILD_BENCH=OFF
 else
   export BUILD_DIR=${BUILD_DIR:-$root/build}
   "$root/scripts/build.sh" -DFLOWCERT_BUILD_TESTS=ON

@@ -7,6 +7,7 @@ add_library(flowcert_algorithms
   delaunay_complex.cpp
   delaunay_complex_build.cpp
   flow.cpp
+  stable_manifold_2.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)
 

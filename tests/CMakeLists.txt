@@ -7,6 +7,7 @@ add_executable(flowcert_tests
   kernel/test_point_io.cpp
   algorithms/test_critical_points.cpp
   algorithms/test_flow.cpp
+  algorithms/test_stable_manifold_2.cpp
   apps/test_cli.cpp
   proofs/claims/test_interval.cpp
   proofs/claims/test_prover.cpp

@@ -1,0 +1,61 @@
+// Stable manifolds in the plane by Inflow, cross-checked with the flow tracer (Prop. 2.14) and
+// for tiling (Prop. 2.20): probes flow to the critical point whose stable manifold holds them.
+#include "algorithms/critical_points.h"
+#include "algorithms/flow.h"
+#include "algorithms/random_samples.h"
+#include "algorithms/stable_manifold_2.h"
+#include "support/point_sets.h"
+
+#include <catch2/catch.hpp>
+
+using namespace flowcert;
+using flowcert::testing::exact_points;
+
+TEST_CASE("stable manifold of an acute triangle's maximum is the triangle", "[algorithms][stable]") {
+  // Three sites, acute: every Voronoi edge is a ray through its Gabriel edge's midpoint, so
+  // Sm(max) = the six triangles (site, midpoint, circumcenter) = the Delaunay triangle.
+  const PointSet sites = exact_points(2, {{0, 0}, {4, 0}, {2, 3}});
+  const StableManifold2 sm = stable_manifold_2(Kernel(sites), DelaunayComplex(sites), Simplex{SiteId(0), SiteId(1), SiteId(2)});
+  REQUIRE(sm.triangles.size() == 6);
+  REQUIRE(stable_manifold_contains(sm, {1, 1}));
+  REQUIRE(stable_manifold_contains(sm, {2, Rational(29, 10)}));
+  REQUIRE_FALSE(stable_manifold_contains(sm, {2, Rational(31, 10)}));
+  REQUIRE_FALSE(stable_manifold_contains(sm, {-1, 0}));
+  REQUIRE(sm.degeneracies.empty());
+}
+
+TEST_CASE("Inflow and the flow tracer agree, and stable manifolds tile the plane (2D)",
+          "[algorithms][stable][prop-2.14][prop-2.20]") {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    INFO("seed " << seed);
+    const PointSet sites = random_cube_points(200, 2, seed);
+    const DelaunayComplex complex(sites);
+    const Kernel kernel(sites);
+    const CriticalAnalysis critical = find_critical_points(sites);
+    REQUIRE(critical.general_position());
+    std::vector<StableManifold2> maxima;
+    for (const Simplex& s : critical.critical)
+      if (s.dimension() == 2) maxima.push_back(stable_manifold_2(kernel, complex, s));
+    REQUIRE(maxima.size() == critical.critical_counts[2]);
+    SampleRandom random(seed + 1000);
+    for (int probe = 0; probe < 400; ++probe) {
+      const ExactPoint x{Rational(random.uniform(-1.1, 1.1)), Rational(random.uniform(-1.1, 1.1))};
+      const FlowLine line = trace_flow(kernel, complex, x);
+      std::size_t holding = 0;
+      const StableManifold2* holder = nullptr;
+      for (const StableManifold2& sm : maxima)
+        if (stable_manifold_contains(sm, x)) {
+          ++holding;
+          holder = &sm;
+        }
+      if (line.end == FlowEnd::Infinity) {
+        REQUIRE(holding == 0);  // in the stable manifold of the maximum at infinity
+      } else {
+        REQUIRE(line.end == FlowEnd::CriticalPoint);
+        REQUIRE(line.critical.dimension() == 2);  // random probes miss the lower-dimensional Sm
+        REQUIRE(holding == 1);
+        REQUIRE(holder->critical == line.critical);
+      }
+    }
+  }
+}

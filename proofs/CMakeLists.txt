@@ -4,6 +4,11 @@ add_library(flowcert_proofs
   claims/interval.cpp
   claims/prover.cpp
   claims/thesis_claims.cpp
+  surfaces/surface.cpp
+  surfaces/torus.cpp
+  surfaces/ellipsoid.cpp
+  surfaces/epsilon_certificate.cpp
+  surfaces/samplers.cpp
 )
 target_link_libraries(flowcert_proofs PUBLIC flowcert_algorithms nlohmann_json::nlohmann_json
   ${FLOWCERT_MPFI_LIBRARY} ${FLOWCERT_MPFR_LIBRARY})

@@ -1,0 +1,165 @@
+#include "proofs/surfaces/ellipsoid.h"
+
+#include <algorithm>
+
+namespace flowcert::surfaces {
+
+namespace {
+
+Rational abs_q(const Rational& q) { return sgn(q) < 0 ? Rational(-q) : q; }
+
+Rational root_function(const std::vector<Rational>& c, const std::vector<Rational>& d,
+                       const std::vector<Rational>& q, const Rational& lambda) {
+  Rational s = -1;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (sgn(q[i]) == 0) continue;
+    const Rational den = d[i] + lambda;
+    s += c[i] * q[i] * q[i] / (den * den);
+  }
+  return s;
+}
+
+}  // namespace
+
+void bisect_root(const std::vector<Rational>& c, const std::vector<Rational>& d,
+                 const std::vector<Rational>& q, Rational& lo, Rational& hi, int bits) {
+  const Rational stop = (hi - lo) / (Rational(mpz_class(1)) << bits);
+  // Dyadic midpoints between rational ends keep the numbers small enough.
+  while (hi - lo > stop) {
+    Rational mid = (lo + hi) / 2;
+    const int s = sgn(root_function(c, d, q, mid));
+    if (s == 0) {
+      lo = hi = mid;
+      return;
+    }
+    (s > 0 ? lo : hi) = mid;
+  }
+}
+
+Ellipsoid::Ellipsoid(std::string family, std::string spec, std::vector<Rational> semi_axes)
+    : family_(std::move(family)), spec_(std::move(spec)), e_(std::move(semi_axes)) {
+  emin2_ = *std::min_element(e_.begin(), e_.end());
+  emin2_ *= emin2_;
+  for (const Rational& e : e_) {
+    e2_.push_back(e * e);
+    in_k_.push_back(e * e == emin2_);
+    alpha_.push_back(in_k_.back() ? Rational(0) : (e * e - emin2_) / e);
+  }
+}
+
+std::vector<ParamBox> Ellipsoid::parameter_domain() const {
+  if (e_.size() == 2) return {ParamBox{0, {0.0, 0.0}, {kTwoPiUpper, 0.0}}};
+  return {ParamBox{0, {0.0, -kHalfPiUpper}, {kTwoPiUpper, kHalfPiUpper}}};
+}
+
+Rational Ellipsoid::implicit_exact(const std::vector<Rational>& x) const {
+  Rational s = -1;
+  for (std::size_t i = 0; i < e_.size(); ++i) s += x[i] * x[i] / e2_[i];
+  return s;
+}
+
+Ival Ellipsoid::min_feature_size() const {
+  return Ival(emin2_ / *std::max_element(e_.begin(), e_.end()));
+}
+
+Ival Ellipsoid::medial_distance(const std::vector<Rational>& z) const {
+  // dist² = Σ_K zᵢ² + dist(z', solid medial ellipsoid)², z' the coordinates outside K.
+  Rational normal_part = 0, inside = -1;
+  std::vector<Rational> c, d, q;
+  for (std::size_t i = 0; i < e_.size(); ++i) {
+    if (in_k_[i]) {
+      normal_part += z[i] * z[i];
+    } else {
+      inside += z[i] * z[i] / (alpha_[i] * alpha_[i]);
+      c.push_back(alpha_[i] * alpha_[i]);
+      d.push_back(alpha_[i] * alpha_[i]);
+      q.push_back(z[i]);
+    }
+  }
+  if (q.empty() || sgn(inside) <= 0) return sqrt(Ival(normal_part));
+  // Outside the medial ellipsoid: the root λ > 0, closest point wᵢ = αᵢ² zᵢ/(αᵢ² + λ), and
+  // zᵢ − wᵢ = zᵢ λ/(αᵢ² + λ).
+  Rational lo = 0, hi = 1;
+  for (std::size_t i = 0; i < q.size(); ++i) hi += alpha_[i] * abs_q(q[i]);
+  bisect_root(c, d, q, lo, hi, 48);
+  const Ival lambda = lo == hi ? Ival(lo) : Ival(lo, hi);
+  Ival s(normal_part);
+  for (std::size_t i = 0; i < q.size(); ++i) s = s + sqr(Ival(q[i]) * lambda / (Ival(d[i]) + lambda));
+  return sqrt(s);
+}
+
+GroundTruth Ellipsoid::ground_truth(const std::vector<Rational>& x) const {
+  GroundTruth g;
+  g.x = x;
+  g.side = side(x);
+  const std::size_t n = e_.size();
+  const Rational emin = [&] { Rational e = *std::min_element(e_.begin(), e_.end()); return e; }();
+  Rational qk_max = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (in_k_[i]) qk_max = std::max<Rational>(qk_max, abs_q(x[i]));
+  std::vector<Rational> active_q(n);
+  for (std::size_t i = 0; i < n; ++i) active_q[i] = in_k_[i] && sgn(qk_max) == 0 ? Rational(0) : x[i];
+  Rational hi = 1, lo;
+  for (std::size_t i = 0; i < n; ++i) hi += e_[i] * abs_q(x[i]);
+  bool on_medial_axis = false;
+  if (sgn(qk_max) > 0) {
+    lo = -emin2_ + emin * qk_max / 2;
+  } else {
+    lo = -emin2_;
+    const Rational at_pole = root_function(e2_, e2_, active_q, lo);
+    on_medial_axis = sgn(at_pole) < 0;
+    if (on_medial_axis) {
+      // Closest points: x̂ᵢ = eᵢ² xᵢ/(eᵢ² − e_min²) off K, ‖x̂_K‖² = e_min²·(−F_K); s is exact.
+      g.closest_status = GroundTruth::Closest::OnMedialAxis;
+      Rational s2 = 0;
+      std::size_t first_k = n;
+      g.closest.assign(n, Ival(0));
+      for (std::size_t i = 0; i < n; ++i) {
+        if (in_k_[i]) {
+          if (first_k == n) first_k = i;
+          continue;
+        }
+        const Rational xi_hat = e2_[i] * x[i] / (e2_[i] - emin2_);
+        g.closest[i] = Ival(xi_hat);
+        s2 += (x[i] - xi_hat) * (x[i] - xi_hat);
+      }
+      const Rational k_norm2 = emin2_ * -at_pole;
+      g.closest[first_k] = sqrt(Ival(k_norm2));
+      s2 += k_norm2;
+      g.distance = sqrt(Ival(s2));
+      g.centre.clear();
+      for (const Rational& c : x) g.centre.emplace_back(c);
+      g.mu = g.distance;
+      g.m = Ival(0);
+      g.feature_size = feature_size_at(g.closest);
+      return g;
+    }
+    if (sgn(at_pole) == 0) hi = lo;
+  }
+  if (g.side == CGAL::ON_ORIENTED_BOUNDARY) {
+    lo = hi = 0;
+  } else if (lo != hi) {
+    bisect_root(e2_, e2_, active_q, lo, hi, 80);
+  }
+  const Ival lambda = lo == hi ? Ival(lo) : Ival(lo, hi);
+  g.closest.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    g.closest.push_back(sgn(active_q[i]) == 0 ? Ival(0)
+                                              : Ival(e2_[i] * x[i]) / (Ival(e2_[i]) + lambda));
+  g.distance = distance(g.closest, x);
+  g.feature_size = feature_size_at(g.closest);
+  if (g.side == CGAL::ON_NEGATIVE_SIDE) {
+    Ival n2;
+    for (std::size_t i = 0; i < n; ++i) {
+      g.centre.push_back(g.closest[i] * Ival(1 - emin2_ / e2_[i]));
+      n2 = n2 + sqr(g.closest[i] / Ival(e2_[i]));
+    }
+    g.mu = Ival(emin2_) * sqrt(n2);
+    g.m = distance(g.centre, x);
+  } else if (g.side == CGAL::ON_POSITIVE_SIDE) {
+    g.centre_at_infinity = true;
+  }
+  return g;
+}
+
+}  // namespace flowcert::surfaces

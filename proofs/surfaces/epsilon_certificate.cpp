@@ -1,0 +1,250 @@
+#include "proofs/surfaces/epsilon_certificate.h"
+
+#include "kernel/arithmetic.h"
+
+#include <algorithm>
+#include <queue>
+
+namespace flowcert::surfaces {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Node {
+  double U = kInf;    ///< certified upper bound of dist(x, P)/f(x) over X(box)
+  double est = 0;     ///< plain-double ratio at the centre (guides termination only)
+  ParamBox box;
+  std::size_t version = 0;  ///< index size when evaluated
+  bool filled = false;
+  bool operator<(const Node& o) const { return U < o.U; }
+};
+
+std::vector<Rational> rational(const SamplePoint& p, int n) {
+  std::vector<Rational> z;
+  for (int i = 0; i < n; ++i) z.emplace_back(p[static_cast<std::size_t>(i)]);
+  return z;
+}
+
+// Parameter-space speeds |∂X/∂uᵢ| at the centre (central differences: a heuristic for choosing
+// split directions and box diameters, never a bound).
+std::array<double, 2> extents(const Surface& s, const ParamBox& box) {
+  const int k = s.parameter_dimension();
+  const auto c = box.centre();
+  std::array<double, 2> out{0, 0};
+  for (int i = 0; i < k; ++i) {
+    const double h = std::max(1e-7, 1e-3 * (box.hi[i] - box.lo[i]));
+    auto a = c, b = c;
+    a[i] -= h;
+    b[i] += h;
+    const SamplePoint xa = s.point_double(box.component, a.data());
+    const SamplePoint xb = s.point_double(box.component, b.data());
+    out[i] = std::sqrt(SampleIndex::squared(xa, xb, s.dimension())) / (2 * h) * (box.hi[i] - box.lo[i]);
+  }
+  return out;
+}
+
+Node evaluate(const Surface& s, const SampleIndex& index, const ParamBox& box) {
+  Node node;
+  node.box = box;
+  node.version = index.size();
+  const auto c = box.centre();
+  const SamplePoint xc = s.point_double(box.component, c.data());
+  const std::size_t p = index.nearest(xc);
+  if (p == SampleIndex::npos) return node;
+  const double fc = s.feature_size_double(box.component, c.data());
+  node.est = std::sqrt(SampleIndex::squared(xc, index[p], s.dimension())) / fc;
+  try {
+    const Ival D = distance(s.point(box), rational(index[p], s.dimension()));
+    const Ival F = s.feature_size_over(box);
+    if (sgn(F.lower()) > 0) node.U = upper_double(D / F);
+  } catch (const claims::IntervalDomainError&) {
+    node.U = kInf;
+  }
+  return node;
+}
+
+std::pair<ParamBox, ParamBox> split(const Surface& s, const ParamBox& box) {
+  const auto e = extents(s, box);
+  const int axis = s.parameter_dimension() == 2 && e[1] > e[0] ? 1 : 0;
+  ParamBox a = box, b = box;
+  const double mid = 0.5 * box.lo[axis] + 0.5 * box.hi[axis];
+  a.hi[axis] = mid;
+  b.lo[axis] = mid;
+  return {a, b};
+}
+
+ParamBox point_box(const ParamBox& box) {
+  const auto c = box.centre();
+  return ParamBox{box.component, {c[0], c[1]}, {c[0], c[1]}};
+}
+
+// Certified lower bound of dist(X(c), P)/f(X(c)) at the centre c of `box`.
+double certified_ratio_at(const Surface& s, const std::vector<SamplePoint>& points,
+                          const ParamBox& box, SamplePoint& witness) {
+  const ParamBox at = point_box(box);
+  const std::vector<Ival> X = s.point(at);
+  const double f_upper = upper_double(s.feature_size_over(at));
+  const int n = s.dimension();
+  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    lo[i] = lower_double(X[static_cast<std::size_t>(i)]);
+    hi[i] = upper_double(X[static_cast<std::size_t>(i)]);
+    witness[i] = 0.5 * lo[i] + 0.5 * hi[i];
+  }
+  RoundingGuard guard;
+  double min_lower = kInf;
+  for (const SamplePoint& p : points) {
+    Interval d2(0);
+    for (int i = 0; i < n; ++i) {
+      const Interval diff = Interval(lo[i], hi[i]) - Interval(p[i]);
+      d2 += CGAL::square(diff);
+    }
+    min_lower = std::min(min_lower, d2.inf());
+  }
+  if (points.empty() || !(f_upper > 0)) return 0;
+  const Interval ratio = CGAL::sqrt(Interval(min_lower)) / Interval(f_upper);
+  return std::max(0.0, ratio.inf());
+}
+
+}  // namespace
+
+double default_cell(const Surface& s, std::size_t n) {
+  // Measure (area or length) by a coarse midpoint rule: a heuristic for the grid only.
+  double measure = 0;
+  for (const ParamBox& domain : s.parameter_domain()) {
+    const int k = s.parameter_dimension();
+    const int steps = 48;
+    for (int i = 0; i < steps; ++i)
+      for (int j = 0; j < (k == 2 ? steps : 1); ++j) {
+        ParamBox b = domain;
+        b.lo[0] = domain.lo[0] + (domain.hi[0] - domain.lo[0]) * i / steps;
+        b.hi[0] = domain.lo[0] + (domain.hi[0] - domain.lo[0]) * (i + 1) / steps;
+        if (k == 2) {
+          b.lo[1] = domain.lo[1] + (domain.hi[1] - domain.lo[1]) * j / steps;
+          b.hi[1] = domain.lo[1] + (domain.hi[1] - domain.lo[1]) * (j + 1) / steps;
+        }
+        const auto e = extents(s, b);
+        measure += k == 2 ? e[0] * e[1] : e[0];
+      }
+  }
+  const double count = static_cast<double>(std::max<std::size_t>(n, 1));
+  return s.parameter_dimension() == 2 ? 1.5 * std::sqrt(measure / count) : 1.5 * measure / count;
+}
+
+EpsilonBounds certify_epsilon(const Surface& s, const std::vector<SamplePoint>& points,
+                              const CertifyOptions& options) {
+  EpsilonBounds out;
+  SampleIndex index(s.dimension(), default_cell(s, points.size()));
+  for (const SamplePoint& p : points) index.insert(p);
+  std::priority_queue<Node> heap;
+  double best_est = 0;
+  std::vector<Node> witnesses;  // the few best centre estimates
+  auto note = [&](const Node& node) {
+    ++out.boxes;
+    best_est = std::max(best_est, node.est);
+    if (witnesses.size() < 6 || node.est > witnesses.back().est) {
+      witnesses.push_back(node);
+      std::sort(witnesses.begin(), witnesses.end(),
+                [](const Node& a, const Node& b) { return a.est > b.est; });
+      if (witnesses.size() > 6) witnesses.pop_back();
+    }
+    heap.push(node);
+  };
+  for (const ParamBox& box : s.parameter_domain()) note(evaluate(s, index, box));
+  while (!heap.empty()) {
+    const Node top = heap.top();
+    if (top.U <= best_est * (1 + options.relative_gap)) break;
+    if (out.boxes >= options.max_boxes) {
+      out.complete = false;
+      break;
+    }
+    heap.pop();
+    const auto [a, b] = split(s, top.box);
+    note(evaluate(s, index, a));
+    note(evaluate(s, index, b));
+  }
+  out.upper = heap.top().U;
+  for (const Node& w : witnesses) {
+    SamplePoint x{};
+    const double r = certified_ratio_at(s, points, w.box, x);
+    if (r > out.lower) out.lower = r, out.witness = x;
+  }
+  return out;
+}
+
+std::size_t cover_to_target(const Surface& s, SampleIndex& index, double target, double fill) {
+  std::priority_queue<Node> heap;
+  const std::size_t before = index.size();
+  auto push = [&](Node node) {
+    if (node.U > target) heap.push(std::move(node));
+  };
+  for (const ParamBox& box : s.parameter_domain()) push(evaluate(s, index, box));
+  while (!heap.empty()) {
+    Node node = heap.top();
+    heap.pop();
+    if (node.version != index.size()) {  // points were added since: re-evaluate (bounds only drop)
+      const bool filled = node.filled;
+      node = evaluate(s, index, node.box);
+      node.filled = filled;
+      push(std::move(node));
+      continue;
+    }
+    const auto c = node.box.centre();
+    const auto e = extents(s, node.box);
+    const double diameter = std::hypot(e[0], e[1]);
+    if (!node.filled && diameter <= fill * target * s.feature_size_double(node.box.component, c.data())) {
+      index.insert(s.point_double(node.box.component, c.data()));
+      Node again = evaluate(s, index, node.box);
+      again.filled = true;
+      push(std::move(again));
+      continue;
+    }
+    const auto [a, b] = split(s, node.box);
+    push(evaluate(s, index, a));
+    push(evaluate(s, index, b));
+  }
+  return index.size() - before;
+}
+
+SampleBounds certify_delta(const Surface& s, const std::vector<SamplePoint>& points) {
+  SampleBounds out;
+  if (points.size() < 2) return out;
+  const int n = s.dimension();
+  SampleIndex index(n, default_cell(s, points.size()));
+  for (const SamplePoint& p : points) index.insert(p);
+  double delta = kInf, offset = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const SamplePoint& p = points[i];
+    const GroundTruth g = s.ground_truth(rational(p, n));
+    const double f_upper = upper_double(g.feature_size);
+    const double f_lower = lower_double(g.feature_size);
+    offset = std::max(offset, f_lower > 0 ? upper_double(g.distance / Ival(Rational(f_lower))) : kInf);
+    const std::size_t q = index.nearest(p, i);
+    const double d_est = std::sqrt(SampleIndex::squared(p, points[q], n));
+    const long rings = static_cast<long>(std::ceil(d_est / index.cell())) + 2;
+    double min_lower = kInf;
+    bool duplicate = false;
+    {
+      RoundingGuard guard;
+      index.for_each_in_rings(p, rings, [&](std::uint32_t j) {
+        if (j == i) return;
+        Interval d2(0);
+        for (int a = 0; a < n; ++a) d2 += CGAL::square(Interval(p[a]) - Interval(points[j][a]));
+        if (d2.sup() == 0) duplicate = true;
+        min_lower = std::min(min_lower, d2.inf());
+      });
+    }
+    if (duplicate) ++out.duplicates;
+    // Unvisited points are farther than (rings − 1)·cell (sample_index.h).
+    const double far = static_cast<double>(rings - 1) * index.cell() * (1 - 1e-12);
+    RoundingGuard guard;
+    const double d_lower = std::min(CGAL::sqrt(Interval(min_lower)).inf(), far);
+    delta = std::min(delta, (Interval(d_lower) / Interval(f_upper)).inf());
+  }
+  out.delta_lower = std::max(0.0, delta);
+  out.offset_upper = offset;
+  return out;
+}
+
+}  // namespace flowcert::surfaces

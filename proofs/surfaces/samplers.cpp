@@ -1,0 +1,179 @@
+#include "proofs/surfaces/samplers.h"
+
+#include "algorithms/random_samples.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace flowcert::surfaces {
+
+namespace {
+
+// Area (length) element by central differences: a sampling density, never a bound.
+double area_element_double(const Surface& s, int component, const std::array<double, 2>& u) {
+  const int k = s.parameter_dimension();
+  std::array<SamplePoint, 2> d{};
+  for (int i = 0; i < k; ++i) {
+    auto a = u, b = u;
+    a[i] -= 1e-6;
+    b[i] += 1e-6;
+    const SamplePoint xa = s.point_double(component, a.data()), xb = s.point_double(component, b.data());
+    for (int j = 0; j < 3; ++j) d[i][j] = (xb[j] - xa[j]) / 2e-6;
+  }
+  if (k == 1) return std::sqrt(d[0][0] * d[0][0] + d[0][1] * d[0][1]);
+  const double cx = d[0][1] * d[1][2] - d[0][2] * d[1][1];
+  const double cy = d[0][2] * d[1][0] - d[0][0] * d[1][2];
+  const double cz = d[0][0] * d[1][1] - d[0][1] * d[1][0];
+  return std::sqrt(cx * cx + cy * cy + cz * cz);
+}
+
+struct AreaSampler {
+  const Surface& s;
+  std::vector<ParamBox> domain;
+  double max_element = 0;
+  explicit AreaSampler(const Surface& surface) : s(surface), domain(surface.parameter_domain()) {
+    for (const ParamBox& b : domain)
+      for (int i = 0; i <= 64; ++i)
+        for (int j = 0; j <= 64; ++j) {
+          const std::array<double, 2> u{b.lo[0] + (b.hi[0] - b.lo[0]) * i / 64,
+                                        b.lo[1] + (b.hi[1] - b.lo[1]) * j / 64};
+          max_element = std::max(max_element, area_element_double(s, b.component, u));
+        }
+    max_element *= 1.25;
+  }
+  // Rejection sampling; components are chosen uniformly (every family here has one).
+  std::pair<int, std::array<double, 2>> draw(SampleRandom& random) const {
+    for (;;) {
+      const ParamBox& b = domain[std::min(domain.size() - 1, static_cast<std::size_t>(random.uniform() * domain.size()))];
+      std::array<double, 2> u{random.uniform(b.lo[0], b.hi[0]), random.uniform(b.lo[1], b.hi[1])};
+      if (s.parameter_dimension() == 1) u[1] = 0;
+      if (random.uniform() * max_element <= area_element_double(s, b.component, u)) return {b.component, u};
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<SamplePoint> sample_epsilon(const Surface& s, double eps, std::uint64_t seed,
+                                        double delta_ratio) {
+  SampleRandom random(seed);
+  AreaSampler sampler(s);
+  const double f0 = lower_double(s.min_feature_size());
+  SampleIndex index(s.dimension(), std::max(1e-9, eps * f0));
+  // Dart radius c·ε·f: c = 0.8 covers most of Σ; a tight sample spaces darts at least
+  // ratio·ε·f apart (f is 1-Lipschitz, so this bounds δ below up to a factor 1 + ε).
+  const double c = delta_ratio > 0 ? std::min(0.9, std::max(0.8, 1.15 * delta_ratio)) : 0.8;
+  std::size_t misses = 0;
+  const std::size_t patience = 3000;
+  while (misses < patience) {
+    const auto [component, u] = sampler.draw(random);
+    const SamplePoint x = s.point_double(component, u.data());
+    if (index.any_within(x, c * eps * s.feature_size_double(component, u.data()))) {
+      ++misses;
+    } else {
+      index.insert(x);
+      misses = 0;
+    }
+  }
+  cover_to_target(s, index, eps, delta_ratio > 0 ? 0.1 : 0.25);
+  return index.points();
+}
+
+std::vector<SamplePoint> sample_uniform(const Surface& s, std::size_t n, std::uint64_t seed) {
+  SampleRandom random(seed);
+  AreaSampler sampler(s);
+  std::vector<SamplePoint> points;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [component, u] = sampler.draw(random);
+    points.push_back(s.point_double(component, u.data()));
+  }
+  return points;
+}
+
+void add_noise(const Surface& s, std::vector<SamplePoint>& points, double relative,
+               std::uint64_t seed) {
+  SampleRandom random(seed ^ 0x9e3779b97f4a7c15ULL);
+  const int n = s.dimension();
+  for (SamplePoint& p : points) {
+    std::vector<Rational> z;
+    for (int i = 0; i < n; ++i) z.emplace_back(p[i]);
+    const GroundTruth g = s.ground_truth(z);
+    if (g.closest_status != GroundTruth::Closest::Unique) continue;
+    // Outward normal at x̂ from the implicit gradient (doubles: the noise is a distribution).
+    std::vector<Ad> x;
+    for (int i = 0; i < n; ++i) x.push_back(Ad::variable(g.closest[i], i, n));
+    const Ad F = s.implicit_ad(x);
+    double len = 0;
+    std::array<double, 3> normal{0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+      const Ival& gi = F.gradient[i];
+      normal[i] = 0.5 * lower_double(gi) + 0.5 * upper_double(gi);
+      len += normal[i] * normal[i];
+    }
+    len = std::sqrt(len);
+    const double f = 0.5 * lower_double(g.feature_size) + 0.5 * upper_double(g.feature_size);
+    const double t = relative * f * random.uniform(-1.0, 1.0);
+    for (int i = 0; i < n; ++i) p[i] += t * normal[i] / len;
+  }
+}
+
+PointSet exact_circle_points(const Rational& r, std::size_t n, std::uint64_t seed) {
+  SampleRandom random(seed);
+  PointSet out(2, false, ArithmeticMode::ExactRational);
+  std::set<std::pair<Rational, Rational>> seen;
+  const long m = 1L << 20;
+  while (out.size() < n) {
+    const Rational t(static_cast<long>(random.uniform() * 4 * m) - 2 * m, m);
+    const Rational den = 1 + t * t;
+    Rational x = r * (1 - t * t) / den, y = r * 2 * t / den;
+    if (random.uniform() < 0.5) x = -x;  // reach both halves evenly
+    if (seen.insert({x, y}).second) out.add_exact({x, y}, 0);
+  }
+  return out;
+}
+
+PointSet exact_sphere_points(const Rational& r, std::size_t n, std::uint64_t seed) {
+  SampleRandom random(seed);
+  PointSet out(3, false, ArithmeticMode::ExactRational);
+  std::set<std::vector<Rational>> seen;
+  const long m = 1L << 16;
+  while (out.size() < n) {
+    const Rational u(static_cast<long>(random.uniform() * 4 * m) - 2 * m, m);
+    const Rational v(static_cast<long>(random.uniform() * 4 * m) - 2 * m, m);
+    const Rational den = 1 + u * u + v * v;
+    std::vector<Rational> p{r * 2 * u / den, r * 2 * v / den, r * (u * u + v * v - 1) / den};
+    if (random.uniform() < 0.5) p[2] = -p[2];
+    if (seen.insert(p).second) out.add_exact(p, 0);
+  }
+  return out;
+}
+
+PointSet lattice_sphere_points(int dimension, long N) {
+  PointSet out(dimension, false, ArithmeticMode::ExactRational);
+  const long b = static_cast<long>(std::sqrt(static_cast<double>(N))) + 1;
+  for (long x = -b; x <= b; ++x)
+    for (long y = -b; y <= b; ++y) {
+      if (dimension == 2) {
+        if (x * x + y * y == N) out.add_exact({Rational(x), Rational(y)}, 0);
+        continue;
+      }
+      for (long z = -b; z <= b; ++z)
+        if (x * x + y * y + z * z == N) out.add_exact({Rational(x), Rational(y), Rational(z)}, 0);
+    }
+  return out;
+}
+
+PointSet with_duplicates(const PointSet& points, std::size_t copies) {
+  PointSet out(points.dimension(), points.weighted(), ArithmeticMode::ExactRational);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out.add_exact(points.exact_point(SiteId(static_cast<std::uint32_t>(i))),
+                  points.exact_weight(SiteId(static_cast<std::uint32_t>(i))));
+  for (std::size_t i = 0; i < copies && points.size() > 0; ++i) {
+    const SiteId id(static_cast<std::uint32_t>(i % points.size()));
+    out.add_exact(points.exact_point(id), points.exact_weight(id));
+  }
+  return out;
+}
+
+}  // namespace flowcert::surfaces

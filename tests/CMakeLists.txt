@@ -18,6 +18,9 @@ add_executable(flowcert_tests
   algorithms/topology/test_integer_homology.cpp
   algorithms/topology/test_mesh_io.cpp
   apps/test_homology_command.cpp
+  proofs/surfaces/test_ground_truth.cpp
+  proofs/surfaces/test_sampling.cpp
+  apps/test_surface_commands.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2)

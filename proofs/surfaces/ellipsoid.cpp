@@ -1,6 +1,7 @@
 #include "proofs/surfaces/ellipsoid.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace flowcert::surfaces {
 
@@ -19,7 +20,88 @@ Rational root_function(const std::vector<Rational>& c, const std::vector<Rationa
   return s;
 }
 
+double root_function_double(const std::vector<double>& c, const std::vector<double>& d,
+                            const std::vector<double>& q, double lambda) {
+  double s = -1;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q[i] == 0) continue;
+    const double den = d[i] + lambda;
+    s += c[i] * q[i] * q[i] / (den * den);
+  }
+  return s;
+}
+
+std::vector<double> doubles(const std::vector<Rational>& v) {
+  std::vector<double> out;
+  for (const Rational& x : v) out.push_back(x.get_d());
+  return out;
+}
+
+// A double bisection (never trusted) for the root in [lo, hi].
+double approximate_root(const std::vector<double>& c, const std::vector<double>& d,
+                        const std::vector<double>& q, double lo, double hi) {
+  for (int i = 0; i < 200 && lo < hi; ++i) {
+    const double mid = 0.5 * lo + 0.5 * hi;
+    if (mid <= lo || mid >= hi) break;
+    (root_function_double(c, d, q, mid) > 0 ? lo : hi) = mid;
+  }
+  return 0.5 * lo + 0.5 * hi;
+}
+
 }  // namespace
+
+void bracket_root(const std::vector<Rational>& c, const std::vector<Rational>& d,
+                  const std::vector<Rational>& q, Rational& lo, Rational& hi, int bits) {
+  // Guess in doubles, then certify a narrow bracket by two exact sign evaluations; fall back to
+  // exact bisection if the guess does not bracket the root.
+  const double guess = approximate_root(doubles(c), doubles(d), doubles(q), lo.get_d(), hi.get_d());
+  const double w = std::ldexp(std::max(1.0, std::abs(guess)), -std::min(bits, 45));
+  const Rational a(guess - w), b(guess + w);
+  if (lo < a && b < hi) {
+    const int sa = sgn(root_function(c, d, q, a)), sb = sgn(root_function(c, d, q, b));
+    if (sa == 0) {
+      lo = hi = a;
+      return;
+    }
+    if (sb == 0) {
+      lo = hi = b;
+      return;
+    }
+    if (sa > 0 && sb < 0) {
+      lo = a;
+      hi = b;
+      return;
+    }
+  }
+  bisect_root(c, d, q, lo, hi, bits);
+}
+
+double Ellipsoid::medial_distance_double(const double* z) const {
+  double normal_part = 0, inside = -1;
+  std::vector<double> c, q;
+  for (std::size_t i = 0; i < e_.size(); ++i) {
+    if (in_k_[i]) {
+      normal_part += z[i] * z[i];
+    } else {
+      const double a = alpha_[i].get_d();
+      inside += z[i] * z[i] / (a * a);
+      c.push_back(a * a);
+      q.push_back(z[i]);
+    }
+  }
+  if (q.empty() || inside <= 0) return std::sqrt(normal_part);
+  double hi = 1;
+  for (std::size_t i = 0; i < q.size(); ++i) hi += std::sqrt(c[i]) * std::abs(q[i]);
+  const double lambda = approximate_root(c, c, q, 0, hi);
+  double s = normal_part;
+  for (std::size_t i = 0; i < q.size(); ++i) s += std::pow(q[i] * lambda / (c[i] + lambda), 2);
+  return std::sqrt(s);
+}
+
+double Ellipsoid::feature_size_double(int component, const double* u) const {
+  const std::array<double, 3> y = point_double(component, u);
+  return medial_distance_double(y.data());
+}
 
 void bisect_root(const std::vector<Rational>& c, const std::vector<Rational>& d,
                  const std::vector<Rational>& q, Rational& lo, Rational& hi, int bits) {
@@ -81,7 +163,7 @@ Ival Ellipsoid::medial_distance(const std::vector<Rational>& z) const {
   // zᵢ − wᵢ = zᵢ λ/(αᵢ² + λ).
   Rational lo = 0, hi = 1;
   for (std::size_t i = 0; i < q.size(); ++i) hi += alpha_[i] * abs_q(q[i]);
-  bisect_root(c, d, q, lo, hi, 48);
+  bracket_root(c, d, q, lo, hi, 48);
   const Ival lambda = lo == hi ? Ival(lo) : Ival(lo, hi);
   Ival s(normal_part);
   for (std::size_t i = 0; i < q.size(); ++i) s = s + sqr(Ival(q[i]) * lambda / (Ival(d[i]) + lambda));
@@ -139,7 +221,7 @@ GroundTruth Ellipsoid::ground_truth(const std::vector<Rational>& x) const {
   if (g.side == CGAL::ON_ORIENTED_BOUNDARY) {
     lo = hi = 0;
   } else if (lo != hi) {
-    bisect_root(e2_, e2_, active_q, lo, hi, 80);
+    bracket_root(e2_, e2_, active_q, lo, hi, 80);
   }
   const Ival lambda = lo == hi ? Ival(lo) : Ival(lo, hi);
   g.closest.clear();

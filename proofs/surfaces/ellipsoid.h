@@ -40,6 +40,9 @@ class Ellipsoid : public ParametricSurface<Ellipsoid> {
   std::vector<ParamBox> parameter_domain() const override;
   Ival medial_distance(const std::vector<Rational>& z) const override;
   Ival min_feature_size() const override;
+  double feature_size_double(int component, const double* u) const override;
+  /// dist(z, M) in doubles (sampler density and brute-force estimates only).
+  double medial_distance_double(const double* z) const;
   GroundTruth ground_truth(const std::vector<Rational>& x) const override;
   Betti betti_surface() const override {
     return dimension() == 2 ? Betti{1, 1, 0} : Betti{1, 0, 1};
@@ -76,6 +79,9 @@ class Ellipsoid : public ParametricSurface<Ellipsoid> {
 
 /// Brackets the root of Σᵢ cᵢ qᵢ²/(dᵢ + λ)² − 1 (decreasing on [lo, hi]) by exact bisection until
 /// hi − lo ≤ 2^−bits·(hi₀ − lo₀); requires the sign at lo ≥ 0 ≥ the sign at hi.
+/// Same bracket, found by a double guess certified by two exact signs (bisection as fallback).
+void bracket_root(const std::vector<Rational>& c, const std::vector<Rational>& d,
+                  const std::vector<Rational>& q, Rational& lo, Rational& hi, int bits);
 void bisect_root(const std::vector<Rational>& c, const std::vector<Rational>& d,
                  const std::vector<Rational>& q, Rational& lo, Rational& hi, int bits);
 

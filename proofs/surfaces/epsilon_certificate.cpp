@@ -55,7 +55,10 @@ Node evaluate(const Surface& s, const SampleIndex& index, const ParamBox& box) {
   const double fc = s.feature_size_double(box.component, c.data());
   node.est = std::sqrt(SampleIndex::squared(xc, index[p], s.dimension())) / fc;
   try {
-    const Ival D = distance(s.point(box), rational(index[p], s.dimension()));
+    const std::vector<Ival> X = s.point(box);
+    Ival d2;
+    for (std::size_t i = 0; i < X.size(); ++i) d2 = d2 + sqr(X[i] - ival(index[p][i]));
+    const Ival D = sqrt(d2);
     const Ival F = s.feature_size_over(box);
     if (sgn(F.lower()) > 0) node.U = upper_double(D / F);
   } catch (const claims::IntervalDomainError&) {
@@ -135,6 +138,7 @@ double default_cell(const Surface& s, std::size_t n) {
 EpsilonBounds certify_epsilon(const Surface& s, const std::vector<SamplePoint>& points,
                               const CertifyOptions& options) {
   EpsilonBounds out;
+  const PrecisionScope precision(64);  // outward rounding at any precision; 64 bits is plenty
   SampleIndex index(s.dimension(), default_cell(s, points.size()));
   for (const SamplePoint& p : points) index.insert(p);
   std::priority_queue<Node> heap;
@@ -154,7 +158,7 @@ EpsilonBounds certify_epsilon(const Surface& s, const std::vector<SamplePoint>& 
   for (const ParamBox& box : s.parameter_domain()) note(evaluate(s, index, box));
   while (!heap.empty()) {
     const Node top = heap.top();
-    if (top.U <= best_est * (1 + options.relative_gap)) break;
+    if (top.U <= std::max(options.stop_at, best_est * (1 + options.relative_gap))) break;
     if (out.boxes >= options.max_boxes) {
       out.complete = false;
       break;
@@ -174,6 +178,7 @@ EpsilonBounds certify_epsilon(const Surface& s, const std::vector<SamplePoint>& 
 }
 
 std::size_t cover_to_target(const Surface& s, SampleIndex& index, double target, double fill) {
+  const PrecisionScope precision(64);
   std::priority_queue<Node> heap;
   const std::size_t before = index.size();
   auto push = [&](Node node) {

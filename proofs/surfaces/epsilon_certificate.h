@@ -29,6 +29,8 @@ struct EpsilonBounds {
 struct CertifyOptions {
   /// Refine until upper ≤ (1 + relative_gap)·(best estimate seen).
   double relative_gap = 0.02;
+  /// Also stop once upper ≤ stop_at (with relative_gap = 0: "prove ε(P) ≤ stop_at").
+  double stop_at = 0;
   std::size_t max_boxes = 30'000'000;
 };
 

@@ -54,7 +54,21 @@ double upper_double(const Ival& x) {
   mpfi_get_right(e.v, x.get());
   return mpfr_get_d(e.v, MPFR_RNDU);
 }
-Ival ival(double value) { return Ival(Rational(value)); }
+Ival ival(double value) {
+  // Exact when the precision holds a double's 53 bits; otherwise rounded outward by MPFI.
+  Ival r;
+  claims::IvalAccess::clear_exact(r);
+  mpfi_set_d(r.get(), value);
+  return r;
+}
+
+Ival ival(double lo, double hi) {
+  if (lo == hi) return ival(lo);
+  Ival r;
+  claims::IvalAccess::clear_exact(r);
+  mpfi_interv_d(r.get(), lo, hi);
+  return r;
+}
 
 Ival ival_min(const Ival& a, const Ival& b) {
   if (a.exact() && b.exact()) return Ival(std::min(*a.exact(), *b.exact()));
@@ -96,8 +110,7 @@ Ival distance(const std::vector<Ival>& v, const std::vector<Rational>& z) {
 std::vector<Ival> Surface::point(const ParamBox& box) const {
   std::vector<Ival> u;
   for (int i = 0; i < parameter_dimension(); ++i)
-    u.push_back(box.lo[i] == box.hi[i] ? ival(box.lo[i])
-                                       : Ival(Rational(box.lo[i]), Rational(box.hi[i])));
+    u.push_back(ival(box.lo[i], box.hi[i]));
   return point(box.component, u);
 }
 
@@ -124,8 +137,7 @@ Ival Surface::area_element(const ParamBox& box) const {
   const int k = parameter_dimension();
   std::vector<Ad> u;
   for (int i = 0; i < k; ++i)
-    u.push_back(Ad::variable(box.lo[i] == box.hi[i] ? ival(box.lo[i])
-                                                     : Ival(Rational(box.lo[i]), Rational(box.hi[i])),
+    u.push_back(Ad::variable(ival(box.lo[i], box.hi[i]),
                              static_cast<std::size_t>(i), static_cast<std::size_t>(k)));
   const std::vector<Ad> X = point_ad(box.component, u);
   auto partial = [&](std::size_t axis, std::size_t var) {

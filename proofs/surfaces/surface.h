@@ -120,8 +120,20 @@ std::string known_surfaces();
 /// Endpoints rounded outward to doubles (certified: MPFR directed rounding).
 double lower_double(const Ival& x);
 double upper_double(const Ival& x);
-/// Interval of an exact double.
+/// Interval of an exact double, and the hull of two doubles (no exact-rational tag: fast).
 Ival ival(double value);
+Ival ival(double lo, double hi);
+/// Working precision of new enclosures for a scope (restored on exit).
+class PrecisionScope {
+ public:
+  explicit PrecisionScope(long bits) : saved_(Ival::precision()) { Ival::set_precision(bits); }
+  ~PrecisionScope() { Ival::set_precision(saved_); }
+  PrecisionScope(const PrecisionScope&) = delete;
+  PrecisionScope& operator=(const PrecisionScope&) = delete;
+
+ private:
+  long saved_;
+};
 /// min / max of two enclosures.
 Ival ival_min(const Ival& a, const Ival& b);
 Ival ival_max(const Ival& a, const Ival& b);

@@ -27,8 +27,7 @@ Ival Torus::medial_distance(const std::vector<Rational>& z) const {
 }
 
 Ival Torus::feature_size_over(const ParamBox& box) const {
-  const Ival phi = box.lo[1] == box.hi[1] ? ival(box.lo[1])
-                                          : Ival(Rational(box.lo[1]), Rational(box.hi[1]));
+  const Ival phi = ival(box.lo[1], box.hi[1]);
   return ival_min(Ival(r_), Ival(R_) + Ival(r_) * cos(phi));
 }
 

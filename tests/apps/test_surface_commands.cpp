@@ -1,0 +1,133 @@
+// `flowcert sample`, `certify` and `surface` end to end: certificate keys, certify agreeing with
+// sample on the same file, a query's ground truth against the torus's closed form, exit codes.
+#include "proofs/claims/interval.h"
+#include "proofs/surfaces/surface.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace flowcert;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("flowcert-surface-test-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+Run run(const std::string& arguments) {
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string command = std::string(FLOWCERT_BINARY) + " " + arguments + " >" + out.string() +
+                              " 2>" + err.string();
+  const int raw = std::system(command.c_str());
+  return Run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+}  // namespace
+
+TEST_CASE("sample writes points and a certificate; certify agrees on the same file", "[apps][surfaces]") {
+  const fs::path points = scratch() / "t.xyz", cert = scratch() / "c.json", again = scratch() / "a.json";
+  const Run s = run("sample --surface torus:R=2,r=0.7 --eps 0.3 --seed 9 -o " + points.string() +
+                    " --certificate " + cert.string());
+  REQUIRE(s.status == 0);
+  const auto c = nlohmann::json::parse(slurp(cert));
+  for (const char* key : {"surface", "points", "epsilon_upper", "epsilon_lower", "seed"})
+    REQUIRE(c.contains(key));
+  REQUIRE(c["surface"] == "torus:R=2,r=7/10");
+  REQUIRE(c["seed"] == 9);
+  REQUIRE(c["epsilon_upper"].get<double>() <= 0.3);
+  REQUIRE(c["epsilon_lower"].get<double>() <= c["epsilon_upper"].get<double>());
+  const std::string text = slurp(points);
+  REQUIRE(text.find("IEEE double") != std::string::npos);
+  const Run v = run("certify " + points.string() + " --surface torus:R=2,r=0.7 --json " + again.string());
+  REQUIRE(v.status == 0);
+  const auto a = nlohmann::json::parse(slurp(again));
+  REQUIRE(a["points"] == c["points"]);
+  // Both are certified: the intervals must intersect, and certify proves ≤ the target too.
+  REQUIRE(a["epsilon_lower"].get<double>() <= c["epsilon_upper"].get<double>());
+  REQUIRE(c["epsilon_lower"].get<double>() <= a["epsilon_upper"].get<double>());
+  REQUIRE(a["epsilon_upper"].get<double>() <= 0.3 * 1.02);
+  // The file is readable by `flowcert critical`.
+  REQUIRE(run("critical " + points.string() + " --quiet").status == 0);
+}
+
+TEST_CASE("tight and exact samples", "[apps][surfaces]") {
+  const fs::path points = scratch() / "e.xyz", cert = scratch() / "e.json";
+  const Run s = run("sample --surface ellipse:a=2,b=1 --eps 0.1 --delta-ratio 0.5 -o " + points.string() +
+                    " --certificate " + cert.string());
+  REQUIRE(s.status == 0);
+  const auto c = nlohmann::json::parse(slurp(cert));
+  REQUIRE(c.contains("delta_lower"));
+  REQUIRE(c["delta_ratio_met"] == true);
+  const fs::path exact = scratch() / "s.xyz";
+  REQUIRE(run("sample --surface sphere:r=1 --n 30 --exact -o " + exact.string()).status == 0);
+  // Cospherical exact points: critical --exact-input reports the degeneracy, not an error.
+  REQUIRE(run("critical " + exact.string() + " --exact-input --quiet").status == 0);
+}
+
+TEST_CASE("surface --query matches the torus closed form", "[apps][surfaces]") {
+  using claims::Ival;
+  const Run r = run("surface torus:R=2,r=0.7 --query 1,0.5,0.3 --json -");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  // ρ = √1.25, d = √((ρ − 2)² + 0.3²), s = d − 0.7 (outside), x̌ = (0, 0, 2·0.3/(2 − ρ)).
+  const Ival rho = sqrt(Ival(Rational(5, 4)));
+  const Ival d = sqrt(sqr(rho - Ival(2)) + Ival(Rational(9, 100)));
+  const Ival s = d - Ival(Rational(7, 10));
+  const Ival z = Ival(Rational(6, 10)) / (Ival(2) - rho);
+  auto inside = [](const nlohmann::json& pair, const Ival& v) {
+    return Rational(pair[0].get<double>()) <= v.upper() && v.lower() <= Rational(pair[1].get<double>());
+  };
+  REQUIRE(j["side"] == "outside");
+  REQUIRE(inside(j["distance"], s));
+  REQUIRE(j["centre_at_infinity"] == false);
+  REQUIRE(inside(j["centre"][2], z));
+  REQUIRE(inside(j["feature_size"], Ival(Rational(7, 10))));
+  REQUIRE(j["betti_surface"] == nlohmann::json::array({1, 2, 1}));
+  // Outer equator side: x̌ at infinity.
+  const auto far = nlohmann::json::parse(run("surface torus:R=2,r=0.7 --query 3,0,0.1 --json -").out);
+  REQUIRE(far["centre_at_infinity"] == true);
+}
+
+TEST_CASE("bad surfaces and arguments exit 2 with a message, writing nothing", "[apps][surfaces]") {
+  const fs::path out = scratch() / "never.xyz";
+  for (const std::string args : {"sample --surface torus:R=1,r=2 --eps 0.1 -o " + out.string(),
+                                 "sample --surface klein:a=1 --eps 0.1 -o " + out.string(),
+                                 "sample --surface ellipse:a=1,b=2 --n 10 -o " + out.string(),
+                                 "sample --surface sphere:r=1 --eps 0.1 --n 5 -o " + out.string(),
+                                 "sample --surface sphere:r=1 --eps 2 -o " + out.string(),
+                                 "sample --surface torus:R=2,r=1 --n 10 --exact -o " + out.string(),
+                                 std::string("surface torus:R=2,r=0.7 --query 1,2"),
+                                 std::string("surface ellipsoid:a=1,b=1,c=1 --query 1,2,3"),
+                                 std::string("certify /nonexistent --surface sphere:r=1")}) {
+    INFO(args);
+    const Run r = run(args);
+    REQUIRE(r.status == 2);
+    REQUIRE(r.err.find("error") != std::string::npos);
+  }
+  REQUIRE(!fs::exists(out));
+}

@@ -1,0 +1,129 @@
+// Independent knowledge about each test family, derived by hand (never from the code under
+// test): bounds on the parametrisation's speed, dense samples of the medial axis M, random
+// points of M, and the coordinate whose sign separates the two closest points of a medial point.
+#pragma once
+
+#include "kernel/arithmetic.h"
+#include "proofs/surfaces/surface.h"
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flowcert::surfaces::test {
+
+struct Family {
+  std::string spec;
+  /// sup |∂X/∂uᵢ| (torus: R + r and r; ellipse: a; ellipsoid: max axis for both).
+  std::array<double, 2> speed;
+  /// A dense sample of M and its covering radius (every point of M is within it of the sample).
+  std::vector<std::array<double, 3>> medial_sample;
+  double medial_spacing;
+  /// A point of M from t ∈ [0, 1)² (exact rationals), with the coordinate separating its two
+  /// closest points (−1: not checked).
+  std::function<std::vector<Rational>(double, double)> medial_point;
+  int separating_axis;
+};
+
+inline Rational dyadic(double v) { return Rational(std::ldexp(std::round(std::ldexp(v, 20)), -20)); }
+
+inline Family torus_family(double R, double r) {
+  Family f;
+  f.spec = "torus:R=" + std::to_string(R) + ",r=" + std::to_string(r);
+  f.speed = {R + r, r};
+  const int n = 20000;
+  const double zmax = 4 * (R + r);
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    f.medial_sample.push_back({R * std::cos(t), R * std::sin(t), 0});
+    f.medial_sample.push_back({0, 0, -zmax + 2 * zmax * i / n});
+  }
+  f.medial_spacing = std::max(R * M_PI / n, zmax / n) + 1e-12;
+  // Axis points (0, 0, z): the closest circle is split by the sign of x.
+  f.medial_point = [R](double a, double) {
+    return std::vector<Rational>{0, 0, dyadic(4 * R * (a - 0.5))};
+  };
+  f.separating_axis = 0;
+  return f;
+}
+
+// The medial ellipsoid of semi-axes e (thesis-independent derivation in ellipsoid.h's comment,
+// re-derived here: αᵢ = (eᵢ² − e_min²)/eᵢ on the axes with eᵢ > e_min).
+inline Family ellipsoid_family(const std::string& spec, std::vector<double> e) {
+  Family f;
+  f.spec = spec;
+  const double emax = *std::max_element(e.begin(), e.end());
+  const double emin = *std::min_element(e.begin(), e.end());
+  f.speed = {emax, emax};
+  std::vector<double> alpha;
+  int k = -1;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    alpha.push_back((e[i] * e[i] - emin * emin) / e[i]);
+    if (e[i] == emin && k < 0) k = static_cast<int>(i);
+  }
+  const int n = static_cast<int>(e.size());
+  // Sample the solid medial ellipsoid on a polar grid: X = ρ·(α₀ cos t, α₁ sin t, α₂ ...).
+  const int steps = n == 2 ? 20000 : 500;
+  double spacing = 0;
+  if (n == 2) {
+    for (int i = 0; i <= steps; ++i) {
+      const double s = -1 + 2.0 * i / steps;
+      f.medial_sample.push_back({alpha[0] * s, alpha[1] * s, 0});
+    }
+    spacing = std::max(alpha[0], alpha[1]) / steps;
+  } else {
+    std::vector<int> active;
+    for (int i = 0; i < 3; ++i)
+      if (alpha[i] > 0) active.push_back(i);
+    const double amax = std::max({alpha[0], alpha[1], alpha[2]});
+    if (active.empty()) {
+      f.medial_sample.push_back({0, 0, 0});
+    } else if (active.size() == 1) {
+      for (int i = 0; i <= 20000; ++i) {
+        std::array<double, 3> p{0, 0, 0};
+        p[active[0]] = alpha[active[0]] * (-1 + 2.0 * i / 20000);
+        f.medial_sample.push_back(p);
+      }
+      spacing = amax / 20000;
+    } else {
+      for (int i = 0; i <= steps; ++i)
+        for (int j = 0; j < steps; ++j) {
+          const double rho = static_cast<double>(i) / steps, t = 2 * M_PI * j / steps;
+          std::array<double, 3> p{0, 0, 0};
+          p[active[0]] = rho * alpha[active[0]] * std::cos(t);
+          p[active[1]] = rho * alpha[active[1]] * std::sin(t);
+          f.medial_sample.push_back(p);
+        }
+      spacing = amax * (1 + 2 * M_PI) / steps;
+    }
+  }
+  f.medial_spacing = spacing + 1e-12;
+  f.medial_point = [alpha, n](double a, double b) {
+    std::vector<Rational> m(static_cast<std::size_t>(n), Rational(0));
+    // Strictly inside the medial ellipsoid: scale 0.9.
+    const double t = 2 * M_PI * b;
+    std::array<double, 2> dir{std::cos(t), std::sin(t)};
+    int used = 0;
+    for (int i = 0; i < n; ++i)
+      if (alpha[i] > 0) m[i] = dyadic(0.9 * a * alpha[i] * (used < 2 ? dir[used++] : 0.0));
+    return m;
+  };
+  f.separating_axis = k;
+  return f;
+}
+
+inline std::vector<Family> all_families() {
+  return {torus_family(2, 0.7),
+          torus_family(1, 0.7),
+          ellipsoid_family("circle:r=1.5", {1.5, 1.5}),
+          ellipsoid_family("ellipse:a=2,b=1", {2, 1}),
+          ellipsoid_family("sphere:r=1", {1, 1, 1}),
+          ellipsoid_family("spheroid:a=2,c=1", {2, 2, 1}),
+          ellipsoid_family("spheroid:a=1,c=2", {1, 1, 2}),
+          ellipsoid_family("ellipsoid:a=2,b=1.5,c=1", {2, 1.5, 1})};
+}
+
+}  // namespace flowcert::surfaces::test

@@ -49,7 +49,7 @@ Run run(const std::string& arguments) {
 
 }  // namespace
 
-TEST_CASE("sample writes points and a certificate; certify agrees on the same file", "[apps][surfaces]") {
+TEST_CASE("sample writes points and a certificate, and certify agrees on the same file", "[apps][surfaces]") {
   const fs::path points = scratch() / "t.xyz", cert = scratch() / "c.json", again = scratch() / "a.json";
   const Run s = run("sample --surface torus:R=2,r=0.7 --eps 0.3 --seed 9 -o " + points.string() +
                     " --certificate " + cert.string());

@@ -197,7 +197,7 @@ TEST_CASE("torus closed forms: f = min(r, ρ), x̌ on the core circle or the axi
   REQUIRE(overlap(g.distance, Ival(Rational(7, 10) - Rational(1, 1000))));
 }
 
-TEST_CASE("feature size against a dense sample of the medial axis; f0 is the minimum",
+TEST_CASE("feature size against a dense sample of the medial axis, and f0 is the minimum",
           "[surfaces]") {
   const std::uint64_t seed = 99;
   INFO("seed " << seed);

@@ -39,7 +39,7 @@ json vector_json(const std::vector<Ival>& v) {
   return a;
 }
 
-std::string interval_text(const Ival& x) { return x.to_string(10); }
+std::string interval_text(const Ival& x) { return x.exact() ? to_exact_string(*x.exact()) : x.to_string(10); }
 
 void write_double_points(std::ostream& out, const std::vector<SamplePoint>& points, int n,
                          const std::string& what) {

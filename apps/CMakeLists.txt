@@ -7,6 +7,7 @@ add_library(flowcert_apps
   homology_report.cpp
   homology_command.cpp
   flow_command.cpp
+  stable_command.cpp
   surface_commands.cpp
 )
 target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms flowcert_proofs nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_prove);
   add(flowcert::app::register_homology);
   add(flowcert::app::register_flow);
+  add(flowcert::app::register_stable);
   add(flowcert::app::register_sample);
   add(flowcert::app::register_certify);
   add(flowcert::app::register_surface);

@@ -232,3 +232,23 @@ TEST_CASE("flow: the hand-traced path as JSON, and bad start points", "[apps][cl
   REQUIRE(run_flowcert("flow " + file.string() + " --from 1,nan").status == 2);
   REQUIRE(run_flowcert("flow " + file.string()).status == 2);
 }
+
+TEST_CASE("stable: JSON with exact triangles, SVG well-formed, bad usage exits 2", "[apps][cli][stable]") {
+  const fs::path file = write_file("acute.xy", "0 0\n4 0\n2 3\n");
+  Run run = run_flowcert("stable " + file.string() + " --exact-input -o -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["stable_manifolds"].size() == 1);  // the one maximum
+  REQUIRE(doc["stable_manifolds"][0]["triangles"].size() == 6);
+  REQUIRE(doc["stable_manifolds"][0]["triangles"][0][2] == nlohmann::json::array({"2", "5/6"}));  // circumcenter
+  const fs::path svg = scratch_dir() / "acute.svg";
+  run = run_flowcert("stable " + file.string() + " -o " + svg.string());
+  REQUIRE(run.status == 0);
+  const std::string text = slurp(svg);
+  REQUIRE(text.rfind("<?xml", 0) == 0);
+  REQUIRE(std::count(text.begin(), text.end(), '<') == std::count(text.begin(), text.end(), '>'));
+  REQUIRE(text.find("</svg>") != std::string::npos);
+  REQUIRE(run_flowcert("stable " + file.string() + " -o out.txt").status == 2);
+  REQUIRE(run_flowcert("stable " + file.string() + " --critical 99 -o -").status == 2);
+  REQUIRE(run_flowcert("stable " + file.string() + " --index 3 -o -").status == 2);
+}

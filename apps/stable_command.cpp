@@ -1,0 +1,139 @@
+// flowcert stable FILE [--critical ID | --index K] -o OUT.(svg|json)   (unweighted, planar)
+#include "algorithms/critical_points.h"
+#include "algorithms/stable_manifold_2.h"
+#include "apps/commands.h"
+#include "apps/output.h"
+#include "kernel/point_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+namespace flowcert::app {
+
+namespace {
+
+struct StableArguments {
+  std::string file, out;
+  long critical_id = -1;
+  int index = -1;
+  bool exact_input = false;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void write_svg(std::ostream& out, const PointSet& sites, const std::vector<StableManifold2>& manifolds) {
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (std::uint32_t i = 0; i < sites.size(); ++i)
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], sites.approx(SiteId(i), a));
+      hi[a] = std::max(hi[a], sites.approx(SiteId(i), a));
+    }
+  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]), margin = 0.05 * span, size = 800;
+  auto X = [&](const Rational& x) { return (x.get_d() - lo[0] + margin) / (span + 2 * margin) * size; };
+  auto Y = [&](const Rational& y) { return size - (y.get_d() - lo[1] + margin) / (span + 2 * margin) * size; };
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size
+      << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
+      << "<title>Stable manifolds (flowcert stable; drawn in doubles, computed exactly)</title>\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  const char* palette[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7"};
+  for (std::size_t k = 0; k < manifolds.size(); ++k) {
+    const char* colour = palette[k % 8];
+    out << "<g class=\"stable-manifold\" data-index=\"" << manifolds[k].critical.dimension() << "\">\n";
+    for (const auto& t : manifolds[k].triangles)
+      out << "<polygon points=\"" << X(t[0][0]) << "," << Y(t[0][1]) << " " << X(t[1][0]) << "," << Y(t[1][1]) << " "
+          << X(t[2][0]) << "," << Y(t[2][1]) << "\" fill=\"" << colour << "\" fill-opacity=\"0.55\" stroke=\"" << colour
+          << "\" stroke-width=\"0.3\"/>\n";
+    for (const auto& s : manifolds[k].segments)
+      out << "<line x1=\"" << X(s[0][0]) << "\" y1=\"" << Y(s[0][1]) << "\" x2=\"" << X(s[1][0]) << "\" y2=\""
+          << Y(s[1][1]) << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n";
+    out << "</g>\n";
+  }
+  for (std::uint32_t i = 0; i < sites.size(); ++i)
+    out << "<circle class=\"site\" cx=\"" << X(sites.exact(SiteId(i), 0)) << "\" cy=\"" << Y(sites.exact(SiteId(i), 1))
+        << "\" r=\"2\" fill=\"black\"/>\n";
+  out << "</svg>\n";
+}
+
+int run_stable(const StableArguments& args) {
+  PointReadOptions options;
+  options.dimension = 2;
+  options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
+  const PointReadResult input = read_points(args.file, options);
+  const PointSet& sites = input.sites;
+  if (affine_rank(sites) < 2) throw InputError(args.file + ": the points do not span the plane");
+  if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && args.out != "-")
+    throw InputError("-o: the output must end in .svg or .json (or be '-' for JSON on stdout)");
+  if (args.index > 2) throw InputError("--index must be 0, 1 or 2 in the plane");
+  const CriticalAnalysis critical = find_critical_points(sites);
+  if (!critical.general_position())
+    std::cerr << "flowcert stable: warning: the sites are not in general position (" << critical.degeneracies.size()
+              << " degeneracies; see flowcert critical)\n";
+  std::vector<Simplex> chosen;
+  if (args.critical_id >= 0) {
+    if (static_cast<std::size_t>(args.critical_id) >= critical.critical.size())
+      throw InputError("--critical " + std::to_string(args.critical_id) + ": there are " +
+                       std::to_string(critical.critical.size()) + " critical points (ids as in flowcert critical --list)");
+    chosen.push_back(critical.critical[static_cast<std::size_t>(args.critical_id)]);
+  } else {
+    const int index = args.index < 0 ? 2 : args.index;
+    for (const Simplex& s : critical.critical)
+      if (s.dimension() == index) chosen.push_back(s);
+  }
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  std::vector<StableManifold2> manifolds;
+  for (const Simplex& s : chosen) manifolds.push_back(stable_manifold_2(kernel, complex, s));
+  if (ends_with(args.out, ".svg")) {
+    write_output(args.out, [&](std::ostream& out) { write_svg(out, sites, manifolds); });
+  } else {
+    nlohmann::json doc;
+    doc["input"] = args.file;
+    doc["arithmetic"] = to_string(sites.mode());
+    auto point = [](const ExactPoint& p) { return nlohmann::json::array({to_exact_string(p[0]), to_exact_string(p[1])}); };
+    nlohmann::json list = nlohmann::json::array();
+    for (const StableManifold2& sm : manifolds) {
+      nlohmann::json j;
+      j["critical_simplex"] = nlohmann::json::array();
+      for (SiteId v : sm.critical) j["critical_simplex"].push_back(v.value());
+      j["index"] = sm.critical.dimension();
+      j["triangles"] = nlohmann::json::array();
+      for (const auto& t : sm.triangles) j["triangles"].push_back(nlohmann::json::array({point(t[0]), point(t[1]), point(t[2])}));
+      j["segments"] = nlohmann::json::array();
+      for (const auto& s : sm.segments) j["segments"].push_back(nlohmann::json::array({point(s[0]), point(s[1])}));
+      j["points"] = nlohmann::json::array();
+      for (const auto& p : sm.points) j["points"].push_back(point(p));
+      j["degeneracies"] = sm.degeneracies;
+      list.push_back(j);
+    }
+    doc["stable_manifolds"] = list;
+    write_output(args.out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.out != "-") {
+    std::size_t triangles = 0;
+    for (const auto& sm : manifolds) triangles += sm.triangles.size();
+    std::cout << "flowcert stable: " << manifolds.size() << " stable manifolds (" << triangles
+              << " exact triangles) of " << args.file << " -> " << args.out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command register_stable(CLI::App& app) {
+  auto args = std::make_shared<StableArguments>();
+  CLI::App* sub = app.add_subcommand("stable", "Stable manifolds by Inflow (planar, unweighted sites), exact");
+  sub->add_option("FILE", args->file, "planar sites (the format of flowcert critical)")->required();
+  auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
+  sub->add_option("--index", args->index, "all critical points of this index (default 2: the maxima)")->excludes(id);
+  sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
+  sub->add_option("-o,--output", args->out, "OUT.svg (picture) or OUT.json (exact coordinates); '-' = JSON on stdout")
+      ->required();
+  return [args] { return run_stable(*args); };
+}
+
+}  // namespace flowcert::app

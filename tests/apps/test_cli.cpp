@@ -2,6 +2,7 @@
 // bad-input case (exit 2, one message naming the line, nothing written).
 #include "kernel/point_io.h"
 #include "support/brute_force.h"
+#include "support/cli_run.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -15,44 +16,7 @@
 using namespace flowcert;
 namespace fs = std::filesystem;
 
-namespace {
-
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("flowcert-cli-test-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-fs::path write_file(const std::string& name, const std::string& text) {
-  const fs::path path = scratch_dir() / name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-Run run_flowcert(const std::string& arguments) {
-  const fs::path out = scratch_dir() / "stdout.txt", err = scratch_dir() / "stderr.txt";
-  const std::string command = std::string(FLOWCERT_BINARY) + " " + arguments + " >" + out.string() +
-                              " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  return Run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
-}  // namespace
+using namespace flowcert::testing;
 
 TEST_CASE("critical --json on the built-in torus: Morse relation and general position", "[apps][cli]") {
   const Run run = run_flowcert("critical --builtin torus --json -");

@@ -2,6 +2,7 @@
 // sample on the same file, a query's ground truth against the torus's closed form, exit codes.
 #include "proofs/claims/interval.h"
 #include "proofs/surfaces/surface.h"
+#include "support/cli_run.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -16,37 +17,11 @@
 using namespace flowcert;
 namespace fs = std::filesystem;
 
+using namespace flowcert::testing;
+
 namespace {
-
-struct Run {
-  int status;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("flowcert-surface-test-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-Run run(const std::string& arguments) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string command = std::string(FLOWCERT_BINARY) + " " + arguments + " >" + out.string() +
-                              " 2>" + err.string();
-  const int raw = std::system(command.c_str());
-  return Run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
+fs::path scratch() { return scratch_dir(); }
+Run run(const std::string& arguments) { return run_flowcert(arguments); }
 }  // namespace
 
 TEST_CASE("sample writes points and a certificate, and certify agrees on the same file", "[apps][surfaces]") {

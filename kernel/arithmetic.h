@@ -53,6 +53,9 @@ inline CGAL::Sign sign_of(const Rational& value) {
   return s < 0 ? CGAL::NEGATIVE : (s > 0 ? CGAL::POSITIVE : CGAL::ZERO);
 }
 
+/// The double nearest to `value` (ties to even), subnormals included; ±inf beyond the range.
+double nearest_double(const Rational& value);
+
 /// Exact rational text "p/q" (or "p" when q = 1), canonical form.
 std::string to_exact_string(const Rational& value);
 

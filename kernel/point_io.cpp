@@ -2,8 +2,6 @@
 
 #include "kernel/power_kernel.h"
 
-#include <mpfr.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -38,16 +36,6 @@ std::string strip_comment(const std::string& line) {
 
 [[noreturn]] void fail(const std::string& name, std::size_t line, const std::string& what) {
   throw InputError(name + ":" + std::to_string(line) + ": " + what);
-}
-
-// The double nearest to `value`, correctly rounded (MPFR, round-to-nearest).
-double nearest_double(const Rational& value) {
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  mpfr_set_q(x, value.get_mpq_t(), MPFR_RNDN);
-  const double d = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
-  return d;
 }
 
 struct NumberParser {

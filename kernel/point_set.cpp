@@ -36,11 +36,11 @@ void PointSet::add_exact(const std::vector<Rational>& coordinates, const Rationa
     exact_.push_back(c);
     const Interval enclosure = enclose(c);
     interval_.push_back(enclosure);
-    approx_.push_back(CGAL::to_double(enclosure));
+    approx_.push_back(nearest_double(c));  // not to_double(enclosure): its midpoint may be 1 ulp off
   }
   exact_weight_.push_back(weighted_ ? weight : Rational(0));
   interval_weight_.push_back(enclose(exact_weight_.back()));
-  approx_weight_.push_back(exact_weight_.back().get_d());
+  approx_weight_.push_back(nearest_double(exact_weight_.back()));  // get_d() truncates
   note_magnitudes(std::vector<double>(approx_.end() - dimension_, approx_.end()), approx_weight_.back());
 }
 

@@ -5,6 +5,7 @@ add_executable(flowcert_tests
   kernel/test_arithmetic.cpp
   kernel/test_power_kernel.cpp
   kernel/test_point_io.cpp
+  kernel/test_nearest_double.cpp
   algorithms/test_critical_points.cpp
   algorithms/test_flow.cpp
   algorithms/test_stable_manifold_2.cpp

@@ -83,14 +83,19 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
 
   timer.lap("index 1");
 
-  // Index 2: triangles; V(σ) is the Voronoi vertex itself.
-  const std::vector<SiteId> no_link;
+  // Index 2: triangles; V(σ) is the Voronoi vertex itself. The link is the mirror vertices of
+  // the finite neighbours: one on the circumcircle (a cocircular neighbour) is an Assumption 2.2
+  // witness. Each triangle of a non-simplicial Delaunay cell (≥ 4 sites on one empty circle) has
+  // an inner edge, so such a mirror exists.
   CosphericalGroups cocircular, collinear_hull;
   for (auto f = tr.all_faces_begin(); f != tr.all_faces_end(); ++f) {
     if (!tr.is_infinite(f)) {
+      link.clear();
+      for (int i = 0; i < 3; ++i)
+        if (!tr.is_infinite(f->neighbor(i))) link.emplace_back(f->neighbor(i)->vertex(tr.mirror_index(f, i))->info());
       collect.classify(Simplex{SiteId(f->vertex(0)->info()), SiteId(f->vertex(1)->info()),
                                SiteId(f->vertex(2)->info())},
-                       no_link);
+                       link);
     }
     // Assumption 1.3: each adjacency once (by address order).
     for (int i = 0; i < 3; ++i) {

@@ -162,7 +162,19 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     const BarycentricSigns sorted = kernel.circumcenter_barycentric_signs(tet);
     for (int i = 0; i < 4; ++i)  // back from the simplex's sorted order to the cell's order
       circumcenter_signs[ci][i] = sorted.signs[std::find(tet.begin(), tet.end(), SiteId(c[i])) - tet.begin()];
-    if (!sorted.any_negative()) collect.record(tet, sorted.any_zero(), std::nullopt);
+    if (sorted.any_negative()) continue;
+    // A site on the circumsphere (the mirror vertex of a cospherical neighbour cell) puts z(σ)
+    // off rel int V(σ): an Assumption 2.2 witness, not a critical point (the sites of a
+    // non-simplicial Delaunay cell all lie on its sphere, and at least one is such a mirror).
+    std::optional<SiteId> on_sphere;
+    for (int i = 0; i < 4 && !on_sphere; ++i) {
+      const std::uint32_t ni = neighbours_of[ci][i];
+      if (!is_finite_cell(ni)) continue;
+      const auto j = std::find(neighbours_of[ni].begin(), neighbours_of[ni].end(), ci) - neighbours_of[ni].begin();
+      const SiteId mirror(cells[ni][static_cast<std::size_t>(j)]);
+      if (kernel.side_of_orthogonal_sphere(tet, mirror) == CGAL::ON_BOUNDARY) on_sphere = mirror;
+    }
+    collect.record(tet, sorted.any_zero(), on_sphere);
   }
   timer.lap("index 3");
 

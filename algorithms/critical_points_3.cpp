@@ -85,6 +85,67 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     return c[0] != kInfinite && c[1] != kInfinite && c[2] != kInfinite && c[3] != kInfinite;
   };
 
+  // Coplanar hull regions: hull facets (infinite cells) joined across hull edges whose two
+  // facets are coplanar. Their triangulation is arbitrary (a sphere through infinity), so a site
+  // of a region can lie on or inside the smallest sphere of one of its hull edges or facets
+  // without sharing a cell with it: such sites are tested too (fuzz regression
+  // coplanar_hull_site_on_facet_circle). Only degenerate regions (≥ 2 facets) are kept.
+  std::vector<std::vector<SiteId>> region_sites;
+  std::vector<std::vector<std::uint32_t>> regions_at(sites.size());  // site → its regions
+  {
+    std::vector<bool> seen(cells.size(), false);
+    for (std::uint32_t start = 0; start < cells.size(); ++start) {
+      if (is_finite_cell(start) || seen[start]) continue;
+      std::vector<SiteId> plane;
+      for (std::uint32_t v : cells[start])
+        if (v != kInfinite) plane.emplace_back(v);
+      std::vector<std::uint32_t> stack{start}, members;
+      seen[start] = true;
+      while (!stack.empty()) {
+        const std::uint32_t ci = stack.back();
+        stack.pop_back();
+        members.push_back(ci);
+        for (int k = 0; k < 4; ++k) {
+          if (cells[ci][k] == kInfinite) continue;  // across the hull facet itself
+          const std::uint32_t nj = neighbours_of[ci][k];  // the hull facet across a hull edge
+          if (seen[nj]) continue;
+          const std::uint32_t extra = cells[nj][static_cast<std::size_t>(
+              std::find(neighbours_of[nj].begin(), neighbours_of[nj].end(), ci) - neighbours_of[nj].begin())];
+          if (!kernel.is_flat(Simplex{plane[0], plane[1], plane[2], SiteId(extra)})) continue;
+          seen[nj] = true;
+          stack.push_back(nj);
+        }
+      }
+      if (members.size() < 2) continue;
+      std::vector<SiteId> region;
+      for (std::uint32_t ci : members)
+        for (std::uint32_t v : cells[ci])
+          if (v != kInfinite) region.emplace_back(v);
+      std::sort(region.begin(), region.end());
+      region.erase(std::unique(region.begin(), region.end()), region.end());
+      for (SiteId v : region) regions_at[v.value()].push_back(static_cast<std::uint32_t>(region_sites.size()));
+      region_sites.push_back(std::move(region));
+    }
+  }
+  // Tests σ against the sites of each coplanar hull region holding all of σ's vertices.
+  auto test_hull_regions = [&](const Simplex& sigma, bool& regular, std::optional<SiteId>& on_sphere) {
+    for (std::uint32_t r : regions_at[sigma[0].value()]) {
+      bool all = true;
+      for (SiteId s : sigma)
+        all = all && std::find(regions_at[s.value()].begin(), regions_at[s.value()].end(), r) != regions_at[s.value()].end();
+      if (!all) continue;
+      for (SiteId p : region_sites[r]) {
+        if (sigma.contains(p)) continue;
+        const CGAL::Bounded_side side = collect.link_side(sigma, p);
+        if (side == CGAL::ON_BOUNDED_SIDE) {
+          regular = true;
+          return;
+        }
+        if (side == CGAL::ON_BOUNDARY && !on_sphere) on_sphere = p;
+      }
+    }
+  };
+
   // Index 1: V(e) is bounded by the bisectors with the sites of the ring around e. Edges are
   // visited star by star from a flat copy of the finite cells and a site → cells index: each
   // finite cell containing edge vw (v < w) names two ring sites of vw, and every finite ring
@@ -139,9 +200,10 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
           }
         }
       }
-      for (const EdgeState& e : around) {
+      for (EdgeState& e : around) {
         const Simplex edge{SiteId(v), SiteId(e.other)};
         collect.count_examined(edge);
+        if (!e.regular) test_hull_regions(edge, e.regular, e.on_sphere);
         if (!e.regular) collect.record(edge, e.on_boundary, e.on_sphere);
       }
     }
@@ -203,7 +265,9 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
       std::optional<SiteId> on_sphere;
       if (near == CGAL::ZERO) on_sphere = SiteId(cells[ci][i]);
       else if (far == CGAL::ZERO) on_sphere = SiteId(mirror);
-      collect.record(facet, on_boundary, on_sphere);
+      bool regular = false;
+      if (!neighbour_finite) test_hull_regions(facet, regular, on_sphere);
+      if (!regular) collect.record(facet, on_boundary, on_sphere);
     }
   }
   timer.lap("index 2");

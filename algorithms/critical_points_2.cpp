@@ -16,34 +16,6 @@ std::vector<SiteId> face_sites(const Tr& tr, typename Tr::Face_handle f) {
   return ids;
 }
 
-// Hull edge ab, h = its infinite face: appends the hull sites beyond a and beyond b that are
-// collinear with ab (a run along a hull side). Such a site is in no triangle with ab, yet a
-// weighted one can lie on ab's orthogonal circle (fuzz regression
-// collinear_hull_site_on_orthogonal_circle).
-template <class Tr>
-void append_collinear_hull_sites(const Tr& tr, typename Tr::Face_handle h, std::vector<SiteId>& out) {
-  const int inf = h->index(tr.infinite_vertex());
-  const auto a = h->vertex(tr.ccw(inf)), b = h->vertex(tr.cw(inf));
-  for (int side = 0; side < 2; ++side) {
-    auto face = h;
-    auto pivot = side == 0 ? a : b, from = side == 0 ? b : a;
-    for (std::size_t steps = 0; steps < tr.number_of_vertices(); ++steps) {
-      // The other infinite face at `pivot`: across the edge (∞, pivot), opposite `from`.
-      const auto next = face->neighbor(face->index(from));
-      const int pivot_index = next->index(pivot);
-      const int inf_index = next->index(tr.infinite_vertex());
-      const auto beyond = next->vertex(3 - pivot_index - inf_index);
-      if (CGAL::orientation(triangulation::bare<true>(a->point()), triangulation::bare<true>(b->point()),
-                            triangulation::bare<true>(beyond->point())) != CGAL::COLLINEAR)
-        break;
-      out.emplace_back(beyond->info());
-      face = next;
-      from = pivot;
-      pivot = beyond;
-    }
-  }
-}
-
 template <class Tr, class K, bool Weighted>
 CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) {
   using Point = typename Tr::Point;
@@ -105,12 +77,27 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     const auto g = f->neighbor(i);
     const auto opposite = g->vertex(tr.mirror_index(f, i));
     if (!tr.is_infinite(opposite)) link.emplace_back(opposite->info());
-    if constexpr (Weighted) {
-      if (tr.is_infinite(f)) append_collinear_hull_sites(tr, f, link);
-      else if (tr.is_infinite(g)) append_collinear_hull_sites(tr, g, link);
-    }
     // Unweighted: the midpoint is always inside the edge.
-    collect.classify(edge, link, !Weighted);
+    collect.classify_streaming(
+        edge,
+        [&](auto&& visit) {
+          for (SiteId p : link)
+            if (!visit(p)) return;
+          // Weighted: a site collinear with the edge (on a hull side or inside, as when a site's
+          // power cell has empty interior) shares no triangle with it yet can lie on its
+          // orthogonal circle (fuzz regressions collinear_*_site_on_orthogonal_circle). The
+          // nearest such site along the line is a neighbour of an endpoint, so the neighbours of
+          // both endpoints are tested too — lazily, only once the link found no conflict.
+          if constexpr (Weighted) {
+            for (const auto endpoint : {f->vertex(tr.cw(i)), f->vertex(tr.ccw(i))}) {
+              auto c = tr.incident_vertices(endpoint), done = c;
+              do {
+                if (!tr.is_infinite(c) && !visit(SiteId(c->info()))) return;
+              } while (++c != done);
+            }
+          }
+        },
+        !Weighted);
   }
 
   timer.lap("index 1");

@@ -7,6 +7,7 @@
 #include "support/brute_force.h"
 
 #include <iostream>
+#include <stdexcept>
 #include <tuple>
 
 namespace flowcert::fuzz {
@@ -32,8 +33,17 @@ void fail(const char* what, const PointSet& sites) {
 void check_critical_points(const PointSet& sites, std::size_t complete_up_to) {
   const int n = sites.dimension();
   if (affine_rank(sites) < n) return;
-  const CriticalAnalysis filtered = find_critical_points(sites, {Evaluation::Filtered});
-  const CriticalAnalysis exact = find_critical_points(sites, {Evaluation::ExactOnly});
+  CriticalAnalysis filtered, exact;
+  try {
+    filtered = find_critical_points(sites, {Evaluation::Filtered});
+  } catch (const std::invalid_argument& error) {
+    // Documented limitation, not a finding: weighted sites that span R^n while the non-hidden
+    // ones do not (their power diagram has no vertex) are rejected.
+    FUZZ_CHECK(sites.weighted() && std::string(error.what()).find("non-hidden") != std::string::npos,
+               "find_critical_points rejects only weighted sets whose non-hidden sites are flat");
+    return;
+  }
+  exact = find_critical_points(sites, {Evaluation::ExactOnly});
 
   const bool agree = filtered.critical_counts == exact.critical_counts && filtered.critical == exact.critical &&
                      keys(filtered) == keys(exact) && filtered.hidden_sites == exact.hidden_sites &&

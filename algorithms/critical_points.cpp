@@ -1,6 +1,7 @@
 #include "algorithms/critical_points.h"
 
 #include "algorithms/critical_classify.h"
+#include "kernel/power_kernel.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
@@ -80,6 +81,53 @@ void restore_site_ids(CriticalAnalysis& a, const std::vector<std::uint32_t>& ori
   for (SiteId& s : a.hidden_sites) s = back(s);
 }
 
+// A critical edge or facet with a vertex in an Assumption 1.3 group (sites on one empty sphere)
+// is retested against the group's sites: one can lie on its smallest sphere without sharing a
+// cell with it — e.g. four cocircular sites on a plane inside a 3D set, where every sphere
+// through three of them holds the fourth (fuzz regression coplanar_cocircular_site_off_link).
+// Degenerate inputs only; the groups are the ones already reported.
+void retest_against_cospherical_groups(const PointSet& sites, const CriticalOptions& options, CriticalAnalysis& a) {
+  std::vector<std::vector<SiteId>> groups;
+  for (const Degeneracy& d : a.degeneracies)
+    if (d.assumption == "1.3") groups.push_back(d.simplex);  // sorted
+  if (groups.empty()) return;
+  const Kernel kernel(sites, options.evaluation);
+  std::vector<Simplex> kept;
+  std::vector<Degeneracy> found;
+  for (const Simplex& sigma : a.critical) {
+    bool conflict = false;
+    std::optional<SiteId> witness;
+    for (const std::vector<SiteId>& group : groups) {
+      if (sigma.dimension() == 0 || sigma.dimension() == sites.dimension() || conflict) break;
+      if (std::none_of(sigma.begin(), sigma.end(),
+                       [&](SiteId v) { return std::binary_search(group.begin(), group.end(), v); }))
+        continue;
+      for (SiteId p : group) {
+        if (sigma.contains(p)) continue;
+        const CGAL::Bounded_side side = kernel.side_of_orthogonal_sphere(sigma, p);
+        if (side == CGAL::ON_BOUNDED_SIDE) {
+          conflict = true;  // z(σ) ∉ V(σ): not critical at all
+          break;
+        }
+        if (side == CGAL::ON_BOUNDARY && !witness) witness = p;
+      }
+    }
+    if (!conflict && !witness) {
+      kept.push_back(sigma);
+      continue;
+    }
+    --a.critical_counts[static_cast<std::size_t>(sigma.dimension())];
+    if (witness)
+      found.push_back(Degeneracy{"2.2", sigma.vertices(),
+                                 "critical point z(σ) of this " + std::to_string(sigma.dimension()) +
+                                     "-simplex has another site on its smallest orthogonal sphere",
+                                 witness});
+  }
+  a.critical = std::move(kept);
+  a.degeneracies.insert(a.degeneracies.end(), found.begin(), found.end());
+  a.filter.merge(kernel.stats());
+}
+
 }  // namespace
 
 CriticalAnalysis find_critical_points(const PointSet& sites, const CriticalOptions& options) {
@@ -90,6 +138,7 @@ CriticalAnalysis find_critical_points(const PointSet& sites, const CriticalOptio
   const PointSet renumbered = permuted(sites, order);
   CriticalAnalysis a = sites.dimension() == 2 ? detail::find_critical_points_2(renumbered, options)
                                               : detail::find_critical_points_3(renumbered, options);
+  retest_against_cospherical_groups(renumbered, options, a);
   restore_site_ids(a, order);
   detail::sort_results(a);
   return a;

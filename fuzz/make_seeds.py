@@ -113,3 +113,6 @@ for dim, target in ((2, "critical_2d"), (3, "critical_3d")):
 for dim in (2, 3):
     for name, data in family(dim).items():
         write("kernel", f"{name}_{dim}d", bytes([dim - 2]) + data + bytes(rng.randrange(256) for _ in range(40)))
+for dim in (2, 3):
+    for name, data in family(dim).items():
+        write("flow", f"{name}_{dim}d", bytes([dim - 2]) + data + bytes(rng.randrange(256) for _ in range(24)))

@@ -48,7 +48,13 @@ std::string write_back(const PointSet& sites) {
 
 // d is the double nearest to x (ties to even), decided from d's two neighbours, exactly.
 bool is_nearest_double(const Rational& x, double d) {
-  if (!std::isfinite(d)) return false;
+  if (std::isnan(d)) return false;
+  if (std::isinf(d)) {  // overflow: |x| ≥ DBL_MAX + ½ ulp = 2^1024 − 2^970, same sign
+    mpz_class a, b;
+    mpz_ui_pow_ui(a.get_mpz_t(), 2, 1024);
+    mpz_ui_pow_ui(b.get_mpz_t(), 2, 970);
+    return (d > 0 ? x : Rational(-x)) >= Rational(a - b);
+  }
   const Rational gap = abs(x - Rational(d));
   for (double neighbour : {std::nextafter(d, -HUGE_VAL), std::nextafter(d, HUGE_VAL)}) {
     if (!std::isfinite(neighbour)) continue;
@@ -116,12 +122,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int a = 0; a < sites.dimension(); ++a) {
       const Rational x = sites.exact(s, a);
       const double d = sites.approx(s, a);
-      FUZZ_CHECK(std::isfinite(d), "coordinates are finite doubles");
+      // Exact mode keeps coordinates beyond the double range exactly (approx() is then ±inf).
+      FUZZ_CHECK(std::isfinite(d) || options.mode == ArithmeticMode::ExactRational,
+                 "double-mode coordinates are finite doubles");
       if (!is_nearest_double(x, d))
         std::fprintf(stderr, "site %u axis %d: approx %.17g, exact %s\n", i, a, d, to_exact_string(x).c_str());
       FUZZ_CHECK(is_nearest_double(x, d), "approx() is the double nearest to exact()");
       const Interval box = sites.interval(s, a);
-      FUZZ_CHECK(Rational(box.inf()) <= x && x <= Rational(box.sup()), "interval() encloses exact()");
+      FUZZ_CHECK((std::isinf(box.inf()) || Rational(box.inf()) <= x) && (std::isinf(box.sup()) || x <= Rational(box.sup())),
+                 "interval() encloses exact()");
     }
     FUZZ_CHECK(is_nearest_double(sites.exact_weight(s), sites.approx_weight(s)),
                "approx_weight() is the double nearest to exact_weight()");

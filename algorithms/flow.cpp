@@ -50,6 +50,7 @@ FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const 
   ExactPoint x = x0;
   std::vector<SiteId> closest = g.closest_sites;
   Driver driver{g.driver_face, g.driver};
+  bool recomputed_at_this_point = false;
 
   while (line.pieces.size() < max_pieces) {
     const ExactPoint u = minus(x, driver.point);  // v_Q(x) / 2
@@ -115,7 +116,23 @@ FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const 
       line.end = FlowEnd::Infinity;
       break;
     }
-    if (*exit_ratio <= 1) throw std::logic_error("trace_flow: a piece of non-positive length");
+    if (*exit_ratio <= 1) {
+      // A site already ties with the face at x although the local update missed it: the complex
+      // is not simplicial here (degenerate input, see fuzz/findings). Recompute A_Q(x) from all
+      // sites and go on from the same point; if that does not help, report and stop.
+      if (recomputed_at_this_point)
+        throw std::logic_error("trace_flow: no progress at a degenerate breakpoint after recomputing A_Q(x)");
+      line.degeneracies.push_back("at piece " + std::to_string(line.pieces.size()) + " site " +
+                                  std::to_string(entering.front().value()) +
+                                  " ties with the current Voronoi face without being in its link "
+                                  "(a non-simplicial Delaunay complex); A_Q(x) recomputed from all sites");
+      g = kernel.generalized_gradient(x);
+      closest = g.closest_sites;
+      driver = Driver{g.driver_face, g.driver};
+      recomputed_at_this_point = true;
+      continue;
+    }
+    recomputed_at_this_point = false;
     piece.ratio = *exit_ratio;
     piece.end.resize(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) piece.end[i] = driver.point[i] + *exit_ratio * u[i];

@@ -210,6 +210,60 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   }
   timer.lap("index 1");
 
+  // Assumption 1.3: adjacent cells sharing their circumsphere (or orthogonal sphere), and
+  // adjacent hull facets on a common plane — from the flat arrays, each adjacency once.
+  // cospherical_neighbour[c] bit i: the mirror vertex across facet i lies on c's circumsphere.
+  CosphericalGroups cospherical, coplanar_hull;
+  std::vector<std::uint8_t> cospherical_neighbour(cells.size(), 0);
+  auto point_of = [&](std::uint32_t site) -> const Point& { return input[site].first; };
+  auto finite_sites = [&](std::uint32_t ci) {
+    std::vector<SiteId> ids;
+    for (std::uint32_t v : cells[ci])
+      if (v != kInfinite) ids.emplace_back(v);
+    return ids;
+  };
+  const auto& traits = tr.geom_traits();
+  for (std::uint32_t ci = 0; ci < cells.size(); ++ci) {
+    const auto& c = cells[ci];
+    const bool finite = is_finite_cell(ci);
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t ni = neighbours_of[ci][i];
+      if (ni < ci) continue;
+      const int j = static_cast<int>(std::find(neighbours_of[ni].begin(), neighbours_of[ni].end(), ci) -
+                                     neighbours_of[ni].begin());
+      const std::uint32_t mirror = cells[ni][j];
+      if (finite && is_finite_cell(ni)) {
+        // The cell is positively oriented (CGAL's convention), so the oriented test applies.
+        CGAL::Oriented_side side;
+        if constexpr (Weighted)
+          side = traits.power_side_of_oriented_power_sphere_3_object()(point_of(c[0]), point_of(c[1]), point_of(c[2]),
+                                                                        point_of(c[3]), point_of(mirror));
+        else
+          side = traits.side_of_oriented_sphere_3_object()(point_of(c[0]), point_of(c[1]), point_of(c[2]),
+                                                           point_of(c[3]), point_of(mirror));
+        if (side == CGAL::ON_ORIENTED_BOUNDARY) {
+          cospherical.add_pair(finite_sites(ci), finite_sites(ni));
+          cospherical_neighbour[ci] |= static_cast<std::uint8_t>(1u << i);
+          cospherical_neighbour[ni] |= static_cast<std::uint8_t>(1u << j);
+        }
+      } else if (!finite && !is_finite_cell(ni) && c[i] != kInfinite && mirror != kInfinite) {
+        // Two hull facets sharing an edge: coplanar hull sites (a sphere through infinity).
+        std::vector<std::uint32_t> others;
+        for (int k = 0; k < 4; ++k)
+          if (k != i && c[k] != kInfinite) others.push_back(c[k]);
+        if (CGAL::orientation(triangulation::bare<Weighted>(point_of(c[i])),
+                              triangulation::bare<Weighted>(point_of(others[0])),
+                              triangulation::bare<Weighted>(point_of(others[1])),
+                              triangulation::bare<Weighted>(point_of(mirror))) == CGAL::COPLANAR)
+          coplanar_hull.add_pair(finite_sites(ci), finite_sites(ni));
+      }
+    }
+  }
+  cospherical.report(out, Weighted ? "sites with a common orthogonal sphere (a non-simplicial regular cell)"
+                                   : "cospherical sites on an empty sphere (a non-simplicial Delaunay cell)");
+  coplanar_hull.report(out, "coplanar sites on the convex hull (a sphere through infinity)");
+  timer.lap("assumption 1.3");
+
   // Index 3: V(σ) is the Voronoi vertex z(σ) itself, critical iff z(σ) ∈ rel int σ. The signs
   // are kept per cell: the barycentric coordinate of z(σ) at vertex v has the sign of
   // π_v(z(F)) − π_F(z(F)), F the facet opposite v (both are sign(h), h the signed height of
@@ -228,13 +282,13 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
     // A site on the circumsphere (the mirror vertex of a cospherical neighbour cell) puts z(σ)
     // off rel int V(σ): an Assumption 2.2 witness, not a critical point (the sites of a
     // non-simplicial Delaunay cell all lie on its sphere, and at least one is such a mirror).
+    // The exact insphere tests of the Assumption 1.3 pass above already tell which.
     std::optional<SiteId> on_sphere;
     for (int i = 0; i < 4 && !on_sphere; ++i) {
+      if (!(cospherical_neighbour[ci] & (1u << i))) continue;
       const std::uint32_t ni = neighbours_of[ci][i];
-      if (!is_finite_cell(ni)) continue;
       const auto j = std::find(neighbours_of[ni].begin(), neighbours_of[ni].end(), ci) - neighbours_of[ni].begin();
-      const SiteId mirror(cells[ni][static_cast<std::size_t>(j)]);
-      if (kernel.side_of_orthogonal_sphere(tet, mirror) == CGAL::ON_BOUNDARY) on_sphere = mirror;
+      on_sphere = SiteId(cells[ni][static_cast<std::size_t>(j)]);
     }
     collect.record(tet, sorted.any_zero(), on_sphere);
   }
@@ -272,53 +326,6 @@ CriticalAnalysis analyse(const PointSet& sites, const CriticalOptions& options) 
   }
   timer.lap("index 2");
 
-  // Assumption 1.3: adjacent cells sharing their circumsphere (or orthogonal sphere), and
-  // adjacent hull facets on a common plane — from the flat arrays, each adjacency once.
-  CosphericalGroups cospherical, coplanar_hull;
-  auto point_of = [&](std::uint32_t site) -> const Point& { return input[site].first; };
-  auto finite_sites = [&](std::uint32_t ci) {
-    std::vector<SiteId> ids;
-    for (std::uint32_t v : cells[ci])
-      if (v != kInfinite) ids.emplace_back(v);
-    return ids;
-  };
-  const auto& traits = tr.geom_traits();
-  for (std::uint32_t ci = 0; ci < cells.size(); ++ci) {
-    const auto& c = cells[ci];
-    const bool finite = is_finite_cell(ci);
-    for (int i = 0; i < 4; ++i) {
-      const std::uint32_t ni = neighbours_of[ci][i];
-      if (ni < ci) continue;
-      const int j = static_cast<int>(std::find(neighbours_of[ni].begin(), neighbours_of[ni].end(), ci) -
-                                     neighbours_of[ni].begin());
-      const std::uint32_t mirror = cells[ni][j];
-      if (finite && is_finite_cell(ni)) {
-        // The cell is positively oriented (CGAL's convention), so the oriented test applies.
-        CGAL::Oriented_side side;
-        if constexpr (Weighted)
-          side = traits.power_side_of_oriented_power_sphere_3_object()(point_of(c[0]), point_of(c[1]), point_of(c[2]),
-                                                                        point_of(c[3]), point_of(mirror));
-        else
-          side = traits.side_of_oriented_sphere_3_object()(point_of(c[0]), point_of(c[1]), point_of(c[2]),
-                                                           point_of(c[3]), point_of(mirror));
-        if (side == CGAL::ON_ORIENTED_BOUNDARY) cospherical.add_pair(finite_sites(ci), finite_sites(ni));
-      } else if (!finite && !is_finite_cell(ni) && c[i] != kInfinite && mirror != kInfinite) {
-        // Two hull facets sharing an edge: coplanar hull sites (a sphere through infinity).
-        std::vector<std::uint32_t> others;
-        for (int k = 0; k < 4; ++k)
-          if (k != i && c[k] != kInfinite) others.push_back(c[k]);
-        if (CGAL::orientation(triangulation::bare<Weighted>(point_of(c[i])),
-                              triangulation::bare<Weighted>(point_of(others[0])),
-                              triangulation::bare<Weighted>(point_of(others[1])),
-                              triangulation::bare<Weighted>(point_of(mirror))) == CGAL::COPLANAR)
-          coplanar_hull.add_pair(finite_sites(ci), finite_sites(ni));
-      }
-    }
-  }
-  cospherical.report(out, Weighted ? "sites with a common orthogonal sphere (a non-simplicial regular cell)"
-                                   : "cospherical sites on an empty sphere (a non-simplicial Delaunay cell)");
-  coplanar_hull.report(out, "coplanar sites on the convex hull (a sphere through infinity)");
-  timer.lap("assumption 1.3");
   finish_analysis(kernel, out);
   return out;
 }

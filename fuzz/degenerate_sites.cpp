@@ -10,23 +10,6 @@
 
 namespace flowcert::fuzz {
 
-double nearest_double(const Rational& value) {
-  // IEEE binary64 emulated in MPFR: 53 bits, its exponent range, and subnormals (a plain
-  // 53-bit mpfr_set_q followed by mpfr_get_d rounds twice below 2^-1022).
-  const mpfr_exp_t emin = mpfr_get_emin(), emax = mpfr_get_emax();
-  mpfr_set_emin(-1073);
-  mpfr_set_emax(1024);
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  const int ternary = mpfr_set_q(x, value.get_mpq_t(), MPFR_RNDN);
-  mpfr_subnormalize(x, ternary, MPFR_RNDN);
-  const double d = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
-  mpfr_set_emin(emin);
-  mpfr_set_emax(emax);
-  return d;
-}
-
 Rational fraction(long num, long den) {
   Rational q(num, den);
   q.canonicalize();

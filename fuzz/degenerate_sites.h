@@ -5,6 +5,8 @@
 // set (possibly empty); the layout is in degenerate_sites.cpp.
 #pragma once
 
+#include "kernel/arithmetic.h"
+
 #include "fuzz/byte_reader.h"
 #include "kernel/point_set.h"
 
@@ -13,8 +15,8 @@
 
 namespace flowcert::fuzz {
 
-/// The double nearest to `value` (round to nearest even; ±inf beyond the double range).
-double nearest_double(const Rational& value);
+/// The double nearest to `value`: the kernel's one correctly rounded conversion.
+using flowcert::nearest_double;
 
 /// num/den in lowest terms (mpq_class(num, den) does not canonicalise, and GMP compares
 /// non-canonical rationals wrongly).

@@ -9,8 +9,9 @@ add_library(flowcert_apps
   flow_command.cpp
   stable_command.cpp
   surface_commands.cpp
+  check_command.cpp
 )
-target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms flowcert_proofs nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms flowcert_proofs flowcert_checks nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(flowcert main.cpp)
 target_link_libraries(flowcert PRIVATE flowcert_apps)

@@ -18,5 +18,8 @@ Command register_stable(CLI::App& app);
 Command register_sample(CLI::App& app);
 Command register_certify(CLI::App& app);
 Command register_surface(CLI::App& app);
+Command register_check(CLI::App& app);
+Command register_classify(CLI::App& app);
+Command register_bounds(CLI::App& app);
 
 }  // namespace flowcert::app

@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_sample);
   add(flowcert::app::register_certify);
   add(flowcert::app::register_surface);
+  add(flowcert::app::register_check);
+  add(flowcert::app::register_classify);
+  add(flowcert::app::register_bounds);
 
   try {
     app.parse(argc, argv);

@@ -12,3 +12,4 @@ add_library(flowcert_proofs
 )
 target_link_libraries(flowcert_proofs PUBLIC flowcert_algorithms nlohmann_json::nlohmann_json
   ${FLOWCERT_MPFI_LIBRARY} ${FLOWCERT_MPFR_LIBRARY})
+add_subdirectory(checks)

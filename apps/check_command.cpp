@@ -1,0 +1,364 @@
+// flowcert check --list
+// flowcert check [--theorem ID,...] (--suite quick|full | --surface SPEC --eps E1,... [--seeds K]
+//                [--delta-ratio R] | --points FILE [--surface SPEC]) [--json FILE] [--quiet]
+// flowcert classify FILE [--surface SPEC] [--json FILE]
+// flowcert bounds --theorem ID --surface SPEC --eps-range A:B:STEPS [--seed S] [--csv FILE]
+//
+// The theorem-check registry (proofs/checks/, issue [ch3-checks]) on surface samples or point
+// files; verdicts per DESIGN.md "Verdicts". Violated statements are results: exit 0.
+#include "apps/commands.h"
+#include "apps/output.h"
+#include "kernel/point_io.h"
+#include "proofs/checks/pole_classifier.h"
+#include "proofs/checks/suite.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace flowcert::app {
+
+namespace {
+
+using namespace flowcert::checks;
+using json = nlohmann::json;
+
+/// Progress on stderr (items done / total, elapsed, ETA), only when stderr is a terminal.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)), start_(clock::now()) {}
+  ~ProgressLine() {
+    if (enabled_ && shown_) std::fprintf(stderr, "\r\033[K");
+  }
+  Progress callback() {
+    return [this](const std::string& what, std::size_t done, std::size_t total) {
+      if (!enabled_) return;
+      const double elapsed = std::chrono::duration<double>(clock::now() - start_).count();
+      const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0;
+      std::string w = what.size() > 60 ? what.substr(0, 57) + "..." : what;
+      std::fprintf(stderr, "\r\033[K[%zu/%zu] %.0fs elapsed, ETA %.0fs  %s", done, total, elapsed, eta, w.c_str());
+      std::fflush(stderr);
+      shown_ = true;
+    };
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  bool enabled_, shown_ = false;
+  clock::time_point start_;
+};
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::vector<const Check*> select_checks(const std::string& ids) {
+  std::vector<const Check*> out;
+  if (ids.empty()) {
+    for (const Check& c : registry()) out.push_back(&c);
+    return out;
+  }
+  for (const std::string& id : split_commas(ids)) {
+    const Check* c = find_check(id);
+    if (!c) {
+      std::string known;
+      for (const Check& k : registry()) known += (known.empty() ? "" : ", ") + k.id;
+      throw InputError("unknown check '" + id + "' (known: " + known + ")");
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+void validate_eps(double e) {
+  if (!(e > 0 && e < 1)) throw InputError("--eps values must lie in (0, 1), got " + std::to_string(e));
+}
+
+std::shared_ptr<const Surface> load_surface(const std::string& spec) {
+  return spec.empty() ? nullptr : std::shared_ptr<const Surface>(surfaces::make_surface(spec));
+}
+
+std::unique_ptr<SampleContext> load_points(const std::string& file, const std::shared_ptr<const Surface>& surface,
+                                           const SampleOptions& options) {
+  PointReadOptions read;
+  read.dimension = surface ? surface->dimension() : 0;
+  PointReadResult input = read_points(file, read);
+  if (input.sites.size() < static_cast<std::size_t>(input.sites.dimension() + 1) ||
+      affine_rank(input.sites) < input.sites.dimension())
+    throw InputError(file + ": the points do not span R^" + std::to_string(input.sites.dimension()));
+  return SampleContext::from_points(file, std::move(input.sites), surface, options);
+}
+
+// ---- check -----------------------------------------------------------------------------------
+
+struct CheckArguments {
+  bool list = false, quiet = false;
+  std::string theorems, suite, surface, points, json;
+  std::vector<double> eps;
+  std::uint64_t seeds = 1;
+  double delta_ratio = 0;
+  std::size_t probes = 0;
+};
+
+int run_check(const CheckArguments& args) {
+  if (args.list) {
+    for (const Check& c : registry())
+      std::cout << c.id << "  " << c.reference << " (thesis.txt " << c.lines << ")"
+                << (c.needs_surface ? "" : " [no surface needed]") << "\n    " << c.statement
+                << "\n    measures: " << c.measures << "\n";
+    return 0;
+  }
+  const std::vector<const Check*> checks = select_checks(args.theorems);
+  const int modes = !args.suite.empty() + !args.points.empty() + (!args.surface.empty() && args.points.empty());
+  if (modes != 1)
+    throw InputError("give one of --suite quick|full, --surface SPEC --eps E,..., or --points FILE [--surface SPEC]");
+  SuiteDefinition suite;
+  if (!args.suite.empty()) {
+    suite = suite_by_name(args.suite);
+  } else {
+    suite.name = "custom";
+    suite.options.probes = 1500;
+  }
+  if (args.probes > 0) suite.options.probes = args.probes;
+  ProgressLine progress(args.quiet);
+  std::vector<Verdict> verdicts;
+  const auto start = std::chrono::steady_clock::now();
+  if (!args.points.empty()) {
+    auto sample = load_points(args.points, load_surface(args.surface), suite.options);
+    verdicts = run_checks(*sample, checks, progress.callback());
+  } else {
+    if (args.suite.empty()) {
+      if (args.eps.empty()) throw InputError("--surface needs --eps E1,E2,... (or use --points FILE)");
+      load_surface(args.surface);  // validates the spec before any work
+      for (double e : args.eps) validate_eps(e);
+      if (args.seeds < 1) throw InputError("--seeds must be at least 1");
+      if (args.delta_ratio < 0) throw InputError("--delta-ratio must be non-negative");
+      for (std::uint64_t seed = 1; seed <= args.seeds; ++seed)
+        for (double e : args.eps) suite.samples.push_back({args.surface, e, seed});
+    }
+    if (args.delta_ratio > 0) throw InputError("--delta-ratio: tight (ε, δ)-samples are not wired into check yet");
+    verdicts = run_suite(suite, checks, progress.callback());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!args.json.empty()) {
+    json doc{{"suite", suite.name}, {"seconds", seconds}, {"verdicts", json::array()}};
+    for (const Verdict& v : verdicts) doc["verdicts"].push_back(to_json(v));
+    doc["status_counts"] = status_counts(verdicts);
+    write_output(args.json, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.json != "-") {
+    print_verdict_table(std::cout, verdicts);
+    std::cout << "\n" << verdicts.size() << " verdicts in " << std::fixed;
+    std::cout.precision(1);
+    std::cout << seconds << " s:";
+    for (const auto& [status, count] : status_counts(verdicts)) std::cout << " " << count << " " << status;
+    std::cout << "\n";
+    for (const Verdict& v : verdicts)
+      if (v.status == Status::Violated || v.status == Status::Inconclusive || v.status == Status::Degenerate)
+        std::cout << "  " << v.id << " [" << v.sample << "]: " << to_string(v.status) << " - " << v.detail << "\n";
+  }
+  return 0;
+}
+
+// ---- classify --------------------------------------------------------------------------------
+
+struct ClassifyArguments {
+  std::string file, surface, json;
+};
+
+int run_classify(const ClassifyArguments& args) {
+  const auto surface = load_surface(args.surface);
+  SampleOptions options;
+  auto sample = load_points(args.file, surface, options);
+  const PoleClassification result = classify_by_poles(*sample);
+  const auto& critical = sample->critical_points();
+  std::map<std::string, std::size_t> counts;
+  std::map<std::string, std::map<std::string, std::size_t>> confusion;  // truth → label
+  json list = json::array();
+  for (std::size_t i = 0; i < critical.size(); ++i) {
+    const std::string label = to_string(result.labels[i]);
+    counts[label] += 1;
+    json j{{"index", critical[i].index}, {"sites", site_list(critical[i].simplex)},
+           {"location", point_json(critical[i].location)}, {"label", label}};
+    if (critical[i].index > 0) {
+      j["angle_positive"] = interval_json(result.angle_positive[i]);
+      if (!result.angle_negative[i].is_nan() && sample->poles(critical[i].simplex[0]).negative_pole)
+        j["angle_negative"] = interval_json(result.angle_negative[i]);
+    }
+    if (surface) {
+      const CriticalClass truth = sample->critical_truth()[i].kind;
+      const std::string t = is_medial(truth) ? "medial-axis" : to_string(truth);
+      j["truth"] = to_string(truth);
+      confusion[t][label] += 1;
+    }
+    list.push_back(j);
+  }
+  const auto& analysis = sample->analysis();
+  std::size_t agree = 0, compared = 0;
+  for (const auto& [t, row] : confusion)
+    for (const auto& [l, n] : row) {
+      if (t == "surface" || t == "medial-axis") compared += n;
+      if (t == l) agree += n;
+    }
+  if (!args.json.empty()) {
+    json doc{{"file", args.file}, {"points", sample->points().size()}, {"counts", counts},
+             {"general_position", analysis.general_position()}, {"critical_points", list}};
+    if (surface) {
+      doc["surface"] = surface->spec();
+      doc["epsilon_upper"] = sample->epsilon()->upper;
+      doc["confusion"] = confusion;
+      doc["agreement"] = {{"agree", agree}, {"compared", compared}};
+    }
+    write_output(args.json, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.json != "-") {
+    std::cout << "classify: " << args.file << ", " << sample->points().size() << " points, " << critical.size()
+              << " critical points (pole angles, thesis Sec. 3.2; rule of Cor. 3.9/3.11)\n";
+    if (!analysis.general_position())
+      std::cout << "  general position fails: " << analysis.degeneracies.size()
+                << " degeneracies; only the general-position critical points are labelled\n";
+    for (const auto& [label, n] : counts) std::cout << "  " << label << ": " << n << "\n";
+    if (surface) {
+      std::cout << "  against the ground truth of " << surface->spec() << " (certified epsilon <= "
+                << sample->epsilon()->upper << "; the rule is proven for epsilon <= 1/5):\n";
+      for (const auto& [t, row] : confusion) {
+        std::cout << "    truth " << t << ":";
+        for (const auto& [l, n] : row) std::cout << " " << n << " labelled " << l;
+        std::cout << "\n";
+      }
+      std::cout << "  agreement: " << agree << " of " << compared << "\n";
+    }
+  }
+  return 0;
+}
+
+// ---- bounds ----------------------------------------------------------------------------------
+
+struct BoundsArguments {
+  std::string theorem, surface, range, csv;
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+int run_bounds(const BoundsArguments& args) {
+  const Check* check = find_check(args.theorem);
+  if (!check) throw InputError("unknown check '" + args.theorem + "' (flowcert check --list)");
+  const auto surface = load_surface(args.surface);
+  if (!surface) throw InputError("--surface SPEC is required");
+  const auto parts = [&] {
+    std::vector<std::string> p;
+    std::stringstream in(args.range);
+    std::string item;
+    while (std::getline(in, item, ':')) p.push_back(item);
+    return p;
+  }();
+  double a = 0, b = 0;
+  long steps = 0;
+  try {
+    if (parts.size() != 3) throw std::invalid_argument("");
+    a = std::stod(parts[0]), b = std::stod(parts[1]), steps = std::stol(parts[2]);
+  } catch (const std::exception&) {
+    throw InputError("--eps-range must be A:B:STEPS, got '" + args.range + "'");
+  }
+  if (!(a > 0 && b < 1 && a <= b) || steps < 1 || steps > 200)
+    throw InputError("--eps-range needs 0 < A <= B < 1 and 1 <= STEPS <= 200");
+  const bool separation = check->id == "thm-3.3" || check->id == "cor-3.4";
+  ProgressLine progress(args.quiet);
+  std::ostringstream table;
+  table << "eps_target,epsilon_upper,epsilon_lower,points,critical_points,worst,relation,bound,status";
+  if (separation) table << ",max_s_over_f_surface,eps2,max_m_over_f_medial,two_eps2,surface_points,medial_points";
+  table << "\n";
+  SampleOptions options;
+  options.seed = args.seed;
+  options.probes = 400;
+  options.boundary_probes = 150;
+  options.traced_lines = 20;
+  for (long i = 0; i < steps; ++i) {
+    const double e = steps == 1 ? a : a + (b - a) * static_cast<double>(i) / static_cast<double>(steps - 1);
+    progress.callback()("eps " + std::to_string(e), static_cast<std::size_t>(i), static_cast<std::size_t>(steps));
+    auto sample = SampleContext::sample_surface(surface, e, 0, options);
+    const Verdict v = check->run(*sample);
+    static const char* rel[] = {"<=", "<", ">=", ">"};
+    char line[512];
+    std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%zu,%zu,%.6g,%s,%.6g,%s", e, sample->epsilon()->upper,
+                  sample->epsilon()->lower, sample->points().size(), sample->critical_points().size(),
+                  v.worst ? *v.worst : NAN, rel[static_cast<int>(v.direction)], v.bound ? *v.bound : NAN,
+                  to_string(v.status).c_str());
+    table << line;
+    if (separation) {
+      double s_max = 0, m_max = 0;
+      std::size_t ns = 0, nm = 0;
+      for (const CriticalTruth& t : sample->critical_truth()) {
+        if (t.kind == CriticalClass::Surface) {
+          ++ns;
+          s_max = std::max(s_max, surfaces::upper_double(t.truth.distance / t.truth.feature_size));
+        } else if (is_medial(t.kind)) {
+          ++nm;
+          if (t.truth.closest_status == GroundTruth::Closest::Unique)
+            m_max = std::max(m_max, surfaces::upper_double(t.truth.m / t.truth.feature_size));
+        }
+      }
+      const double eu = sample->epsilon()->upper;
+      std::snprintf(line, sizeof line, ",%.6g,%.6g,%.6g,%.6g,%zu,%zu", s_max, eu * eu, m_max, 2 * eu * eu, ns, nm);
+      table << line;
+    }
+    table << "\n";
+  }
+  if (!args.csv.empty()) write_output(args.csv, [&](std::ostream& out) { out << table.str(); });
+  if (args.csv != "-") {
+    std::cout << "bounds: " << check->reference << " on " << surface->spec() << " (ε = certified epsilon_upper)\n"
+              << table.str();
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command register_check(CLI::App& app) {
+  auto args = std::make_shared<CheckArguments>();
+  CLI::App* sub = app.add_subcommand("check", "Run theorem checks of the thesis and print their verdicts");
+  sub->add_flag("--list", args->list, "list the implemented checks");
+  sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
+  sub->add_option("--suite", args->suite, "built-in suite: quick or full")->check(CLI::IsMember({"quick", "full"}));
+  sub->add_option("--surface", args->surface, "surface SPEC (name:key=value,...)");
+  sub->add_option("--eps", args->eps, "sampling densities E1,E2,... (certified samples)")->delimiter(',');
+  sub->add_option("--seeds", args->seeds, "samples per ε (seeds 1..K)");
+  sub->add_option("--delta-ratio", args->delta_ratio, "tight (ε, δ)-samples with δ/ε >= R");
+  sub->add_option("--points", args->points, "run on an existing point file (with --surface for ground truth)");
+  sub->add_option("--probes", args->probes, "random probe points per sample");
+  sub->add_option("--json", args->json, "write {\"verdicts\": [...]} to FILE ('-' for stdout)");
+  sub->add_flag("--quiet", args->quiet, "no progress on stderr");
+  return [args] { return run_check(*args); };
+}
+
+Command register_classify(CLI::App& app) {
+  auto args = std::make_shared<ClassifyArguments>();
+  CLI::App* sub = app.add_subcommand("classify", "Label every critical point surface / medial-axis by pole angles");
+  sub->add_option("FILE", args->file, "sample points")->required();
+  sub->add_option("--surface", args->surface, "compare with the ground truth of surface SPEC");
+  sub->add_option("--json", args->json, "write the labels to FILE ('-' for stdout)");
+  return [args] { return run_classify(*args); };
+}
+
+Command register_bounds(CLI::App& app) {
+  auto args = std::make_shared<BoundsArguments>();
+  CLI::App* sub = app.add_subcommand("bounds", "Reproduce a thesis bound over a range of sampling densities");
+  sub->add_option("--theorem", args->theorem, "check id (thm-3.3, cor-3.4, cor-3.9, ...)")->required();
+  sub->add_option("--surface", args->surface, "surface SPEC")->required();
+  sub->add_option("--eps-range", args->range, "A:B:STEPS")->required();
+  sub->add_option("--seed", args->seed, "sampler seed");
+  sub->add_option("--csv", args->csv, "write the table as CSV to FILE ('-' for stdout)");
+  sub->add_flag("--quiet", args->quiet, "no progress on stderr");
+  return [args] { return run_bounds(*args); };
+}
+
+}  // namespace flowcert::app

@@ -1,0 +1,58 @@
+// The registry of theorem checks (issue [ch3-checks]; STYLE.md practice 1): one unit per thesis
+// statement, each a `Check` whose `run` measures the statement on one sample and returns a
+// Verdict (DESIGN.md "Verdicts").
+#pragma once
+
+#include "proofs/checks/sample_context.h"
+#include "proofs/checks/verdict.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace flowcert::checks {
+
+struct Check {
+  std::string id;         ///< "thm-3.3"
+  std::string reference;  ///< "Theorem 3.3"
+  std::string lines;      ///< thesis.txt lines
+  std::string statement;  ///< hypotheses and conclusion, as the thesis states them
+  std::string measures;   ///< what is measured, and how
+  bool needs_surface = true;
+  std::function<Verdict(SampleContext&)> run;
+};
+
+/// Every implemented check, in thesis order.
+const std::vector<Check>& registry();
+/// nullptr if unknown.
+const Check* find_check(const std::string& id);
+
+/// A verdict with the check's identity and the sample's label filled in.
+Verdict start_verdict(const Check& check, SampleContext& sample);
+/// Tally → status; an unmet general-position hypothesis gives `degenerate` with the offending
+/// simplices as witness.
+void finish_verdict(Verdict& verdict, const InstanceTally& tally, SampleContext& sample);
+
+/// Witness of one critical point: its simplex (site ids), index, exact location, ground truth.
+nlohmann::json critical_witness(SampleContext& sample, std::size_t critical);
+nlohmann::json site_list(const Simplex& sigma);
+
+// The checks (one file each, proofs/checks/<id>_*.cpp).
+Check lemma_3_1();
+Check lemma_3_2_part1();
+Check lemma_3_2_part2();
+Check lemma_3_2_part3();
+Check theorem_3_3();
+Check corollary_3_4();
+Check lemma_3_5();
+Check corollary_3_6();
+Check lemma_3_7();
+Check lemma_3_8();
+Check corollary_3_9();
+Check lemma_3_10();
+Check corollary_3_11();
+Check theorem_3_12();
+Check lemma_3_16();
+Check lemma_3_17();
+
+}  // namespace flowcert::checks

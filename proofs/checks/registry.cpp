@@ -1,0 +1,78 @@
+#include "proofs/checks/check.h"
+
+namespace flowcert::checks {
+
+const std::vector<Check>& registry() {
+  static const std::vector<Check> checks{
+      lemma_3_1(),     lemma_3_2_part1(), lemma_3_2_part2(), lemma_3_2_part3(), theorem_3_3(),
+      corollary_3_4(), lemma_3_5(),       corollary_3_6(),   lemma_3_7(),       lemma_3_8(),
+      corollary_3_9(), lemma_3_10(),      corollary_3_11(),  theorem_3_12(),    lemma_3_16(),
+      lemma_3_17()};
+  return checks;
+}
+
+const Check* find_check(const std::string& id) {
+  for (const Check& c : registry())
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+Verdict start_verdict(const Check& check, SampleContext& sample) {
+  Verdict v;
+  v.id = check.id;
+  v.reference = check.reference;
+  v.statement = check.statement;
+  v.sample = sample.label();
+  return v;
+}
+
+nlohmann::json site_list(const Simplex& sigma) {
+  nlohmann::json a = nlohmann::json::array();
+  for (SiteId s : sigma) a.push_back(s.value());
+  return a;
+}
+
+void finish_verdict(Verdict& verdict, const InstanceTally& tally, SampleContext& sample) {
+  tally.finish(verdict);
+  for (const Hypothesis& h : verdict.hypotheses) {
+    if (h.met || h.name.rfind("general position", 0) != 0) continue;
+    bool others_met = true;
+    for (const Hypothesis& o : verdict.hypotheses)
+      if (&o != &h && !o.met) others_met = false;
+    if (!others_met) break;
+    verdict.status = Status::Degenerate;
+    nlohmann::json list = nlohmann::json::array();
+    const auto& degeneracies = sample.analysis().degeneracies;
+    for (std::size_t i = 0; i < degeneracies.size() && i < 10; ++i)
+      list.push_back({{"assumption", degeneracies[i].assumption},
+                      {"simplex", site_list(Simplex(degeneracies[i].simplex))},
+                      {"detail", degeneracies[i].detail}});
+    verdict.witness = {{"degeneracies", degeneracies.size()}, {"first", list}};
+    verdict.detail = "general position fails (" + std::to_string(degeneracies.size()) +
+                     " degeneracies): the statement assumes it";
+    break;
+  }
+}
+
+nlohmann::json critical_witness(SampleContext& sample, std::size_t i) {
+  const CriticalPoint& c = sample.critical_points()[i];
+  nlohmann::json w{{"critical_point", i},
+                   {"index", c.index},
+                   {"sites", site_list(c.simplex)},
+                   {"location", point_json(c.location)}};
+  if (sample.surface()) {
+    const CriticalTruth& t = sample.critical_truth()[i];
+    w["class"] = to_string(t.kind);
+    w["s"] = interval_json(t.truth.distance);
+    w["f_hat"] = interval_json(t.truth.feature_size);
+    if (!t.truth.centre_at_infinity && !t.truth.centre.empty()) {
+      w["m"] = interval_json(t.truth.m);
+      w["mu"] = interval_json(t.truth.mu);
+    } else {
+      w["mu"] = t.truth.centre_at_infinity ? "infinity" : "undefined (on Σ)";
+    }
+  }
+  return w;
+}
+
+}  // namespace flowcert::checks

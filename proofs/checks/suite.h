@@ -1,0 +1,40 @@
+// Running checks: on one sample, or as a suite of surface samples (`flowcert check --suite`).
+#pragma once
+
+#include "proofs/checks/check.h"
+
+#include <functional>
+#include <iosfwd>
+
+namespace flowcert::checks {
+
+struct SuiteSample {
+  std::string surface;  ///< "torus:R=2,r=0.7"
+  double eps = 0.1;     ///< sampler target; the checks use the certified bound
+  std::uint64_t seed = 1;
+};
+
+struct SuiteDefinition {
+  std::string name;
+  std::vector<SuiteSample> samples;
+  SampleOptions options;
+};
+
+/// quick: an ellipse, a torus and an ellipsoid at several ε (about a minute on one core);
+/// full: more ε and three seeds each.
+SuiteDefinition suite_by_name(const std::string& name);
+
+/// Called before each step: what is being done, steps done, total steps.
+using Progress = std::function<void(const std::string& what, std::size_t done, std::size_t total)>;
+
+std::vector<Verdict> run_checks(SampleContext& sample, const std::vector<const Check*>& checks,
+                                const Progress& progress = {});
+std::vector<Verdict> run_suite(const SuiteDefinition& suite, const std::vector<const Check*>& checks,
+                               const Progress& progress = {});
+
+/// The human table: statement, sample, hypotheses met, worst, bound, margin, status.
+void print_verdict_table(std::ostream& out, const std::vector<Verdict>& verdicts);
+/// Counts per status.
+std::map<std::string, std::size_t> status_counts(const std::vector<Verdict>& verdicts);
+
+}  // namespace flowcert::checks

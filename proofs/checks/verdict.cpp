@@ -1,0 +1,195 @@
+#include "proofs/checks/verdict.h"
+
+#include "proofs/surfaces/surface.h"
+
+namespace flowcert::checks {
+
+using surfaces::lower_double;
+using surfaces::upper_double;
+
+std::string to_string(Status status) {
+  switch (status) {
+    case Status::Holds: return "holds";
+    case Status::Violated: return "violated";
+    case Status::HypothesisUnmet: return "hypothesis-unmet";
+    case Status::Degenerate: return "degenerate";
+    case Status::Inconclusive: return "inconclusive";
+  }
+  return "?";
+}
+
+static const char* relation_text(Bound b) {
+  switch (b) {
+    case Bound::AtMost: return "<=";
+    case Bound::Below: return "<";
+    case Bound::AtLeast: return ">=";
+    case Bound::Above: return ">";
+  }
+  return "?";
+}
+
+bool Verdict::hypotheses_met() const {
+  for (const Hypothesis& h : hypotheses)
+    if (!h.met) return false;
+  return true;
+}
+
+std::optional<double> Verdict::margin() const {
+  if (!worst || !bound) return std::nullopt;
+  const bool upper = direction == Bound::AtMost || direction == Bound::Below;
+  return upper ? *bound - *worst : *worst - *bound;
+}
+
+nlohmann::json to_json(const Verdict& v) {
+  nlohmann::json j;
+  j["id"] = v.id;
+  j["reference"] = v.reference;
+  j["statement"] = v.statement;
+  j["sample"] = v.sample;
+  j["hypotheses"] = nlohmann::json::array();
+  for (const Hypothesis& h : v.hypotheses)
+    j["hypotheses"].push_back({{"name", h.name}, {"required", h.required}, {"actual", h.actual}, {"met", h.met}});
+  j["quantity"] = v.quantity;
+  j["relation"] = relation_text(v.direction);
+  j["worst"] = v.worst ? nlohmann::json(*v.worst) : nlohmann::json();
+  j["bound"] = v.bound ? nlohmann::json(*v.bound) : nlohmann::json();
+  const auto margin = v.margin();
+  j["margin"] = margin ? nlohmann::json(*margin) : nlohmann::json();
+  j["status"] = to_string(v.status);
+  j["detail"] = v.detail;
+  j["measured"] = v.measured;
+  j["witness"] = v.witness;
+  return j;
+}
+
+std::optional<bool> compare(const Ival& value, Bound direction, const Ival& bound) {
+  if (value.is_nan() || bound.is_nan()) return std::nullopt;
+  const double vlo = lower_double(value), vhi = upper_double(value);
+  const double blo = lower_double(bound), bhi = upper_double(bound);
+  switch (direction) {
+    case Bound::AtMost:
+      if (vhi <= blo) return true;
+      if (vlo > bhi) return false;
+      break;
+    case Bound::Below:
+      if (vhi < blo) return true;
+      if (vlo >= bhi) return false;
+      break;
+    case Bound::AtLeast:
+      if (vlo >= bhi) return true;
+      if (vhi < blo) return false;
+      break;
+    case Bound::Above:
+      if (vlo > bhi) return true;
+      if (vhi <= blo) return false;
+      break;
+  }
+  return std::nullopt;
+}
+
+bool InstanceTally::worse(double a, double b) const {
+  const bool upper = direction_ == Bound::AtMost || direction_ == Bound::Below;
+  return upper ? a > b : a < b;
+}
+
+std::optional<bool> InstanceTally::record(const Ival& value, const Ival& bound, const Witness& witness) {
+  const std::optional<bool> decided = compare(value, direction_, bound);
+  const bool upper = direction_ == Bound::AtMost || direction_ == Bound::Below;
+  // the pessimistic end of the enclosure is the reported worst
+  const double v = upper ? upper_double(value) : lower_double(value);
+  if (!worst_ || worse(v, *worst_)) {
+    worst_ = v;
+    worst_bound_ = upper ? lower_double(bound) : upper_double(bound);
+    worst_witness_ = witness();
+  }
+  if (!decided) {
+    ++undecided_;
+    if (undecided_witness_.is_null()) undecided_witness_ = witness();
+  } else if (*decided) {
+    ++holds_;
+  } else {
+    ++violated_;
+    if (violation_witness_.is_null()) violation_witness_ = witness();
+  }
+  return decided;
+}
+
+void InstanceTally::record_decided(bool holds, double value, const Witness& witness) {
+  if (!worst_ || worse(value, *worst_)) {
+    worst_ = value;
+    worst_witness_ = witness();
+  }
+  if (holds) {
+    ++holds_;
+  } else {
+    ++violated_;
+    if (violation_witness_.is_null()) violation_witness_ = witness();
+  }
+}
+
+void InstanceTally::skip(const std::string& reason) {
+  skipped_[reason] = skipped_.value(reason, 0) + 1;
+}
+
+void InstanceTally::finish(Verdict& verdict) const {
+  verdict.direction = direction_;
+  verdict.worst = worst_;
+  if (worst_bound_ && !verdict.bound) verdict.bound = worst_bound_;
+  verdict.measured["instances"] = instances();
+  verdict.measured["instances_violated"] = violated_;
+  verdict.measured["instances_undecided"] = undecided_;
+  if (!skipped_.empty()) verdict.measured["not_applicable"] = skipped_;
+  if (!worst_witness_.is_null()) verdict.measured["worst_instance"] = worst_witness_;
+  if (!verdict.hypotheses_met()) {
+    verdict.status = Status::HypothesisUnmet;
+    std::string unmet;
+    for (const Hypothesis& h : verdict.hypotheses)
+      if (!h.met) unmet += (unmet.empty() ? "" : "; ") + h.name + " (actual " + h.actual + ")";
+    verdict.detail = "hypothesis unmet: " + unmet;
+    return;
+  }
+  if (violated_ > 0) {
+    verdict.status = Status::Violated;
+    verdict.witness = violation_witness_;
+    verdict.detail = std::to_string(violated_) + " of " + std::to_string(instances()) +
+                     " instances violate the bound";
+  } else if (undecided_ > 0) {
+    verdict.status = Status::Inconclusive;
+    verdict.witness = undecided_witness_;
+    verdict.detail = std::to_string(undecided_) + " of " + std::to_string(instances()) +
+                     " instances not decided by their enclosures";
+  } else {
+    verdict.status = Status::Holds;
+    verdict.detail = instances() == 0 ? "no instance: the statement's premise met nowhere (vacuous)"
+                                      : std::to_string(instances()) + " instances, all certified";
+  }
+}
+
+void InstanceTally::finish_secondary(Verdict& verdict, const std::string& name,
+                                     const std::string& quantity) const {
+  nlohmann::json j{{"quantity", quantity},
+                   {"relation", relation_text(direction_)},
+                   {"instances", instances()},
+                   {"instances_violated", violated_},
+                   {"instances_undecided", undecided_}};
+  j["worst"] = worst_ ? nlohmann::json(*worst_) : nlohmann::json();
+  j["bound"] = worst_bound_ ? nlohmann::json(*worst_bound_) : nlohmann::json();
+  if (!skipped_.empty()) j["not_applicable"] = skipped_;
+  if (!worst_witness_.is_null()) j["worst_instance"] = worst_witness_;
+  verdict.measured[name] = j;
+  if (verdict.status == Status::HypothesisUnmet || verdict.status == Status::Degenerate) return;
+  if (violated_ > 0 && verdict.status != Status::Violated) {
+    verdict.status = Status::Violated;
+    verdict.witness = violation_witness_;
+    verdict.detail = name + ": " + std::to_string(violated_) + " of " + std::to_string(instances()) +
+                     " instances violate the bound";
+  } else if (undecided_ > 0 && verdict.status == Status::Holds) {
+    verdict.status = Status::Inconclusive;
+    verdict.witness = undecided_witness_;
+    verdict.detail = name + ": " + std::to_string(undecided_) + " instances not decided by their enclosures";
+  } else if (verdict.status == Status::Holds) {
+    verdict.detail += "; " + name + ": " + std::to_string(instances()) + " instances, all certified";
+  }
+}
+
+}  // namespace flowcert::checks

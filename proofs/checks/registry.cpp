@@ -43,10 +43,11 @@ void finish_verdict(Verdict& verdict, const InstanceTally& tally, SampleContext&
     verdict.status = Status::Degenerate;
     nlohmann::json list = nlohmann::json::array();
     const auto& degeneracies = sample.analysis().degeneracies;
-    for (std::size_t i = 0; i < degeneracies.size() && i < 10; ++i)
-      list.push_back({{"assumption", degeneracies[i].assumption},
-                      {"simplex", site_list(Simplex(degeneracies[i].simplex))},
-                      {"detail", degeneracies[i].detail}});
+    for (std::size_t i = 0; i < degeneracies.size() && i < 10; ++i) {
+      nlohmann::json sites = nlohmann::json::array();  // a cospherical group may exceed n + 1 sites
+      for (SiteId s : degeneracies[i].simplex) sites.push_back(s.value());
+      list.push_back({{"assumption", degeneracies[i].assumption}, {"simplex", sites}, {"detail", degeneracies[i].detail}});
+    }
     verdict.witness = {{"degeneracies", degeneracies.size()}, {"first", list}};
     verdict.detail = "general position fails (" + std::to_string(degeneracies.size()) +
                      " degeneracies): the statement assumes it";

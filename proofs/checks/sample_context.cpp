@@ -262,6 +262,11 @@ const std::vector<CriticalTruth>& SampleContext::critical_truth() {
   return *truth_;
 }
 
+void SampleContext::tamper_critical_points(std::vector<CriticalPoint> tampered) {
+  critical_ = std::move(tampered);
+  truth_.reset();
+}
+
 // ---- poles -----------------------------------------------------------------------------------
 
 const Poles& SampleContext::poles(SiteId p) {

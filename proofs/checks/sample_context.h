@@ -131,6 +131,10 @@ class SampleContext {
   std::vector<Hypothesis> surface_sample_hypotheses(const Rational& eps_bound, const std::string& bound_text,
                                                     bool strict = false);
 
+  /// Replaces the critical points by a tampered list (tests: a check must say `violated` on a
+  /// constructed counterexample). Ground truth is recomputed for the new list.
+  void tamper_critical_points(std::vector<CriticalPoint> tampered);
+
   /// Ground truth of an arbitrary rational point (needs a surface).
   GroundTruth truth_at(const ExactPoint& x) const { return surface_->ground_truth(x); }
 

@@ -1,0 +1,288 @@
+// Theorem checks (issue [ch3-checks]): each check holds on certified samples where the thesis
+// claims it, says `violated` on a constructed counterexample (tampered critical points or a
+// doctored ground truth), `hypothesis-unmet` on a sample too sparse or off Σ, and `degenerate`
+// on cocircular input.
+#include "proofs/checks/check.h"
+#include "proofs/checks/pole_classifier.h"
+#include "proofs/surfaces/samplers.h"
+#include "support/doctored_surface.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <set>
+
+using namespace flowcert;
+using namespace flowcert::checks;
+using flowcert::test::Doctoring;
+
+namespace {
+
+SampleOptions test_options() {
+  SampleOptions o;
+  o.probes = 300;
+  o.boundary_probes = 120;
+  o.traced_lines = 15;
+  o.seed = 7;
+  return o;
+}
+
+std::shared_ptr<const Surface> ellipse() { return surfaces::make_surface("ellipse:a=2,b=1"); }
+
+std::unique_ptr<SampleContext> sample_of(std::shared_ptr<const Surface> s, double eps) {
+  return SampleContext::sample_surface(std::move(s), eps, 0, test_options());
+}
+
+Verdict run(const std::string& id, SampleContext& sample) {
+  const Check* c = find_check(id);
+  REQUIRE(c != nullptr);
+  Verdict v = c->run(sample);
+  INFO(id << " on " << sample.label() << ": " << to_string(v.status) << " - " << v.detail);
+  return v;
+}
+
+Status status_of(const std::string& id, SampleContext& sample) {
+  const Verdict v = run(id, sample);
+  UNSCOPED_INFO(id << ": " << to_string(v.status) << " (" << v.detail << ")");
+  return v.status;
+}
+
+ExactPoint exact(const std::vector<double>& x) { return ExactPoint(x.begin(), x.end()); }
+
+double mid(const Ival& x) { return 0.5 * surfaces::lower_double(x) + 0.5 * surfaces::upper_double(x); }
+
+/// Sample point 0's outward normal and f, as doubles (for constructing tampered points).
+struct Frame {
+  std::vector<double> p, n;
+  double f;
+};
+Frame frame(SampleContext& s, SiteId p) {
+  const SiteTruth& t = s.site_truth(p);
+  Frame fr;
+  for (int a = 0; a < s.points().dimension(); ++a) {
+    fr.p.push_back(s.points().approx(p, a));
+    fr.n.push_back(mid(t.normal[a]));
+  }
+  fr.f = mid(t.truth.feature_size);
+  return fr;
+}
+
+SiteId farthest_site(SampleContext& s, SiteId from) {
+  SiteId best = from;
+  double d = -1;
+  for (std::uint32_t i = 0; i < s.points().size(); ++i) {
+    double e = 0;
+    for (int a = 0; a < s.points().dimension(); ++a)
+      e += std::pow(s.points().approx(SiteId(i), a) - s.points().approx(from, a), 2);
+    if (e > d) d = e, best = SiteId(i);
+  }
+  return best;
+}
+
+/// The real critical points plus one tampered critical point.
+void add_tampered(SampleContext& s, const ExactPoint& location, std::vector<SiteId> sites) {
+  std::vector<CriticalPoint> list = s.critical_points();
+  CriticalPoint c;
+  c.simplex = Simplex(sites);
+  c.index = c.simplex.dimension();
+  c.location = location;
+  list.push_back(c);
+  s.tamper_critical_points(std::move(list));
+}
+
+std::unique_ptr<SampleContext> doctored(const Doctoring& d, double eps = 0.1) {
+  return sample_of(std::make_shared<test::DoctoredSurface>(ellipse(), d), eps);
+}
+
+}  // namespace
+
+TEST_CASE("the registry lists every Chapter 3 check once, with thesis ids", "[checks]") {
+  std::set<std::string> ids;
+  for (const Check& c : registry()) {
+    REQUIRE(ids.insert(c.id).second);
+    REQUIRE((c.id.rfind("lem-", 0) == 0 || c.id.rfind("thm-", 0) == 0 || c.id.rfind("cor-", 0) == 0));
+    REQUIRE(!c.statement.empty());
+    REQUIRE(find_check(c.id) == &c);
+  }
+  for (const char* id : {"lem-3.1", "lem-3.2-1", "thm-3.3", "cor-3.4", "lem-3.5", "cor-3.6", "lem-3.7", "lem-3.8",
+                         "cor-3.9", "lem-3.10", "cor-3.11", "thm-3.12", "lem-3.16", "lem-3.17"})
+    REQUIRE(ids.count(id) == 1);
+  REQUIRE(find_check("thm-9.9") == nullptr);
+}
+
+TEST_CASE("certified comparisons decide only what the enclosures decide", "[checks][verdict]") {
+  REQUIRE(compare(Ival(1), Bound::AtMost, Ival(1)) == std::optional<bool>(true));
+  REQUIRE(compare(Ival(1), Bound::Below, Ival(1)) == std::optional<bool>(false));
+  REQUIRE(compare(Ival(2), Bound::AtLeast, Ival(3)) == std::optional<bool>(false));
+  REQUIRE(!compare(Ival(Rational(0), Rational(2)), Bound::AtMost, Ival(1)).has_value());
+  InstanceTally t(Bound::AtMost);
+  t.record(Ival(Rational(0), Rational(2)), Ival(1), nlohmann::json("undecided"));
+  Verdict v;
+  t.finish(v);
+  REQUIRE(v.status == Status::Inconclusive);
+  t.record(Ival(3), Ival(1), nlohmann::json("counterexample"));
+  t.finish(v);
+  REQUIRE(v.status == Status::Violated);
+  REQUIRE(v.witness == nlohmann::json("counterexample"));
+  REQUIRE(*v.worst >= 3);
+  v.hypotheses.push_back({"ε ≤ 1/5", "", "0.3", false});
+  t.finish(v);
+  REQUIRE(v.status == Status::HypothesisUnmet);
+}
+
+TEST_CASE("Chapter 3 checks hold on a certified ellipse sample, except the refuted statements", "[checks]") {
+  auto s = sample_of(ellipse(), 0.1);
+  REQUIRE(s->epsilon()->upper <= 0.1);
+  for (const Check& c : registry()) {
+    const Verdict v = c.run(*s);
+    INFO(c.id << ": " << to_string(v.status) << " - " << v.detail);
+    REQUIRE(v.hypotheses_met());
+    if (c.id == "lem-3.2-2" || c.id == "thm-3.12")
+      REQUIRE(v.status == Status::Violated);  // docs/errata.md
+    else
+      REQUIRE(v.status == Status::Holds);
+  }
+  // the readings errata.md proposes hold on the same sample
+  const Verdict part2 = run("lem-3.2-2", *s);
+  REQUIRE(part2.measured["proof_reading"]["worst"].get<double>() <= 1);
+  const Verdict classification = run("thm-3.12", *s);
+  REQUIRE(classification.measured["surface_reading"]["instances"].get<std::size_t>() > 0);
+  REQUIRE(classification.measured["surface_reading"]["violations"].get<std::size_t>() == 0);
+}
+
+TEST_CASE("separation and classification checks hold on a torus sample", "[checks][3d]") {
+  auto s = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.2);
+  for (const char* id : {"thm-3.3", "cor-3.4", "lem-3.7", "cor-3.9", "lem-3.10", "cor-3.11", "lem-3.16", "lem-3.17"})
+    CHECK(status_of(id, *s) == (std::string(id) == "lem-3.17" ? Status::HypothesisUnmet : Status::Holds));
+  const Verdict v = run("cor-3.4", *s);
+  REQUIRE(v.measured["classes"]["surface"].get<std::size_t>() > 0);
+  REQUIRE(v.measured["classes"]["inner-medial"].get<std::size_t>() > 0);
+  REQUIRE(v.measured["classes"]["outer-medial"].get<std::size_t>() > 0);
+  // the pole classifier agrees with the ground truth on every critical point
+  const PoleClassification pc = classify_by_poles(*s);
+  const auto& truth = s->critical_truth();
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i].kind == CriticalClass::Surface) REQUIRE(pc.labels[i] == PoleLabel::Surface);
+    if (is_medial(truth[i].kind)) REQUIRE(pc.labels[i] == PoleLabel::Medial);
+  }
+}
+
+TEST_CASE("separation checks say violated at a tampered critical point inside the band", "[checks][violated]") {
+  auto s = sample_of(ellipse(), 0.1);
+  const Frame fr = frame(*s, SiteId(0));
+  // halfway between the surface and the medial axis: s = f/2, well inside ε²f ≤ s ≤ µ − 2ε²f
+  add_tampered(*s, exact({fr.p[0] - 0.5 * fr.f * fr.n[0], fr.p[1] - 0.5 * fr.f * fr.n[1]}), {SiteId(0), SiteId(1)});
+  REQUIRE(status_of("thm-3.3", *s) == Status::Violated);
+  const Verdict v = run("cor-3.4", *s);
+  REQUIRE(v.status == Status::Violated);
+  REQUIRE(v.witness["critical_point"].get<std::size_t>() == s->critical_points().size() - 1);
+}
+
+TEST_CASE("Lemma 3.1 says violated at a tampered critical point with µ = ∞", "[checks][violated]") {
+  auto s = sample_of(ellipse(), 0.1);
+  add_tampered(*s, exact({10, 10}), {SiteId(0), SiteId(1)});
+  REQUIRE(status_of("lem-3.1", *s) == Status::Violated);
+}
+
+TEST_CASE("Lemma 3.2 (1), (3) say violated when A_P(x) holds a far site", "[checks][violated]") {
+  auto s = sample_of(ellipse(), 0.1);
+  const Frame fr = frame(*s, SiteId(0));
+  add_tampered(*s, exact({fr.p[0] - 0.05 * fr.f * fr.n[0], fr.p[1] - 0.05 * fr.f * fr.n[1]}),
+               {SiteId(0), farthest_site(*s, SiteId(0))});
+  REQUIRE(status_of("lem-3.2-1", *s) == Status::Violated);
+  REQUIRE(status_of("lem-3.2-3", *s) == Status::Violated);
+}
+
+TEST_CASE("Lemma 3.5 says violated at a point of V_p along the tangent", "[checks][violated]") {
+  auto s = sample_of(ellipse(), 0.1);
+  const Frame fr = frame(*s, SiteId(0));
+  add_tampered(*s, exact({fr.p[0] - 0.5 * fr.f * fr.n[1], fr.p[1] + 0.5 * fr.f * fr.n[0]}), {SiteId(0), SiteId(1)});
+  REQUIRE(status_of("lem-3.5", *s) == Status::Violated);
+}
+
+TEST_CASE("Lemma 3.7 says violated at the centre of the ball with diameter p p-", "[checks][violated]") {
+  auto s = sample_of(ellipse(), 0.1);
+  const SiteId p(0);
+  REQUIRE(s->poles(p).negative_pole.has_value());
+  ExactPoint c = s->points().exact_point(p);
+  for (std::size_t a = 0; a < c.size(); ++a) c[a] = (c[a] + (*s->poles(p).negative_pole)[a]) / 2;
+  add_tampered(*s, c, {p, SiteId(1)});
+  REQUIRE(status_of("lem-3.7", *s) == Status::Violated);
+}
+
+TEST_CASE("Lemma 3.8 says violated at a surface critical point far from p", "[checks][violated]") {
+  auto s = sample_of(ellipse(), 0.1);
+  const SiteId far = farthest_site(*s, SiteId(0));
+  add_tampered(*s, s->points().exact_point(far), {SiteId(0), far});
+  REQUIRE(status_of("lem-3.8", *s) == Status::Violated);
+}
+
+TEST_CASE("pole and boundary checks say violated on doctored ground truth", "[checks][violated]") {
+  Doctoring normals;
+  normals.swap_normal_axes = true;
+  REQUIRE(status_of("cor-3.6", *doctored(normals)) == Status::Violated);
+
+  Doctoring everything_surface;  // f × 1000: medial-axis critical points pass as surface ones
+  everything_surface.feature_scale = 1000;
+  REQUIRE(status_of("cor-3.9", *doctored(everything_surface)) == Status::Violated);
+
+  Doctoring double_f;  // f × 2: medial-axis critical points are closer than (1 − 2ε²)f to p
+  double_f.feature_scale = 2;
+  REQUIRE(status_of("lem-3.10", *doctored(double_f)) == Status::Violated);
+
+  Doctoring everything_medial;  // f / 10 and m = 0: surface critical points pass as medial ones
+  everything_medial.feature_scale = Rational(1, 10);
+  everything_medial.zero_medial_distance = true;
+  REQUIRE(status_of("cor-3.11", *doctored(everything_medial)) == Status::Violated);
+
+  Doctoring reflected;  // x̌ reflected through x: v_P points away from it
+  reflected.reflect_centre = true;
+  REQUIRE(status_of("lem-3.16", *doctored(reflected)) == Status::Violated);
+
+  Doctoring growing;  // f grows with depth: S_δ shrinks inward and flow lines leave it
+  growing.feature_growth = 100;
+  REQUIRE(status_of("lem-3.17", *doctored(growing)) == Status::Violated);
+}
+
+TEST_CASE("a sample too sparse for a hypothesis gives hypothesis-unmet, not violated", "[checks][hypotheses]") {
+  auto s = sample_of(ellipse(), 0.45);
+  REQUIRE(s->epsilon()->upper > 0.2);
+  for (const char* id : {"cor-3.9", "cor-3.11", "thm-3.12", "lem-3.17"}) {
+    const Verdict v = run(id, *s);
+    INFO(id << ": " << v.detail);
+    REQUIRE(v.status == Status::HypothesisUnmet);
+    REQUIRE(!v.hypotheses_met());
+  }
+  // the separation theorem only needs ε < 1/√3
+  REQUIRE(status_of("thm-3.3", *s) == Status::Holds);
+}
+
+TEST_CASE("points off the surface fail the P ⊂ Σ hypothesis; no surface, no ground truth", "[checks][hypotheses]") {
+  auto real = sample_of(ellipse(), 0.1);
+  PointSet noisy(2, false, ArithmeticMode::DoubleInput);
+  for (std::uint32_t i = 0; i < real->points().size(); ++i) {
+    const Frame fr = frame(*real, SiteId(i));
+    const double out = (i % 2 ? 1 : -1) * 1e-3 * fr.f;
+    noisy.add_double({fr.p[0] + out * fr.n[0], fr.p[1] + out * fr.n[1]}, 0);
+  }
+  auto s = SampleContext::from_points("noisy ellipse", noisy, ellipse(), test_options());
+  REQUIRE(status_of("thm-3.3", *s) == Status::HypothesisUnmet);
+  REQUIRE(status_of("cor-3.4", *s) == Status::HypothesisUnmet);
+
+  auto bare = SampleContext::from_points("no surface", real->points(), nullptr, test_options());
+  REQUIRE(status_of("lem-3.7", *bare) == Status::Holds);  // needs no ground truth
+  REQUIRE(status_of("thm-3.3", *bare) == Status::HypothesisUnmet);
+}
+
+TEST_CASE("cocircular input gives degenerate, with the offending simplices", "[checks][degenerate]") {
+  PointSet circle = surfaces::exact_circle_points(Rational(1), 24, 3);
+  auto s = SampleContext::from_points("exact circle", circle, surfaces::make_surface("circle:r=1"), test_options());
+  REQUIRE(!s->analysis().general_position());
+  for (const char* id : {"thm-3.3", "lem-3.7"}) {
+    const Verdict v = run(id, *s);
+    REQUIRE(v.status == Status::Degenerate);
+    REQUIRE(v.witness["degeneracies"].get<std::size_t>() > 0);
+    REQUIRE(!v.witness["first"][0]["simplex"].empty());
+  }
+}

@@ -24,6 +24,7 @@ add_executable(flowcert_tests
   proofs/surfaces/test_sampling.cpp
   apps/test_surface_commands.cpp
   proofs/checks/test_checks.cpp
+  apps/test_check_command.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2)

@@ -108,7 +108,15 @@ Verdict run_part2(const Check& check, SampleContext& sample) {
     const auto xi = to_ival(x.x);
     for (SiteId a : x.closest) {
       const auto ai = to_ival(sample.points().exact_point(a));
-      inner.record(sqrt(squared_norm(difference(ai, xi))) / (r_mu0 * f), Ival(1), [&] { return with_site(x.witness, a, sample); });
+      const Ival distance = sqrt(squared_norm(difference(ai, xi)));
+      inner.record(distance / (r_mu0 * f), Ival(1), [&] {
+        nlohmann::json w = with_site(x.witness, a, sample);
+        w["lambda"] = interval_json(lambda);
+        w["f_hat"] = interval_json(f);
+        w["distance_a_x"] = interval_json(distance);
+        w["r_mu0_f"] = interval_json(r_mu0 * f);
+        return w;
+      });
       proof_reading = std::max(proof_reading,
                                surfaces::upper_double(sqrt(squared_norm(difference(ai, t.closest))) / (r_mu0 * f)));
     }

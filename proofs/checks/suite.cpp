@@ -49,6 +49,8 @@ std::vector<Verdict> run_checks(SampleContext& sample, const std::vector<const C
       continue;
     }
     const auto start = std::chrono::steady_clock::now();
+    // enclosures are rounded outward at any precision; 64 bits leaves them ~1e-19 wide
+    const surfaces::PrecisionScope precision(64);
     Verdict v = check.run(sample);
     // shared work (critical points, poles, probes) is charged to the first check needing it
     v.measured["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -143,9 +143,10 @@ int run_check(const CheckArguments& args) {
       if (args.seeds < 1) throw InputError("--seeds must be at least 1");
       if (args.delta_ratio < 0) throw InputError("--delta-ratio must be non-negative");
       for (std::uint64_t seed = 1; seed <= args.seeds; ++seed)
-        for (double e : args.eps) suite.samples.push_back({args.surface, e, seed});
+        for (double e : args.eps) suite.samples.push_back({args.surface, e, seed, args.delta_ratio});
+    } else if (args.delta_ratio > 0) {
+      throw InputError("--delta-ratio applies to --surface/--eps samples, not to a built-in suite");
     }
-    if (args.delta_ratio > 0) throw InputError("--delta-ratio: tight (ε, δ)-samples are not wired into check yet");
     verdicts = run_suite(suite, checks, progress.callback());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -23,6 +23,16 @@ Verdict start_verdict(const Check& check, SampleContext& sample) {
   v.reference = check.reference;
   v.statement = check.statement;
   v.sample = sample.label();
+  nlohmann::json about{{"points", sample.points().size()}};
+  if (sample.epsilon()) {
+    about["epsilon_upper"] = sample.epsilon()->upper;
+    about["epsilon_lower"] = sample.epsilon()->lower;
+  }
+  if (sample.spacing()) {
+    about["delta_lower"] = sample.spacing()->delta_lower;
+    about["offset_upper"] = sample.spacing()->offset_upper;
+  }
+  v.measured["sample"] = about;
   return v;
 }
 

@@ -169,7 +169,9 @@ std::unique_ptr<SampleContext> SampleContext::sample_surface(std::shared_ptr<con
                                                              const SampleOptions& options) {
   const auto sample = surfaces::sample_epsilon(*surface, eps, options.seed, delta_ratio);
   std::ostringstream label;
-  label << surface->spec() << " eps<=" << eps << " seed " << options.seed;
+  label << surface->spec() << " eps<=" << eps;
+  if (delta_ratio > 0) label << " delta/eps>=" << delta_ratio;
+  label << " seed " << options.seed;
   std::unique_ptr<SampleContext> context(
       new SampleContext(label.str(), to_point_set(sample, surface->dimension()), surface, options));
   context->target_epsilon = eps;

@@ -69,7 +69,7 @@ std::vector<Verdict> run_suite(const SuiteDefinition& suite, const std::vector<c
     options.seed = s.seed;
     if (progress) progress("sampling " + s.surface, done, total);
     std::shared_ptr<const Surface> surface = surfaces::make_surface(s.surface);
-    auto sample = SampleContext::sample_surface(surface, s.eps, 0, options);
+    auto sample = SampleContext::sample_surface(surface, s.eps, s.delta_ratio, options);
     ++done;
     auto step = [&](const std::string& what, std::size_t i, std::size_t) {
       if (progress) progress(what, done + i, total);

@@ -12,6 +12,7 @@ struct SuiteSample {
   std::string surface;  ///< "torus:R=2,r=0.7"
   double eps = 0.1;     ///< sampler target; the checks use the certified bound
   std::uint64_t seed = 1;
+  double delta_ratio = 0;  ///< > 0: a tight (ε, δ)-sample with δ/ε ≥ this (certified δ reported)
 };
 
 struct SuiteDefinition {

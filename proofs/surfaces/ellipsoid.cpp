@@ -98,8 +98,8 @@ double Ellipsoid::medial_distance_double(const double* z) const {
   return std::sqrt(s);
 }
 
-double Ellipsoid::feature_size_double(int component, const double* u) const {
-  const std::array<double, 3> y = point_double(component, u);
+double Ellipsoid::feature_size_double(int patch, const double* u) const {
+  const std::array<double, 3> y = point_double(patch, u);
   return medial_distance_double(y.data());
 }
 

@@ -40,7 +40,7 @@ class Ellipsoid : public ParametricSurface<Ellipsoid> {
   std::vector<ParamBox> parameter_domain() const override;
   Ival medial_distance(const std::vector<Rational>& z) const override;
   Ival min_feature_size() const override;
-  double feature_size_double(int component, const double* u) const override;
+  double feature_size_double(int patch, const double* u) const override;
   /// dist(z, M) in doubles (sampler density and brute-force estimates only).
   double medial_distance_double(const double* z) const;
   GroundTruth ground_truth(const std::vector<Rational>& x) const override;

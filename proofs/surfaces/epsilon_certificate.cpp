@@ -37,8 +37,8 @@ std::array<double, 2> extents(const Surface& s, const ParamBox& box) {
     auto a = c, b = c;
     a[i] -= h;
     b[i] += h;
-    const SamplePoint xa = s.point_double(box.component, a.data());
-    const SamplePoint xb = s.point_double(box.component, b.data());
+    const SamplePoint xa = s.point_double(box.patch, a.data());
+    const SamplePoint xb = s.point_double(box.patch, b.data());
     out[i] = std::sqrt(SampleIndex::squared(xa, xb, s.dimension())) / (2 * h) * (box.hi[i] - box.lo[i]);
   }
   return out;
@@ -49,10 +49,10 @@ Node evaluate(const Surface& s, const SampleIndex& index, const ParamBox& box) {
   node.box = box;
   node.version = index.size();
   const auto c = box.centre();
-  const SamplePoint xc = s.point_double(box.component, c.data());
+  const SamplePoint xc = s.point_double(box.patch, c.data());
   const std::size_t p = index.nearest(xc);
   if (p == SampleIndex::npos) return node;
-  const double fc = s.feature_size_double(box.component, c.data());
+  const double fc = s.feature_size_double(box.patch, c.data());
   node.est = std::sqrt(SampleIndex::squared(xc, index[p], s.dimension())) / fc;
   try {
     const std::vector<Ival> X = s.point(box);
@@ -79,7 +79,7 @@ std::pair<ParamBox, ParamBox> split(const Surface& s, const ParamBox& box) {
 
 ParamBox point_box(const ParamBox& box) {
   const auto c = box.centre();
-  return ParamBox{box.component, {c[0], c[1]}, {c[0], c[1]}};
+  return ParamBox{box.patch, {c[0], c[1]}, {c[0], c[1]}};
 }
 
 // Certified lower bound of dist(X(c), P)/f(X(c)) at the centre c of `box`.
@@ -198,8 +198,8 @@ std::size_t cover_to_target(const Surface& s, SampleIndex& index, double target,
     const auto c = node.box.centre();
     const auto e = extents(s, node.box);
     const double diameter = std::hypot(e[0], e[1]);
-    if (!node.filled && diameter <= fill * target * s.feature_size_double(node.box.component, c.data())) {
-      index.insert(s.point_double(node.box.component, c.data()));
+    if (!node.filled && diameter <= fill * target * s.feature_size_double(node.box.patch, c.data())) {
+      index.insert(s.point_double(node.box.patch, c.data()));
       Node again = evaluate(s, index, node.box);
       again.filled = true;
       push(std::move(again));

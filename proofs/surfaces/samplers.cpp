@@ -11,14 +11,14 @@ namespace flowcert::surfaces {
 namespace {
 
 // Area (length) element by central differences: a sampling density, never a bound.
-double area_element_double(const Surface& s, int component, const std::array<double, 2>& u) {
+double area_element_double(const Surface& s, int patch, const std::array<double, 2>& u) {
   const int k = s.parameter_dimension();
   std::array<SamplePoint, 2> d{};
   for (int i = 0; i < k; ++i) {
     auto a = u, b = u;
     a[i] -= 1e-6;
     b[i] += 1e-6;
-    const SamplePoint xa = s.point_double(component, a.data()), xb = s.point_double(component, b.data());
+    const SamplePoint xa = s.point_double(patch, a.data()), xb = s.point_double(patch, b.data());
     for (int j = 0; j < 3; ++j) d[i][j] = (xb[j] - xa[j]) / 2e-6;
   }
   if (k == 1) return std::sqrt(d[0][0] * d[0][0] + d[0][1] * d[0][1]);
@@ -31,24 +31,36 @@ double area_element_double(const Surface& s, int component, const std::array<dou
 struct AreaSampler {
   const Surface& s;
   std::vector<ParamBox> domain;
-  double max_element = 0;
+  std::vector<double> max_element;  ///< per box, from a 65-point grid (times 1.25)
+  std::vector<double> weight;       ///< cumulative parameter measure × max element
   explicit AreaSampler(const Surface& surface) : s(surface), domain(surface.parameter_domain()) {
-    for (const ParamBox& b : domain)
+    const bool curve = s.parameter_dimension() == 1;
+    double total = 0;
+    for (const ParamBox& b : domain) {
+      double m = 0;
       for (int i = 0; i <= 64; ++i)
-        for (int j = 0; j <= 64; ++j) {
+        for (int j = 0; j <= (curve ? 0 : 64); ++j) {
           const std::array<double, 2> u{b.lo[0] + (b.hi[0] - b.lo[0]) * i / 64,
-                                        b.lo[1] + (b.hi[1] - b.lo[1]) * j / 64};
-          max_element = std::max(max_element, area_element_double(s, b.component, u));
+                                        curve ? 0.0 : b.lo[1] + (b.hi[1] - b.lo[1]) * j / 64};
+          m = std::max(m, area_element_double(s, b.patch, u));
         }
-    max_element *= 1.25;
+      max_element.push_back(1.25 * m);
+      total += max_element.back() * (b.hi[0] - b.lo[0]) * (curve ? 1.0 : b.hi[1] - b.lo[1]);
+      weight.push_back(total);
+    }
   }
-  // Rejection sampling; components are chosen uniformly (every family here has one).
+  // Rejection sampling: a box with probability ∝ its parameter measure × its bound on the area
+  // element, a uniform parameter in it, accepted with probability element/bound, so the
+  // accepted points are uniform by area over all patches.
   std::pair<int, std::array<double, 2>> draw(SampleRandom& random) const {
     for (;;) {
-      const ParamBox& b = domain[std::min(domain.size() - 1, static_cast<std::size_t>(random.uniform() * domain.size()))];
+      const double pick = random.uniform() * weight.back();
+      const std::size_t k = std::min<std::size_t>(
+          domain.size() - 1, static_cast<std::size_t>(std::upper_bound(weight.begin(), weight.end(), pick) - weight.begin()));
+      const ParamBox& b = domain[k];
       std::array<double, 2> u{random.uniform(b.lo[0], b.hi[0]), random.uniform(b.lo[1], b.hi[1])};
       if (s.parameter_dimension() == 1) u[1] = 0;
-      if (random.uniform() * max_element <= area_element_double(s, b.component, u)) return {b.component, u};
+      if (random.uniform() * max_element[k] <= area_element_double(s, b.patch, u)) return {b.patch, u};
     }
   }
 };
@@ -67,9 +79,9 @@ std::vector<SamplePoint> sample_epsilon(const Surface& s, double eps, std::uint6
   std::size_t misses = 0;
   const std::size_t patience = 3000;
   while (misses < patience) {
-    const auto [component, u] = sampler.draw(random);
-    const SamplePoint x = s.point_double(component, u.data());
-    if (index.any_within(x, c * eps * s.feature_size_double(component, u.data()))) {
+    const auto [patch, u] = sampler.draw(random);
+    const SamplePoint x = s.point_double(patch, u.data());
+    if (index.any_within(x, c * eps * s.feature_size_double(patch, u.data()))) {
       ++misses;
     } else {
       index.insert(x);
@@ -85,8 +97,8 @@ std::vector<SamplePoint> sample_uniform(const Surface& s, std::size_t n, std::ui
   AreaSampler sampler(s);
   std::vector<SamplePoint> points;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto [component, u] = sampler.draw(random);
-    points.push_back(s.point_double(component, u.data()));
+    const auto [patch, u] = sampler.draw(random);
+    points.push_back(s.point_double(patch, u.data()));
   }
   return points;
 }

@@ -111,7 +111,7 @@ std::vector<Ival> Surface::point(const ParamBox& box) const {
   std::vector<Ival> u;
   for (int i = 0; i < parameter_dimension(); ++i)
     u.push_back(ival(box.lo[i], box.hi[i]));
-  return point(box.component, u);
+  return point(box.patch, u);
 }
 
 CGAL::Oriented_side Surface::side(const std::vector<Rational>& x) const {
@@ -139,7 +139,7 @@ Ival Surface::area_element(const ParamBox& box) const {
   for (int i = 0; i < k; ++i)
     u.push_back(Ad::variable(ival(box.lo[i], box.hi[i]),
                              static_cast<std::size_t>(i), static_cast<std::size_t>(k)));
-  const std::vector<Ad> X = point_ad(box.component, u);
+  const std::vector<Ad> X = point_ad(box.patch, u);
   auto partial = [&](std::size_t axis, std::size_t var) {
     return var < X[axis].gradient.size() ? X[axis].gradient[var] : Ival(0);
   };
@@ -159,9 +159,9 @@ Ival Surface::feature_size_at(const std::vector<Ival>& y) const {
 }
 
 Ival Surface::feature_size_over(const ParamBox& box) const {
-  const ParamBox centre{box.component, {box.centre()[0], box.centre()[1]},
+  const ParamBox centre{box.patch, {box.centre()[0], box.centre()[1]},
                         {box.centre()[0], box.centre()[1]}};
-  const std::array<double, 3> c = point_double(box.component, centre.lo.data());
+  const std::array<double, 3> c = point_double(box.patch, centre.lo.data());
   std::vector<Rational> z;
   for (int i = 0; i < dimension(); ++i) z.emplace_back(c[static_cast<std::size_t>(i)]);
   const Ival fz = medial_distance(z);
@@ -169,8 +169,8 @@ Ival Surface::feature_size_over(const ParamBox& box) const {
   return Ival(std::max<Rational>(Rational(0), fz.lower() - r), fz.upper() + r);
 }
 
-double Surface::feature_size_double(int component, const double* u) const {
-  const std::array<double, 3> c = point_double(component, u);
+double Surface::feature_size_double(int patch, const double* u) const {
+  const std::array<double, 3> c = point_double(patch, u);
   std::vector<Rational> z;
   for (int i = 0; i < dimension(); ++i) z.emplace_back(c[static_cast<std::size_t>(i)]);
   const Ival fz = medial_distance(z);

@@ -29,10 +29,12 @@ namespace flowcert::surfaces {
 using claims::Ad;
 using claims::Ival;
 
-/// An axis-aligned box in the parameter domain of one connected component. The endpoints are
+/// An axis-aligned box in the parameter domain of one patch of the parametrisation. A patch is
+/// one smooth formula X_patch(u) (a piece of a piecewise surface such as the stadium's sides and
+/// caps, or one connected component); a box never straddles two patches. The endpoints are
 /// doubles, i.e. exact dyadic rationals; only the first `parameter_dimension()` are used.
 struct ParamBox {
-  int component = 0;
+  int patch = 0;
   std::array<double, 2> lo{}, hi{};
   std::array<double, 2> centre() const {
     return {0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1]};
@@ -70,14 +72,15 @@ class Surface {
   virtual int dimension() const = 0;
   int parameter_dimension() const { return dimension() - 1; }
 
-  /// Boxes whose images under `point` cover Σ (images of any parameter lie on Σ).
+  /// Boxes whose images under `point` cover Σ (images of any parameter lie on Σ), one or more
+  /// per patch.
   virtual std::vector<ParamBox> parameter_domain() const = 0;
   /// The parametrisation X(u) over a box of parameters (interval, certified) ...
-  virtual std::vector<Ival> point(int component, const std::vector<Ival>& u) const = 0;
+  virtual std::vector<Ival> point(int patch, const std::vector<Ival>& u) const = 0;
   /// ... with derivatives (automatic differentiation) ...
-  virtual std::vector<Ad> point_ad(int component, const std::vector<Ad>& u) const = 0;
+  virtual std::vector<Ad> point_ad(int patch, const std::vector<Ad>& u) const = 0;
   /// ... and in plain doubles (only for choosing candidates and sample positions).
-  virtual std::array<double, 3> point_double(int component, const double* u) const = 0;
+  virtual std::array<double, 3> point_double(int patch, const double* u) const = 0;
   std::vector<Ival> point(const ParamBox& box) const;
 
   /// The implicit function F (exact on a rational point; Ad for the gradient).
@@ -99,7 +102,7 @@ class Surface {
   /// f at the points of an enclosure (same Lipschitz argument).
   Ival feature_size_at(const std::vector<Ival>& y) const;
   /// A plain-double estimate of f at X(u) (sampler density only, never a bound).
-  virtual double feature_size_double(int component, const double* u) const;
+  virtual double feature_size_double(int patch, const double* u) const;
   /// f₀ = min over Σ of f.
   virtual Ival min_feature_size() const = 0;
 

@@ -18,21 +18,21 @@ inline Ival constant<Ival>(const Rational& q) { return Ival(q); }
 template <>
 inline Ad constant<Ad>(const Rational& q) { return Ad(q); }
 
-/// Derived provides `template <class T> std::array<T, 3> eval(int component, const T* u) const`
+/// Derived provides `template <class T> std::array<T, 3> eval(int patch, const T* u) const`
 /// (unused trailing coordinates for curves) and `template <class T> T implicit_t(const T* x) const`.
 template <class Derived>
 class ParametricSurface : public Surface {
  public:
-  std::vector<Ival> point(int component, const std::vector<Ival>& u) const override {
-    const auto X = self().template eval<Ival>(component, u.data());
+  std::vector<Ival> point(int patch, const std::vector<Ival>& u) const override {
+    const auto X = self().template eval<Ival>(patch, u.data());
     return {X.begin(), X.begin() + dimension()};
   }
-  std::vector<Ad> point_ad(int component, const std::vector<Ad>& u) const override {
-    const auto X = self().template eval<Ad>(component, u.data());
+  std::vector<Ad> point_ad(int patch, const std::vector<Ad>& u) const override {
+    const auto X = self().template eval<Ad>(patch, u.data());
     return {X.begin(), X.begin() + dimension()};
   }
-  std::array<double, 3> point_double(int component, const double* u) const override {
-    return self().template eval<double>(component, u);
+  std::array<double, 3> point_double(int patch, const double* u) const override {
+    return self().template eval<double>(patch, u);
   }
   Rational implicit(const std::vector<Rational>& x) const override {
     return self().implicit_exact(x);

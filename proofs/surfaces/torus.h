@@ -30,7 +30,7 @@ class Torus : public ParametricSurface<Torus> {
   std::vector<ParamBox> parameter_domain() const override;
   Ival medial_distance(const std::vector<Rational>& z) const override;
   Ival feature_size_over(const ParamBox& box) const override;
-  double feature_size_double(int component, const double* u) const override;
+  double feature_size_double(int patch, const double* u) const override;
   Ival min_feature_size() const override;
   GroundTruth ground_truth(const std::vector<Rational>& x) const override;
   Betti betti_surface() const override { return {1, 2, 1}; }

@@ -6,6 +6,7 @@
 #include "kernel/arithmetic.h"
 #include "proofs/surfaces/surface.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -15,17 +16,38 @@
 
 namespace flowcert::surfaces::test {
 
+/// A point of M with a way to tell two of its closest points apart: `part(y)` sorts points of Σ
+/// into classes 0 and 1 (−1: neither) such that each class holds a closest point of m, the two
+/// being distinct; moving m by 2⁻¹⁰ along `nudge_axis` leaves M.
+struct MedialProbe {
+  std::vector<Rational> m;
+  std::function<int(const std::array<double, 3>&)> part;
+  int nudge_axis = 0;
+};
+
+/// Classes y_axis > band and y_axis < −band (a band > 0 keeps the two apart when a whole circle
+/// of closest points crosses y_axis = 0).
+inline MedialProbe split_by_sign(std::vector<Rational> m, int axis, double band = 0) {
+  return {std::move(m),
+          [axis, band](const std::array<double, 3>& y) { return y[axis] > band ? 0 : (y[axis] < -band ? 1 : -1); },
+          axis};
+}
+
 struct Family {
   std::string spec;
-  /// sup |∂X/∂uᵢ| (torus: R + r and r; ellipse: a; ellipsoid: max axis for both).
-  std::array<double, 2> speed;
+  /// Per patch, sup |∂X/∂uᵢ| (torus: R + r and r; ellipse: a; ellipsoid: max axis for both).
+  std::vector<std::array<double, 2>> speed;
   /// A dense sample of M and its covering radius (every point of M is within it of the sample).
   std::vector<std::array<double, 3>> medial_sample;
   double medial_spacing;
-  /// A point of M from t ∈ [0, 1)² (exact rationals), with the coordinate separating its two
-  /// closest points (−1: not checked).
-  std::function<std::vector<Rational>(double, double)> medial_point;
-  int separating_axis;
+  /// A point of M from t ∈ [0, 1)² (exact rationals).
+  std::function<MedialProbe(double, double)> medial_probe;
+  /// Random queries are drawn from [−extent, extent]ⁿ.
+  double query_extent = 3.2;
+  /// Extra queries near Σ (more where several regimes of x̌ need visiting).
+  int near_queries = 8;
+  /// Every x̌ lies in the sampled part of cl M (false for the torus: its axis is unbounded).
+  bool centre_in_medial_sample = true;
 };
 
 inline Rational dyadic(double v) { return Rational(std::ldexp(std::round(std::ldexp(v, 20)), -20)); }
@@ -33,7 +55,7 @@ inline Rational dyadic(double v) { return Rational(std::ldexp(std::round(std::ld
 inline Family torus_family(double R, double r) {
   Family f;
   f.spec = "torus:R=" + std::to_string(R) + ",r=" + std::to_string(r);
-  f.speed = {R + r, r};
+  f.speed = {{R + r, r}};
   const int n = 20000;
   const double zmax = 4 * (R + r);
   for (int i = 0; i < n; ++i) {
@@ -43,10 +65,10 @@ inline Family torus_family(double R, double r) {
   }
   f.medial_spacing = std::max(R * M_PI / n, zmax / n) + 1e-12;
   // Axis points (0, 0, z): the closest circle is split by the sign of x.
-  f.medial_point = [R](double a, double) {
-    return std::vector<Rational>{0, 0, dyadic(4 * R * (a - 0.5))};
+  f.medial_probe = [R, r](double a, double) {
+    return split_by_sign({0, 0, dyadic(4 * R * (a - 0.5))}, 0, (R - r) / 2);  // circle radius ≥ R − r
   };
-  f.separating_axis = 0;
+  f.centre_in_medial_sample = false;
   return f;
 }
 
@@ -57,7 +79,7 @@ inline Family ellipsoid_family(const std::string& spec, std::vector<double> e) {
   f.spec = spec;
   const double emax = *std::max_element(e.begin(), e.end());
   const double emin = *std::min_element(e.begin(), e.end());
-  f.speed = {emax, emax};
+  f.speed = {{emax, emax}};
   std::vector<double> alpha;
   int k = -1;
   for (std::size_t i = 0; i < e.size(); ++i) {
@@ -101,7 +123,7 @@ inline Family ellipsoid_family(const std::string& spec, std::vector<double> e) {
     }
   }
   f.medial_spacing = spacing + 1e-12;
-  f.medial_point = [alpha, n](double a, double b) {
+  f.medial_probe = [alpha, n, k](double a, double b) {
     std::vector<Rational> m(static_cast<std::size_t>(n), Rational(0));
     // Strictly inside the medial ellipsoid: scale 0.9.
     const double t = 2 * M_PI * b;
@@ -109,9 +131,8 @@ inline Family ellipsoid_family(const std::string& spec, std::vector<double> e) {
     int used = 0;
     for (int i = 0; i < n; ++i)
       if (alpha[i] > 0) m[i] = dyadic(0.9 * a * alpha[i] * (used < 2 ? dir[used++] : 0.0));
-    return m;
+    return split_by_sign(m, k);
   };
-  f.separating_axis = k;
   return f;
 }
 

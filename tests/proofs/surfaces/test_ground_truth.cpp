@@ -24,6 +24,7 @@ using namespace flowcert::surfaces::test;
 namespace {
 
 struct Grid {
+  std::vector<int> patch;
   std::vector<std::array<double, 2>> u;
   std::vector<SamplePoint> x;
   double delta = 0;  ///< covering radius bound Δ
@@ -35,12 +36,14 @@ Grid parameter_grid(const Surface& s, const Family& family, int steps) {
     const bool curve = s.parameter_dimension() == 1;
     const int n1 = curve ? steps * steps / 4 : steps;
     const double h0 = (box.hi[0] - box.lo[0]) / n1, h1 = curve ? 0 : (box.hi[1] - box.lo[1]) / steps;
-    g.delta = std::max(g.delta, family.speed[0] * h0 / 2 + family.speed[1] * h1 / 2);
+    const auto& speed = family.speed.at(static_cast<std::size_t>(box.patch));
+    g.delta = std::max(g.delta, speed[0] * h0 / 2 + speed[1] * h1 / 2);
     for (int i = 0; i <= n1; ++i)
       for (int j = 0; j <= (curve ? 0 : steps); ++j) {
         const std::array<double, 2> u{box.lo[0] + h0 * i, curve ? 0.0 : box.lo[1] + h1 * j};
+        g.patch.push_back(box.patch);
         g.u.push_back(u);
-        g.x.push_back(s.point_double(box.component, u.data()));
+        g.x.push_back(s.point_double(box.patch, u.data()));
       }
   }
   g.delta += 1e-12;
@@ -63,8 +66,25 @@ Ival best_grid_distance(const Surface& s, const Grid& g, const std::vector<Ratio
     if (d2 < best) best = d2, arg = i;
   }
   if (which) *which = arg;
-  ParamBox at{0, {g.u[arg][0], g.u[arg][1]}, {g.u[arg][0], g.u[arg][1]}};
+  ParamBox at{g.patch[arg], {g.u[arg][0], g.u[arg][1]}, {g.u[arg][0], g.u[arg][1]}};
   return distance(s.point(at), z);
+}
+
+// Certified distance from an enclosure to the nearest point (in doubles) of the medial sample.
+Ival distance_to_medial_sample(const Family& family, const std::vector<Ival>& y) {
+  const std::size_t n = y.size();
+  std::vector<double> yd;
+  for (const Ival& c : y) yd.push_back(0.5 * (lower_double(c) + upper_double(c)));
+  double best = 1e300;
+  std::array<double, 3> arg{};
+  for (const auto& m : family.medial_sample) {
+    double d2 = 0;
+    for (std::size_t i = 0; i < n; ++i) d2 += (m[i] - yd[i]) * (m[i] - yd[i]);
+    if (d2 < best) best = d2, arg = m;
+  }
+  std::vector<Rational> mq;
+  for (std::size_t i = 0; i < n; ++i) mq.emplace_back(arg[i]);
+  return distance(y, mq);
 }
 
 bool overlap(const Ival& a, const Ival& b) { return !(a.upper() < b.lower() || b.upper() < a.lower()); }
@@ -101,8 +121,17 @@ TEST_CASE("ground truth: closest point, s, x̌, µ, m against dense brute force,
     const auto s = make_surface(family.spec);
     const Grid grid = parameter_grid(*s, family, 400);
     const int n = s->dimension();
-    for (int q = 0; q < 12; ++q) {
-      const std::vector<Rational> x = random_query(random, n, 3.2);
+    const std::vector<ParamBox> domain = s->parameter_domain();
+    for (int q = 0; q < 12 + family.near_queries; ++q) {
+      // 12 queries in a cube around Σ, the others within 0.6 (per coordinate) of a random point
+      // of Σ: these reach the thin regions (inside a tube, just outside a component).
+      std::vector<Rational> x = random_query(random, n, family.query_extent);
+      if (q >= 12) {
+        const ParamBox& dom = domain[static_cast<std::size_t>(q) % domain.size()];
+        const std::array<double, 2> u{random.uniform(dom.lo[0], dom.hi[0]), random.uniform(dom.lo[1], dom.hi[1])};
+        const SamplePoint y = s->point_double(dom.patch, u.data());
+        for (int i = 0; i < n; ++i) x[i] = dyadic(y[i] + random.uniform(-0.6, 0.6));
+      }
       const GroundTruth g = s->ground_truth(x);
       INFO("query " << x[0].get_d() << " " << x[1].get_d() << " " << (n == 3 ? x[2].get_d() : 0.0));
       REQUIRE(g.closest_status == GroundTruth::Closest::Unique);  // a random point is off M
@@ -152,6 +181,9 @@ TEST_CASE("ground truth: closest point, s, x̌, µ, m against dense brute force,
       const Rational centre_slack = distance(g.centre, centre_mid).upper();
       REQUIRE(ball.upper() + centre_slack >= g.mu.lower());
       REQUIRE(ball.lower() - centre_slack <= g.mu.upper() + Rational(grid.delta));
+      // x̌ lies on cl M: within the sample's covering radius of the independent medial sample.
+      if (family.centre_in_medial_sample)
+        REQUIRE(distance_to_medial_sample(family, g.centre).lower() <= Rational(family.medial_spacing));
     }
   }
 }
@@ -208,26 +240,16 @@ TEST_CASE("feature size against a dense sample of the medial axis, and f0 is the
     const int n = s->dimension();
     const Ival f0 = s->min_feature_size();
     double smallest = 1e300;
+    const std::vector<ParamBox> domain = s->parameter_domain();
     for (int k = 0; k < 40; ++k) {
-      const ParamBox dom = s->parameter_domain()[0];
+      const ParamBox& dom = domain[static_cast<std::size_t>(k) % domain.size()];
       const double u0 = random.uniform(dom.lo[0], dom.hi[0]);
       const double u1 = n == 3 ? random.uniform(dom.lo[1], dom.hi[1]) : 0.0;
-      const ParamBox at{0, {u0, u1}, {u0, u1}};
+      const ParamBox at{dom.patch, {u0, u1}, {u0, u1}};
       const Ival f = s->feature_size_over(at);
       const std::vector<Ival> y = s->point(at);
       // Brute force: min over the medial sample; its point nearest in doubles, certified.
-      std::vector<double> yd;
-      for (const Ival& c : y) yd.push_back(0.5 * (lower_double(c) + upper_double(c)));
-      double best = 1e300;
-      std::array<double, 3> arg{};
-      for (const auto& m : family.medial_sample) {
-        double d2 = 0;
-        for (int i = 0; i < n; ++i) d2 += (m[i] - yd[i]) * (m[i] - yd[i]);
-        if (d2 < best) best = d2, arg = m;
-      }
-      std::vector<Rational> mq;
-      for (int i = 0; i < n; ++i) mq.emplace_back(arg[i]);
-      const Ival bf = distance(y, mq);
+      const Ival bf = distance_to_medial_sample(family, y);
       REQUIRE(f.lower() <= bf.upper());  // f = dist(y, M) ≤ distance to any sampled point of M
       REQUIRE(bf.lower() <= f.upper() + Rational(family.medial_spacing) + Rational(1e-9));
       REQUIRE(f.upper() >= f0.lower());  // f₀ is a lower bound of f
@@ -250,25 +272,28 @@ TEST_CASE("medial axes by equidistance: points of M have two closest points", "[
     INFO(family.spec);
     const auto s = make_surface(family.spec);
     const Grid grid = parameter_grid(*s, family, 400);
-    const int k = family.separating_axis;
     for (int q = 0; q < 6; ++q) {
-      const std::vector<Rational> m = family.medial_point(random.uniform(), random.uniform());
+      const MedialProbe probe = family.medial_probe(random.uniform(), random.uniform());
+      REQUIRE(!probe.m.empty());
+      const std::vector<Rational>& m = probe.m;
+      INFO("medial point " << m[0].get_d() << " " << m[1].get_d() << " " << (m.size() == 3 ? m[2].get_d() : 0.0));
       const GroundTruth g = s->ground_truth(m);
       REQUIRE(g.closest_status == GroundTruth::Closest::OnMedialAxis);
       REQUIRE(g.m.exact() == Rational(0));
-      // Both halves {x_k > 0} and {x_k < 0} of Σ come within s + Δ of m, at points off x_k = 0.
+      // Both classes of Σ (e.g. {x_k > 0} and {x_k < 0}) come within s + Δ of m, and no grid
+      // point is closer than s.
       std::array<std::size_t, 2> arg{};
-      for (int sign : {1, -1}) {
+      for (int part : {0, 1}) {
         const Ival half = best_grid_distance(
-            *s, grid, m, [&](const SamplePoint& y) { return sign * y[k] > 0; }, &arg[sign > 0 ? 0 : 1]);
+            *s, grid, m, [&](const SamplePoint& y) { return probe.part(y) == part; }, &arg[part]);
         REQUIRE(half.lower() <= g.distance.upper() + Rational(grid.delta));
         REQUIRE(half.upper() >= g.distance.lower());
       }
-      // Two distinct closest points, not one point on the plane x_k = 0 seen from both sides.
+      // Two distinct closest points, not one point on the boundary of the classes.
       REQUIRE(SampleIndex::squared(grid.x[arg[0]], grid.x[arg[1]], s->dimension()) > 1e-4);
       // The points of M are exactly where x̂ is not unique: nudging m off M makes it unique.
       std::vector<Rational> off = m;
-      off[k] += Rational(1, 1024);
+      off[probe.nudge_axis] += Rational(1, 1024);
       REQUIRE(s->ground_truth(off).closest_status == GroundTruth::Closest::Unique);
     }
   }

@@ -19,18 +19,18 @@ namespace {
 // enclosure midpoint (brute force in doubles: an estimate, below the true ε up to the grid).
 double brute_force_epsilon(const Surface& s, const std::vector<SamplePoint>& P, int steps) {
   double worst = 0;
-  const ParamBox dom = s.parameter_domain()[0];
   const bool curve = s.parameter_dimension() == 1;
   const int n0 = curve ? steps * steps : steps;
-  for (int i = 0; i < n0; ++i)
-    for (int j = 0; j < (curve ? 1 : steps); ++j) {
-      const std::array<double, 2> u{dom.lo[0] + (dom.hi[0] - dom.lo[0]) * (i + 0.5) / n0,
-                                    curve ? 0.0 : dom.lo[1] + (dom.hi[1] - dom.lo[1]) * (j + 0.5) / steps};
-      const SamplePoint y = s.point_double(0, u.data());
-      double best = 1e300;
-      for (const SamplePoint& p : P) best = std::min(best, SampleIndex::squared(y, p, s.dimension()));
-      worst = std::max(worst, std::sqrt(best) / s.feature_size_double(0, u.data()));
-    }
+  for (const ParamBox& dom : s.parameter_domain())
+    for (int i = 0; i < n0; ++i)
+      for (int j = 0; j < (curve ? 1 : steps); ++j) {
+        const std::array<double, 2> u{dom.lo[0] + (dom.hi[0] - dom.lo[0]) * (i + 0.5) / n0,
+                                      curve ? 0.0 : dom.lo[1] + (dom.hi[1] - dom.lo[1]) * (j + 0.5) / steps};
+        const SamplePoint y = s.point_double(dom.patch, u.data());
+        double best = 1e300;
+        for (const SamplePoint& p : P) best = std::min(best, SampleIndex::squared(y, p, s.dimension()));
+        worst = std::max(worst, std::sqrt(best) / s.feature_size_double(dom.patch, u.data()));
+      }
   return worst;
 }
 

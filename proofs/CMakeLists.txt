@@ -7,6 +7,7 @@ add_library(flowcert_proofs
   surfaces/surface.cpp
   surfaces/torus.cpp
   surfaces/ellipsoid.cpp
+  surfaces/segment_offset.cpp
   surfaces/epsilon_certificate.cpp
   surfaces/samplers.cpp
 )

@@ -2,6 +2,7 @@
 
 #include "kernel/point_io.h"
 #include "proofs/surfaces/ellipsoid.h"
+#include "proofs/surfaces/segment_offset.h"
 #include "proofs/surfaces/torus.h"
 
 #include <mpfr.h>
@@ -181,7 +182,8 @@ double Surface::feature_size_double(int patch, const double* u) const {
 
 std::string known_surfaces() {
   return "torus:R=,r= (R > r > 0); circle:r=; sphere:r=; ellipse:a=,b= (a > b > 0); "
-         "spheroid:a=,c= (a ≠ c, axes a,a,c); ellipsoid:a=,b=,c= (a > b > c > 0)";
+         "spheroid:a=,c= (a ≠ c, axes a,a,c); ellipsoid:a=,b=,c= (a > b > c > 0); "
+         "stadium:a=,r= (a, r > 0); capsule:a=,r= (a, r > 0)";
 }
 
 std::unique_ptr<Surface> make_surface(const std::string& spec) {
@@ -229,6 +231,10 @@ std::unique_ptr<Surface> make_surface(const std::string& spec) {
     auto v = take({"R", "r"});
     if (v[1] >= v[0]) throw InputError("surface '" + spec + "': torus needs R > r");
     return std::make_unique<Torus>(v[0], v[1]);
+  }
+  if (name == "stadium" || name == "capsule") {
+    auto v = take({"a", "r"});
+    return std::make_unique<SegmentOffset>(name == "stadium" ? 2 : 3, v[0], v[1]);
   }
   auto canonical = [&](const std::vector<std::string>& keys, const std::vector<Rational>& v) {
     std::string s = name + ":";

@@ -88,6 +88,28 @@ TEST_CASE("surface --query matches the torus closed form", "[apps][surfaces]") {
   REQUIRE(far["centre_at_infinity"] == true);
 }
 
+TEST_CASE("surface --query on the stadium and capsule matches their closed forms",
+          "[apps][surfaces]") {
+  using claims::Ival;
+  auto inside = [](const nlohmann::json& pair, const Ival& v) {
+    return Rational(pair[0].get<double>()) <= v.upper() && v.lower() <= Rational(pair[1].get<double>());
+  };
+  // Stadium a = 3/2, r = 7/10 at (2, 0.3): nearest core point (3/2, 0), d = √0.34 < r.
+  const auto st = nlohmann::json::parse(run("surface stadium:a=1.5,r=0.7 --query 2,0.3 --json -").out);
+  REQUIRE(st["side"] == "inside");
+  REQUIRE(inside(st["distance"], Ival(Rational(7, 10)) - sqrt(Ival(Rational(34, 100)))));
+  REQUIRE(inside(st["centre"][0], Ival(Rational(3, 2))));
+  REQUIRE(inside(st["centre"][1], Ival(0)));
+  REQUIRE(inside(st["mu"], Ival(Rational(7, 10))));
+  REQUIRE(inside(st["feature_size"], Ival(Rational(7, 10))));
+  REQUIRE(st["betti_surface"] == nlohmann::json::array({1, 1, 0}));
+  // Capsule: a point of the core segment is on the medial axis, s = r.
+  const auto ca = nlohmann::json::parse(run("surface capsule:a=1,r=0.6 --query 0.5,0,0 --json -").out);
+  REQUIRE(ca["on_medial_axis"] == true);
+  REQUIRE(inside(ca["distance"], Ival(Rational(3, 5))));
+  REQUIRE(ca["betti_surface"] == nlohmann::json::array({1, 0, 1}));
+}
+
 TEST_CASE("bad surfaces and arguments exit 2 with a message, writing nothing", "[apps][surfaces]") {
   const fs::path out = scratch() / "never.xyz";
   for (const std::string args : {"sample --surface torus:R=1,r=2 --eps 0.1 -o " + out.string(),
@@ -98,6 +120,9 @@ TEST_CASE("bad surfaces and arguments exit 2 with a message, writing nothing", "
                                  "sample --surface torus:R=2,r=1 --n 10 --exact -o " + out.string(),
                                  std::string("surface torus:R=2,r=0.7 --query 1,2"),
                                  std::string("surface ellipsoid:a=1,b=1,c=1 --query 1,2,3"),
+                                 std::string("surface stadium:a=0,r=1 --query 1,2"),
+                                 std::string("surface capsule:a=1,r=1 --query 1,2"),
+                                 "sample --surface capsule:a=1 --n 10 -o " + out.string(),
                                  std::string("certify /nonexistent --surface sphere:r=1")}) {
     INFO(args);
     const Run r = run(args);

@@ -136,6 +136,28 @@ inline Family ellipsoid_family(const std::string& spec, std::vector<double> e) {
   return f;
 }
 
+// Stadium (n = 2) and capsule (n = 3): M = the core segment [−a, a] × {0} (its interior
+// points have the two closest points x ± r·e₁, split by the sign of the second coordinate).
+inline Family segment_offset_family(int n, double a, double r) {
+  Family f;
+  f.spec = std::string(n == 2 ? "stadium" : "capsule") + ":a=" + std::to_string(a) + ",r=" + std::to_string(r);
+  // Stadium patches: sides a·t (speed a), caps r·(c(t), s(t)) with |d/dt| = 2r/(1 + t²) ≤ 2r.
+  // Capsule (θ, t): cylinder (r, a); caps |∂/∂θ| = r·s(t) ≤ r, |∂/∂t| ≤ 2r.
+  if (n == 2)
+    f.speed = {{a, 0}, {2 * r, 0}, {a, 0}, {2 * r, 0}};
+  else
+    f.speed = {{r, a}, {r, 2 * r}, {r, 2 * r}};
+  const int steps = 20000;
+  for (int i = 0; i <= steps; ++i) f.medial_sample.push_back({a * (-1 + 2.0 * i / steps), 0, 0});
+  f.medial_spacing = a / steps + 1e-12;
+  f.medial_probe = [a, n, r](double t, double) {
+    std::vector<Rational> m(static_cast<std::size_t>(n), Rational(0));
+    m[0] = dyadic(0.9 * a * (2 * t - 1));
+    return split_by_sign(m, 1, n == 3 ? r / 2 : 0.0);  // capsule: a circle of closest points
+  };
+  return f;
+}
+
 inline std::vector<Family> all_families() {
   return {torus_family(2, 0.7),
           torus_family(1, 0.7),
@@ -144,7 +166,9 @@ inline std::vector<Family> all_families() {
           ellipsoid_family("sphere:r=1", {1, 1, 1}),
           ellipsoid_family("spheroid:a=2,c=1", {2, 2, 1}),
           ellipsoid_family("spheroid:a=1,c=2", {1, 1, 2}),
-          ellipsoid_family("ellipsoid:a=2,b=1.5,c=1", {2, 1.5, 1})};
+          ellipsoid_family("ellipsoid:a=2,b=1.5,c=1", {2, 1.5, 1}),
+          segment_offset_family(2, 1.5, 0.7),
+          segment_offset_family(3, 1, 0.6)};
 }
 
 }  // namespace flowcert::surfaces::test

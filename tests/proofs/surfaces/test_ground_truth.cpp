@@ -9,6 +9,7 @@
 // then evaluated with certified intervals.
 #include "proofs/surfaces/ellipsoid.h"
 #include "proofs/surfaces/sample_index.h"
+#include "proofs/surfaces/segment_offset.h"
 #include "proofs/surfaces/torus.h"
 #include "surface_fixtures.h"
 
@@ -102,10 +103,16 @@ TEST_CASE("surface specs: canonical names and every out-of-range parameter rejec
   REQUIRE(make_surface("ellipsoid:a=2,b=1.5,c=1")->spec() == "ellipsoid:a=2,b=3/2,c=1");
   REQUIRE(make_surface("ellipse:a=2,b=1")->dimension() == 2);
   REQUIRE(make_surface("sphere:r=1")->dimension() == 3);
+  REQUIRE(make_surface("stadium:a=1.5,r=0.7")->spec() == "stadium:a=3/2,r=7/10");
+  REQUIRE(make_surface("stadium:a=1.5,r=0.7")->dimension() == 2);
+  REQUIRE(make_surface("capsule:a=1,r=3/5")->spec() == "capsule:a=1,r=3/5");
+  REQUIRE(make_surface("capsule:a=1,r=3/5")->dimension() == 3);
   for (const char* bad : {"torus:R=1,r=1", "torus:R=1,r=2", "torus:R=2", "torus:R=2,r=0.5,x=1",
                           "ellipse:a=1,b=2", "ellipse:a=1,b=1", "ellipsoid:a=2,b=2,c=1",
                           "ellipsoid:a=1,b=2,c=3", "sphere:r=0", "sphere:r=-1", "circle:r=abc",
-                          "spheroid:a=1,c=1", "klein:a=1", "torus:R=2,R=3,r=1", "torus:R"}) {
+                          "spheroid:a=1,c=1", "klein:a=1", "torus:R=2,R=3,r=1", "torus:R",
+                          "stadium:a=0,r=1", "stadium:a=1", "stadium:a=1,r=1,b=2", "capsule:a=1,r=-1",
+                          "capsule:r=1"}) {
     INFO(bad);
     REQUIRE_THROWS_AS(make_surface(bad), InputError);
   }
@@ -296,5 +303,75 @@ TEST_CASE("medial axes by equidistance: points of M have two closest points", "[
       off[probe.nudge_axis] += Rational(1, 1024);
       REQUIRE(s->ground_truth(off).closest_status == GroundTruth::Closest::Unique);
     }
+  }
+}
+
+TEST_CASE("stadium and capsule closed forms: f ≡ r, x̌ the nearest core point, normal, element",
+          "[surfaces]") {
+  const std::uint64_t seed = 11;
+  INFO("seed " << seed);
+  SampleRandom random(seed);
+  for (const auto& [n, a, r] : std::vector<std::tuple<int, Rational, Rational>>{
+           {2, Rational(3, 2), Rational(7, 10)}, {3, Rational(1), Rational(3, 5)}, {2, Rational(1, 3), Rational(2)}}) {
+    const SegmentOffset s(n, a, r);
+    INFO(s.spec());
+    const Ival A(a), Rr(r);
+    for (const ParamBox& dom : s.parameter_domain())
+      for (int k = 0; k < 25; ++k) {
+        const double u0 = random.uniform(dom.lo[0], dom.hi[0]);
+        const double u1 = n == 3 ? random.uniform(dom.lo[1], dom.hi[1]) : 0.0;
+        const ParamBox at{dom.patch, {u0, u1}, {u0, u1}};
+        // f ≡ r: the override is exact, and the generic Lipschitz enclosure (distance to the
+        // core segment) contains r.
+        REQUIRE(s.feature_size_over(at).exact() == r);
+        REQUIRE(s.Surface::feature_size_over(at).contains(r));
+        // X(u) is on Σ, and the normal is (X − k)/r with k the patch's core point.
+        const std::vector<Ival> X = s.point(at);
+        std::vector<Ival> core(static_cast<std::size_t>(n), Ival(0));
+        const bool side_patch = n == 2 ? dom.patch % 2 == 0 : dom.patch == 0;
+        core[0] = side_patch ? X[0] : (dom.patch == 1 ? A : -A);
+        std::vector<Ad> xa(X.begin(), X.end());
+        REQUIRE(s.implicit_ad(xa).value.contains(Rational(0)));
+        const std::vector<Ival> nrm = s.normal(at);
+        for (int i = 0; i < n; ++i) REQUIRE(overlap(nrm[i], (X[i] - core[i]) / Rr));
+        // Length / area element: sides a (stadium) or a·r (cylinder); caps 2r/(1 + t²) and
+        // r²·s(t)·2/(1 + t²), s(t) = 2t/(1 + t²).
+        const Ival t = ival(n == 2 ? u0 : u1);
+        const Ival dphi = Ival(2) / (Ival(1) + sqr(t));
+        const Ival expected = n == 2 ? (side_patch ? A : Rr * dphi)
+                                     : (side_patch ? A * Rr : sqr(Rr) * (Ival(2) * t / (Ival(1) + sqr(t))) * dphi);
+        REQUIRE(overlap(s.area_element(at), expected));
+      }
+    REQUIRE(s.min_feature_size().exact() == r);
+    REQUIRE(s.betti_surface() == (n == 2 ? Betti{1, 1, 0} : Betti{1, 0, 1}));
+    REQUIRE(s.betti_inner_shape() == Betti{1, 0, 0});
+    // Exact decisions. Points of K, ends included, are on M with x̌ = x and s = r.
+    auto point = [n](Rational x0, Rational x1) {
+      std::vector<Rational> p{x0, x1};
+      if (n == 3) p.emplace_back(0);
+      return p;
+    };
+    for (const Rational& x0 : std::vector<Rational>{-a, 0, a / 3, a}) {
+      const GroundTruth g = s.ground_truth(point(x0, 0));
+      REQUIRE(g.closest_status == GroundTruth::Closest::OnMedialAxis);
+      REQUIRE(g.distance.exact() == r);
+      REQUIRE(g.m.exact() == Rational(0));
+    }
+    // Just beyond an end: inside, unique closest point, x̌ = (a, 0) exactly, µ = r.
+    const GroundTruth beyond = s.ground_truth(point(a + Rational(1, 1000), 0));
+    REQUIRE(beyond.closest_status == GroundTruth::Closest::Unique);
+    REQUIRE(beyond.side == CGAL::ON_NEGATIVE_SIDE);
+    REQUIRE(beyond.centre[0].exact() == a);
+    REQUIRE(beyond.mu.exact() == r);
+    REQUIRE(overlap(beyond.distance, Ival(r - Rational(1, 1000))));
+    // Rational points of Σ: on a side, and on a cap at the 3-4-5 direction.
+    REQUIRE(s.side(point(a / 2, r)) == CGAL::ON_ORIENTED_BOUNDARY);
+    REQUIRE(s.side(point(a + 3 * r / 5, 4 * r / 5)) == CGAL::ON_ORIENTED_BOUNDARY);
+    REQUIRE(s.side(point(a + 3 * r / 5, 4 * r / 5 + Rational(1, 1000000))) == CGAL::ON_POSITIVE_SIDE);
+    REQUIRE(s.side(point(a, r - Rational(1, 1000000))) == CGAL::ON_NEGATIVE_SIDE);
+    // Outside: S is convex, x̌ at infinity; f(x̂) = r.
+    const GroundTruth out = s.ground_truth(point(a + r, r));
+    REQUIRE(out.centre_at_infinity);
+    REQUIRE(out.feature_size.exact() == r);
   }
 }

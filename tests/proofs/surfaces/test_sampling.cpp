@@ -40,7 +40,8 @@ TEST_CASE("ε certificate brackets the dense brute-force ε within 10% on small 
           "[surfaces][certificate]") {
   for (const auto& [spec, n] : std::vector<std::pair<std::string, std::size_t>>{
            {"ellipse:a=2,b=1", 60}, {"circle:r=1", 40}, {"torus:R=2,r=0.7", 300},
-           {"sphere:r=1", 150}, {"ellipsoid:a=2,b=1.5,c=1", 200}}) {
+           {"sphere:r=1", 150}, {"ellipsoid:a=2,b=1.5,c=1", 200}, {"stadium:a=1.5,r=0.7", 60},
+           {"capsule:a=1,r=0.6", 200}}) {
     const std::uint64_t seed = 17;
     INFO(spec << " n=" << n << " seed " << seed);
     const auto s = make_surface(spec);
@@ -93,7 +94,7 @@ void check_sampler_reaches(const std::string& spec, double eps, double ratio) {
 // small ε take tens of seconds each, so ctest runs the cheap part of the matrix and the rest is
 // tagged [slow] (run `flowcert_tests "[slow]"`).
 TEST_CASE("samplers reach every ε on the curves (0.3, 0.2, 0.1, 0.05)", "[surfaces][samplers]") {
-  for (const std::string spec : {"circle:r=1", "ellipse:a=2,b=1"})
+  for (const std::string spec : {"circle:r=1", "ellipse:a=2,b=1", "stadium:a=1.5,r=0.7"})
     for (double eps : {0.3, 0.2, 0.1, 0.05}) {
       check_sampler_reaches(spec, eps, 0);
       check_sampler_reaches(spec, eps, 0.5);
@@ -108,9 +109,16 @@ TEST_CASE("samplers reach ε = 0.3 on the surfaces (plain and tight)", "[surface
   check_sampler_reaches("spheroid:a=1,c=2", 0.3, 0.5);
 }
 
+// The stadium runs with the curves above (f ≡ r makes it cheap at every ε).
+TEST_CASE("samplers reach ε = 0.2 on the capsule (plain and tight)",
+          "[surfaces][samplers]") {
+  check_sampler_reaches("capsule:a=1,r=0.6", 0.2, 0);
+  check_sampler_reaches("capsule:a=1,r=0.6", 0.2, 0.5);
+}
+
 TEST_CASE("samplers reach every ε on every surface (slow: ~6 min)", "[.][slow]") {
   for (const std::string spec : {"sphere:r=1", "torus:R=2,r=0.7", "torus:R=1,r=0.7", "spheroid:a=2,c=1",
-                                 "spheroid:a=1,c=2", "ellipsoid:a=2,b=1.5,c=1"})
+                                 "spheroid:a=1,c=2", "ellipsoid:a=2,b=1.5,c=1", "capsule:a=1,r=0.6"})
     for (double eps : {0.3, 0.2, 0.1, 0.05}) {
       check_sampler_reaches(spec, eps, 0);
       check_sampler_reaches(spec, eps, 0.5);

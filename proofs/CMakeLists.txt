@@ -8,6 +8,7 @@ add_library(flowcert_proofs
   surfaces/torus.cpp
   surfaces/ellipsoid.cpp
   surfaces/segment_offset.cpp
+  surfaces/torus_in_sphere.cpp
   surfaces/epsilon_certificate.cpp
   surfaces/samplers.cpp
 )

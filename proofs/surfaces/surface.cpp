@@ -4,6 +4,7 @@
 #include "proofs/surfaces/ellipsoid.h"
 #include "proofs/surfaces/segment_offset.h"
 #include "proofs/surfaces/torus.h"
+#include "proofs/surfaces/torus_in_sphere.h"
 
 #include <mpfr.h>
 
@@ -183,7 +184,8 @@ double Surface::feature_size_double(int patch, const double* u) const {
 std::string known_surfaces() {
   return "torus:R=,r= (R > r > 0); circle:r=; sphere:r=; ellipse:a=,b= (a > b > 0); "
          "spheroid:a=,c= (a ≠ c, axes a,a,c); ellipsoid:a=,b=,c= (a > b > c > 0); "
-         "stadium:a=,r= (a, r > 0); capsule:a=,r= (a, r > 0)";
+         "stadium:a=,r= (a, r > 0); capsule:a=,r= (a, r > 0); "
+         "torus-in-sphere:R=,r=,Rs= (R > r > 0, Rs > R + r)";
 }
 
 std::unique_ptr<Surface> make_surface(const std::string& spec) {
@@ -235,6 +237,13 @@ std::unique_ptr<Surface> make_surface(const std::string& spec) {
   if (name == "stadium" || name == "capsule") {
     auto v = take({"a", "r"});
     return std::make_unique<SegmentOffset>(name == "stadium" ? 2 : 3, v[0], v[1]);
+  }
+  if (name == "torus-in-sphere") {
+    auto v = take({"R", "r", "Rs"});
+    if (v[1] >= v[0]) throw InputError("surface '" + spec + "': torus-in-sphere needs R > r");
+    if (v[2] <= v[0] + v[1])
+      throw InputError("surface '" + spec + "': torus-in-sphere needs Rs > R + r (the sphere must enclose the torus)");
+    return std::make_unique<TorusInSphere>(v[0], v[1], v[2]);
   }
   auto canonical = [&](const std::vector<std::string>& keys, const std::vector<Rational>& v) {
     std::string s = name + ":";

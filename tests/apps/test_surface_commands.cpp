@@ -88,7 +88,7 @@ TEST_CASE("surface --query matches the torus closed form", "[apps][surfaces]") {
   REQUIRE(far["centre_at_infinity"] == true);
 }
 
-TEST_CASE("surface --query on the stadium and capsule matches their closed forms",
+TEST_CASE("surface --query on the stadium, capsule and torus-in-sphere matches their closed forms",
           "[apps][surfaces]") {
   using claims::Ival;
   auto inside = [](const nlohmann::json& pair, const Ival& v) {
@@ -108,6 +108,21 @@ TEST_CASE("surface --query on the stadium and capsule matches their closed forms
   REQUIRE(ca["on_medial_axis"] == true);
   REQUIRE(inside(ca["distance"], Ival(Rational(3, 5))));
   REQUIRE(ca["betti_surface"] == nlohmann::json::array({1, 0, 1}));
+  // Torus (2, 0.7) in the sphere 4, on the axis above the pole z* = 1809/940: between the two
+  // components (the inner shape S), the sphere is closest and x̌ is the pole.
+  const auto ts = nlohmann::json::parse(run("surface torus-in-sphere:R=2,r=0.7,Rs=4 --query 0,0,3 --json -").out);
+  REQUIRE(ts["side"] == "inside");
+  REQUIRE(inside(ts["closest"][2], Ival(4)));
+  REQUIRE(inside(ts["distance"], Ival(1)));
+  REQUIRE(inside(ts["centre"][2], Ival(Rational(1809, 940))));
+  REQUIRE(inside(ts["mu"], Ival(4) - Ival(Rational(1809, 940))));
+  REQUIRE(ts["betti_surface"] == nlohmann::json::array({2, 2, 2}));
+  REQUIRE(ts["betti_inner_shape"] == nlohmann::json::array({1, 1, 1}));
+  // Inside the solid torus is outside S; x̌ is the core point, µ = r.
+  const auto tube = nlohmann::json::parse(run("surface torus-in-sphere:R=2,r=0.7,Rs=4 --query 2,0,0.1 --json -").out);
+  REQUIRE(tube["side"] == "outside");
+  REQUIRE(inside(tube["centre"][0], Ival(2)));
+  REQUIRE(inside(tube["mu"], Ival(Rational(7, 10))));
 }
 
 TEST_CASE("bad surfaces and arguments exit 2 with a message, writing nothing", "[apps][surfaces]") {
@@ -122,6 +137,7 @@ TEST_CASE("bad surfaces and arguments exit 2 with a message, writing nothing", "
                                  std::string("surface ellipsoid:a=1,b=1,c=1 --query 1,2,3"),
                                  std::string("surface stadium:a=0,r=1 --query 1,2"),
                                  std::string("surface capsule:a=1,r=1 --query 1,2"),
+                                 "sample --surface torus-in-sphere:R=2,r=0.7,Rs=2.7 --eps 0.2 -o " + out.string(),
                                  "sample --surface capsule:a=1 --n 10 -o " + out.string(),
                                  std::string("certify /nonexistent --surface sphere:r=1")}) {
     INFO(args);

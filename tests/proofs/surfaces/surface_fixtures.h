@@ -158,6 +158,75 @@ inline Family segment_offset_family(int n, double a, double r) {
   return f;
 }
 
+// Torus (R, r) inside the sphere Rs, all given in tenths. Independent derivation of M
+// (docs/surfaces.md): the core circle, the axis segment |z| ≤ z* and the surface of revolution
+// of the ellipse arc {‖q‖ + ‖q − c‖ = Rs + r, ρ ≥ 0} (foci O and c = (R, 0) in the meridian).
+inline Family torus_in_sphere_family(int R10, int r10, int Rs10) {
+  const double R = R10 / 10.0, r = r10 / 10.0, Rs = Rs10 / 10.0;
+  auto tenths = [](int v) {
+    Rational q(v, 10);
+    q.canonicalize();  // mpq_class(p, q) is not canonical, and == assumes it is
+    return q;
+  };
+  const Rational Rq = tenths(R10), rq = tenths(r10), Rsq = tenths(Rs10);
+  Family f;
+  f.spec = "torus-in-sphere:R=" + to_exact_string(Rq) + ",r=" + to_exact_string(rq) + ",Rs=" +
+           to_exact_string(Rsq);
+  f.speed = {{R + r, r}, {Rs, Rs}};
+  f.query_extent = 1.2 * Rs;
+  f.near_queries = 60;  // inside the tube, x̌ on 𝓔 or on the axis, sphere or torus closest
+  const double L = Rs + r, a = L / 2, b = std::sqrt(L * L - R * R) / 2, zs = b * b / a;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    f.medial_sample.push_back({R * std::cos(t), R * std::sin(t), 0});
+  }
+  for (int i = 0; i <= n; ++i) f.medial_sample.push_back({0, 0, zs * (-1 + 2.0 * i / n)});
+  // The arc (R/2 + a cos t, b sin t), |t| ≤ t0 = acos(−R/(2a)), revolved: covering radius
+  // ≤ a·h_t/2 + (R/2 + a)·h_θ/2 (speeds a and ρ ≤ R/2 + a); the double t0 is off by < 1e-15.
+  const int nt = 800, nth = 800;
+  const double t0 = std::acos(-R / (2 * a));
+  for (int i = 0; i <= nt; ++i)
+    for (int j = 0; j < nth; ++j) {
+      const double t = -t0 + 2 * t0 * i / nt, th = 2 * M_PI * j / nth;
+      const double rho = R / 2 + a * std::cos(t);
+      f.medial_sample.push_back({rho * std::cos(th), rho * std::sin(th), b * std::sin(t)});
+    }
+  f.medial_spacing = std::max({R * M_PI / n, zs / n, a * (2 * t0 / nt) / 2 + (R / 2 + a) * (M_PI / nth)}) + 1e-12;
+  const Rational Lq = Rsq + rq, aq = Lq / 2, b2q = (Lq * Lq - Rq * Rq) / 4;
+  const Rational split2 = (Rq + rq + Rsq) * (Rq + rq + Rsq) / 4;
+  f.medial_probe = [=](double u, double v) {
+    // A rational rotation (Pythagorean cos/sin of tan(θ/2) = s).
+    const Rational s = dyadic(2 * v - 1), den = 1 + s * s;
+    const Rational cs = (1 - s * s) / den, sn = 2 * s / den;
+    if (u < 0.5) {
+      // A rational point of the ellipse: the line through the vertex (a, 0) (centred
+      // coordinates) with slope t meets it again at X = a − w, Z = t·w, w = 2ab²/(b² + t²a²).
+      // |t| > z*/(a + R/2), the slope to the pole (0, z*), keeps ρ = R/2 + X > 0 (checked
+      // exactly below).
+      const double t_pole = zs / (a + R / 2);
+      const Rational t = dyadic((u < 0.25 ? 1 : -1) * (1.05 * t_pole + 8 * std::fmod(4 * u, 1.0)));
+      const Rational w = 2 * aq * b2q / (b2q + t * t * aq * aq);
+      const Rational rho = Rq / 2 + aq - w, z = t * w;
+      MedialProbe p;
+      p.m = {rho * cs, rho * sn, z};
+      if (sgn(rho) <= 0) p.m.clear();  // the test rejects an empty probe
+      // Two closest points: one on the sphere, one on the torus.
+      const double split = split2.get_d();
+      p.part = [split](const std::array<double, 3>& y) {
+        return y[0] * y[0] + y[1] * y[1] + y[2] * y[2] > split ? 0 : 1;
+      };
+      p.nudge_axis = 2;  // z ≠ 0, where ‖q‖ + ‖q − c‖ has a non-zero z-derivative
+      return p;
+    }
+    // The axis segment: a parallel circle of radius ≥ R − r is closest; the core circle: the
+    // tube circle of radius r.
+    if (u < 0.75) return split_by_sign({0, 0, dyadic(0.9 * zs * (8 * (u - 0.5) - 1))}, 0, (R - r) / 2);
+    return split_by_sign({Rq * cs, Rq * sn, 0}, 2, r / 2);
+  };
+  return f;
+}
+
 inline std::vector<Family> all_families() {
   return {torus_family(2, 0.7),
           torus_family(1, 0.7),
@@ -168,7 +237,9 @@ inline std::vector<Family> all_families() {
           ellipsoid_family("spheroid:a=1,c=2", {1, 1, 2}),
           ellipsoid_family("ellipsoid:a=2,b=1.5,c=1", {2, 1.5, 1}),
           segment_offset_family(2, 1.5, 0.7),
-          segment_offset_family(3, 1, 0.6)};
+          segment_offset_family(3, 1, 0.6),
+          torus_in_sphere_family(20, 7, 40),
+          torus_in_sphere_family(10, 5, 20)};
 }
 
 }  // namespace flowcert::surfaces::test

@@ -11,6 +11,7 @@
 #include "proofs/surfaces/sample_index.h"
 #include "proofs/surfaces/segment_offset.h"
 #include "proofs/surfaces/torus.h"
+#include "proofs/surfaces/torus_in_sphere.h"
 #include "surface_fixtures.h"
 
 #include "algorithms/random_samples.h"
@@ -107,12 +108,15 @@ TEST_CASE("surface specs: canonical names and every out-of-range parameter rejec
   REQUIRE(make_surface("stadium:a=1.5,r=0.7")->dimension() == 2);
   REQUIRE(make_surface("capsule:a=1,r=3/5")->spec() == "capsule:a=1,r=3/5");
   REQUIRE(make_surface("capsule:a=1,r=3/5")->dimension() == 3);
+  REQUIRE(make_surface("torus-in-sphere:R=2,r=0.7,Rs=4")->spec() == "torus-in-sphere:R=2,r=7/10,Rs=4");
   for (const char* bad : {"torus:R=1,r=1", "torus:R=1,r=2", "torus:R=2", "torus:R=2,r=0.5,x=1",
                           "ellipse:a=1,b=2", "ellipse:a=1,b=1", "ellipsoid:a=2,b=2,c=1",
                           "ellipsoid:a=1,b=2,c=3", "sphere:r=0", "sphere:r=-1", "circle:r=abc",
                           "spheroid:a=1,c=1", "klein:a=1", "torus:R=2,R=3,r=1", "torus:R",
                           "stadium:a=0,r=1", "stadium:a=1", "stadium:a=1,r=1,b=2", "capsule:a=1,r=-1",
-                          "capsule:r=1"}) {
+                          "capsule:r=1", "torus-in-sphere:R=2,r=0.7", "torus-in-sphere:R=2,r=0.7,Rs=2.7",
+                          "torus-in-sphere:R=2,r=0.7,Rs=1", "torus-in-sphere:R=1,r=1,Rs=10",
+                          "torus-in-sphere:R=1,r=2,Rs=10"}) {
     INFO(bad);
     REQUIRE_THROWS_AS(make_surface(bad), InputError);
   }
@@ -373,5 +377,61 @@ TEST_CASE("stadium and capsule closed forms: f ≡ r, x̌ the nearest core point
     const GroundTruth out = s.ground_truth(point(a + r, r));
     REQUIRE(out.centre_at_infinity);
     REQUIRE(out.feature_size.exact() == r);
+  }
+}
+
+TEST_CASE("torus-in-sphere: inner shape is the region between, exact medial decisions, f0",
+          "[surfaces]") {
+  const TorusInSphere t(2, Rational(7, 10), 4);
+  // Parity convention (thesis line 4443): between the torus and the sphere is S.
+  REQUIRE(t.side({3, 0, 0}) == CGAL::ON_NEGATIVE_SIDE);
+  REQUIRE(t.side({0, 0, 0}) == CGAL::ON_NEGATIVE_SIDE);
+  REQUIRE(t.side({2, 0, 0}) == CGAL::ON_POSITIVE_SIDE);  // inside the solid torus: S*
+  REQUIRE(t.side({5, 0, 0}) == CGAL::ON_POSITIVE_SIDE);
+  REQUIRE(t.side({Rational(27, 10), 0, 0}) == CGAL::ON_ORIENTED_BOUNDARY);
+  REQUIRE(t.side({0, 4, 0}) == CGAL::ON_ORIENTED_BOUNDARY);
+  REQUIRE(t.betti_surface() == Betti{2, 2, 2});
+  REQUIRE(t.betti_inner_shape() == Betti{1, 1, 1});
+  // The normal points towards S*: into the solid torus, out of the sphere.
+  const ParamBox torus_outer{0, {0, 0}, {0, 0}}, sphere_equator{1, {0, 0}, {0, 0}};
+  REQUIRE(overlap(t.normal(torus_outer)[0], Ival(-1)));
+  REQUIRE(overlap(t.normal(sphere_equator)[0], Ival(1)));
+  // f₀ = min(r, R − r, (Rs − R − r)/2) = 13/20, attained on both components at the ellipse's
+  // far vertex (R/2 + a, 0, 0) = (67/20, 0, 0), which is on M with s = 13/20.
+  REQUIRE(t.min_feature_size().exact() == Rational(13, 20));
+  REQUIRE(overlap(t.feature_size_over(torus_outer), t.min_feature_size()));
+  REQUIRE(overlap(t.feature_size_over(sphere_equator), t.min_feature_size()));
+  const GroundTruth vertex = t.ground_truth({Rational(67, 20), 0, 0});
+  REQUIRE(vertex.closest_status == GroundTruth::Closest::OnMedialAxis);
+  REQUIRE(overlap(vertex.distance, Ival(Rational(13, 20))));
+  // The poles (0, 0, ±z*), z* = b²/a = 1809/940, are on M; just above, the sphere is the unique
+  // closest point and x̌ is the pole; just below, on the axis segment, the torus is closest.
+  const Rational zs = t.pole_height();
+  REQUIRE(zs == Rational(1809, 940));
+  for (const Rational& z : std::vector<Rational>{zs, -zs, zs - Rational(1, 1000), 0}) {
+    INFO("z = " << z.get_d());
+    REQUIRE(t.ground_truth({0, 0, z}).closest_status == GroundTruth::Closest::OnMedialAxis);
+  }
+  const GroundTruth above = t.ground_truth({0, 0, zs + Rational(1, 1000)});
+  REQUIRE(above.closest_status == GroundTruth::Closest::Unique);
+  REQUIRE(overlap(above.closest[2], Ival(4)));
+  REQUIRE(overlap(above.centre[2], Ival(zs)));
+  REQUIRE(overlap(above.m, Ival(Rational(1, 1000))));
+  // Inside the solid torus: the core point, µ = r (as for the torus alone).
+  const GroundTruth in_tube = t.ground_truth({2, 0, Rational(1, 10)});
+  REQUIRE(in_tube.side == CGAL::ON_POSITIVE_SIDE);
+  REQUIRE(in_tube.mu.exact() == Rational(7, 10));
+  REQUIRE(overlap(in_tube.centre[0], Ival(2)));
+  // Outside the sphere: x̌ at infinity.
+  REQUIRE(t.ground_truth({3, 3, 3}).centre_at_infinity);
+  // Thesis Sec. 6.2: a large enough enclosing sphere leaves the torus's f unchanged,
+  // f = min(r, ρ) (here Rs = 20: the ellipse and the axis segment stay far from the torus).
+  const TorusInSphere far(2, Rational(7, 10), 20);
+  SampleRandom random(5);
+  for (int k = 0; k < 30; ++k) {
+    const double th = random.uniform(0, 6.28), ph = random.uniform(0, 6.28);
+    const ParamBox at{0, {th, ph}, {th, ph}};
+    const Ival closed = ival_min(Ival(Rational(7, 10)), Ival(2) + Ival(Rational(7, 10)) * cos(ival(ph)));
+    REQUIRE(overlap(far.feature_size_over(at), closed));
   }
 }

@@ -41,7 +41,7 @@ TEST_CASE("ε certificate brackets the dense brute-force ε within 10% on small 
   for (const auto& [spec, n] : std::vector<std::pair<std::string, std::size_t>>{
            {"ellipse:a=2,b=1", 60}, {"circle:r=1", 40}, {"torus:R=2,r=0.7", 300},
            {"sphere:r=1", 150}, {"ellipsoid:a=2,b=1.5,c=1", 200}, {"stadium:a=1.5,r=0.7", 60},
-           {"capsule:a=1,r=0.6", 200}}) {
+           {"capsule:a=1,r=0.6", 200}, {"torus-in-sphere:R=2,r=0.7,Rs=4", 600}}) {
     const std::uint64_t seed = 17;
     INFO(spec << " n=" << n << " seed " << seed);
     const auto s = make_surface(spec);
@@ -110,15 +110,18 @@ TEST_CASE("samplers reach ε = 0.3 on the surfaces (plain and tight)", "[surface
 }
 
 // The stadium runs with the curves above (f ≡ r makes it cheap at every ε).
-TEST_CASE("samplers reach ε = 0.2 on the capsule (plain and tight)",
+TEST_CASE("samplers reach ε = 0.2 on the capsule (plain and tight) and the torus-in-sphere",
           "[surfaces][samplers]") {
   check_sampler_reaches("capsule:a=1,r=0.6", 0.2, 0);
   check_sampler_reaches("capsule:a=1,r=0.6", 0.2, 0.5);
+  check_sampler_reaches("torus-in-sphere:R=2,r=0.7,Rs=8", 0.2, 0);
 }
 
 TEST_CASE("samplers reach every ε on every surface (slow: ~6 min)", "[.][slow]") {
   for (const std::string spec : {"sphere:r=1", "torus:R=2,r=0.7", "torus:R=1,r=0.7", "spheroid:a=2,c=1",
-                                 "spheroid:a=1,c=2", "ellipsoid:a=2,b=1.5,c=1", "capsule:a=1,r=0.6"})
+                                 "spheroid:a=1,c=2", "ellipsoid:a=2,b=1.5,c=1", "capsule:a=1,r=0.6",
+                                 "torus-in-sphere:R=2,r=0.7,Rs=4",
+                                 "torus-in-sphere:R=1,r=0.5,Rs=2"})
     for (double eps : {0.3, 0.2, 0.1, 0.05}) {
       check_sampler_reaches(spec, eps, 0);
       check_sampler_reaches(spec, eps, 0.5);

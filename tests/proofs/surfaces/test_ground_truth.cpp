@@ -427,7 +427,9 @@ TEST_CASE("torus-in-sphere: inner shape is the region between, exact medial deci
   // Thesis Sec. 6.2: a large enough enclosing sphere leaves the torus's f unchanged,
   // f = min(r, ρ) (here Rs = 20: the ellipse and the axis segment stay far from the torus).
   const TorusInSphere far(2, Rational(7, 10), 20);
-  SampleRandom random(5);
+  const std::uint64_t seed = 5;
+  INFO("seed " << seed);
+  SampleRandom random(seed);
   for (int k = 0; k < 30; ++k) {
     const double th = random.uniform(0, 6.28), ph = random.uniform(0, 6.28);
     const ParamBox at{0, {th, ph}, {th, ph}};

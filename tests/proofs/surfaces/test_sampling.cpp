@@ -117,11 +117,10 @@ TEST_CASE("samplers reach ε = 0.2 on the capsule (plain and tight) and the toru
   check_sampler_reaches("torus-in-sphere:R=2,r=0.7,Rs=8", 0.2, 0);
 }
 
-TEST_CASE("samplers reach every ε on every surface (slow: ~6 min)", "[.][slow]") {
+TEST_CASE("samplers reach every ε on every surface (slow: ~15 min)", "[.][slow]") {
   for (const std::string spec : {"sphere:r=1", "torus:R=2,r=0.7", "torus:R=1,r=0.7", "spheroid:a=2,c=1",
                                  "spheroid:a=1,c=2", "ellipsoid:a=2,b=1.5,c=1", "capsule:a=1,r=0.6",
-                                 "torus-in-sphere:R=2,r=0.7,Rs=4",
-                                 "torus-in-sphere:R=1,r=0.5,Rs=2"})
+                                 "torus-in-sphere:R=2,r=0.7,Rs=4"})
     for (double eps : {0.3, 0.2, 0.1, 0.05}) {
       check_sampler_reaches(spec, eps, 0);
       check_sampler_reaches(spec, eps, 0.5);

@@ -2,7 +2,9 @@
 
 #include "kernel/point_io.h"
 #include "proofs/surfaces/ellipsoid.h"
+#include "proofs/surfaces/segment_offset.h"
 #include "proofs/surfaces/torus.h"
+#include "proofs/surfaces/torus_in_sphere.h"
 
 #include <mpfr.h>
 
@@ -111,7 +113,7 @@ std::vector<Ival> Surface::point(const ParamBox& box) const {
   std::vector<Ival> u;
   for (int i = 0; i < parameter_dimension(); ++i)
     u.push_back(ival(box.lo[i], box.hi[i]));
-  return point(box.component, u);
+  return point(box.patch, u);
 }
 
 CGAL::Oriented_side Surface::side(const std::vector<Rational>& x) const {
@@ -139,7 +141,7 @@ Ival Surface::area_element(const ParamBox& box) const {
   for (int i = 0; i < k; ++i)
     u.push_back(Ad::variable(ival(box.lo[i], box.hi[i]),
                              static_cast<std::size_t>(i), static_cast<std::size_t>(k)));
-  const std::vector<Ad> X = point_ad(box.component, u);
+  const std::vector<Ad> X = point_ad(box.patch, u);
   auto partial = [&](std::size_t axis, std::size_t var) {
     return var < X[axis].gradient.size() ? X[axis].gradient[var] : Ival(0);
   };
@@ -159,9 +161,9 @@ Ival Surface::feature_size_at(const std::vector<Ival>& y) const {
 }
 
 Ival Surface::feature_size_over(const ParamBox& box) const {
-  const ParamBox centre{box.component, {box.centre()[0], box.centre()[1]},
+  const ParamBox centre{box.patch, {box.centre()[0], box.centre()[1]},
                         {box.centre()[0], box.centre()[1]}};
-  const std::array<double, 3> c = point_double(box.component, centre.lo.data());
+  const std::array<double, 3> c = point_double(box.patch, centre.lo.data());
   std::vector<Rational> z;
   for (int i = 0; i < dimension(); ++i) z.emplace_back(c[static_cast<std::size_t>(i)]);
   const Ival fz = medial_distance(z);
@@ -169,8 +171,8 @@ Ival Surface::feature_size_over(const ParamBox& box) const {
   return Ival(std::max<Rational>(Rational(0), fz.lower() - r), fz.upper() + r);
 }
 
-double Surface::feature_size_double(int component, const double* u) const {
-  const std::array<double, 3> c = point_double(component, u);
+double Surface::feature_size_double(int patch, const double* u) const {
+  const std::array<double, 3> c = point_double(patch, u);
   std::vector<Rational> z;
   for (int i = 0; i < dimension(); ++i) z.emplace_back(c[static_cast<std::size_t>(i)]);
   const Ival fz = medial_distance(z);
@@ -181,7 +183,9 @@ double Surface::feature_size_double(int component, const double* u) const {
 
 std::string known_surfaces() {
   return "torus:R=,r= (R > r > 0); circle:r=; sphere:r=; ellipse:a=,b= (a > b > 0); "
-         "spheroid:a=,c= (a ≠ c, axes a,a,c); ellipsoid:a=,b=,c= (a > b > c > 0)";
+         "spheroid:a=,c= (a ≠ c, axes a,a,c); ellipsoid:a=,b=,c= (a > b > c > 0); "
+         "stadium:a=,r= (a, r > 0); capsule:a=,r= (a, r > 0); "
+         "torus-in-sphere:R=,r=,Rs= (R > r > 0, Rs > R + r)";
 }
 
 std::unique_ptr<Surface> make_surface(const std::string& spec) {
@@ -229,6 +233,17 @@ std::unique_ptr<Surface> make_surface(const std::string& spec) {
     auto v = take({"R", "r"});
     if (v[1] >= v[0]) throw InputError("surface '" + spec + "': torus needs R > r");
     return std::make_unique<Torus>(v[0], v[1]);
+  }
+  if (name == "stadium" || name == "capsule") {
+    auto v = take({"a", "r"});
+    return std::make_unique<SegmentOffset>(name == "stadium" ? 2 : 3, v[0], v[1]);
+  }
+  if (name == "torus-in-sphere") {
+    auto v = take({"R", "r", "Rs"});
+    if (v[1] >= v[0]) throw InputError("surface '" + spec + "': torus-in-sphere needs R > r");
+    if (v[2] <= v[0] + v[1])
+      throw InputError("surface '" + spec + "': torus-in-sphere needs Rs > R + r (the sphere must enclose the torus)");
+    return std::make_unique<TorusInSphere>(v[0], v[1], v[2]);
   }
   auto canonical = [&](const std::vector<std::string>& keys, const std::vector<Rational>& v) {
     std::string s = name + ":";

@@ -31,6 +31,19 @@ class DelaunayComplex {
   const std::vector<Cell>& finite_cells() const { return cells_; }
   const std::vector<SiteId>& hidden_sites() const { return hidden_; }
 
+  /// The finite cells having site v as a vertex, as indices into finite_cells(); empty when v is
+  /// hidden (no vertex of the triangulation).
+  struct Star {
+    const std::uint32_t* first;
+    const std::uint32_t* last;
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return last; }
+  };
+  Star star(SiteId v) const {
+    if (v.value() + 1 >= star_begin_.size()) return Star{nullptr, nullptr};
+    return Star{star_.data() + star_begin_[v.value()], star_.data() + star_begin_[v.value() + 1]};
+  }
+
   /// Sites p ∉ σ such that σ ∪ {p} is a Delaunay simplex; nullopt if σ is not a face of any
   /// finite cell (σ is no Delaunay simplex, or the complex is not simplicial there).
   std::optional<std::vector<SiteId>> link(const std::vector<SiteId>& sigma) const;

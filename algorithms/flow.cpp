@@ -1,9 +1,11 @@
 #include "algorithms/flow.h"
 
 #include <CGAL/Interval_nt.h>
+#include <CGAL/mpq_class.h>
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace flowcert {
@@ -35,6 +37,66 @@ void half_log(const Rational& s, double& lower, double& upper) {
   mpfr_clears(x, y, static_cast<mpfr_ptr>(nullptr));
 }
 
+// Completes `closest`, a subset of A_Q(x) holding a non-hidden site, to all of A_Q(x); `h` is
+// h_Q(x). The non-hidden sites of A_Q(x) are the vertices of a face of the Delaunay (regular)
+// subdivision; the triangulation refines the subdivision, so it triangulates that face and its
+// 1-skeleton there is connected: every missing non-hidden site is reached from `closest` through
+// triangulation edges between sites of A_Q(x). Hidden sites are no vertices and are tested one by
+// one. This is what makes the tracer exact on degenerate input (cocircular, cospherical or
+// coplanar-hull sites): a tie that the local update "staying ∪ entering" misses because the
+// triangulation of a non-simplicial cell is arbitrary (fuzz/regressions/flow). In general
+// position nothing is added. Cost: the 1-rings of A_Q(x), filtered by intervals.
+// `mark` (one entry per site, persistent across calls) remembers the sites already tested at
+// this point: mark[p] == stamp. Returns whether sites were added.
+bool complete_closest_sites(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x,
+                            const Rational& h, std::vector<SiteId>& closest,
+                            std::vector<std::uint32_t>& mark, std::uint32_t stamp) {
+  const PointSet& sites = kernel.sites();
+  const int n = sites.dimension();
+  const bool filtered = kernel.evaluation() == Evaluation::Filtered;
+  RoundingGuard rounding;
+  const auto to_interval = [](const Rational& r) {
+    const std::pair<double, double> range = CGAL::to_interval(r);
+    return Interval(range.first, range.second);
+  };
+  std::array<Interval, kMaxDimension> x_interval;
+  for (int a = 0; a < n; ++a) x_interval[a] = to_interval(x[a]);
+  const Interval h_interval = to_interval(h);
+  // π_p(x) = h exactly? Intervals first; exact only when they cannot separate.
+  const auto ties = [&](SiteId p) {
+    if (!filtered) return kernel.power(p, x) == h;
+    Interval value = -sites.interval_weight(p);
+    for (int a = 0; a < n; ++a) {
+      const Interval d = x_interval[a] - sites.interval(p, a);
+      value += d * d;
+    }
+    if (value.inf() > h_interval.sup() || value.sup() < h_interval.inf()) return false;
+    return kernel.power(p, x) == h;
+  };
+  const std::size_t given = closest.size();
+  const int arity = n + 1;
+  for (SiteId v : closest) mark[v.value()] = stamp;
+  std::vector<SiteId> frontier = closest;
+  while (!frontier.empty()) {
+    const SiteId v = frontier.back();
+    frontier.pop_back();
+    for (std::uint32_t cell : complex.star(v)) {  // the 1-ring of v
+      for (int i = 0; i < arity; ++i) {
+        const SiteId p(complex.finite_cells()[cell][i]);
+        if (mark[p.value()] == stamp) continue;
+        mark[p.value()] = stamp;
+        if (!ties(p)) continue;
+        closest.push_back(p);
+        frontier.push_back(p);
+      }
+    }
+  }
+  for (SiteId p : complex.hidden_sites())
+    if (mark[p.value()] != stamp && ties(p)) closest.push_back(p);
+  std::sort(closest.begin(), closest.end());
+  return closest.size() > given;
+}
+
 }  // namespace
 
 FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
@@ -46,11 +108,11 @@ FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const 
   CGAL::Interval_nt<true> total(0);
 
   // A_Q(x) and the driver at the start, by comparing all sites (filtered, exact on ties).
-  GeneralizedGradient g = kernel.generalized_gradient(x0);
+  const GeneralizedGradient g = kernel.generalized_gradient(x0);
   ExactPoint x = x0;
   std::vector<SiteId> closest = g.closest_sites;
   Driver driver{g.driver_face, g.driver};
-  bool recomputed_at_this_point = false;
+  std::vector<std::uint32_t> mark(sites.size(), 0);  // scratch for complete_closest_sites
 
   while (line.pieces.size() < max_pieces) {
     const ExactPoint u = minus(x, driver.point);  // v_Q(x) / 2
@@ -116,23 +178,10 @@ FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const 
       line.end = FlowEnd::Infinity;
       break;
     }
-    if (*exit_ratio <= 1) {
-      // A site already ties with the face at x although the local update missed it: the complex
-      // is not simplicial here (degenerate input, see fuzz/findings). Recompute A_Q(x) from all
-      // sites and go on from the same point; if that does not help, report and stop.
-      if (recomputed_at_this_point)
-        throw std::logic_error("trace_flow: no progress at a degenerate breakpoint after recomputing A_Q(x)");
-      line.degeneracies.push_back("at piece " + std::to_string(line.pieces.size()) + " site " +
-                                  std::to_string(entering.front().value()) +
-                                  " ties with the current Voronoi face without being in its link "
-                                  "(a non-simplicial Delaunay complex); A_Q(x) recomputed from all sites");
-      g = kernel.generalized_gradient(x);
-      closest = g.closest_sites;
-      driver = Driver{g.driver_face, g.driver};
-      recomputed_at_this_point = true;
-      continue;
-    }
-    recomputed_at_this_point = false;
+    // A_Q(x) is exact at every breakpoint (complete_closest_sites), so a site of the link cannot
+    // tie with the face at x already.
+    if (*exit_ratio <= 1)
+      throw std::logic_error("trace_flow: a site ties with the current Voronoi face at its start (s* <= 1)");
     piece.ratio = *exit_ratio;
     piece.end.resize(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) piece.end[i] = driver.point[i] + *exit_ratio * u[i];
@@ -147,7 +196,12 @@ FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const 
     line.pieces.push_back(std::move(piece));
     closest = staying;
     closest.insert(closest.end(), entering.begin(), entering.end());
-    std::sort(closest.begin(), closest.end());
+    if (complete_closest_sites(kernel, complex, x, line.pieces.back().h_end, closest, mark,
+                               static_cast<std::uint32_t>(line.pieces.size())))
+      line.degeneracies.push_back("piece " + std::to_string(line.pieces.size() - 1) + " ends where " +
+                                  std::to_string(closest.size()) +
+                                  " sites are equidistant, more than the triangulation shows (a non-simplicial "
+                                  "Delaunay cell, Assumption 1.3)");
     driver = kernel.closest_point_of_hull(closest, x);
   }
   line.total_time_lower = total.inf();

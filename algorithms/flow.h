@@ -7,7 +7,10 @@
 // (a certified interval), and h grows by exactly (s*² − 1)‖x₀ − d‖² (Cor. 2.10). The sites
 // that stay closest for s slightly above 1 are those of A_Q(x₀) minimising ⟨x₀ − q̃, x₀ − d⟩
 // (the flow enters the coface of V_Q(x₀) that v_Q points into, Prop. 2.4); only the link of
-// that face can end the piece.
+// that face can end the piece. At a breakpoint the sites that tie are more than "face ∪ the sites
+// that ended the piece" when the Delaunay complex is not simplicial there (Assumption 1.3 fails:
+// CGAL triangulates such a cell arbitrarily); the tracer completes A_Q(x) exactly through the
+// triangulation's 1-rings and reports it in `degeneracies`.
 #pragma once
 
 #include "algorithms/delaunay_complex.h"

@@ -128,3 +128,44 @@ TEST_CASE("flow lines on random inputs: exact breakpoints, Cor. 2.10, ends at cr
     }
   }
 }
+
+TEST_CASE("flow lines on integer lattices: A_Q and d_Q are exact on every piece", "[algorithms][flow][degenerate]") {
+  // Lattices are maximally degenerate (every unit square is cocircular, every unit cube
+  // cospherical), and CGAL triangulates each such cell arbitrarily: the sites tied at a breakpoint
+  // are more than the triangulation's link shows (fuzz/regressions/flow). Checked against all
+  // sites at the middle of every piece.
+  for (int dimension : {2, 3}) {
+    std::vector<std::vector<Rational>> rows;
+    if (dimension == 2) {
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) rows.push_back({i, j});
+    } else {
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          for (int k = 0; k < 3; ++k) rows.push_back({i, j, k});
+    }
+    const PointSet sites = exact_points(dimension, rows);
+    const DelaunayComplex complex(sites);
+    const Kernel kernel(sites);
+    int with_degeneracies = 0;
+    for (int a = -3; a <= 11; a += 2) {
+      for (int b = -3; b <= 11; ++b) {
+        ExactPoint x{Rational(a, 7), Rational(b, 5)};
+        if (dimension == 3) x.push_back(Rational(2 * b + 1, 9));
+        INFO("dimension " << dimension << " from " << x[0] << ", " << x[1]);
+        const FlowLine line = trace_flow(kernel, complex, x);
+        REQUIRE(line.end != FlowEnd::PieceLimit);
+        with_degeneracies += !line.degeneracies.empty();
+        for (const FlowPiece& p : line.pieces) {
+          const Rational s = p.end.empty() ? Rational(2) : (1 + p.ratio) / 2;
+          ExactPoint inside;
+          for (int i = 0; i < dimension; ++i) inside.push_back(p.driver[i] + s * (p.start[i] - p.driver[i]));
+          const GeneralizedGradient g = kernel.generalized_gradient(inside);
+          REQUIRE(g.closest_sites == p.voronoi_face);
+          REQUIRE(g.driver == p.driver);
+        }
+      }
+    }
+    REQUIRE(with_degeneracies > 0);  // the lattice does exercise the degenerate breakpoints
+  }
+}

@@ -45,6 +45,14 @@ struct Walker {
       // with the Voronoi edge's actual extent: bounded (to c′) or a ray (hull edge).
       if (across) {
         const ExactPoint c2 = kernel.weighted_circumcenter(*across);
+        if (c2 == c) {
+          // Four cocircular sites (Assumption 1.3): l is a diagonal of the Delaunay polygon that
+          // CGAL triangulated arbitrarily, V(l) is the point c, and the Voronoi vertex c has the
+          // edges of the triangle across l too: walk them at the same vertex.
+          out.degeneracies.push_back("Assumption 1.3: four or more cocircular sites at a Voronoi vertex");
+          inflow_vertex(*across);
+          continue;
+        }
         const Rational toward_m = dot(c, m, c2);  // ⟨m − c, c′ − c⟩
         if (toward_m <= 0) {
           if (toward_m == 0 && m == c) out.degeneracies.push_back("a Voronoi vertex is the midpoint of a Delaunay edge");
@@ -57,7 +65,10 @@ struct Walker {
           add_triangles(p, q, c2, c);  // all of e flows into c; continue at c′
           inflow_vertex(*across);
         } else {
+          // z(l) = c′: the saddle of l lies on the boundary of V(l) (Assumption 2.2). e still
+          // flows into c, and the walk stops at z(l), where v = 0.
           out.degeneracies.push_back("Assumption 2.2: the saddle of a Delaunay edge is a Voronoi vertex");
+          add_triangles(p, q, m, c);
         }
       } else {
         // Hull edge: e is the ray from c away from the triangle (beyond l). z(l) is on it iff
@@ -94,6 +105,30 @@ StableManifold2 stable_manifold_2(const Kernel& kernel, const DelaunayComplex& c
     throw std::invalid_argument("stable_manifold_2: unweighted planar sites only");
   StableManifold2 out;
   out.critical = critical;
+  for (SiteId v : critical)
+    if (v.value() >= sites.size()) throw std::invalid_argument("stable_manifold_2: no such site");
+  // σ carries a critical point iff it is a Delaunay simplex and z(σ) ∈ σ ∩ V(σ). For an edge the
+  // link decides V(σ): a site inside the diametral circle of a Delaunay edge would lie inside the
+  // circumcircle of a triangle at the edge, so the link sites are the only ones to test. For a
+  // triangle of the complex z(σ) ∈ V(σ) always; z(σ) ∈ σ is the sign of its barycentrics.
+  if (critical.dimension() >= 1) {
+    const std::optional<std::vector<SiteId>> link = complex.link(critical.vertices());
+    if (!link) throw std::invalid_argument("stable_manifold_2: not a simplex of the Delaunay triangulation");
+    if (critical.dimension() == 1) {
+      for (SiteId x : *link) {
+        const CGAL::Sign angle = kernel.angle_sign(critical[0], x, critical[1]);
+        if (angle == CGAL::NEGATIVE)
+          throw std::invalid_argument("stable_manifold_2: not a Gabriel edge (no critical point)");
+        if (angle == CGAL::ZERO)
+          out.degeneracies.push_back("Assumption 2.2: a site on the diametral circle of the saddle's edge");
+      }
+    } else if (critical.dimension() == 2) {
+      const BarycentricSigns signs = kernel.circumcenter_barycentric_signs(critical);
+      if (signs.any_negative())
+        throw std::invalid_argument("stable_manifold_2: the circumcenter lies outside the triangle (no critical point)");
+      if (signs.any_zero()) out.degeneracies.push_back("Assumption 2.2: the maximum lies on an edge of its triangle");
+    }
+  }
   switch (critical.dimension()) {
     case 0: out.points.push_back(sites.exact_point(critical[0])); break;
     case 1: out.segments.push_back({sites.exact_point(critical[0]), sites.exact_point(critical[1])}); break;

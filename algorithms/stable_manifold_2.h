@@ -30,7 +30,10 @@ struct StableManifold2 {
 };
 
 /// Sm(c) for the critical simplex `critical` (a site, a Gabriel edge, or a triangle containing
-/// its circumcenter) of unweighted planar sites. Throws std::invalid_argument otherwise.
+/// its circumcenter) of unweighted planar sites. Throws std::invalid_argument otherwise (a
+/// simplex of no critical point, or not of the triangulation). A critical point on a relative
+/// boundary (Assumption 2.2) or at a Voronoi vertex of four or more cocircular sites (Assumption
+/// 1.3) is walked through and reported in `degeneracies`.
 StableManifold2 stable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& critical);
 
 /// Whether the exact point x lies in the closure of Sm (point in triangle / on segment / equal).

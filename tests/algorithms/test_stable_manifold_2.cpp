@@ -24,6 +24,33 @@ TEST_CASE("stable manifold of an acute triangle's maximum is the triangle", "[al
   REQUIRE(sm.degeneracies.empty());
 }
 
+TEST_CASE("stable manifolds: simplices without a critical point are rejected", "[algorithms][stable]") {
+  // a(0,0), b(2,0), c(−1,8): obtuse at a, so the circumcenter is outside the triangle, and a lies
+  // inside the diametral circle of bc.
+  const PointSet sites = exact_points(2, {{0, 0}, {2, 0}, {-1, 8}});
+  const Kernel kernel(sites);
+  const DelaunayComplex complex(sites);
+  REQUIRE_THROWS_AS(stable_manifold_2(kernel, complex, Simplex{SiteId(0), SiteId(1), SiteId(2)}), std::invalid_argument);
+  REQUIRE_THROWS_AS(stable_manifold_2(kernel, complex, Simplex{SiteId(1), SiteId(2)}), std::invalid_argument);
+  REQUIRE(stable_manifold_2(kernel, complex, Simplex{SiteId(0), SiteId(1)}).segments.size() == 1);
+  REQUIRE_THROWS_AS(stable_manifold_2(kernel, complex, Simplex{SiteId(0), SiteId(7)}), std::invalid_argument);
+}
+
+TEST_CASE("stable manifold of a maximum whose saddle sits at a Voronoi vertex (Assumption 2.2)",
+          "[algorithms][stable][degenerate]") {
+  // fuzz/regressions/stable/maximum_with_saddles_at_voronoi_vertices, reduced: the acute
+  // triangle (0,0),(4,0),(2,3) with c = (2, 5/6), and (2,−2) across its bottom edge, whose right
+  // triangle has its circumcenter at the edge's midpoint (2, 0). The Voronoi edge from c down to
+  // (2, 0) still flows into c.
+  const PointSet sites = exact_points(2, {{0, 0}, {4, 0}, {2, 3}, {2, -2}});
+  const StableManifold2 sm =
+      stable_manifold_2(Kernel(sites), DelaunayComplex(sites), Simplex{SiteId(0), SiteId(1), SiteId(2)});
+  REQUIRE(sm.triangles.size() == 6);
+  REQUIRE(stable_manifold_contains(sm, {2, Rational(1, 2)}));
+  REQUIRE_FALSE(stable_manifold_contains(sm, {2, Rational(-1, 2)}));
+  REQUIRE_FALSE(sm.degeneracies.empty());
+}
+
 TEST_CASE("Inflow and the flow tracer agree, and stable manifolds tile the plane (2D)",
           "[algorithms][stable][prop-2.14][prop-2.20]") {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {

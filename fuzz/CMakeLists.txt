@@ -2,7 +2,7 @@
 #  - as the libFuzzer binary fuzz_<name> when FLOWCERT_FUZZ=ON (clang; `fuzz/run <name> SECONDS`);
 #  - as the plain program fuzz_<name>_replay (replay_main.cpp, any compiler) when
 #    FLOWCERT_BUILD_TESTS=ON, which ctest runs on fuzz/corpus/<name> and fuzz/regressions/<name>.
-set(FLOWCERT_FUZZ_TARGETS points mesh homology kernel critical_2d critical_3d flow)
+set(FLOWCERT_FUZZ_TARGETS points mesh homology kernel critical_2d critical_3d flow stable)
 
 # Generators and invariant checks shared by the targets (brute_force.h lives in tests/support).
 add_library(flowcert_fuzz_support STATIC

@@ -2,7 +2,7 @@
 """Writes the seed corpora fuzz/corpus/<target>/ (run from anywhere; overwrites the seeds).
 
 Text targets get small valid and invalid files; the generated-input targets (kernel,
-critical_2d, critical_3d) get byte strings laid out as degenerate_sites.cpp decodes them:
+critical_2d, critical_3d, flow, stable) get byte strings laid out as degenerate_sites.cpp decodes them:
 header (bit 0 exact, bit 1 weighted, bits 2-3 scale class, bits 4-5 offset class), scale and
 offset parameter bytes, radius byte, count byte, then per site an operation byte
 (0/1 lattice, 2 circle/sphere, 3 repeat, 4 ulp copy, 5 on a line, 6 on a plane, 7 magnitude)
@@ -116,3 +116,8 @@ for dim in (2, 3):
 for dim in (2, 3):
     for name, data in family(dim).items():
         write("flow", f"{name}_{dim}d", bytes([dim - 2]) + data + bytes(rng.randrange(256) for _ in range(24)))
+# stable: planar, unweighted (fuzz_stable decodes with weights off, so the weighted families are
+# left out), then probe bytes: per round three site bytes and three weight fractions.
+for name, data in family(2).items():
+    if "weighted" not in name:
+        write("stable", name, data + bytes(rng.randrange(256) for _ in range(27)))

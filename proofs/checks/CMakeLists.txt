@@ -4,6 +4,14 @@ add_library(flowcert_checks
   sample_context.cpp
   registry.cpp
   suite.cpp
+  prop_2_1_driver_constant.cpp
+  thm_2_3_steepest_ascent.cpp
+  lem_2_6_flow_formula.cpp
+  lem_2_7_semi_lipschitz.cpp
+  lem_2_8_speed_bound.cpp
+  cor_2_10_energy.cpp
+  thm_2_11_continuity.cpp
+  prop_2_14_inflow.cpp
   lem_3_1_infinite_medial_ball.cpp
   lem_3_2_sample_region.cpp
   thm_3_3_separation.cpp

@@ -38,6 +38,14 @@ nlohmann::json critical_witness(SampleContext& sample, std::size_t critical);
 nlohmann::json site_list(const Simplex& sigma);
 
 // The checks (one file each, proofs/checks/<id>_*.cpp).
+Check proposition_2_1();
+Check theorem_2_3();
+Check lemma_2_6();
+Check lemma_2_7();
+Check lemma_2_8();
+Check corollary_2_10();
+Check theorem_2_11();
+Check proposition_2_14();
 Check lemma_3_1();
 Check lemma_3_2_part1();
 Check lemma_3_2_part2();

@@ -94,7 +94,11 @@ Ival dot(const std::vector<Ival>& a, const std::vector<Ival>& b) {
   return s;
 }
 
-Ival squared_norm(const std::vector<Ival>& a) { return dot(a, a); }
+Ival squared_norm(const std::vector<Ival>& a) {
+  Ival s(0);  // sqr, not a·a: an enclosure containing 0 must not square to a negative lower end
+  for (const Ival& c : a) s = s + sqr(c);
+  return s;
+}
 
 static Ival clamp_cosine(const Ival& c) {
   // cos of an angle lies in [−1, 1]; intersect the enclosure (outward rounding may exceed it)
@@ -269,6 +273,27 @@ void SampleContext::tamper_critical_points(std::vector<CriticalPoint> tampered) 
   truth_.reset();
 }
 
+void SampleContext::tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored) {
+  doctored_gradient_ = std::move(doctored);
+  probes_.reset();
+  boundary_probes_.reset();
+}
+
+void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold2 doctored) {
+  stable_manifolds_[critical] = std::move(doctored);
+}
+
+GeneralizedGradient SampleContext::gradient(const ExactPoint& x) {
+  return doctored_gradient_ ? doctored_gradient_(x) : kernel().generalized_gradient(x);
+}
+
+const StableManifold2& SampleContext::stable_manifold(const Simplex& critical) {
+  auto it = stable_manifolds_.find(critical);
+  if (it == stable_manifolds_.end())
+    it = stable_manifolds_.emplace(critical, stable_manifold_2(kernel(), complex(), critical)).first;
+  return it->second;
+}
+
 // ---- poles -----------------------------------------------------------------------------------
 
 const Poles& SampleContext::poles(SiteId p) {
@@ -391,7 +416,6 @@ const SiteTruth& SampleContext::site_truth(SiteId p) {
 
 const std::vector<Probe>& SampleContext::probes() {
   if (!probes_) {
-    if (!surface_) throw std::logic_error("probes: no surface");
     probes_.emplace();
     const int n = points_.dimension();
     std::vector<double> lo(n, INFINITY), hi(n, -INFINITY);
@@ -402,19 +426,28 @@ const std::vector<Probe>& SampleContext::probes() {
       }
     std::mt19937_64 random(options_.seed * 0x9E3779B97F4A7C15ULL + 17);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const Kernel& k = kernel();
     for (std::size_t i = 0; i < options_.probes; ++i) {
       Probe probe;
       for (int a = 0; a < n; ++a) {
         const double pad = 0.25 * (hi[a] - lo[a]);
         probe.x.emplace_back(lo[a] - pad + (hi[a] - lo[a] + 2 * pad) * unit(random));
       }
-      probe.gradient = k.generalized_gradient(probe.x);
-      probe.truth = surface_->ground_truth(probe.x);
+      probe.gradient = gradient(probe.x);
+      if (surface_) probe.truth = surface_->ground_truth(probe.x);
       probes_->push_back(std::move(probe));
     }
   }
   return *probes_;
+}
+
+const std::vector<FlowLine>& SampleContext::probe_lines() {
+  if (!probe_lines_) {
+    probe_lines_.emplace();
+    const auto& p = probes();
+    for (std::size_t i = 0; i < p.size() && i < options_.traced_lines; ++i)
+      probe_lines_->push_back(trace_flow(kernel(), complex(), p[i].x));
+  }
+  return *probe_lines_;
 }
 
 const std::vector<BoundaryProbe>& SampleContext::boundary_probes() {
@@ -426,7 +459,6 @@ const std::vector<BoundaryProbe>& SampleContext::boundary_probes() {
     const double eps = epsilon_->upper;
     std::mt19937_64 random(options_.seed * 0xD1B54A32D192ED03ULL + 29);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const Kernel& k = kernel();
     for (std::size_t attempt = 0; attempt < 4 * options_.boundary_probes &&
                                   boundary_probes_->size() < options_.boundary_probes; ++attempt) {
       const surfaces::ParamBox& box = domain[static_cast<std::size_t>(unit(random) * domain.size()) % domain.size()];
@@ -436,9 +468,9 @@ const std::vector<BoundaryProbe>& SampleContext::boundary_probes() {
         u[a] = box.lo[a] + (box.hi[a] - box.lo[a]) * unit(random);
         at.lo[a] = at.hi[a] = u[a];
       }
-      const auto y = surface_->point_double(box.component, u);
+      const auto y = surface_->point_double(box.patch, u);
       const auto normal = surface_->normal(at);
-      const double f = surface_->feature_size_double(box.component, u);
+      const double f = surface_->feature_size_double(box.patch, u);
       const double delta = eps * eps * (1 + 9 * unit(random));  // δ ∈ [ε², 10ε²]
       BoundaryProbe probe;
       for (int a = 0; a < n; ++a) {
@@ -450,7 +482,7 @@ const std::vector<BoundaryProbe>& SampleContext::boundary_probes() {
           probe.truth.closest_status != GroundTruth::Closest::Unique || probe.truth.centre_at_infinity)
         continue;
       probe.delta = probe.truth.distance / probe.truth.feature_size;
-      probe.gradient = k.generalized_gradient(probe.x);
+      probe.gradient = gradient(probe.x);
       boundary_probes_->push_back(std::move(probe));
     }
   }

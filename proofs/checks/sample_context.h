@@ -7,12 +7,16 @@
 
 #include "algorithms/critical_points.h"
 #include "algorithms/delaunay_complex.h"
+#include "algorithms/flow.h"
+#include "algorithms/stable_manifold_2.h"
 #include "kernel/power_kernel.h"
 #include "proofs/checks/verdict.h"
 #include "proofs/surfaces/epsilon_certificate.h"
 #include "proofs/surfaces/surface.h"
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,7 +76,7 @@ struct SiteTruth {
 struct Probe {
   ExactPoint x;
   GeneralizedGradient gradient;
-  GroundTruth truth;
+  GroundTruth truth;  ///< default-constructed without a surface
 };
 
 /// A rational point x near ∂S_δ: x lies on ∂S_{δ_x} for δ_x = s(x)/f(x̂) (thesis Lemma 3.14).
@@ -119,8 +123,14 @@ class SampleContext {
   const std::vector<CriticalTruth>& critical_truth();  ///< needs a surface
   const Poles& poles(SiteId p);
   const SiteTruth& site_truth(SiteId p);               ///< needs a surface
-  const std::vector<Probe>& probes();                   ///< needs a surface
+  const std::vector<Probe>& probes();  ///< ground truth only with a surface
   const std::vector<BoundaryProbe>& boundary_probes();  ///< needs a surface
+  /// Exact flow lines traced from the first options().traced_lines probes (shared by checks).
+  const std::vector<FlowLine>& probe_lines();
+  /// v_Q(x) with A_Q(x), d_Q(x), h_Q(x), exact (the kernel's, unless tampered with below).
+  GeneralizedGradient gradient(const ExactPoint& x);
+  /// Planar stable manifold of a critical simplex by Inflow (cached; unweighted R² only).
+  const StableManifold2& stable_manifold(const Simplex& critical);
 
   // Standard hypotheses, measured on this sample.
   Hypothesis epsilon_at_most(const Rational& bound, const std::string& bound_text, bool strict = false) const;
@@ -134,6 +144,10 @@ class SampleContext {
   /// Replaces the critical points by a tampered list (tests: a check must say `violated` on a
   /// constructed counterexample). Ground truth is recomputed for the new list.
   void tamper_critical_points(std::vector<CriticalPoint> tampered);
+  /// Replaces the generalized gradient every check evaluates by a doctored field (tests).
+  void tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored);
+  /// Replaces the stable manifold Inflow returned for `critical` (tests).
+  void tamper_stable_manifold(const Simplex& critical, StableManifold2 doctored);
 
   /// Ground truth of an arbitrary rational point (needs a surface).
   GroundTruth truth_at(const ExactPoint& x) const { return surface_->ground_truth(x); }
@@ -158,6 +172,9 @@ class SampleContext {
   std::optional<std::vector<SiteTruth>> site_truth_;
   std::optional<std::vector<Probe>> probes_;
   std::optional<std::vector<BoundaryProbe>> boundary_probes_;
+  std::optional<std::vector<FlowLine>> probe_lines_;
+  std::function<GeneralizedGradient(const ExactPoint&)> doctored_gradient_;
+  std::map<Simplex, StableManifold2> stable_manifolds_;
 };
 
 // ---- measuring helpers (enclosures of exact or certified vectors) -----------------------------

@@ -97,15 +97,17 @@ std::unique_ptr<SampleContext> doctored(const Doctoring& d, double eps = 0.1) {
 
 }  // namespace
 
-TEST_CASE("the registry lists every Chapter 3 check once, with thesis ids", "[checks]") {
+TEST_CASE("the registry lists every check once, with thesis ids", "[checks]") {
   std::set<std::string> ids;
   for (const Check& c : registry()) {
     REQUIRE(ids.insert(c.id).second);
-    REQUIRE((c.id.rfind("lem-", 0) == 0 || c.id.rfind("thm-", 0) == 0 || c.id.rfind("cor-", 0) == 0));
+    REQUIRE((c.id.rfind("lem-", 0) == 0 || c.id.rfind("thm-", 0) == 0 || c.id.rfind("cor-", 0) == 0 ||
+             c.id.rfind("prop-", 0) == 0));
     REQUIRE(!c.statement.empty());
     REQUIRE(find_check(c.id) == &c);
   }
-  for (const char* id : {"lem-3.1", "lem-3.2-1", "thm-3.3", "cor-3.4", "lem-3.5", "cor-3.6", "lem-3.7", "lem-3.8",
+  for (const char* id : {"prop-2.1", "thm-2.3", "lem-2.6", "lem-2.7", "lem-2.8", "cor-2.10", "thm-2.11", "prop-2.14",
+                         "lem-3.1", "lem-3.2-1", "thm-3.3", "cor-3.4", "lem-3.5", "cor-3.6", "lem-3.7", "lem-3.8",
                          "cor-3.9", "lem-3.10", "cor-3.11", "thm-3.12", "lem-3.16", "lem-3.17"})
     REQUIRE(ids.count(id) == 1);
   REQUIRE(find_check("thm-9.9") == nullptr);
@@ -131,14 +133,14 @@ TEST_CASE("certified comparisons decide only what the enclosures decide", "[chec
   REQUIRE(v.status == Status::HypothesisUnmet);
 }
 
-TEST_CASE("Chapter 3 checks hold on a certified ellipse sample, except the refuted statements", "[checks]") {
+TEST_CASE("every check holds on a certified ellipse sample, except the refuted statements", "[checks]") {
   auto s = sample_of(ellipse(), 0.1);
   REQUIRE(s->epsilon()->upper <= 0.1);
   for (const Check& c : registry()) {
     const Verdict v = c.run(*s);
     INFO(c.id << ": " << to_string(v.status) << " - " << v.detail);
     REQUIRE(v.hypotheses_met());
-    if (c.id == "lem-3.2-2" || c.id == "thm-3.12")
+    if (c.id == "lem-3.2-2" || c.id == "thm-3.12" || c.id == "thm-2.11")
       REQUIRE(v.status == Status::Violated);  // docs/errata.md
     else
       REQUIRE(v.status == Status::Holds);
@@ -285,4 +287,68 @@ TEST_CASE("cocircular input gives degenerate, with the offending simplices", "[c
     REQUIRE(v.witness["degeneracies"].get<std::size_t>() > 0);
     REQUIRE(!v.witness["first"][0]["simplex"].empty());
   }
+}
+
+// ---- Chapter 2 ---------------------------------------------------------------------------------
+
+namespace {
+
+/// The kernel's field with one deliberate error, for the Chapter 2 counterexamples.
+std::function<GeneralizedGradient(const ExactPoint&)> doctored_field(SampleContext& s,
+                                                                     std::function<void(GeneralizedGradient&, const ExactPoint&)> edit) {
+  return [&s, edit](const ExactPoint& x) {
+    GeneralizedGradient g = s.kernel().generalized_gradient(x);
+    edit(g, x);
+    return g;
+  };
+}
+
+}  // namespace
+
+TEST_CASE("Chapter 2 checks hold on planar and 3D samples, except the refuted modulus", "[checks][chapter2]") {
+  for (const char* spec : {"ellipse:a=2,b=1", "torus:R=2,r=0.7"}) {
+    auto s = sample_of(surfaces::make_surface(spec), 0.2);
+    for (const char* id : {"prop-2.1", "thm-2.3", "lem-2.6", "lem-2.7", "lem-2.8", "cor-2.10"})
+      CHECK(status_of(id, *s) == Status::Holds);
+    // the proof of Theorem 2.11 claims e^t; points of one Voronoi cell separate like e^{2t}
+    const Verdict v = run("thm-2.11", *s);
+    CHECK(v.status == Status::Violated);
+    CHECK(v.measured["doubled_exponent"]["instances_violated"].get<std::size_t>() == 0);
+    CHECK(status_of("prop-2.14", *s) == (s->points().dimension() == 2 ? Status::Holds : Status::HypothesisUnmet));
+  }
+}
+
+TEST_CASE("Chapter 2 checks say violated on a doctored vector field", "[checks][chapter2][violated]") {
+  auto s = sample_of(ellipse(), 0.2);
+  auto expect_violated = [&](const char* id, std::function<void(GeneralizedGradient&, const ExactPoint&)> edit) {
+    auto fresh = SampleContext::from_points("doctored field", s->points(), nullptr, test_options());
+    fresh->tamper_gradient(doctored_field(*fresh, edit));
+    CHECK(status_of(id, *fresh) == Status::Violated);
+  };
+  // the driver drifts with x inside one Voronoi face
+  expect_violated("prop-2.1", [](GeneralizedGradient& g, const ExactPoint& x) { g.driver[0] += x[0] / (1 << 30); });
+  // v_Q rotated by 90°: no longer the steepest-ascent direction
+  expect_violated("thm-2.3", [](GeneralizedGradient& g, const ExactPoint&) { g.vector = {-g.vector[1], g.vector[0]}; });
+  // v_Q doubled: the flow formula misses the traced piece ends
+  expect_violated("lem-2.6", [](GeneralizedGradient& g, const ExactPoint&) { for (auto& c : g.vector) c *= 2; });
+  // v_Q tripled: 6-semi-Lipschitz in a Voronoi cell
+  expect_violated("lem-2.7", [](GeneralizedGradient& g, const ExactPoint&) { for (auto& c : g.vector) c *= 3; });
+  // v_Q × 100 exceeds 2(∆ + dist(x, Q))
+  expect_violated("lem-2.8", [](GeneralizedGradient& g, const ExactPoint&) { for (auto& c : g.vector) c *= 100; });
+  // h_Q shifted by a function of x: the energy identity fails
+  expect_violated("cor-2.10", [](GeneralizedGradient& g, const ExactPoint& x) { g.h += x[0] * x[0] / 7; });
+}
+
+TEST_CASE("Proposition 2.14 says violated when Inflow's output is swapped between maxima", "[checks][chapter2][violated]") {
+  auto s = sample_of(ellipse(), 0.1);
+  std::vector<Simplex> maxima;
+  for (const CriticalPoint& c : s->critical_points())
+    if (c.index == 2) maxima.push_back(c.simplex);
+  REQUIRE(maxima.size() >= 2);
+  REQUIRE(status_of("prop-2.14", *s) == Status::Holds);
+  StableManifold2 other = s->stable_manifold(maxima[1]);
+  REQUIRE(!other.triangles.empty());
+  other.critical = maxima[0];
+  s->tamper_stable_manifold(maxima[0], other);
+  REQUIRE(status_of("prop-2.14", *s) == Status::Violated);
 }

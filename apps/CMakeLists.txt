@@ -1,6 +1,8 @@
 # flowcert_apps: the subcommands (a library so tests can drive them); `flowcert`: the program.
 add_library(flowcert_apps
   output.cpp
+  progress.cpp
+  sample_input.cpp
   critical_report.cpp
   critical_command.cpp
   prove_command.cpp

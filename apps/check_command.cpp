@@ -8,7 +8,10 @@
 // files; verdicts per DESIGN.md "Verdicts". Violated statements are results: exit 0.
 #include "apps/commands.h"
 #include "apps/output.h"
+#include "apps/progress.h"
+#include "apps/sample_input.h"
 #include "kernel/point_io.h"
+#include "proofs/checks/bound_sweep.h"
 #include "proofs/checks/pole_classifier.h"
 #include "proofs/checks/suite.h"
 
@@ -18,7 +21,6 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 namespace flowcert::app {
 
@@ -26,77 +28,6 @@ namespace {
 
 using namespace flowcert::checks;
 using json = nlohmann::json;
-
-/// Progress on stderr (items done / total, elapsed, ETA), only when stderr is a terminal.
-class ProgressLine {
- public:
-  explicit ProgressLine(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)), start_(clock::now()) {}
-  ~ProgressLine() {
-    if (enabled_ && shown_) std::fprintf(stderr, "\r\033[K");
-  }
-  Progress callback() {
-    return [this](const std::string& what, std::size_t done, std::size_t total) {
-      if (!enabled_) return;
-      const double elapsed = std::chrono::duration<double>(clock::now() - start_).count();
-      const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0;
-      std::string w = what.size() > 60 ? what.substr(0, 57) + "..." : what;
-      std::fprintf(stderr, "\r\033[K[%zu/%zu] %.0fs elapsed, ETA %.0fs  %s", done, total, elapsed, eta, w.c_str());
-      std::fflush(stderr);
-      shown_ = true;
-    };
-  }
-
- private:
-  using clock = std::chrono::steady_clock;
-  bool enabled_, shown_ = false;
-  clock::time_point start_;
-};
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-std::vector<const Check*> select_checks(const std::string& ids) {
-  std::vector<const Check*> out;
-  if (ids.empty()) {
-    for (const Check& c : registry()) out.push_back(&c);
-    return out;
-  }
-  for (const std::string& id : split_commas(ids)) {
-    const Check* c = find_check(id);
-    if (!c) {
-      std::string known;
-      for (const Check& k : registry()) known += (known.empty() ? "" : ", ") + k.id;
-      throw InputError("unknown check '" + id + "' (known: " + known + ")");
-    }
-    out.push_back(c);
-  }
-  return out;
-}
-
-void validate_eps(double e) {
-  if (!(e > 0 && e < 1)) throw InputError("--eps values must lie in (0, 1), got " + std::to_string(e));
-}
-
-std::shared_ptr<const Surface> load_surface(const std::string& spec) {
-  return spec.empty() ? nullptr : std::shared_ptr<const Surface>(surfaces::make_surface(spec));
-}
-
-std::unique_ptr<SampleContext> load_points(const std::string& file, const std::shared_ptr<const Surface>& surface,
-                                           const SampleOptions& options) {
-  PointReadOptions read;
-  read.dimension = surface ? surface->dimension() : 0;
-  PointReadResult input = read_points(file, read);
-  if (input.sites.size() < static_cast<std::size_t>(input.sites.dimension() + 1) ||
-      affine_rank(input.sites) < input.sites.dimension())
-    throw InputError(file + ": the points do not span R^" + std::to_string(input.sites.dimension()));
-  return SampleContext::from_points(file, std::move(input.sites), surface, options);
-}
 
 // ---- check -----------------------------------------------------------------------------------
 
@@ -133,7 +64,7 @@ int run_check(const CheckArguments& args) {
   std::vector<Verdict> verdicts;
   const auto start = std::chrono::steady_clock::now();
   if (!args.points.empty()) {
-    auto sample = load_points(args.points, load_surface(args.surface), suite.options);
+    auto sample = load_sample_points(args.points, load_surface(args.surface), suite.options);
     verdicts = run_checks(*sample, checks, progress.callback());
   } else {
     if (args.suite.empty()) {
@@ -150,6 +81,7 @@ int run_check(const CheckArguments& args) {
     verdicts = run_suite(suite, checks, progress.callback());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.clear();
   if (!args.json.empty()) {
     json doc{{"suite", suite.name}, {"seconds", seconds}, {"verdicts", json::array()}};
     for (const Verdict& v : verdicts) doc["verdicts"].push_back(to_json(v));
@@ -179,7 +111,7 @@ struct ClassifyArguments {
 int run_classify(const ClassifyArguments& args) {
   const auto surface = load_surface(args.surface);
   SampleOptions options;
-  auto sample = load_points(args.file, surface, options);
+  auto sample = load_sample_points(args.file, surface, options);
   const PoleClassification result = classify_by_poles(*sample);
   const auto& critical = sample->critical_points();
   std::map<std::string, std::size_t> counts;
@@ -255,65 +187,32 @@ int run_bounds(const BoundsArguments& args) {
   if (!check) throw InputError("unknown check '" + args.theorem + "' (flowcert check --list)");
   const auto surface = load_surface(args.surface);
   if (!surface) throw InputError("--surface SPEC is required");
-  const auto parts = [&] {
-    std::vector<std::string> p;
-    std::stringstream in(args.range);
-    std::string item;
-    while (std::getline(in, item, ':')) p.push_back(item);
-    return p;
-  }();
-  double a = 0, b = 0;
-  long steps = 0;
-  try {
-    if (parts.size() != 3) throw std::invalid_argument("");
-    a = std::stod(parts[0]), b = std::stod(parts[1]), steps = std::stol(parts[2]);
-  } catch (const std::exception&) {
-    throw InputError("--eps-range must be A:B:STEPS, got '" + args.range + "'");
-  }
-  if (!(a > 0 && b < 1 && a <= b) || steps < 1 || steps > 200)
-    throw InputError("--eps-range needs 0 < A <= B < 1 and 1 <= STEPS <= 200");
-  const bool separation = check->id == "thm-3.3" || check->id == "cor-3.4";
+  const EpsRange range = parse_eps_range(args.range);
+  const bool separation = is_separation_check(check->id);
   ProgressLine progress(args.quiet);
+  const std::vector<BoundRow> rows = sweep_bound(*check, surface, eps_targets(range.a, range.b, range.steps),
+                                                 sweep_options(args.seed), progress.callback());
   std::ostringstream table;
   table << "eps_target,epsilon_upper,epsilon_lower,points,critical_points,worst,relation,bound,status";
   if (separation) table << ",max_s_over_f_surface,eps2,max_m_over_f_medial,two_eps2,surface_points,medial_points";
   table << "\n";
-  SampleOptions options;
-  options.seed = args.seed;
-  options.probes = 400;
-  options.boundary_probes = 150;
-  options.traced_lines = 20;
-  for (long i = 0; i < steps; ++i) {
-    const double e = steps == 1 ? a : a + (b - a) * static_cast<double>(i) / static_cast<double>(steps - 1);
-    progress.callback()("eps " + std::to_string(e), static_cast<std::size_t>(i), static_cast<std::size_t>(steps));
-    auto sample = SampleContext::sample_surface(surface, e, 0, options);
-    const Verdict v = check->run(*sample);
+  for (const BoundRow& row : rows) {
+    const Verdict& v = row.verdict;
     static const char* rel[] = {"<=", "<", ">=", ">"};
     char line[512];
-    std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%zu,%zu,%.6g,%s,%.6g,%s", e, sample->epsilon()->upper,
-                  sample->epsilon()->lower, sample->points().size(), sample->critical_points().size(),
-                  v.worst ? *v.worst : NAN, rel[static_cast<int>(v.direction)], v.bound ? *v.bound : NAN,
-                  to_string(v.status).c_str());
+    std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%zu,%zu,%.6g,%s,%.6g,%s", row.eps_target, row.epsilon_upper,
+                  row.epsilon_lower, row.points, row.critical_points, v.worst ? *v.worst : NAN,
+                  rel[static_cast<int>(v.direction)], v.bound ? *v.bound : NAN, to_string(v.status).c_str());
     table << line;
     if (separation) {
-      double s_max = 0, m_max = 0;
-      std::size_t ns = 0, nm = 0;
-      for (const CriticalTruth& t : sample->critical_truth()) {
-        if (t.kind == CriticalClass::Surface) {
-          ++ns;
-          s_max = std::max(s_max, surfaces::upper_double(t.truth.distance / t.truth.feature_size));
-        } else if (is_medial(t.kind)) {
-          ++nm;
-          if (t.truth.closest_status == GroundTruth::Closest::Unique)
-            m_max = std::max(m_max, surfaces::upper_double(t.truth.m / t.truth.feature_size));
-        }
-      }
-      const double eu = sample->epsilon()->upper;
-      std::snprintf(line, sizeof line, ",%.6g,%.6g,%.6g,%.6g,%zu,%zu", s_max, eu * eu, m_max, 2 * eu * eu, ns, nm);
+      const double eu = row.epsilon_upper;
+      std::snprintf(line, sizeof line, ",%.6g,%.6g,%.6g,%.6g,%zu,%zu", *row.max_s_over_f_surface, eu * eu,
+                    *row.max_m_over_f_medial, 2 * eu * eu, row.surface_points, row.medial_points);
       table << line;
     }
     table << "\n";
   }
+  progress.clear();
   if (!args.csv.empty()) write_output(args.csv, [&](std::ostream& out) { out << table.str(); });
   if (args.csv != "-") {
     std::cout << "bounds: " << check->reference << " on " << surface->spec() << " (ε = certified epsilon_upper)\n"
@@ -329,7 +228,7 @@ Command register_check(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("check", "Run theorem checks of the thesis and print their verdicts");
   sub->add_flag("--list", args->list, "list the implemented checks");
   sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
-  sub->add_option("--suite", args->suite, "built-in suite: quick or full")->check(CLI::IsMember({"quick", "full"}));
+  sub->add_option("--suite", args->suite, "built-in suite: quick, full or smoke")->check(CLI::IsMember({"quick", "full", "smoke"}));
   sub->add_option("--surface", args->surface, "surface SPEC (name:key=value,...)");
   sub->add_option("--eps", args->eps, "sampling densities E1,E2,... (certified samples)")->delimiter(',');
   sub->add_option("--seeds", args->seeds, "samples per ε (seeds 1..K)");

@@ -5,6 +5,7 @@
 // Certified interval branch and bound on the thesis's numeric claims (proofs/claims/).
 #include "apps/commands.h"
 #include "apps/output.h"
+#include "apps/progress.h"
 #include "kernel/point_io.h"
 #include "proofs/claims/prover.h"
 #include "proofs/claims/thesis_claims.h"
@@ -26,7 +27,7 @@ struct ProveArguments {
   std::vector<std::string> ids, recheck;
   std::string json, certificate_dir;
   std::size_t budget = ProverOptions{}.budget;
-  bool all = false, list = false;
+  bool all = false, list = false, quiet = false;
 };
 
 std::string box_text(const Claim& claim, const Box& box) {
@@ -103,8 +104,12 @@ int run_prove(const ProveArguments& args) {
   if (!quiet)
     std::cout << std::left << std::setw(22) << "claim" << std::setw(14) << "status"
               << std::setw(8) << "boxes" << std::setw(9) << "time_s" << "domain / finding\n";
-  for (const Claim* claim : selected) {
+  ProgressLine progress(args.quiet);
+  for (std::size_t k = 0; k < selected.size(); ++k) {
+    const Claim* claim = selected[k];
+    progress.update(claim->id, k, selected.size());
     const ClaimResult r = prove(*claim, options);
+    progress.clear();
     doc["claims"].push_back(result_to_json(*claim, r));
     if (!args.certificate_dir.empty()) {
       if (r.status == Status::Certified)
@@ -165,6 +170,7 @@ Command register_prove(CLI::App& app) {
   sub->add_option("--budget", args->budget, "Boxes examined per claim component");
   sub->add_option("--certificate-dir", args->certificate_dir,
                   "Write a certificate (box list) per certified claim or sub-domain");
+  sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   sub->add_option("--recheck", args->recheck, "Re-verify certificate files")->expected(1, -1);
   return [args]() {
     if (args->list) return run_list();

@@ -7,6 +7,7 @@
 // (proofs/surfaces/; thesis Sec. 1.6).
 #include "apps/commands.h"
 #include "apps/output.h"
+#include "apps/progress.h"
 #include "kernel/point_io.h"
 #include "proofs/surfaces/epsilon_certificate.h"
 #include "proofs/surfaces/samplers.h"
@@ -75,7 +76,7 @@ struct SampleArguments {
   double eps = 0, delta_ratio = 0, noise = 0;
   std::size_t n = 0;
   std::uint64_t seed = 1;
-  bool exact = false;
+  bool exact = false, quiet = false;
 };
 
 int run_sample(const SampleArguments& args) {
@@ -111,6 +112,11 @@ int run_sample(const SampleArguments& args) {
                 << args.output << "\n";
     return 0;
   }
+  // the sampler and the certificates are single calls: progress is by phase
+  const bool want_delta = args.delta_ratio > 0 || args.noise > 0;
+  const std::size_t phases = want_delta ? 3 : 2;
+  ProgressLine progress(args.quiet);
+  progress.update("sampling " + s->spec(), 0, phases);
   std::vector<SamplePoint> points = args.eps > 0
                                         ? sample_epsilon(*s, args.eps, args.seed, args.delta_ratio)
                                         : sample_uniform(*s, args.n, args.seed);
@@ -124,12 +130,16 @@ int run_sample(const SampleArguments& args) {
       points = index.points();
     }
   }
+  progress.update("certifying epsilon of " + std::to_string(points.size()) + " points", 1, phases);
   const EpsilonBounds e = certify_epsilon(*s, points);
   // Both are proven bounds: the refinement proved ε(P) ≤ E, the certificate proved e.upper.
   const double epsilon_upper = args.eps > 0 ? std::min(args.eps, e.upper) : e.upper;
-  const bool want_delta = args.delta_ratio > 0 || args.noise > 0;
   SampleBounds d;
-  if (want_delta) d = certify_delta(*s, points);
+  if (want_delta) {
+    progress.update("certifying delta", 2, phases);
+    d = certify_delta(*s, points);
+  }
+  progress.clear();
   write_output(args.output, [&](std::ostream& out) {
     write_double_points(out, points, s->dimension(), s->spec() + (args.eps > 0 ? " --eps " : " --n ") +
                                                          (args.eps > 0 ? std::to_string(args.eps) : std::to_string(args.n)));
@@ -171,7 +181,7 @@ int run_sample(const SampleArguments& args) {
 
 struct CertifyArguments {
   std::string file, surface, json;
-  bool delta = false;
+  bool delta = false, quiet = false;
   double gap = CertifyOptions{}.relative_gap;
 };
 
@@ -192,9 +202,15 @@ int run_certify(const CertifyArguments& args) {
   if (!(args.gap > 0)) throw InputError("--relative-gap must be positive");
   CertifyOptions copt;
   copt.relative_gap = args.gap;
+  ProgressLine progress(args.quiet);
+  progress.update("certifying epsilon of " + std::to_string(points.size()) + " points", 0, args.delta ? 2 : 1);
   const EpsilonBounds e = certify_epsilon(*s, points, copt);
   SampleBounds d;
-  if (args.delta) d = certify_delta(*s, points);
+  if (args.delta) {
+    progress.update("certifying delta", 1, 2);
+    d = certify_delta(*s, points);
+  }
+  progress.clear();
   json j = bounds_json(*s, e, e.upper);
   j["surface"] = s->spec();
   j["points"] = points.size();
@@ -295,6 +311,7 @@ Command register_sample(CLI::App& app) {
   sub->add_option("--seed", args->seed, "random seed (default 1)");
   sub->add_option("-o,--output", args->output, "point file to write ('-' for stdout)")->required();
   sub->add_option("--certificate", args->certificate, "write the certificate JSON to FILE");
+  sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_sample(*args); };
 }
 
@@ -305,6 +322,7 @@ Command register_certify(CLI::App& app) {
   sub->add_option("--surface", args->surface, "name:key=value,...")->required();
   sub->add_flag("--delta", args->delta, "also bound delta(P) below and the offset from the surface above");
   sub->add_option("--relative-gap", args->gap, "refine until upper <= (1 + gap) * best estimate (default 0.02)");
+  sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   sub->add_option("--json", args->json, "write the certificate JSON to FILE ('-' for stdout)");
   return [args] { return run_certify(*args); };
 }

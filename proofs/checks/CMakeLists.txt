@@ -4,6 +4,7 @@ add_library(flowcert_checks
   sample_context.cpp
   registry.cpp
   suite.cpp
+  bound_sweep.cpp
   lem_3_1_infinite_medial_ball.cpp
   lem_3_2_sample_region.cpp
   thm_3_3_separation.cpp

@@ -28,8 +28,14 @@ SuiteDefinition suite_by_name(const std::string& name) {
     s.options.probes = 3000;
     s.options.boundary_probes = 800;
     s.options.traced_lines = 150;
+  } else if (name == "smoke") {
+    // seconds, not minutes: for tests and for trying `flowcert report` out
+    s.samples = {{"ellipse:a=2,b=1", 0.2, 1}, {"ellipse:a=2,b=1", 0.15, 1}};
+    s.options.probes = 150;
+    s.options.boundary_probes = 40;
+    s.options.traced_lines = 5;
   } else {
-    throw InputError("unknown suite '" + name + "' (known: quick, full)");
+    throw InputError("unknown suite '" + name + "' (known: quick, full, smoke)");
   }
   return s;
 }

@@ -1,0 +1,79 @@
+#include "apps/sample_input.h"
+
+#include "kernel/point_io.h"
+
+#include <sstream>
+
+namespace flowcert::app {
+
+std::shared_ptr<const checks::Surface> load_surface(const std::string& spec) {
+  return spec.empty() ? nullptr : std::shared_ptr<const checks::Surface>(surfaces::make_surface(spec));
+}
+
+std::unique_ptr<checks::SampleContext> load_sample_points(const std::string& file,
+                                                          const std::shared_ptr<const checks::Surface>& surface,
+                                                          const checks::SampleOptions& options) {
+  PointReadOptions read;
+  read.dimension = surface ? surface->dimension() : 0;
+  PointReadResult input = read_points(file, read);
+  if (input.sites.size() < static_cast<std::size_t>(input.sites.dimension() + 1) ||
+      affine_rank(input.sites) < input.sites.dimension())
+    throw InputError(file + ": the points do not span R^" + std::to_string(input.sites.dimension()));
+  return checks::SampleContext::from_points(file, std::move(input.sites), surface, options);
+}
+
+EpsRange parse_eps_range(const std::string& text, const std::string& option) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ':')) parts.push_back(item);
+  EpsRange r;
+  try {
+    if (parts.size() != 3) throw std::invalid_argument("");
+    std::size_t used = 0;
+    r.a = std::stod(parts[0], &used);
+    if (used != parts[0].size()) throw std::invalid_argument("");
+    r.b = std::stod(parts[1], &used);
+    if (used != parts[1].size()) throw std::invalid_argument("");
+    r.steps = std::stol(parts[2], &used);
+    if (used != parts[2].size()) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw InputError(option + " must be A:B:STEPS, got '" + text + "'");
+  }
+  if (!(r.a > 0 && r.b < 1 && r.a <= r.b) || r.steps < 1 || r.steps > 200)
+    throw InputError(option + " needs 0 < A <= B < 1 and 1 <= STEPS <= 200");
+  return r;
+}
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::vector<const checks::Check*> select_checks(const std::string& ids) {
+  std::vector<const checks::Check*> out;
+  if (ids.empty()) {
+    for (const checks::Check& c : checks::registry()) out.push_back(&c);
+    return out;
+  }
+  for (const std::string& id : split_commas(ids)) {
+    const checks::Check* c = checks::find_check(id);
+    if (!c) {
+      std::string known;
+      for (const checks::Check& k : checks::registry()) known += (known.empty() ? "" : ", ") + k.id;
+      throw InputError("unknown check '" + id + "' (known: " + known + ")");
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+void validate_eps(double e) {
+  if (!(e > 0 && e < 1)) throw InputError("--eps values must lie in (0, 1), got " + std::to_string(e));
+}
+
+}  // namespace flowcert::app

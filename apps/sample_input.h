@@ -1,0 +1,36 @@
+// What the sample-based subcommands (check, classify, figure, export, report) run on: a
+// certified ε-sample of a named surface, or a point file with or without a surface.
+#pragma once
+
+#include "proofs/checks/check.h"
+
+#include <memory>
+#include <string>
+
+namespace flowcert::app {
+
+/// make_surface(spec), or nullptr for an empty spec. Bad specs: InputError (exit 2).
+std::shared_ptr<const checks::Surface> load_surface(const std::string& spec);
+
+/// A point file as a sample (its ε certified when `surface` is given). The points must span
+/// R^n; with a surface, the file's dimension must be the surface's.
+std::unique_ptr<checks::SampleContext> load_sample_points(const std::string& file,
+                                                          const std::shared_ptr<const checks::Surface>& surface,
+                                                          const checks::SampleOptions& options);
+
+/// --eps-range A:B:STEPS with 0 < A <= B < 1 and 1 <= STEPS <= 200 (InputError otherwise).
+struct EpsRange {
+  double a = 0, b = 0;
+  long steps = 0;
+};
+EpsRange parse_eps_range(const std::string& text, const std::string& option = "--eps-range");
+
+/// "a,b,,c" -> {a, b, c}.
+std::vector<std::string> split_commas(const std::string& text);
+/// Check ids, comma-separated (empty: every registered check); unknown ids: InputError.
+std::vector<const checks::Check*> select_checks(const std::string& ids);
+
+/// --eps values must lie in (0, 1).
+void validate_eps(double eps);
+
+}  // namespace flowcert::app

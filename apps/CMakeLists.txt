@@ -3,6 +3,7 @@ add_library(flowcert_apps
   output.cpp
   progress.cpp
   sample_input.cpp
+  svg_canvas.cpp
   critical_report.cpp
   critical_command.cpp
   prove_command.cpp
@@ -12,7 +13,11 @@ add_library(flowcert_apps
   stable_command.cpp
   surface_commands.cpp
   check_command.cpp
+  figures.cpp
+  figure_command.cpp
 )
+# the version the program and its reports print
+target_compile_definitions(flowcert_apps PUBLIC FLOWCERT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms flowcert_proofs flowcert_checks nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(flowcert main.cpp)

@@ -21,5 +21,7 @@ Command register_surface(CLI::App& app);
 Command register_check(CLI::App& app);
 Command register_classify(CLI::App& app);
 Command register_bounds(CLI::App& app);
+Command register_figure(CLI::App& app);
+Command register_export(CLI::App& app);
 
 }  // namespace flowcert::app

@@ -7,7 +7,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"FlowCert: exact flow-complex engine and thesis theorem checker"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "flowcert 0.1.0");
+  app.set_version_flag("--version", "flowcert " FLOWCERT_VERSION);
   std::vector<std::pair<CLI::App*, flowcert::app::Command>> commands;
   auto add = [&](flowcert::app::Command (*registrar)(CLI::App&)) {
     const std::size_t before = app.get_subcommands({}).size();
@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_check);
   add(flowcert::app::register_classify);
   add(flowcert::app::register_bounds);
+  add(flowcert::app::register_figure);
+  add(flowcert::app::register_export);
 
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev
   catch2 libgudhi-dev libeigen3-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
+  libxml2-dev
 )
 
 missing=()

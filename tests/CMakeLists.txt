@@ -1,4 +1,6 @@
 find_package(Catch2 2.13 REQUIRED)
+# the figure tests parse SVG with libxml2
+find_package(LibXml2 REQUIRED)
 include(Catch)
 add_executable(flowcert_tests
   main.cpp
@@ -25,9 +27,10 @@ add_executable(flowcert_tests
   apps/test_surface_commands.cpp
   proofs/checks/test_checks.cpp
   apps/test_check_command.cpp
+  apps/test_figure_command.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2)
+target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2 LibXml2::LibXml2)
 # The CLI tests run the real program; the homology tests also read the small meshes in data/.
 target_compile_definitions(flowcert_tests PRIVATE FLOWCERT_BINARY="$<TARGET_FILE:flowcert>"
   FLOWCERT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

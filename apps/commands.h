@@ -23,5 +23,6 @@ Command register_classify(CLI::App& app);
 Command register_bounds(CLI::App& app);
 Command register_figure(CLI::App& app);
 Command register_export(CLI::App& app);
+Command register_report(CLI::App& app);
 
 }  // namespace flowcert::app

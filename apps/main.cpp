@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_bounds);
   add(flowcert::app::register_figure);
   add(flowcert::app::register_export);
+  add(flowcert::app::register_report);
 
   try {
     app.parse(argc, argv);

@@ -8,8 +8,13 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev
   catch2 libgudhi-dev libeigen3-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
-  libxml2-dev
+  libxml2-dev libpng-dev
 )
+# Optional: a headless browser for the report-rendering test (ctest reports it skipped without
+# it). `install-deps.sh --with-chromium` or FLOWCERT_WITH_CHROMIUM=1 (as .ci/run sets).
+if [ "${1:-}" = "--with-chromium" ] || [ "${FLOWCERT_WITH_CHROMIUM:-0}" = "1" ]; then
+  packages+=(chromium)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 find_package(Catch2 2.13 REQUIRED)
-# the figure tests parse SVG with libxml2
+# the figure and report tests parse SVG/HTML with libxml2 and read Chromium screenshots with libpng
 find_package(LibXml2 REQUIRED)
+find_package(PNG REQUIRED)
 include(Catch)
 add_executable(flowcert_tests
   main.cpp
@@ -28,11 +29,15 @@ add_executable(flowcert_tests
   proofs/checks/test_checks.cpp
   apps/test_check_command.cpp
   apps/test_figure_command.cpp
+  apps/test_report_command.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2 LibXml2::LibXml2)
+target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2 LibXml2::LibXml2 PNG::PNG)
 # The CLI tests run the real program; the homology tests also read the small meshes in data/.
 target_compile_definitions(flowcert_tests PRIVATE FLOWCERT_BINARY="$<TARGET_FILE:flowcert>"
   FLOWCERT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(flowcert_tests flowcert)
 catch_discover_tests(flowcert_tests)
+# Hidden [chromium] test: a headless Chromium renders the HTML report; skipped without chromium.
+add_test(NAME report_chromium_render COMMAND flowcert_tests "[chromium]")
+set_tests_properties(report_chromium_render PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: chromium")

@@ -1,0 +1,205 @@
+// flowcert report (--suite quick|full|smoke | --surface SPEC --eps E1,...) [--theorem ID,...]
+//                 [-o DIR] [--bounds ID,...|none] [--bound-surface SPEC] [--bound-range A:B:STEPS]
+//                 [--figure-surface SPEC|none] [--figure-eps E] [--quiet]
+//
+// A suite run as a self-contained HTML page (apps/report_html.h): the suite runner of
+// proofs/checks/suite.h for the verdicts, the bound sweep of proofs/checks/bound_sweep.h for the
+// plots, the `critical` figure of apps/figures.h. Writes DIR/index.html and DIR/verdicts.json
+// (the document of `flowcert check --json`).
+#include "apps/commands.h"
+#include "apps/figures.h"
+#include "apps/output.h"
+#include "apps/progress.h"
+#include "apps/report_html.h"
+#include "apps/sample_input.h"
+#include "kernel/point_io.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace flowcert::app {
+
+namespace {
+
+using namespace flowcert::checks;
+using Clock = std::chrono::steady_clock;
+
+struct ReportArguments {
+  std::string suite, surface, theorems, out = "flowcert-report";
+  std::vector<double> eps;
+  std::string bounds = "cor-3.4", bound_surface = "ellipse:a=2,b=1", bound_range = "0.02:0.3:8";
+  std::string figure_surface = "ellipse:a=2,b=1";
+  double figure_eps = 0.1;
+  std::size_t probes = 0;
+  bool quiet = false;
+};
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+std::string seconds_text(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f s", s);
+  return buffer;
+}
+
+std::string command_line(const ReportArguments& a) {
+  std::string c = "flowcert report";
+  if (!a.suite.empty()) c += " --suite " + a.suite;
+  if (!a.surface.empty()) {
+    c += " --surface " + a.surface + " --eps ";
+    for (std::size_t i = 0; i < a.eps.size(); ++i) {
+      char eps[32];
+      std::snprintf(eps, sizeof eps, "%s%g", i ? "," : "", a.eps[i]);
+      c += eps;
+    }
+  }
+  if (!a.theorems.empty()) c += " --theorem " + a.theorems;
+  if (a.probes) c += " --probes " + std::to_string(a.probes);
+  c += " --bounds " + a.bounds;
+  if (a.bounds != "none") c += " --bound-surface " + a.bound_surface + " --bound-range " + a.bound_range;
+  c += " --figure-surface " + a.figure_surface;
+  if (a.figure_surface != "none") {
+    char eps[32];
+    std::snprintf(eps, sizeof eps, "%g", a.figure_eps);
+    c += std::string(" --figure-eps ") + eps;
+  }
+  return c;
+}
+
+int run_report(const ReportArguments& args) {
+  // ---- validate everything before any work
+  const std::vector<const Check*> checks = select_checks(args.theorems);
+  if (args.suite.empty() == args.surface.empty())
+    throw InputError("give one of --suite quick|full|smoke or --surface SPEC --eps E1,...");
+  SuiteDefinition suite;
+  if (!args.suite.empty()) {
+    if (!args.eps.empty()) throw InputError("--eps belongs to --surface, not to a built-in suite");
+    suite = suite_by_name(args.suite);
+  } else {
+    if (args.eps.empty()) throw InputError("--surface needs --eps E1,E2,...");
+    load_surface(args.surface);
+    for (double e : args.eps) validate_eps(e);
+    suite.name = "custom";
+    suite.options.probes = 1500;
+    for (double e : args.eps) suite.samples.push_back({args.surface, e, 1, 0});
+  }
+  if (args.probes > 0) suite.options.probes = args.probes;
+  std::vector<const Check*> bound_checks;
+  std::shared_ptr<const Surface> bound_surface;
+  EpsRange range;
+  if (args.bounds != "none") {
+    bound_checks = select_checks(args.bounds);
+    bound_surface = load_surface(args.bound_surface);
+    if (!bound_surface) throw InputError("--bound-surface SPEC is required for --bounds");
+    range = parse_eps_range(args.bound_range, "--bound-range");
+  }
+  std::shared_ptr<const Surface> figure_surface;
+  if (args.figure_surface != "none") {
+    figure_surface = load_surface(args.figure_surface);
+    if (!figure_surface || figure_surface->dimension() != 2)
+      throw InputError("--figure-surface must be a planar curve (ellipse:..., circle:...) or 'none'");
+    validate_eps(args.figure_eps);
+  }
+  if (args.out.empty()) throw InputError("-o DIR must not be empty");
+  std::error_code error;
+  std::filesystem::create_directories(args.out, error);
+  if (error || !std::filesystem::is_directory(args.out))
+    throw InputError("-o " + args.out + ": cannot create the directory");
+
+  // ---- run: suite, bound sweeps, figure (one progress line over all of them)
+  const auto start = Clock::now();
+  const std::size_t suite_steps = suite.samples.size() * (checks.size() + 1);
+  const std::vector<double> targets =
+      bound_checks.empty() ? std::vector<double>{} : eps_targets(range.a, range.b, range.steps);
+  const std::size_t total = suite_steps + bound_checks.size() * targets.size() + (figure_surface ? 1 : 0);
+  ProgressLine progress(args.quiet);
+  ReportContent content;
+  content.suite = suite.name;
+  content.command = command_line(args);
+  content.verdicts = run_suite(suite, checks, progress.phase(0, total));
+  const double suite_seconds = seconds_since(start);
+  std::size_t done = suite_steps;
+  const auto bounds_start = Clock::now();
+  for (const Check* check : bound_checks) {
+    BoundPlot plot;
+    plot.check = check;
+    plot.surface = bound_surface->spec();
+    plot.rows = sweep_bound(*check, bound_surface, targets, sweep_options(1), progress.phase(done, total));
+    done += targets.size();
+    content.bounds.push_back(std::move(plot));
+  }
+  const double bounds_seconds = seconds_since(bounds_start);
+  const auto figure_start = Clock::now();
+  if (figure_surface) {
+    progress.update("figure critical", done, total);
+    SampleOptions options;
+    auto sample = SampleContext::sample_surface(figure_surface, args.figure_eps, 0, options);
+    FigureOptions figure;
+    char eps[32];
+    std::snprintf(eps, sizeof eps, "%g", args.figure_eps);
+    figure.subtitle = figure_surface->spec() + ", eps <= " + eps + ", seed 1";
+    figure.id = "critical";
+    std::string svg = critical_figure(*sample, figure);
+    svg.erase(0, svg.find("<svg"));  // inline: no XML declaration
+    content.figure_svg = svg;
+    content.figure_caption = "flowcert figure critical --surface " + args.figure_surface + " --eps " + eps + ": " +
+                             std::to_string(sample->critical_points().size()) +
+                             " critical points of " + std::to_string(sample->points().size()) +
+                             " sample points, classes by the certified ground truth (thesis Fig. 3.2).";
+  }
+  const double figure_seconds = seconds_since(figure_start);
+  const double seconds = seconds_since(start);
+  progress.clear();
+
+  content.environment = build_environment();
+  content.environment.emplace_back("arithmetic", "double-input: every sample coordinate is an IEEE double, analysed "
+                                                 "exactly; predicates filtered, exact GMP rationals on filter failure; "
+                                                 "enclosures MPFI at 64 bits, rounded outward");
+  content.environment.emplace_back("elapsed", seconds_text(seconds) + " (suite " + seconds_text(suite_seconds) +
+                                                  ", bound sweeps " + seconds_text(bounds_seconds) + ", figure " +
+                                                  seconds_text(figure_seconds) + ")");
+  content.environment.emplace_back("suite samples", std::to_string(suite.samples.size()) + ", probes " +
+                                                        std::to_string(suite.options.probes) + " per sample");
+  const std::string html = report_html(content);
+  nlohmann::json doc{{"suite", suite.name}, {"seconds", suite_seconds}, {"verdicts", nlohmann::json::array()}};
+  for (const Verdict& v : content.verdicts) doc["verdicts"].push_back(to_json(v));
+  doc["status_counts"] = status_counts(content.verdicts);
+  const std::string index = (std::filesystem::path(args.out) / "index.html").string();
+  write_output((std::filesystem::path(args.out) / "verdicts.json").string(),
+               [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  write_output(index, [&](std::ostream& out) { out << html; });
+  std::cout << "report: " << content.verdicts.size() << " verdicts (";
+  bool first = true;
+  for (const auto& [status, count] : status_counts(content.verdicts)) {
+    std::cout << (first ? "" : ", ") << count << " " << status;
+    first = false;
+  }
+  std::cout << "), " << content.bounds.size() << " bound sweeps, in " << seconds_text(seconds) << " -> " << index
+            << " (" << html.size() / 1024 << " KiB)\n";
+  return 0;
+}
+
+}  // namespace
+
+Command register_report(CLI::App& app) {
+  auto args = std::make_shared<ReportArguments>();
+  CLI::App* sub = app.add_subcommand("report", "Run a theorem-check suite and write a self-contained HTML report");
+  sub->add_option("--suite", args->suite, "built-in suite: quick, full or smoke")
+      ->check(CLI::IsMember({"quick", "full", "smoke"}));
+  sub->add_option("--surface", args->surface, "instead of a suite: samples of surface SPEC ...");
+  sub->add_option("--eps", args->eps, "... at these densities E1,E2,...")->delimiter(',');
+  sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
+  sub->add_option("--probes", args->probes, "random probe points per sample");
+  sub->add_option("-o,--output", args->out, "directory for index.html and verdicts.json (default flowcert-report)");
+  sub->add_option("--bounds", args->bounds, "checks to reproduce over a range of ε (default cor-3.4; 'none')");
+  sub->add_option("--bound-surface", args->bound_surface, "surface of the bound sweeps (default ellipse:a=2,b=1)");
+  sub->add_option("--bound-range", args->bound_range, "A:B:STEPS of the bound sweeps (default 0.02:0.3:8)");
+  sub->add_option("--figure-surface", args->figure_surface, "planar surface of the critical figure ('none' to omit)");
+  sub->add_option("--figure-eps", args->figure_eps, "ε of the figure's sample (default 0.1)");
+  sub->add_flag("--quiet", args->quiet, "no progress on stderr");
+  return [args] { return run_report(*args); };
+}
+
+}  // namespace flowcert::app

@@ -184,7 +184,7 @@ std::string critical_figure(SampleContext& sample, const FigureOptions& options)
     if (key.first > 0) per_class[key.second] += count;
   for (const ClassStyle& s : class_styles())
     if (per_class.count(s.name))
-      canvas.legend_patch(s.colour, 1, std::string(s.legend) + ", index >= 1: " + std::to_string(per_class[s.name]));
+      canvas.legend_patch(s.colour, 1, std::string(s.legend) + ", index ≥ 1: " + std::to_string(per_class[s.name]));
   if (outside > 0) canvas.legend_note(std::to_string(outside) + " critical points outside the frame");
   canvas.caption(sample_caption(sample));
   canvas.caption(sample.surface() ? "Classes (thesis Cor. 3.4): surface if s(c) ≤ ε² f(ĉ), medial axis if "

@@ -12,6 +12,7 @@ add_library(flowcert_checks
   cor_2_10_energy.cpp
   thm_2_11_continuity.cpp
   prop_2_14_inflow.cpp
+  bound_sweep.cpp
   lem_3_1_infinite_medial_ball.cpp
   lem_3_2_sample_region.cpp
   thm_3_3_separation.cpp

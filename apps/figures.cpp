@@ -75,27 +75,28 @@ Frame figure_frame(SampleContext& sample) {
   return frame.padded(0.05);
 }
 
-/// The true curve Σ: X(u) at 720 parameters per component, closed.
+/// The true curve Σ: X(u) at 720 parameters per patch (a patch's parameter range, e.g. one side
+/// or cap of a stadium; a closed curve is one patch whose ends meet).
 void draw_curve(SvgCanvas& canvas, const surfaces::Surface& surface) {
   std::map<int, std::pair<double, double>> ranges;
   for (const surfaces::ParamBox& b : surface.parameter_domain()) {
-    auto it = ranges.find(b.component);
+    auto it = ranges.find(b.patch);
     if (it == ranges.end())
-      ranges[b.component] = {b.lo[0], b.hi[0]};
+      ranges[b.patch] = {b.lo[0], b.hi[0]};
     else
       it->second = {std::min(it->second.first, b.lo[0]), std::max(it->second.second, b.hi[0])};
   }
-  for (const auto& [component, range] : ranges) {
+  for (const auto& [patch, range] : ranges) {
     canvas.plot() << "<path class=\"true-curve\" fill=\"none\" stroke=\"#555555\" stroke-width=\"1.2\" d=\"";
     const int steps = 720;
     for (int k = 0; k <= steps; ++k) {
       const double u = range.first + (range.second - range.first) * k / steps;
-      const auto xy = surface.point_double(component, &u);
+      const auto xy = surface.point_double(patch, &u);
       char buffer[64];
       std::snprintf(buffer, sizeof buffer, "%s%.2f %.2f ", k == 0 ? "M" : "L", canvas.x(xy[0]), canvas.y(xy[1]));
       canvas.plot() << buffer;
     }
-    canvas.plot() << "Z\"/>\n";
+    canvas.plot() << "\"/>\n";
   }
   canvas.legend_line("#555555", 1.2, "", "the curve (" + surface.spec() + ")");
 }

@@ -127,7 +127,7 @@ TEST_CASE("surface --query on the stadium, capsule and torus-in-sphere matches t
 
 TEST_CASE("bad surfaces and arguments exit 2 with a message, writing nothing", "[apps][surfaces]") {
   const fs::path out = scratch() / "never.xyz";
-  for (const std::string args : {"sample --surface torus:R=1,r=2 --eps 0.1 -o " + out.string(),
+  for (const std::string& args : {"sample --surface torus:R=1,r=2 --eps 0.1 -o " + out.string(),
                                  "sample --surface klein:a=1 --eps 0.1 -o " + out.string(),
                                  "sample --surface ellipse:a=1,b=2 --n 10 -o " + out.string(),
                                  "sample --surface sphere:r=1 --eps 0.1 --n 5 -o " + out.string(),

@@ -32,7 +32,7 @@ using json = nlohmann::json;
 // ---- check -----------------------------------------------------------------------------------
 
 struct CheckArguments {
-  bool list = false, quiet = false;
+  bool list = false, quiet = false, weighted = false, exact_input = false;
   std::string theorems, suite, surface, points, json;
   std::vector<double> eps;
   std::uint64_t seeds = 1;
@@ -49,6 +49,8 @@ int run_check(const CheckArguments& args) {
     return 0;
   }
   const std::vector<const Check*> checks = select_checks(args.theorems);
+  if ((args.weighted || args.exact_input) && args.points.empty())
+    throw InputError("--weighted and --exact-input apply to --points FILE");
   const int modes = !args.suite.empty() + !args.points.empty() + (!args.surface.empty() && args.points.empty());
   if (modes != 1)
     throw InputError("give one of --suite quick|full, --surface SPEC --eps E,..., or --points FILE [--surface SPEC]");
@@ -64,7 +66,8 @@ int run_check(const CheckArguments& args) {
   std::vector<Verdict> verdicts;
   const auto start = std::chrono::steady_clock::now();
   if (!args.points.empty()) {
-    auto sample = load_sample_points(args.points, load_surface(args.surface), suite.options);
+    auto sample = load_sample_points(args.points, load_surface(args.surface), suite.options,
+                                     {args.weighted, args.exact_input});
     verdicts = run_checks(*sample, checks, progress.callback());
   } else {
     if (args.suite.empty()) {
@@ -234,6 +237,8 @@ Command register_check(CLI::App& app) {
   sub->add_option("--seeds", args->seeds, "samples per ε (seeds 1..K)");
   sub->add_option("--delta-ratio", args->delta_ratio, "tight (ε, δ)-samples with δ/ε >= R");
   sub->add_option("--points", args->points, "run on an existing point file (with --surface for ground truth)");
+  sub->add_flag("--weighted", args->weighted, "with --points: the last column is the weight");
+  sub->add_flag("--exact-input", args->exact_input, "with --points: read coordinates as exact rationals");
   sub->add_option("--probes", args->probes, "random probe points per sample");
   sub->add_option("--json", args->json, "write {\"verdicts\": [...]} to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");

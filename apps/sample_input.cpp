@@ -12,9 +12,14 @@ std::shared_ptr<const checks::Surface> load_surface(const std::string& spec) {
 
 std::unique_ptr<checks::SampleContext> load_sample_points(const std::string& file,
                                                           const std::shared_ptr<const checks::Surface>& surface,
-                                                          const checks::SampleOptions& options) {
+                                                          const checks::SampleOptions& options,
+                                                          const PointFileOptions& read_options) {
+  if (surface && read_options.weighted)
+    throw InputError("--weighted points cannot be a sample of a surface (" + surface->spec() + ")");
   PointReadOptions read;
   read.dimension = surface ? surface->dimension() : 0;
+  read.weighted = read_options.weighted;
+  read.mode = read_options.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
   PointReadResult input = read_points(file, read);
   if (input.sites.size() < static_cast<std::size_t>(input.sites.dimension() + 1) ||
       affine_rank(input.sites) < input.sites.dimension())

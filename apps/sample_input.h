@@ -12,11 +12,18 @@ namespace flowcert::app {
 /// make_surface(spec), or nullptr for an empty spec. Bad specs: InputError (exit 2).
 std::shared_ptr<const checks::Surface> load_surface(const std::string& spec);
 
+/// How a point file is read (the options of `flowcert critical`).
+struct PointFileOptions {
+  bool weighted = false;     ///< last column is the weight (Chapter 2 statements allow weights)
+  bool exact_input = false;  ///< each decimal or p/q is the rational it denotes
+};
+
 /// A point file as a sample (its ε certified when `surface` is given). The points must span
-/// R^n; with a surface, the file's dimension must be the surface's.
+/// R^n; with a surface, the file's dimension must be the surface's and the points unweighted.
 std::unique_ptr<checks::SampleContext> load_sample_points(const std::string& file,
                                                           const std::shared_ptr<const checks::Surface>& surface,
-                                                          const checks::SampleOptions& options);
+                                                          const checks::SampleOptions& options,
+                                                          const PointFileOptions& read_options = {});
 
 /// --eps-range A:B:STEPS with 0 < A <= B < 1 and 1 <= STEPS <= 200 (InputError otherwise).
 struct EpsRange {

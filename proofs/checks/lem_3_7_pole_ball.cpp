@@ -11,7 +11,9 @@ namespace flowcert::checks {
 
 static Verdict run_lemma_3_7(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
-  v.hypotheses = {sample.general_position()};
+  v.hypotheses = {{"P unweighted", "Chapter 3 treats P as unweighted points",
+                   sample.points().weighted() ? "weighted" : "unweighted", !sample.points().weighted()},
+                  sample.general_position()};
   v.quantity = "min ‖c − m‖/ρ over the balls with diameter pp± (≥ 1: c outside)";
   InstanceTally tally(Bound::AtLeast), half_space(Bound::AtMost);
   const auto& critical = sample.critical_points();

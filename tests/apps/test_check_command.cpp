@@ -53,6 +53,25 @@ TEST_CASE("check --points runs on an existing sample, with and without ground tr
   REQUIRE(doc["verdicts"][1]["status"] == "hypothesis-unmet");  // cor-3.4 needs ground truth
 }
 
+TEST_CASE("check --points --weighted runs the Chapter 2 statements on weighted sites", "[apps][checks]") {
+  std::string text;
+  for (int i = 0; i < 60; ++i)
+    text += std::to_string((i * 37) % 101 / 10.0) + " " + std::to_string((i * 53) % 97 / 10.0) + " " +
+            std::to_string((i % 7) / 20.0) + "\n";
+  const fs::path points = write_file("weighted.xyw", text), json = scratch_dir() / "w.json";
+  Run r = run_flowcert("check --points " + points.string() + " --weighted --theorem lem-2.7,cor-2.10,lem-3.7 --quiet --json " +
+                       json.string());
+  REQUIRE(r.status == 0);
+  const auto doc = nlohmann::json::parse(slurp(json));
+  REQUIRE(doc["verdicts"][0]["status"] == "holds");
+  REQUIRE(doc["verdicts"][1]["status"] == "holds");
+  REQUIRE(doc["verdicts"][2]["status"] == "hypothesis-unmet");
+  r = run_flowcert("check --points " + points.string() + " --weighted --surface ellipse:a=2,b=1");
+  REQUIRE(r.status == 2);
+  r = run_flowcert("check --suite quick --weighted");
+  REQUIRE(r.status == 2);
+}
+
 TEST_CASE("classify labels critical points and agrees with the ground truth", "[apps][checks]") {
   const fs::path points = scratch_dir() / "c.xyz", json = scratch_dir() / "c.json";
   REQUIRE(run_flowcert("sample --surface ellipse:a=2,b=1 --eps 0.1 -o " + points.string()).status == 0);

@@ -2,6 +2,7 @@
 // claims it, says `violated` on a constructed counterexample (tampered critical points or a
 // doctored ground truth), `hypothesis-unmet` on a sample too sparse or off Σ, and `degenerate`
 // on cocircular input.
+#include "algorithms/random_samples.h"
 #include "proofs/checks/check.h"
 #include "proofs/checks/pole_classifier.h"
 #include "proofs/surfaces/samplers.h"
@@ -351,4 +352,27 @@ TEST_CASE("Proposition 2.14 says violated when Inflow's output is swapped betwee
   other.critical = maxima[0];
   s->tamper_stable_manifold(maxima[0], other);
   REQUIRE(status_of("prop-2.14", *s) == Status::Violated);
+}
+
+TEST_CASE("Chapter 2 checks hold on weighted random sites; Chapter 3 ones need unweighted samples", "[checks][chapter2][weighted]") {
+  for (int n : {2, 3}) {
+    const std::uint64_t seed = 11 + n;
+    INFO("dimension " << n << ", seed " << seed);
+    auto s = SampleContext::from_points("weighted cube", random_cube_points(300, n, seed, 0.05), nullptr, test_options());
+    REQUIRE(s->points().weighted());
+    for (const char* id : {"prop-2.1", "thm-2.3", "lem-2.6", "lem-2.7", "lem-2.8", "cor-2.10"})
+      CHECK(status_of(id, *s) == Status::Holds);
+    CHECK(status_of("prop-2.14", *s) == Status::HypothesisUnmet);  // Inflow: planar unweighted only
+    CHECK(status_of("lem-3.7", *s) == Status::HypothesisUnmet);    // Chapter 3: unweighted P
+  }
+}
+
+TEST_CASE("Chapter 2 checks report degenerate on a cocircular grid", "[checks][chapter2][degenerate]") {
+  auto s = SampleContext::from_points("grid", integer_grid_points(6), nullptr, test_options());
+  REQUIRE(!s->analysis().general_position());
+  const Verdict v = run("prop-2.1", *s);
+  REQUIRE(v.status == Status::Degenerate);
+  REQUIRE(v.witness["first"][0]["assumption"] == "1.3");
+  // statements without critical points still run on degenerate input
+  REQUIRE(status_of("lem-2.7", *s) == Status::Holds);
 }

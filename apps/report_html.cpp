@@ -222,7 +222,7 @@ std::string report_html(const ReportContent& c) {
   out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
       << "<title>FlowCert report: " << xml_escape(c.suite) << " suite</title>\n<style>" << kStyle
       << "</style>\n</head>\n<body>\n<h1>FlowCert report: " << xml_escape(c.suite) << " suite</h1>\n"
-      << "<p class=\"lead\">Theorem checks of the thesis's Chapter 3 on certified samples: every sign exact, every "
+      << "<p class=\"lead\">Theorem checks of the thesis (Chapters 2 and 3) on certified samples: every sign exact, every "
          "transcendental quantity a certified enclosure. <code>"
       << xml_escape(c.command) << "</code></p>\n<p class=\"summary\">" << c.verdicts.size() << " verdicts: ";
   for (const char* s : {"holds", "violated", "inconclusive", "degenerate", "hypothesis-unmet"}) {

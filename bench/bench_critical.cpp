@@ -7,9 +7,8 @@
 // included), their ratio, the per-phase split, the filter-failure rate and peak memory.
 #include "algorithms/critical_points.h"
 #include "algorithms/random_samples.h"
+#include "bench/bench_clock.h"
 #include "kernel/triangulations.h"
-
-#include <sys/resource.h>
 
 #include <time.h>
 #include <cstdio>
@@ -18,21 +17,10 @@
 #include <vector>
 
 using namespace flowcert;
+using flowcert::bench::cpu_seconds;
+using flowcert::bench::peak_memory_mib;
 
 namespace {
-
-double peak_memory_mib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
-// Thread CPU time: robust to other processes on a shared 2-core machine.
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 double baseline_delaunay_seconds(const PointSet& sites) {
   using K = triangulation::DoubleKernel;

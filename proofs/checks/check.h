@@ -33,6 +33,10 @@ Verdict start_verdict(const Check& check, SampleContext& sample);
 /// simplices as witness.
 void finish_verdict(Verdict& verdict, const InstanceTally& tally, SampleContext& sample);
 
+/// For a statement about a surface run without one: sets `verdict` to hypothesis-unmet and
+/// returns true (run_checks filters these out already; direct callers get a verdict too).
+bool missing_surface(Verdict& verdict, SampleContext& sample);
+
 /// Witness of one critical point: its simplex (site ids), index, exact location, ground truth.
 nlohmann::json critical_witness(SampleContext& sample, std::size_t critical);
 nlohmann::json site_list(const Simplex& sigma);

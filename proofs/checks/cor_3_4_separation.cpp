@@ -11,12 +11,7 @@ namespace flowcert::checks {
 
 static Verdict run_corollary_3_4(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
-  v.hypotheses = {sample.has_surface()};
-  if (!sample.surface()) {
-    v.status = Status::HypothesisUnmet;
-    v.detail = "needs a surface";
-    return v;
-  }
+  if (missing_surface(v, sample)) return v;
   Hypothesis eps = sample.epsilon_at_most(Rational(1), "1/√3");
   const Rational e = sample.epsilon_rational();
   eps.met = 3 * e * e <= 1;

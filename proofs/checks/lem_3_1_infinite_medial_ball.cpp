@@ -11,12 +11,7 @@ namespace flowcert::checks {
 
 static Verdict run_lemma_3_1(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
-  v.hypotheses = {sample.has_surface()};
-  if (!sample.surface()) {
-    v.status = Status::HypothesisUnmet;
-    v.detail = "needs a surface";
-    return v;
-  }
+  if (missing_surface(v, sample)) return v;
   v.hypotheses.push_back(sample.samples_on_surface());
   v.hypotheses.push_back(sample.general_position());
   v.quantity = "angle(x̌ − x, v_P(x)) in degrees at probe points with µ(x) = ∞";

@@ -38,6 +38,14 @@ Verdict start_verdict(const Check& check, SampleContext& sample) {
   return v;
 }
 
+bool missing_surface(Verdict& v, SampleContext& sample) {
+  v.hypotheses = {sample.has_surface()};
+  if (sample.surface()) return false;
+  v.status = Status::HypothesisUnmet;
+  v.detail = "needs a surface (--surface SPEC) for its ground truth";
+  return true;
+}
+
 nlohmann::json site_list(const Simplex& sigma) {
   nlohmann::json a = nlohmann::json::array();
   for (SiteId s : sigma) a.push_back(s.value());

@@ -24,6 +24,8 @@ SuiteDefinition suite_by_name(const std::string& name) {
       for (double e : {0.3, 0.2, 0.1, 0.05, 0.03}) s.samples.push_back({"ellipse:a=2,b=1", e, seed});
       for (double e : {0.3, 0.2, 0.1, 0.07}) s.samples.push_back({"torus:R=2,r=0.7", e, seed});
       for (double e : {0.3, 0.2, 0.12}) s.samples.push_back({"ellipsoid:a=2,b=1.5,c=1", e, seed});
+      // two components (thesis Sec. 3.4, "Handling surfaces with multiple components")
+      s.samples.push_back({"torus-in-sphere:R=2,r=0.7,Rs=8", 0.2, seed});
     }
     s.options.probes = 3000;
     s.options.boundary_probes = 800;

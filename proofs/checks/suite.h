@@ -22,7 +22,7 @@ struct SuiteDefinition {
 };
 
 /// quick: an ellipse, a torus and an ellipsoid at several ε (about a minute on one core);
-/// full: more ε and three seeds each; smoke: two small ellipse samples, few probes (seconds).
+/// full: more ε, a two-component surface (a torus inside a sphere), three seeds each; smoke: two small ellipse samples, few probes (seconds).
 SuiteDefinition suite_by_name(const std::string& name);
 
 /// Called before each step: what is being done, steps done, total steps.

@@ -8,6 +8,8 @@ add_library(flowcert_algorithms
   delaunay_complex_build.cpp
   flow.cpp
   stable_manifold_2.cpp
+  flow_complex_2.cpp
+  medial_separation.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)
 

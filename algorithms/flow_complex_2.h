@@ -1,0 +1,106 @@
+// The stable flow complex of unweighted sites in the plane with its incidence poset, and the
+// unstable manifolds of its saddles (thesis Sec. 2.4.2, Prop. 2.19, Prop. 2.20, Lemma 2.21).
+// Planar and unweighted only: 3D and weighted sites are not implemented (issue [flow]).
+//
+// Sfc_P = {Sm(c) : c ∈ C_P}, C_P including the maximum at infinity. By Prop. 2.20 (1) the
+// boundary of a stable manifold is a union of stable manifolds, so for finite c′
+//     Sm(c) < Sm(c′)  iff  c ≠ c′ and c ∈ cl Sm(c′),
+// an exact point-in-polytope test on Inflow's output (algorithms/stable_manifold_2.h). The
+// maximum at infinity has no Inflow output; its boundary is the uncovered rim: a saddle z(l) has
+// two unstable directions along the Voronoi edge V(l), one to each side of the line of l, and
+// Inflow of a maximum c reaching z(l) covers the side of l that c's triangles at z(l) lie on.
+// A side no finite maximum covers flows to infinity, so Sm(l) < Sm(∞); a site is below ∞ iff
+// it is an endpoint of such a saddle edge (the 0-cells of ∂Sm(∞) are the ends of its 1-cells).
+//
+// Lemma 2.21 gives the same poset from the other side, Sm(c) < Sm(c′) iff c′ ∈ Um(c), which
+// `traced_incidences_2` computes with the exact tracer alone (algorithms/flow.h):
+//   Um(saddle z(l)) = the two flow lines leaving z(l) along V(l) (traced exactly);
+//   Um(site p) = φ(V_p) (Prop. 2.19): V_p flows radially onto its boundary, its edges flow along
+//     themselves away from their midpoints, so the critical points in Um(p) are p, the saddles
+//     in V_p, the critical points the Voronoi vertices of V_p flow to, and ∞ if V_p is unbounded;
+//   Um(maximum) = the point.
+#pragma once
+
+#include "algorithms/delaunay_complex.h"
+#include "algorithms/flow.h"
+#include "algorithms/stable_manifold_2.h"
+#include "kernel/ids.h"
+#include "kernel/power_kernel.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace flowcert {
+
+struct CriticalTag {};
+/// Index of a critical point in a flow complex (its cells; ∞ is the last).
+using CriticalId = StrongId<CriticalTag>;
+
+/// A critical point of h_P: z(σ) of index dim σ, or the maximum at infinity (index n = 2).
+struct FlowCell {
+  Simplex simplex;      ///< empty for infinity
+  int index = 0;
+  ExactPoint location;  ///< empty for infinity
+  bool at_infinity = false;
+};
+
+/// Sm(face) < Sm(coface): Sm(face) is a proper face of cl Sm(coface).
+struct Incidence {
+  CriticalId face, coface;
+  friend bool operator<(const Incidence& a, const Incidence& b) {
+    return a.face < b.face || (a.face == b.face && a.coface < b.coface);
+  }
+  friend bool operator==(const Incidence& a, const Incidence& b) { return a.face == b.face && a.coface == b.coface; }
+};
+
+struct FlowComplex2 {
+  std::vector<FlowCell> cells;          ///< the critical points in the order given, then ∞ last
+  std::vector<Incidence> incidences;    ///< sorted, each once
+  std::vector<std::string> degeneracies;  ///< Assumption 2.2/2.17 events met
+  CriticalId infinity() const { return CriticalId(static_cast<std::uint32_t>(cells.size() - 1)); }
+  bool less(CriticalId face, CriticalId coface) const;
+};
+
+/// The critical points of `critical` (critical simplices of planar unweighted sites) followed by
+/// the maximum at infinity, with exact locations.
+std::vector<FlowCell> flow_cells_2(const Kernel& kernel, const std::vector<Simplex>& critical);
+
+using StableManifoldSource = std::function<const StableManifold2&(const Simplex&)>;
+
+/// The stable flow complex and its incidence poset from the stable manifolds `manifold` returns
+/// (Inflow's by default). Throws std::invalid_argument for sites that are not planar unweighted.
+FlowComplex2 stable_flow_complex_2(const Kernel& kernel, const DelaunayComplex& complex,
+                                   const std::vector<Simplex>& critical, const StableManifoldSource& manifold);
+FlowComplex2 stable_flow_complex_2(const Kernel& kernel, const DelaunayComplex& complex,
+                                   const std::vector<Simplex>& critical);
+
+/// One unstable flow line of a saddle: the exact polyline z(l) = points[0], ..., the last
+/// breakpoint; `ray` is the direction of the final unbounded piece when the line goes to ∞.
+struct UnstableBranch {
+  std::vector<ExactPoint> points;
+  std::optional<ExactPoint> ray;
+  FlowLine line;  ///< the traced line, from a point of V(l) between z(l) and the first vertex
+};
+
+/// Um(c) for a saddle (two branches) or a maximum (no branch: Um(c) = {c}).
+struct UnstableManifold2 {
+  Simplex critical;
+  ExactPoint location;
+  std::vector<UnstableBranch> branches;
+  std::vector<std::string> degeneracies;
+};
+
+/// Um of the saddle of the Gabriel edge `edge` of planar unweighted sites: the flow lines from
+/// z(edge) in both directions of V(edge), traced exactly. Throws std::invalid_argument if `edge`
+/// is no Gabriel edge of the triangulation.
+UnstableManifold2 saddle_unstable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& edge);
+
+/// The incidences c < c′ by Lemma 2.21, c′ ∈ Um(c), from the exact tracer alone; `cells` as
+/// flow_cells_2 returns them. Degeneracies (a trace ending at no listed critical point, at the
+/// piece limit) are appended to `degeneracies`.
+std::vector<Incidence> traced_incidences_2(const Kernel& kernel, const DelaunayComplex& complex,
+                                           const std::vector<FlowCell>& cells, std::vector<std::string>& degeneracies);
+
+}  // namespace flowcert

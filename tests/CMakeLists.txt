@@ -28,6 +28,7 @@ add_executable(flowcert_tests
   proofs/surfaces/test_sampling.cpp
   apps/test_surface_commands.cpp
   proofs/checks/test_checks.cpp
+  proofs/checks/test_flow_complex_checks.cpp
   apps/test_check_command.cpp
   apps/test_figure_command.cpp
   apps/test_report_command.cpp

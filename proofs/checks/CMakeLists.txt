@@ -12,6 +12,8 @@ add_library(flowcert_checks
   cor_2_10_energy.cpp
   thm_2_11_continuity.cpp
   prop_2_14_inflow.cpp
+  prop_2_20_flow_complex.cpp
+  lem_2_21_unstable_poset.cpp
   bound_sweep.cpp
   lem_3_1_infinite_medial_ball.cpp
   lem_3_2_sample_region.cpp
@@ -27,6 +29,7 @@ add_library(flowcert_checks
   thm_3_12_classification.cpp
   lem_3_16_boundary_angle.cpp
   lem_3_17_flow_tight.cpp
+  lem_3_20_poset_separation.cpp
   pole_classifier.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

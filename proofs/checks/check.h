@@ -46,6 +46,8 @@ Check lemma_2_8();
 Check corollary_2_10();
 Check theorem_2_11();
 Check proposition_2_14();
+Check proposition_2_20();
+Check lemma_2_21();
 Check lemma_3_1();
 Check lemma_3_2_part1();
 Check lemma_3_2_part2();
@@ -62,5 +64,6 @@ Check corollary_3_11();
 Check theorem_3_12();
 Check lemma_3_16();
 Check lemma_3_17();
+Check lemma_3_20();
 
 }  // namespace flowcert::checks

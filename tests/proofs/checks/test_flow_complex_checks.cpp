@@ -1,0 +1,171 @@
+// Flow-complex checks (Prop. 2.20 (2), Lemma 2.21): hold on random planar points and on a
+// certified ellipse sample, say `violated` when Inflow's output is tampered with, and
+// `hypothesis-unmet` in 3D and for weighted sites (not implemented there); Sec. 3.4's separation
+// of inner and outer medial axis critical points and Lemma 3.20 on an ellipse sample.
+#include "algorithms/medial_separation.h"
+#include "algorithms/random_samples.h"
+#include "proofs/checks/check.h"
+#include "proofs/checks/flow_complex_common.h"
+#include "proofs/checks/pole_classifier.h"
+#include "proofs/surfaces/samplers.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+using namespace flowcert;
+using namespace flowcert::checks;
+
+namespace {
+
+SampleOptions options() {
+  SampleOptions o;
+  o.probes = 100;
+  o.boundary_probes = 50;
+  o.traced_lines = 10;
+  o.seed = 7;
+  return o;
+}
+
+Status status_of(const std::string& id, SampleContext& sample) {
+  const Check* c = find_check(id);
+  REQUIRE(c != nullptr);
+  const Verdict v = c->run(sample);
+  UNSCOPED_INFO(id << " on " << sample.label() << ": " << to_string(v.status) << " (" << v.detail << ")");
+  return v.status;
+}
+
+std::unique_ptr<SampleContext> ellipse_sample() {
+  return SampleContext::sample_surface(surfaces::make_surface("ellipse:a=2,b=1"), 0.1, 0, options());
+}
+
+std::vector<Simplex> maxima(SampleContext& s) {
+  std::vector<Simplex> list;
+  for (const CriticalPoint& c : s.critical_points())
+    if (c.index == 2) list.push_back(c.simplex);
+  return list;
+}
+
+}  // namespace
+
+TEST_CASE("Prop. 2.20 and Lemma 2.21 hold on random planar points and an ellipse sample", "[checks][poset]") {
+  for (std::uint64_t seed : {3u, 4u}) {
+    std::cout << "flow complex checks: random_cube_points(200, 2, " << seed << ")\n";
+    auto s = SampleContext::from_points("random square", random_cube_points(200, 2, seed), nullptr, options());
+    CHECK(status_of("prop-2.20", *s) == Status::Holds);
+    CHECK(status_of("lem-2.21", *s) == Status::Holds);
+  }
+  auto e = ellipse_sample();
+  CHECK(status_of("prop-2.20", *e) == Status::Holds);
+  CHECK(status_of("lem-2.21", *e) == Status::Holds);
+}
+
+TEST_CASE("Prop. 2.20 and Lemma 2.21 say violated when Inflow's output is swapped between maxima",
+          "[checks][poset][violated]") {
+  auto s = ellipse_sample();
+  const std::vector<Simplex> max = maxima(*s);
+  REQUIRE(max.size() >= 2);
+  StableManifold2 other = s->stable_manifold(max[1]);
+  other.critical = max[0];
+  s->tamper_stable_manifold(max[0], other);  // now max[1] ∈ "cl Sm(max[0])": two maxima incident
+  CHECK(status_of("prop-2.20", *s) == Status::Violated);
+  CHECK(status_of("lem-2.21", *s) == Status::Violated);
+}
+
+TEST_CASE("Lemma 2.21 says violated when a maximum's triangles at one saddle are dropped", "[checks][poset][violated]") {
+  auto s = SampleContext::from_points("random square", random_cube_points(200, 2, 3), nullptr, options());
+  const FlowComplex2 fc = sample_flow_complex(*s);
+  // a saddle below a finite maximum
+  std::optional<Incidence> chosen;
+  for (const Incidence& i : fc.incidences)
+    if (fc.cells[i.face.value()].index == 1 && !fc.cells[i.coface.value()].at_infinity) chosen = i;
+  REQUIRE(chosen.has_value());
+  const ExactPoint& saddle = fc.cells[chosen->face.value()].location;
+  const Simplex& max = fc.cells[chosen->coface.value()].simplex;
+  StableManifold2 doctored = s->stable_manifold(max);
+  const std::size_t before = doctored.triangles.size();
+  doctored.triangles.erase(std::remove_if(doctored.triangles.begin(), doctored.triangles.end(),
+                                          [&](const std::array<ExactPoint, 3>& t) {
+                                            return t[0] == saddle || t[1] == saddle || t[2] == saddle;
+                                          }),
+                           doctored.triangles.end());
+  REQUIRE(doctored.triangles.size() + 2 == before);
+  REQUIRE_FALSE(stable_manifold_contains(doctored, saddle));
+  s->tamper_stable_manifold(max, doctored);
+  CHECK(status_of("lem-2.21", *s) == Status::Violated);
+  CHECK(status_of("prop-2.20", *s) == Status::Holds);  // the doctored poset still respects the index
+}
+
+TEST_CASE("flow-complex checks: hypothesis unmet in 3D and for weighted sites", "[checks][poset]") {
+  auto cube = SampleContext::from_points("random cube", random_cube_points(40, 3, 1), nullptr, options());
+  CHECK(status_of("prop-2.20", *cube) == Status::HypothesisUnmet);
+  CHECK(status_of("lem-2.21", *cube) == Status::HypothesisUnmet);
+  auto weighted = SampleContext::from_points("weighted square", random_cube_points(40, 2, 1, 0.01), nullptr, options());
+  CHECK(status_of("prop-2.20", *weighted) == Status::HypothesisUnmet);
+  CHECK(status_of("lem-2.21", *weighted) == Status::HypothesisUnmet);
+}
+
+TEST_CASE("Sec. 3.4: the poset separates inner from outer medial axis critical points on an ellipse sample",
+          "[checks][poset][separation]") {
+  auto s = ellipse_sample();
+  const FlowComplex2 fc = sample_flow_complex(*s);
+  const auto& truth = s->critical_truth();
+  const PoleClassification poles = classify_by_poles(*s);
+  std::size_t inner = 0;
+  // surface labels from the sample alone (the pole classifier) and from ground truth
+  for (bool from_poles : {true, false}) {
+    std::vector<bool> surface(fc.cells.size(), false);
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (from_poles) REQUIRE(poles.labels[i] != PoleLabel::Undecided);
+      surface[i] = from_poles ? poles.labels[i] == PoleLabel::Surface : truth[i].kind == CriticalClass::Surface;
+    }
+    const MedialSeparation sep = separate_medial_critical_points(fc, surface);
+    REQUIRE(sep.side[fc.infinity().value()] == MedialSide::Outer);
+    inner = 0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      INFO("critical point " << i << " of class " << to_string(truth[i].kind));
+      REQUIRE(truth[i].kind != CriticalClass::Undecided);
+      if (truth[i].kind == CriticalClass::InnerMedial) {
+        REQUIRE(sep.side[i] == MedialSide::Inner);
+        ++inner;
+      }
+      if (truth[i].kind == CriticalClass::OuterMedial) REQUIRE(sep.side[i] == MedialSide::Outer);
+      if (truth[i].kind == CriticalClass::Surface) REQUIRE(sep.side[i] == MedialSide::Surface);
+    }
+    // Lemma 3.21: the inner medial axis critical points form one component (and ∞'s is the other)
+    REQUIRE(sep.components == 2);
+  }
+  REQUIRE(inner > 0);
+}
+
+TEST_CASE("Lemma 3.20 holds on an ellipse sample and is violated when an inner saddle is exposed to infinity",
+          "[checks][poset][violated]") {
+  auto s = ellipse_sample();
+  REQUIRE(status_of("lem-3.20", *s) == Status::Holds);
+  // an inner medial axis saddle below a finite maximum: drop that maximum's triangles at the
+  // saddle, so the side it covered looks uncovered, i.e. flowing to ∞ (outer)
+  const FlowComplex2 fc = sample_flow_complex(*s);
+  const auto& truth = s->critical_truth();
+  std::optional<Incidence> chosen;
+  for (const Incidence& i : fc.incidences)
+    if (fc.cells[i.face.value()].index == 1 && truth[i.face.value()].kind == CriticalClass::InnerMedial &&
+        !fc.cells[i.coface.value()].at_infinity)
+      chosen = i;
+  REQUIRE(chosen.has_value());
+  const ExactPoint& saddle = fc.cells[chosen->face.value()].location;
+  const Simplex& max = fc.cells[chosen->coface.value()].simplex;
+  StableManifold2 doctored = s->stable_manifold(max);
+  doctored.triangles.erase(std::remove_if(doctored.triangles.begin(), doctored.triangles.end(),
+                                          [&](const std::array<ExactPoint, 3>& t) {
+                                            return t[0] == saddle || t[1] == saddle || t[2] == saddle;
+                                          }),
+                           doctored.triangles.end());
+  s->tamper_stable_manifold(max, doctored);
+  REQUIRE(status_of("lem-3.20", *s) == Status::Violated);
+}
+
+TEST_CASE("Lemma 3.20: hypothesis unmet without a surface", "[checks][poset]") {
+  auto s = SampleContext::from_points("random square", random_cube_points(50, 2, 1), nullptr, options());
+  REQUIRE(status_of("lem-3.20", *s) == Status::HypothesisUnmet);
+}

@@ -11,6 +11,7 @@ add_library(flowcert_apps
   homology_command.cpp
   flow_command.cpp
   stable_command.cpp
+  flow_complex_command.cpp
   surface_commands.cpp
   check_command.cpp
   figures.cpp

@@ -15,6 +15,8 @@ Command register_prove(CLI::App& app);
 Command register_homology(CLI::App& app);
 Command register_flow(CLI::App& app);
 Command register_stable(CLI::App& app);
+Command register_complex(CLI::App& app);
+Command register_unstable(CLI::App& app);
 Command register_sample(CLI::App& app);
 Command register_certify(CLI::App& app);
 Command register_surface(CLI::App& app);

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_homology);
   add(flowcert::app::register_flow);
   add(flowcert::app::register_stable);
+  add(flowcert::app::register_complex);
+  add(flowcert::app::register_unstable);
   add(flowcert::app::register_sample);
   add(flowcert::app::register_certify);
   add(flowcert::app::register_surface);

@@ -14,6 +14,7 @@ add_executable(flowcert_tests
   algorithms/test_stable_manifold_2.cpp
   algorithms/test_flow_complex_2.cpp
   apps/test_cli.cpp
+  apps/test_flow_complex_command.cpp
   proofs/claims/test_interval.cpp
   proofs/claims/test_prover.cpp
   proofs/claims/test_thesis_claims.cpp

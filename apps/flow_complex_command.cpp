@@ -1,0 +1,226 @@
+// flowcert complex FILE --json OUT          the stable flow complex's cells and incidence poset
+// flowcert unstable FILE [--critical ID | --index K] -o OUT.(svg|json)   saddles' unstable lines
+// Planar unweighted sites only (algorithms/flow_complex_2.h); 3D and weighted input exit 2.
+#include "algorithms/critical_points.h"
+#include "algorithms/flow_complex_2.h"
+#include "apps/commands.h"
+#include "apps/output.h"
+#include "kernel/point_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+namespace flowcert::app {
+
+namespace {
+
+struct ComplexArguments {
+  std::string file, out;
+  long critical_id = -1;
+  int index = -1;
+  bool weighted = false, exact_input = false;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+nlohmann::json point_json(const ExactPoint& p) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Rational& x : p) a.push_back(to_exact_string(x));
+  return a;
+}
+
+nlohmann::json sites_json(const Simplex& s) {
+  nlohmann::json a = nlohmann::json::array();
+  for (SiteId v : s) a.push_back(v.value());
+  return a;
+}
+
+/// Reads the sites; planar unweighted only.
+PointSet read_planar(const std::string& command, const ComplexArguments& args) {
+  PointReadOptions options;
+  options.weighted = args.weighted;
+  options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
+  PointReadResult input = read_points(args.file, options);
+  if (input.sites.dimension() != 2)
+    throw InputError("flowcert " + command + ": " + args.file + " is " + std::to_string(input.sites.dimension()) +
+                     "D: flow complexes are not implemented in 3D yet (planar unweighted sites only)");
+  if (input.sites.weighted())
+    throw InputError("flowcert " + command + ": weighted sites: flow complexes are not implemented for weighted sites yet");
+  if (affine_rank(input.sites) < 2) throw InputError(args.file + ": the points do not span the plane");
+  return std::move(input.sites);
+}
+
+void warn_degenerate(const std::string& command, const CriticalAnalysis& critical) {
+  if (!critical.general_position())
+    std::cerr << "flowcert " << command << ": warning: the sites are not in general position (" << critical.degeneracies.size()
+              << " degeneracies; see flowcert critical)\n";
+}
+
+int run_complex(const ComplexArguments& args) {
+  const PointSet sites = read_planar("complex", args);
+  const CriticalAnalysis critical = find_critical_points(sites);
+  warn_degenerate("complex", critical);
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const FlowComplex2 fc = stable_flow_complex_2(kernel, complex, critical.critical);
+  nlohmann::json doc;
+  doc["input"] = args.file;
+  doc["arithmetic"] = to_string(sites.mode());
+  doc["order"] = "Sm(face) < Sm(coface): Sm(face) is a proper face of cl Sm(coface) (thesis Prop. 2.20, Lemma 2.21)";
+  nlohmann::json cells = nlohmann::json::array();
+  for (std::size_t i = 0; i < fc.cells.size(); ++i) {
+    const FlowCell& c = fc.cells[i];
+    nlohmann::json j{{"id", i}, {"index", c.index}};
+    if (c.at_infinity) {
+      j["at_infinity"] = true;
+    } else {
+      j["simplex"] = sites_json(c.simplex);
+      j["location"] = point_json(c.location);
+    }
+    cells.push_back(j);
+  }
+  doc["cells"] = cells;
+  nlohmann::json incidences = nlohmann::json::array();
+  for (const Incidence& i : fc.incidences) incidences.push_back(nlohmann::json::array({i.face.value(), i.coface.value()}));
+  doc["incidences"] = incidences;
+  doc["infinity"] = fc.infinity().value();
+  doc["degeneracies"] = fc.degeneracies;
+  write_output(args.out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  if (args.out != "-")
+    std::cout << "flowcert complex: " << fc.cells.size() << " cells (with infinity), " << fc.incidences.size()
+              << " incidences of " << args.file << " -> " << args.out << "\n";
+  return 0;
+}
+
+void write_svg(std::ostream& out, const PointSet& sites, const std::vector<UnstableManifold2>& manifolds) {
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (std::uint32_t i = 0; i < sites.size(); ++i)
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], sites.approx(SiteId(i), a));
+      hi[a] = std::max(hi[a], sites.approx(SiteId(i), a));
+    }
+  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]), margin = 0.05 * span, size = 800;
+  auto X = [&](double x) { return (x - lo[0] + margin) / (span + 2 * margin) * size; };
+  auto Y = [&](double y) { return size - (y - lo[1] + margin) / (span + 2 * margin) * size; };
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size
+      << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
+      << "<title>Unstable manifolds of saddles (flowcert unstable; drawn in doubles, computed exactly)</title>\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (const UnstableManifold2& um : manifolds) {
+    out << "<g class=\"unstable-manifold\" data-index=\"" << um.critical.dimension() << "\">\n";
+    for (const UnstableBranch& b : um.branches) {
+      out << "<polyline fill=\"none\" stroke=\"#e15759\" stroke-width=\"1.2\" points=\"";
+      for (const ExactPoint& p : b.points) out << X(p[0].get_d()) << "," << Y(p[1].get_d()) << " ";
+      if (b.ray) {  // draw the unbounded piece out to the frame
+        const ExactPoint& last = b.points.back();
+        const double dx = (*b.ray)[0].get_d(), dy = (*b.ray)[1].get_d(), length = std::max(std::hypot(dx, dy), 1e-300);
+        out << X(last[0].get_d() + 2 * span * dx / length) << "," << Y(last[1].get_d() + 2 * span * dy / length);
+      }
+      out << "\"/>\n";
+    }
+    out << "<circle class=\"saddle\" cx=\"" << X(um.location[0].get_d()) << "\" cy=\"" << Y(um.location[1].get_d())
+        << "\" r=\"2.5\" fill=\"#f28e2b\"/>\n</g>\n";
+  }
+  for (std::uint32_t i = 0; i < sites.size(); ++i)
+    out << "<circle class=\"site\" cx=\"" << X(sites.approx(SiteId(i), 0)) << "\" cy=\"" << Y(sites.approx(SiteId(i), 1))
+        << "\" r=\"2\" fill=\"black\"/>\n";
+  out << "</svg>\n";
+}
+
+int run_unstable(const ComplexArguments& args) {
+  if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && args.out != "-")
+    throw InputError("-o: the output must end in .svg or .json (or be '-' for JSON on stdout)");
+  const PointSet sites = read_planar("unstable", args);
+  if (args.index == 0 || args.index > 2)
+    throw InputError("--index: unstable manifolds are computed for saddles (1) and maxima (2); Um(site) = φ(V_p) is not");
+  const CriticalAnalysis critical = find_critical_points(sites);
+  warn_degenerate("unstable", critical);
+  std::vector<Simplex> chosen;
+  if (args.critical_id >= 0) {
+    if (static_cast<std::size_t>(args.critical_id) >= critical.critical.size())
+      throw InputError("--critical " + std::to_string(args.critical_id) + ": there are " +
+                       std::to_string(critical.critical.size()) + " critical points (ids as in flowcert critical --list)");
+    chosen.push_back(critical.critical[static_cast<std::size_t>(args.critical_id)]);
+    if (chosen.back().dimension() == 0)
+      throw InputError("--critical " + std::to_string(args.critical_id) +
+                       " is a minimum: Um(site) = φ(V_p) is not output yet (saddles and maxima only)");
+  } else {
+    const int index = args.index < 0 ? 1 : args.index;
+    for (const Simplex& s : critical.critical)
+      if (s.dimension() == index) chosen.push_back(s);
+  }
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  std::vector<UnstableManifold2> manifolds;
+  for (const Simplex& s : chosen) {
+    if (s.dimension() == 1) {
+      manifolds.push_back(saddle_unstable_manifold_2(kernel, complex, s));
+    } else {
+      UnstableManifold2 um;  // Um(maximum) = {c}
+      um.critical = s;
+      um.location = kernel.weighted_circumcenter(s);
+      manifolds.push_back(um);
+    }
+  }
+  if (ends_with(args.out, ".svg")) {
+    write_output(args.out, [&](std::ostream& out) { write_svg(out, sites, manifolds); });
+  } else {
+    nlohmann::json doc;
+    doc["input"] = args.file;
+    doc["arithmetic"] = to_string(sites.mode());
+    nlohmann::json list = nlohmann::json::array();
+    for (const UnstableManifold2& um : manifolds) {
+      nlohmann::json j{{"critical_simplex", sites_json(um.critical)}, {"index", um.critical.dimension()},
+                       {"location", point_json(um.location)}, {"degeneracies", um.degeneracies}};
+      j["branches"] = nlohmann::json::array();
+      for (const UnstableBranch& b : um.branches) {
+        nlohmann::json branch;
+        branch["polyline"] = nlohmann::json::array();
+        for (const ExactPoint& p : b.points) branch["polyline"].push_back(point_json(p));
+        if (b.ray) branch["ray_direction"] = point_json(*b.ray);
+        if (b.line.end == FlowEnd::CriticalPoint) branch["ends_at"] = sites_json(b.line.critical);
+        else branch["ends_at"] = b.line.end == FlowEnd::Infinity ? "infinity" : "piece limit";
+        j["branches"].push_back(branch);
+      }
+      list.push_back(j);
+    }
+    doc["unstable_manifolds"] = list;
+    write_output(args.out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.out != "-")
+    std::cout << "flowcert unstable: " << manifolds.size() << " unstable manifolds of " << args.file << " -> " << args.out
+              << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Command register_complex(CLI::App& app) {
+  auto args = std::make_shared<ComplexArguments>();
+  CLI::App* sub = app.add_subcommand("complex", "Stable flow complex: cells and incidence poset (planar, unweighted sites), exact");
+  sub->add_option("FILE", args->file, "planar sites (the format of flowcert critical)")->required();
+  sub->add_flag("--weighted", args->weighted, "last column is the weight (rejected: not implemented yet)");
+  sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
+  sub->add_option("--json", args->out, "OUT.json with cells and incidences; '-' = stdout")->required();
+  return [args] { return run_complex(*args); };
+}
+
+Command register_unstable(CLI::App& app) {
+  auto args = std::make_shared<ComplexArguments>();
+  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds of saddles as exact polylines (planar, unweighted sites)");
+  sub->add_option("FILE", args->file, "planar sites (the format of flowcert critical)")->required();
+  auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
+  sub->add_option("--index", args->index, "all critical points of this index (default 1: the saddles)")->excludes(id);
+  sub->add_flag("--weighted", args->weighted, "last column is the weight (rejected: not implemented yet)");
+  sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
+  sub->add_option("-o,--output", args->out, "OUT.svg (picture) or OUT.json (exact polylines); '-' = JSON on stdout")
+      ->required();
+  return [args] { return run_unstable(*args); };
+}
+
+}  // namespace flowcert::app

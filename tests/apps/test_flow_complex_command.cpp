@@ -1,0 +1,84 @@
+// flowcert complex / flowcert unstable: exact JSON for a hand-checked triangle, a well-formed
+// SVG, and exit 2 (with a clear message) for 3D, weighted and bad usage.
+#include "support/cli_run.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+using namespace flowcert::testing;
+
+TEST_CASE("complex: cells with infinity and the incidences of an acute triangle", "[apps][cli][poset]") {
+  const fs::path file = write_file("poset-acute.xy", "0 0\n4 0\n2 3\n");
+  const Run run = run_flowcert("complex " + file.string() + " --exact-input --json -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["cells"].size() == 8);  // 3 sites, 3 saddles, 1 maximum, ∞
+  const std::size_t infinity = doc["infinity"];
+  REQUIRE(doc["cells"][infinity]["at_infinity"] == true);
+  REQUIRE(doc["incidences"].size() == 18);
+  std::size_t maximum = 0;
+  for (const auto& c : doc["cells"])
+    if (c["index"] == 2 && !c.contains("at_infinity")) {
+      maximum = c["id"];
+      REQUIRE(c["location"] == nlohmann::json::array({"2", "5/6"}));
+    }
+  std::size_t below_max = 0, below_infinity = 0;
+  for (const auto& i : doc["incidences"]) {
+    below_max += i[1] == maximum;
+    below_infinity += i[1] == infinity;
+  }
+  REQUIRE(below_max == 6);
+  REQUIRE(below_infinity == 6);
+}
+
+TEST_CASE("unstable: the saddles' exact polylines, SVG, and exit 2 for 3D or weighted input", "[apps][cli][poset][unstable]") {
+  const fs::path file = write_file("unstable-acute.xy", "0 0\n4 0\n2 3\n");
+  Run run = run_flowcert("unstable " + file.string() + " --exact-input -o -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["unstable_manifolds"].size() == 3);
+  bool seen = false;
+  for (const auto& um : doc["unstable_manifolds"]) {
+    REQUIRE(um["branches"].size() == 2);
+    std::size_t to_max = 0, to_infinity = 0;
+    for (const auto& b : um["branches"]) {
+      REQUIRE(b["polyline"][0] == um["location"]);
+      if (b["ends_at"] == "infinity") {
+        ++to_infinity;
+        REQUIRE(b.contains("ray_direction"));
+      } else {
+        ++to_max;
+        REQUIRE(b["ends_at"] == nlohmann::json::array({0, 1, 2}));
+        REQUIRE(b["polyline"].back() == nlohmann::json::array({"2", "5/6"}));
+      }
+    }
+    REQUIRE(to_max == 1);
+    REQUIRE(to_infinity == 1);
+    if (um["location"] == nlohmann::json::array({"2", "0"})) seen = true;
+  }
+  REQUIRE(seen);
+  const fs::path svg = scratch_dir() / "unstable.svg";
+  run = run_flowcert("unstable " + file.string() + " -o " + svg.string());
+  REQUIRE(run.status == 0);
+  const std::string text = slurp(svg);
+  REQUIRE(text.rfind("<?xml", 0) == 0);
+  REQUIRE(std::count(text.begin(), text.end(), '<') == std::count(text.begin(), text.end(), '>'));
+  REQUIRE(text.find("<polyline") != std::string::npos);
+
+  const fs::path cube = write_file("unstable-tetra.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
+  run = run_flowcert("unstable " + cube.string() + " -o -");
+  REQUIRE(run.status == 2);
+  REQUIRE(run.err.find("not implemented in 3D yet") != std::string::npos);
+  run = run_flowcert("complex " + cube.string() + " --json -");
+  REQUIRE(run.status == 2);
+  REQUIRE(run.err.find("not implemented in 3D yet") != std::string::npos);
+  const fs::path weighted = write_file("unstable-weighted.xyw", "0 0 0\n4 0 0.5\n2 3 0\n");
+  run = run_flowcert("complex " + weighted.string() + " --weighted --json -");
+  REQUIRE(run.status == 2);
+  REQUIRE(run.err.find("weighted sites") != std::string::npos);
+  REQUIRE(run_flowcert("unstable " + file.string() + " -o out.txt").status == 2);
+  REQUIRE(run_flowcert("unstable " + file.string() + " --index 0 -o -").status == 2);
+  REQUIRE(run_flowcert("unstable " + file.string() + " --critical 99 -o -").status == 2);
+}

@@ -136,6 +136,32 @@ FlowComplex2 stable_flow_complex_2(const Kernel& kernel, const DelaunayComplex&,
   return out;
 }
 
+namespace {
+
+UnstableBranch branch_from(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& from,
+                           const ExactPoint& start) {
+  UnstableBranch b;
+  b.line = trace_flow(kernel, complex, start);
+  b.points.push_back(from);
+  for (const FlowPiece& piece : b.line.pieces) {
+    if (!piece.end.empty()) {
+      b.points.push_back(piece.end);
+    } else {
+      b.ray = ExactPoint{piece.start[0] - piece.driver[0], piece.start[1] - piece.driver[1]};
+    }
+  }
+  return b;
+}
+
+/// Upper half-plane (y > 0, or y = 0 and x > 0) first: the exact angular order about the origin.
+bool angle_less(const ExactPoint& a, const ExactPoint& b) {
+  const bool upper_a = a[1] > 0 || (a[1] == 0 && a[0] > 0), upper_b = b[1] > 0 || (b[1] == 0 && b[0] > 0);
+  if (upper_a != upper_b) return upper_a;
+  return a[0] * b[1] - a[1] * b[0] > 0;
+}
+
+}  // namespace
+
 UnstableManifold2 saddle_unstable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& edge) {
   require_planar_unweighted(kernel, "saddle_unstable_manifold_2");
   if (edge.dimension() != 1) throw std::invalid_argument("saddle_unstable_manifold_2: not an edge");
@@ -168,19 +194,43 @@ UnstableManifold2 saddle_unstable_manifold_2(const Kernel& kernel, const Delauna
     starts.push_back({m[0] + n[0], m[1] + n[1]});
   }
   for (const ExactPoint& start : starts) {
-    UnstableBranch b;
-    b.line = trace_flow(kernel, complex, start);
-    b.points.push_back(m);
-    for (const FlowPiece& piece : b.line.pieces) {
-      if (!piece.end.empty()) {
-        b.points.push_back(piece.end);
-      } else {
-        b.ray = ExactPoint{piece.start[0] - piece.driver[0], piece.start[1] - piece.driver[1]};
-      }
-    }
+    UnstableBranch b = branch_from(kernel, complex, m, start);
     for (const std::string& d : b.line.degeneracies) note(um.degeneracies, d);
     um.branches.push_back(std::move(b));
   }
+  return um;
+}
+
+SiteUnstableManifold2 site_unstable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, SiteId site) {
+  require_planar_unweighted(kernel, "site_unstable_manifold_2");
+  if (site.value() >= kernel.sites().size()) throw std::invalid_argument("site_unstable_manifold_2: no such site");
+  SiteUnstableManifold2 um;
+  um.site = site;
+  const ExactPoint p = kernel.sites().exact_point(site);
+  const auto& cells = complex.finite_cells();
+  std::vector<ExactPoint> vertices;
+  std::set<std::vector<SiteId>> hull_edges;
+  for (std::uint32_t t : complex.star(site)) {
+    const Simplex triangle{SiteId(cells[t][0]), SiteId(cells[t][1]), SiteId(cells[t][2])};
+    const ExactPoint w = kernel.weighted_circumcenter(triangle);
+    if (std::find(vertices.begin(), vertices.end(), w) == vertices.end()) vertices.push_back(w);  // cocircular sites
+    for (SiteId other : triangle) {
+      if (other == site) continue;
+      const auto link = complex.link({site, other});
+      if (!link || link->size() != 1 || !hull_edges.insert({site, other}).second) continue;
+      // V(p other) is the ray from w away from the triangle's third site
+      const ExactPoint q = kernel.sites().exact_point(other);
+      const ExactPoint o = kernel.sites().exact_point((*link)[0]);
+      ExactPoint n{p[1] - q[1], q[0] - p[0]};
+      if (sign_of(cross(p, q, {p[0] + n[0], p[1] + n[1]})) == sign_of(cross(p, q, o))) n = {-n[0], -n[1]};
+      um.rays.emplace_back(w, n);
+    }
+  }
+  std::sort(vertices.begin(), vertices.end(), [&](const ExactPoint& a, const ExactPoint& b) {
+    return angle_less({a[0] - p[0], a[1] - p[1]}, {b[0] - p[0], b[1] - p[1]});
+  });
+  um.cell = vertices;
+  for (const ExactPoint& v : um.cell) um.flow_lines.push_back(branch_from(kernel, complex, v, v));
   return um;
 }
 

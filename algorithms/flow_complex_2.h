@@ -97,6 +97,21 @@ struct UnstableManifold2 {
 /// is no Gabriel edge of the triangulation.
 UnstableManifold2 saddle_unstable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& edge);
 
+/// Um(p) = φ(V_p) for a site p (Prop. 2.19). Every point of V_p flows radially onto ∂V_p and
+/// a point of a Voronoi edge V(pq) flows along it away from the midpoint of pq, so
+/// Um(p) = V_p ∪ ⋃ φ(v) over the Voronoi vertices v of V_p: the exact cell and the exact flow
+/// lines of its vertices.
+struct SiteUnstableManifold2 {
+  SiteId site;
+  std::vector<ExactPoint> cell;  ///< Voronoi vertices of V_p, counter-clockwise around p
+  /// Unbounded V_p (p on the hull): the two rays, each (its Voronoi vertex, its direction).
+  std::vector<std::pair<ExactPoint, ExactPoint>> rays;
+  std::vector<UnstableBranch> flow_lines;  ///< from each vertex of `cell`, in the same order
+};
+
+/// Um(p) of site p of planar unweighted sites (see SiteUnstableManifold2).
+SiteUnstableManifold2 site_unstable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, SiteId site);
+
 /// The incidences c < c′ by Lemma 2.21, c′ ∈ Um(c), from the exact tracer alone; `cells` as
 /// flow_cells_2 returns them. Degeneracies (a trace ending at no listed critical point, at the
 /// piece limit) are appended to `degeneracies`.

@@ -1,5 +1,5 @@
 // flowcert complex FILE --json OUT          the stable flow complex's cells and incidence poset
-// flowcert unstable FILE [--critical ID | --index K] -o OUT.(svg|json)   saddles' unstable lines
+// flowcert unstable FILE [--critical ID | --index K] -o OUT.(svg|json)   unstable manifolds
 // Planar unweighted sites only (algorithms/flow_complex_2.h); 3D and weighted input exit 2.
 #include "algorithms/critical_points.h"
 #include "algorithms/flow_complex_2.h"
@@ -38,6 +38,16 @@ nlohmann::json sites_json(const Simplex& s) {
   nlohmann::json a = nlohmann::json::array();
   for (SiteId v : s) a.push_back(v.value());
   return a;
+}
+
+nlohmann::json branch_json(const UnstableBranch& b) {
+  nlohmann::json branch;
+  branch["polyline"] = nlohmann::json::array();
+  for (const ExactPoint& p : b.points) branch["polyline"].push_back(point_json(p));
+  if (b.ray) branch["ray_direction"] = point_json(*b.ray);
+  if (b.line.end == FlowEnd::CriticalPoint) branch["ends_at"] = sites_json(b.line.critical);
+  else branch["ends_at"] = b.line.end == FlowEnd::Infinity ? "infinity" : "piece limit";
+  return branch;
 }
 
 /// Reads the sites; planar unweighted only.
@@ -97,7 +107,8 @@ int run_complex(const ComplexArguments& args) {
   return 0;
 }
 
-void write_svg(std::ostream& out, const PointSet& sites, const std::vector<UnstableManifold2>& manifolds) {
+void write_svg(std::ostream& out, const PointSet& sites, const std::vector<UnstableManifold2>& manifolds,
+               const std::vector<SiteUnstableManifold2>& site_manifolds) {
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
   for (std::uint32_t i = 0; i < sites.size(); ++i)
     for (int a = 0; a < 2; ++a) {
@@ -111,18 +122,29 @@ void write_svg(std::ostream& out, const PointSet& sites, const std::vector<Unsta
       << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
       << "<title>Unstable manifolds of saddles (flowcert unstable; drawn in doubles, computed exactly)</title>\n"
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  for (const UnstableManifold2& um : manifolds) {
-    out << "<g class=\"unstable-manifold\" data-index=\"" << um.critical.dimension() << "\">\n";
-    for (const UnstableBranch& b : um.branches) {
-      out << "<polyline fill=\"none\" stroke=\"#e15759\" stroke-width=\"1.2\" points=\"";
-      for (const ExactPoint& p : b.points) out << X(p[0].get_d()) << "," << Y(p[1].get_d()) << " ";
-      if (b.ray) {  // draw the unbounded piece out to the frame
-        const ExactPoint& last = b.points.back();
-        const double dx = (*b.ray)[0].get_d(), dy = (*b.ray)[1].get_d(), length = std::max(std::hypot(dx, dy), 1e-300);
-        out << X(last[0].get_d() + 2 * span * dx / length) << "," << Y(last[1].get_d() + 2 * span * dy / length);
-      }
+  auto polyline = [&](const UnstableBranch& b) {
+    out << "<polyline fill=\"none\" stroke=\"#e15759\" stroke-width=\"1.2\" points=\"";
+    for (const ExactPoint& p : b.points) out << X(p[0].get_d()) << "," << Y(p[1].get_d()) << " ";
+    if (b.ray) {  // draw the unbounded piece out to the frame
+      const ExactPoint& last = b.points.back();
+      const double dx = (*b.ray)[0].get_d(), dy = (*b.ray)[1].get_d(), length = std::max(std::hypot(dx, dy), 1e-300);
+      out << X(last[0].get_d() + 2 * span * dx / length) << "," << Y(last[1].get_d() + 2 * span * dy / length);
+    }
+    out << "\"/>\n";
+  };
+  for (const SiteUnstableManifold2& um : site_manifolds) {
+    out << "<g class=\"unstable-manifold\" data-index=\"0\">\n";
+    if (um.rays.empty()) {  // a bounded Voronoi cell: the polygon
+      out << "<polygon fill=\"#4e79a7\" fill-opacity=\"0.35\" stroke=\"#4e79a7\" stroke-width=\"0.5\" points=\"";
+      for (const ExactPoint& v : um.cell) out << X(v[0].get_d()) << "," << Y(v[1].get_d()) << " ";
       out << "\"/>\n";
     }
+    for (const UnstableBranch& b : um.flow_lines) polyline(b);
+    out << "</g>\n";
+  }
+  for (const UnstableManifold2& um : manifolds) {
+    out << "<g class=\"unstable-manifold\" data-index=\"" << um.critical.dimension() << "\">\n";
+    for (const UnstableBranch& b : um.branches) polyline(b);
     out << "<circle class=\"saddle\" cx=\"" << X(um.location[0].get_d()) << "\" cy=\"" << Y(um.location[1].get_d())
         << "\" r=\"2.5\" fill=\"#f28e2b\"/>\n</g>\n";
   }
@@ -136,8 +158,7 @@ int run_unstable(const ComplexArguments& args) {
   if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && args.out != "-")
     throw InputError("-o: the output must end in .svg or .json (or be '-' for JSON on stdout)");
   const PointSet sites = read_planar("unstable", args);
-  if (args.index == 0 || args.index > 2)
-    throw InputError("--index: unstable manifolds are computed for saddles (1) and maxima (2); Um(site) = φ(V_p) is not");
+  if (args.index > 2) throw InputError("--index must be 0, 1 or 2 in the plane");
   const CriticalAnalysis critical = find_critical_points(sites);
   warn_degenerate("unstable", critical);
   std::vector<Simplex> chosen;
@@ -146,9 +167,6 @@ int run_unstable(const ComplexArguments& args) {
       throw InputError("--critical " + std::to_string(args.critical_id) + ": there are " +
                        std::to_string(critical.critical.size()) + " critical points (ids as in flowcert critical --list)");
     chosen.push_back(critical.critical[static_cast<std::size_t>(args.critical_id)]);
-    if (chosen.back().dimension() == 0)
-      throw InputError("--critical " + std::to_string(args.critical_id) +
-                       " is a minimum: Um(site) = φ(V_p) is not output yet (saddles and maxima only)");
   } else {
     const int index = args.index < 0 ? 1 : args.index;
     for (const Simplex& s : critical.critical)
@@ -157,8 +175,11 @@ int run_unstable(const ComplexArguments& args) {
   const DelaunayComplex complex(sites);
   const Kernel kernel(sites);
   std::vector<UnstableManifold2> manifolds;
+  std::vector<SiteUnstableManifold2> site_manifolds;
   for (const Simplex& s : chosen) {
-    if (s.dimension() == 1) {
+    if (s.dimension() == 0) {
+      site_manifolds.push_back(site_unstable_manifold_2(kernel, complex, s[0]));
+    } else if (s.dimension() == 1) {
       manifolds.push_back(saddle_unstable_manifold_2(kernel, complex, s));
     } else {
       UnstableManifold2 um;  // Um(maximum) = {c}
@@ -168,7 +189,7 @@ int run_unstable(const ComplexArguments& args) {
     }
   }
   if (ends_with(args.out, ".svg")) {
-    write_output(args.out, [&](std::ostream& out) { write_svg(out, sites, manifolds); });
+    write_output(args.out, [&](std::ostream& out) { write_svg(out, sites, manifolds, site_manifolds); });
   } else {
     nlohmann::json doc;
     doc["input"] = args.file;
@@ -178,22 +199,25 @@ int run_unstable(const ComplexArguments& args) {
       nlohmann::json j{{"critical_simplex", sites_json(um.critical)}, {"index", um.critical.dimension()},
                        {"location", point_json(um.location)}, {"degeneracies", um.degeneracies}};
       j["branches"] = nlohmann::json::array();
-      for (const UnstableBranch& b : um.branches) {
-        nlohmann::json branch;
-        branch["polyline"] = nlohmann::json::array();
-        for (const ExactPoint& p : b.points) branch["polyline"].push_back(point_json(p));
-        if (b.ray) branch["ray_direction"] = point_json(*b.ray);
-        if (b.line.end == FlowEnd::CriticalPoint) branch["ends_at"] = sites_json(b.line.critical);
-        else branch["ends_at"] = b.line.end == FlowEnd::Infinity ? "infinity" : "piece limit";
-        j["branches"].push_back(branch);
-      }
+      for (const UnstableBranch& b : um.branches) j["branches"].push_back(branch_json(b));
+      list.push_back(j);
+    }
+    for (const SiteUnstableManifold2& um : site_manifolds) {
+      nlohmann::json j{{"critical_simplex", nlohmann::json::array({um.site.value()})}, {"index", 0}};
+      j["voronoi_cell"] = nlohmann::json::array();
+      for (const ExactPoint& v : um.cell) j["voronoi_cell"].push_back(point_json(v));
+      j["rays"] = nlohmann::json::array();
+      for (const auto& [from, direction] : um.rays)
+        j["rays"].push_back({{"from", point_json(from)}, {"direction", point_json(direction)}});
+      j["flow_lines"] = nlohmann::json::array();
+      for (const UnstableBranch& b : um.flow_lines) j["flow_lines"].push_back(branch_json(b));
       list.push_back(j);
     }
     doc["unstable_manifolds"] = list;
     write_output(args.out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.out != "-")
-    std::cout << "flowcert unstable: " << manifolds.size() << " unstable manifolds of " << args.file << " -> " << args.out
+    std::cout << "flowcert unstable: " << manifolds.size() + site_manifolds.size() << " unstable manifolds of " << args.file << " -> " << args.out
               << "\n";
   return 0;
 }
@@ -212,7 +236,7 @@ Command register_complex(CLI::App& app) {
 
 Command register_unstable(CLI::App& app) {
   auto args = std::make_shared<ComplexArguments>();
-  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds of saddles as exact polylines (planar, unweighted sites)");
+  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: saddles' exact flow lines, sites' Voronoi cells and their flow (planar, unweighted)");
   sub->add_option("FILE", args->file, "planar sites (the format of flowcert critical)")->required();
   auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
   sub->add_option("--index", args->index, "all critical points of this index (default 1: the saddles)")->excludes(id);

@@ -9,7 +9,9 @@
 #include <catch2/catch.hpp>
 
 #include <iostream>
+#include <algorithm>
 #include <map>
+#include <set>
 
 using namespace flowcert;
 using flowcert::testing::exact_points;
@@ -141,4 +143,52 @@ TEST_CASE("flow complex: 3D and weighted sites are rejected", "[algorithms][pose
   const Kernel wk(weighted);
   const DelaunayComplex wc(weighted);
   REQUIRE_THROWS_AS(saddle_unstable_manifold_2(wk, wc, Simplex{SiteId(0), SiteId(1)}), std::invalid_argument);
+}
+
+TEST_CASE("unstable manifold of a site: its exact Voronoi cell and the flow of its vertices", "[algorithms][poset][unstable]") {
+  {
+    const Built b(exact_points(2, {{0, 0}, {4, 0}, {1, 3}}));
+    const SiteUnstableManifold2 um = site_unstable_manifold_2(b.kernel, b.complex, SiteId(0));
+    REQUIRE(um.cell.size() == 1);  // the circumcenter, a maximum: φ(it) is the point
+    REQUIRE(um.rays.size() == 2);
+    REQUIRE(um.flow_lines.size() == 1);
+    REQUIRE(um.flow_lines[0].points == std::vector<ExactPoint>{um.cell[0]});
+    REQUIRE(um.flow_lines[0].line.end == FlowEnd::CriticalPoint);
+  }
+  const Built b(random_cube_points(80, 2, 13));
+  const FlowComplex2 fc = stable_flow_complex_2(b.kernel, b.complex, b.analysis.critical);
+  std::map<Simplex, CriticalId> ids;
+  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) ids.emplace(fc.cells[i].simplex, CriticalId(static_cast<std::uint32_t>(i)));
+  std::size_t bounded = 0;
+  for (std::uint32_t s = 0; s < b.sites.size(); ++s) {
+    const SiteUnstableManifold2 um = site_unstable_manifold_2(b.kernel, b.complex, SiteId(s));
+    const ExactPoint p = b.sites.exact_point(SiteId(s));
+    REQUIRE((um.rays.empty() || um.rays.size() == 2));
+    for (const ExactPoint& v : um.cell) {
+      const auto closest = b.kernel.generalized_gradient(v).closest_sites;
+      REQUIRE(std::find(closest.begin(), closest.end(), SiteId(s)) != closest.end());
+    }
+    if (um.rays.empty()) {  // a bounded cell is a convex polygon, counter-clockwise around p
+      ++bounded;
+      const std::size_t k = um.cell.size();
+      REQUIRE(k >= 3);
+      for (std::size_t i = 0; i < k; ++i) {
+        const ExactPoint &a = um.cell[i], &c = um.cell[(i + 1) % k], &d = um.cell[(i + 2) % k];
+        REQUIRE((c[0] - a[0]) * (d[1] - c[1]) - (c[1] - a[1]) * (d[0] - c[0]) > 0);
+        REQUIRE((a[0] - p[0]) * (c[1] - p[1]) - (a[1] - p[1]) * (c[0] - p[0]) > 0);
+      }
+    }
+    // what Um(p) reaches equals the poset's cofaces of p that are not saddles
+    std::set<std::uint32_t> reached, above;
+    for (const UnstableBranch& br : um.flow_lines) {
+      REQUIRE(br.line.end != FlowEnd::PieceLimit);
+      reached.insert(br.line.end == FlowEnd::Infinity ? fc.infinity().value() : ids.at(br.line.critical).value());
+    }
+    if (!um.rays.empty()) reached.insert(fc.infinity().value());
+    const CriticalId self = ids.at(Simplex{SiteId(s)});
+    for (const Incidence& i : fc.incidences)
+      if (i.face == self && fc.cells[i.coface.value()].index == 2) above.insert(i.coface.value());
+    REQUIRE(reached == above);
+  }
+  REQUIRE(bounded > 0);
 }

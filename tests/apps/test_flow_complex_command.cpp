@@ -9,6 +9,23 @@
 
 using namespace flowcert::testing;
 
+TEST_CASE("unstable --index 0: each site's exact Voronoi cell and the flow of its vertices", "[apps][cli][poset][unstable]") {
+  const fs::path file = write_file("unstable-square.xy", "0 0\n4 0\n0 4\n4 4\n2 1\n");
+  const Run run = run_flowcert("unstable " + file.string() + " --exact-input --index 0 -o -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["unstable_manifolds"].size() == 5);
+  for (const auto& um : doc["unstable_manifolds"]) {
+    REQUIRE(um["index"] == 0);
+    REQUIRE(um["flow_lines"].size() == um["voronoi_cell"].size());
+    if (um["critical_simplex"][0] == 4) REQUIRE(um["rays"].empty());  // the inner site: a bounded cell
+    else REQUIRE(um["rays"].size() == 2);
+  }
+  const fs::path svg = scratch_dir() / "unstable-sites.svg";
+  REQUIRE(run_flowcert("unstable " + file.string() + " --index 0 -o " + svg.string()).status == 0);
+  REQUIRE(slurp(svg).find("<polygon") != std::string::npos);
+}
+
 TEST_CASE("complex: cells with infinity and the incidences of an acute triangle", "[apps][cli][poset]") {
   const fs::path file = write_file("poset-acute.xy", "0 0\n4 0\n2 3\n");
   const Run run = run_flowcert("complex " + file.string() + " --exact-input --json -");
@@ -79,6 +96,6 @@ TEST_CASE("unstable: the saddles' exact polylines, SVG, and exit 2 for 3D or wei
   REQUIRE(run.status == 2);
   REQUIRE(run.err.find("weighted sites") != std::string::npos);
   REQUIRE(run_flowcert("unstable " + file.string() + " -o out.txt").status == 2);
-  REQUIRE(run_flowcert("unstable " + file.string() + " --index 0 -o -").status == 2);
+  REQUIRE(run_flowcert("unstable " + file.string() + " --index 3 -o -").status == 2);
   REQUIRE(run_flowcert("unstable " + file.string() + " --critical 99 -o -").status == 2);
 }

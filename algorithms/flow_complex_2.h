@@ -1,5 +1,5 @@
 // The stable flow complex of unweighted sites in the plane with its incidence poset, and the
-// unstable manifolds of its saddles (thesis Sec. 2.4.2, Prop. 2.19, Prop. 2.20, Lemma 2.21).
+// unstable manifolds of its saddles and sites (thesis Sec. 2.4.2, Prop. 2.19, Prop. 2.20, Lemma 2.21).
 // Planar and unweighted only: 3D and weighted sites are not implemented (issue [flow]).
 //
 // Sfc_P = {Sm(c) : c ∈ C_P}, C_P including the maximum at infinity. By Prop. 2.20 (1) the

@@ -30,6 +30,7 @@ add_library(flowcert_checks
   lem_3_16_boundary_angle.cpp
   lem_3_17_flow_tight.cpp
   lem_3_20_poset_separation.cpp
+  lem_3_21_medial_components.cpp
   pole_classifier.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

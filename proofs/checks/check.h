@@ -65,5 +65,6 @@ Check theorem_3_12();
 Check lemma_3_16();
 Check lemma_3_17();
 Check lemma_3_20();
+Check lemma_3_21();
 
 }  // namespace flowcert::checks

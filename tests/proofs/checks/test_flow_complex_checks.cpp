@@ -169,3 +169,28 @@ TEST_CASE("Lemma 3.20: hypothesis unmet without a surface", "[checks][poset]") {
   auto s = SampleContext::from_points("random square", random_cube_points(50, 2, 1), nullptr, options());
   REQUIRE(status_of("lem-3.20", *s) == Status::HypothesisUnmet);
 }
+
+TEST_CASE("Lemma 3.21 holds on an ellipse sample and is violated when an inner saddle is mislabelled surface",
+          "[checks][poset][violated]") {
+  auto s = ellipse_sample();
+  const Check* check = find_check("lem-3.21");
+  REQUIRE(check != nullptr);
+  const Verdict v = check->run(*s);
+  INFO(to_string(v.status) << " - " << v.detail);
+  REQUIRE(v.status == Status::Holds);
+  REQUIRE(v.measured["inner_pairs"].get<std::size_t>() > 0);
+  // Relabel every inner medial saddle by moving its recorded location onto a sample point: the
+  // ground truth then calls it a surface critical point, while the poset (from the simplices)
+  // still has it as the common face of two inner maxima, inside S_{ε²}.
+  std::vector<CriticalPoint> list = s->critical_points();
+  const auto& truth = s->critical_truth();
+  std::size_t relabelled = 0;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (list[i].index == 1 && truth[i].kind == CriticalClass::InnerMedial) {
+      list[i].location = s->points().exact_point(list[i].simplex[0]);
+      ++relabelled;
+    }
+  REQUIRE(relabelled > 0);
+  s->tamper_critical_points(std::move(list));
+  REQUIRE(status_of("lem-3.21", *s) == Status::Violated);
+}

@@ -7,4 +7,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${BUILD_DIR:-$root/build}
 jobs=${JOBS:-$(nproc)}
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=${BUILD_TYPE:-Release} "$@" >/dev/null
-cmake --build "$build_dir" -j "$jobs"
+# TARGETS (optional): only these targets, space-separated
+# shellcheck disable=SC2086
+cmake --build "$build_dir" -j "$jobs" ${TARGETS:+--target $TARGETS}

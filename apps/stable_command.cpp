@@ -1,4 +1,4 @@
-// flowcert stable FILE [--critical ID | --index K] -o OUT.(svg|json)   (unweighted, planar)
+// flowcert stable FILE [--critical ID | --index K] -o OUT.(svg|json|ply|off)   (unweighted, planar)
 #include "algorithms/critical_points.h"
 #include "algorithms/stable_manifold_2.h"
 #include "apps/commands.h"
@@ -6,6 +6,10 @@
 #include "kernel/point_io.h"
 
 #include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <map>
 
 #include <algorithm>
 #include <iostream>
@@ -59,6 +63,58 @@ void write_svg(std::ostream& out, const PointSet& sites, const std::vector<Stabl
   out << "</svg>\n";
 }
 
+/// The manifolds as one mesh in the plane z = 0 for viewers (ParaView, MeshLab): shared vertices
+/// (exact points, written as nearest doubles), triangles of index-2 manifolds and segments of
+/// index-1 ones; PLY carries per-face / per-edge `manifold` (position in the output) and `index`.
+struct ManifoldMesh {
+  std::vector<ExactPoint> vertices;
+  std::vector<std::array<int, 5>> faces;  // v0 v1 v2 manifold index
+  std::vector<std::array<int, 4>> edges;  // v0 v1 manifold index
+};
+
+ManifoldMesh manifold_mesh(const std::vector<StableManifold2>& manifolds) {
+  ManifoldMesh mesh;
+  std::map<ExactPoint, int> id;
+  auto vertex = [&](const ExactPoint& p) {
+    const auto [it, fresh] = id.emplace(p, static_cast<int>(mesh.vertices.size()));
+    if (fresh) mesh.vertices.push_back(p);
+    return it->second;
+  };
+  for (std::size_t m = 0; m < manifolds.size(); ++m) {
+    const int index = manifolds[m].critical.dimension();
+    for (const auto& t : manifolds[m].triangles)
+      mesh.faces.push_back({vertex(t[0]), vertex(t[1]), vertex(t[2]), static_cast<int>(m), index});
+    for (const auto& e : manifolds[m].segments) mesh.edges.push_back({vertex(e[0]), vertex(e[1]), static_cast<int>(m), index});
+    for (const auto& p : manifolds[m].points) vertex(p);
+  }
+  return mesh;
+}
+
+void write_mesh(std::ostream& out, const ManifoldMesh& mesh, bool ply) {
+  char buffer[96];
+  if (ply) {
+    out << "ply\nformat ascii 1.0\ncomment flowcert stable: exact stable manifolds (thesis Prop. 2.14), z = 0\n"
+        << "element vertex " << mesh.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+        << "element face " << mesh.faces.size() << "\nproperty list uchar int vertex_indices\nproperty int manifold\n"
+        << "property int index\nelement edge " << mesh.edges.size()
+        << "\nproperty int vertex1\nproperty int vertex2\nproperty int manifold\nproperty int index\nend_header\n";
+  } else {
+    out << "OFF\n# flowcert stable: exact stable manifolds (thesis Prop. 2.14), z = 0; faces only\n"
+        << mesh.vertices.size() << " " << mesh.faces.size() << " 0\n";
+  }
+  for (const ExactPoint& p : mesh.vertices) {
+    std::snprintf(buffer, sizeof buffer, "%.17g %.17g 0\n", nearest_double(p[0]), nearest_double(p[1]));
+    out << buffer;
+  }
+  for (const auto& f : mesh.faces) {
+    out << "3 " << f[0] << " " << f[1] << " " << f[2];
+    if (ply) out << " " << f[3] << " " << f[4];
+    out << "\n";
+  }
+  if (ply)
+    for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
+}
+
 int run_stable(const StableArguments& args) {
   PointReadOptions options;
   options.dimension = 2;
@@ -66,8 +122,9 @@ int run_stable(const StableArguments& args) {
   const PointReadResult input = read_points(args.file, options);
   const PointSet& sites = input.sites;
   if (affine_rank(sites) < 2) throw InputError(args.file + ": the points do not span the plane");
-  if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && args.out != "-")
-    throw InputError("-o: the output must end in .svg or .json (or be '-' for JSON on stdout)");
+  if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && !ends_with(args.out, ".ply") &&
+      !ends_with(args.out, ".off") && args.out != "-")
+    throw InputError("-o: the output must end in .svg, .json, .ply or .off (or be '-' for JSON on stdout)");
   if (args.index > 2) throw InputError("--index must be 0, 1 or 2 in the plane");
   const CriticalAnalysis critical = find_critical_points(sites);
   if (!critical.general_position())
@@ -90,6 +147,9 @@ int run_stable(const StableArguments& args) {
   for (const Simplex& s : chosen) manifolds.push_back(stable_manifold_2(kernel, complex, s));
   if (ends_with(args.out, ".svg")) {
     write_output(args.out, [&](std::ostream& out) { write_svg(out, sites, manifolds); });
+  } else if (ends_with(args.out, ".ply") || ends_with(args.out, ".off")) {
+    const ManifoldMesh mesh = manifold_mesh(manifolds);
+    write_output(args.out, [&](std::ostream& out) { write_mesh(out, mesh, ends_with(args.out, ".ply")); });
   } else {
     nlohmann::json doc;
     doc["input"] = args.file;
@@ -131,7 +191,7 @@ Command register_stable(CLI::App& app) {
   auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
   sub->add_option("--index", args->index, "all critical points of this index (default 2: the maxima)")->excludes(id);
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("-o,--output", args->out, "OUT.svg (picture) or OUT.json (exact coordinates); '-' = JSON on stdout")
+  sub->add_option("-o,--output", args->out, "OUT.svg (picture), OUT.json (exact coordinates), OUT.ply / OUT.off (mesh, z = 0, for viewers); '-' = JSON on stdout")
       ->required();
   return [args] { return run_stable(*args); };
 }

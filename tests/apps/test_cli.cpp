@@ -212,6 +212,16 @@ TEST_CASE("stable: JSON with exact triangles, SVG well-formed, bad usage exits 2
   REQUIRE(text.rfind("<?xml", 0) == 0);
   REQUIRE(std::count(text.begin(), text.end(), '<') == std::count(text.begin(), text.end(), '>'));
   REQUIRE(text.find("</svg>") != std::string::npos);
+  // meshes for viewers: the six triangles, shared vertices, per-face manifold and index
+  const fs::path ply = scratch_dir() / "acute.ply", off = scratch_dir() / "acute.off";
+  REQUIRE(run_flowcert("stable " + file.string() + " --exact-input -o " + ply.string()).status == 0);
+  const std::string mesh = slurp(ply);
+  REQUIRE(mesh.rfind("ply\nformat ascii 1.0\n", 0) == 0);
+  REQUIRE(mesh.find("element face 6\n") != std::string::npos);
+  REQUIRE(mesh.find("element vertex 7\n") != std::string::npos);  // 3 sites, 3 edge midpoints, the circumcenter
+  REQUIRE(mesh.find("3 0 1 2 0 2\n") != std::string::npos);       // first face: manifold 0, index 2
+  REQUIRE(run_flowcert("stable " + file.string() + " --exact-input -o " + off.string()).status == 0);
+  REQUIRE(slurp(off).find("\n7 6 0\n") != std::string::npos);
   REQUIRE(run_flowcert("stable " + file.string() + " -o out.txt").status == 2);
   REQUIRE(run_flowcert("stable " + file.string() + " --critical 99 -o -").status == 2);
   REQUIRE(run_flowcert("stable " + file.string() + " --index 3 -o -").status == 2);

@@ -17,17 +17,9 @@ inline Hypothesis flow_complex_implemented(SampleContext& sample) {
           planar_unweighted(sample)};
 }
 
-inline std::vector<Simplex> critical_simplices(SampleContext& sample) {
-  std::vector<Simplex> list;
-  for (const CriticalPoint& c : sample.critical_points()) list.push_back(c.simplex);
-  return list;
-}
-
-/// Sfc of the sample with its poset, from SampleContext::stable_manifold (Inflow unless tampered).
-inline FlowComplex2 sample_flow_complex(SampleContext& sample) {
-  return stable_flow_complex_2(sample.kernel(), sample.complex(), critical_simplices(sample),
-                               [&sample](const Simplex& s) -> const StableManifold2& { return sample.stable_manifold(s); });
-}
+/// Sfc of the sample with its poset, from SampleContext::stable_manifold (Inflow unless tampered),
+/// built once per sample and shared by the four flow-complex checks.
+inline const FlowComplex2& sample_flow_complex(SampleContext& sample) { return sample.flow_complex(); }
 
 inline nlohmann::json cell_json(const FlowComplex2& fc, CriticalId id) {
   const FlowCell& c = fc.cells[id.value()];

@@ -22,7 +22,7 @@ static Verdict run_lemma_2_21(const Check& check, SampleContext& sample) {
     finish_verdict(v, tally, sample);
     return v;
   }
-  const FlowComplex2 fc = sample_flow_complex(sample);
+  const FlowComplex2& fc = sample_flow_complex(sample);
   std::vector<std::string> degeneracies;
   const std::vector<Incidence> traced = traced_incidences_2(sample.kernel(), sample.complex(), fc.cells, degeneracies);
   std::set<Incidence> all(fc.incidences.begin(), fc.incidences.end());

@@ -29,7 +29,7 @@ static Verdict run_lemma_3_20(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(sample.general_position());
   v.quantity = "critical points below an inner and an outer medial axis critical point that are not surface ones (must be 0)";
   InstanceTally tally(Bound::AtMost);
-  const FlowComplex2 fc = sample_flow_complex(sample);
+  const FlowComplex2& fc = sample_flow_complex(sample);
   const auto& truth = sample.critical_truth();
   auto kind = [&](CriticalId id) {
     return fc.cells[id.value()].at_infinity ? CriticalClass::OuterMedial : truth[id.value()].kind;

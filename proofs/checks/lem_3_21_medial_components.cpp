@@ -33,7 +33,7 @@ static Verdict run_lemma_3_21(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(sample.general_position());
   v.quantity = "pairs of same-side medial critical points meeting in the reduced shape with no common face of their class (must be 0)";
   InstanceTally tally(Bound::AtMost);
-  const FlowComplex2 fc = sample_flow_complex(sample);
+  const FlowComplex2& fc = sample_flow_complex(sample);
   const auto& truth = sample.critical_truth();
   auto kind = [&](std::uint32_t id) {
     return fc.cells[id].at_infinity ? CriticalClass::OuterMedial : truth[id].kind;

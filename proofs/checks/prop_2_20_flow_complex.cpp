@@ -20,7 +20,7 @@ static Verdict run_proposition_2_20(const Check& check, SampleContext& sample) {
     finish_verdict(v, tally, sample);
     return v;
   }
-  const FlowComplex2 fc = sample_flow_complex(sample);
+  const FlowComplex2& fc = sample_flow_complex(sample);
   for (const Incidence& i : fc.incidences) {
     const int lo = fc.cells[i.face.value()].index, hi = fc.cells[i.coface.value()].index;
     tally.record_decided(lo < hi, lo < hi ? 0 : 1, [&] {

@@ -271,6 +271,7 @@ const std::vector<CriticalTruth>& SampleContext::critical_truth() {
 void SampleContext::tamper_critical_points(std::vector<CriticalPoint> tampered) {
   critical_ = std::move(tampered);
   truth_.reset();
+  flow_complex_.reset();
 }
 
 void SampleContext::tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored) {
@@ -281,6 +282,17 @@ void SampleContext::tamper_gradient(std::function<GeneralizedGradient(const Exac
 
 void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold2 doctored) {
   stable_manifolds_[critical] = std::move(doctored);
+  flow_complex_.reset();
+}
+
+const FlowComplex2& SampleContext::flow_complex() {
+  if (!flow_complex_) {
+    std::vector<Simplex> critical;
+    for (const CriticalPoint& c : critical_points()) critical.push_back(c.simplex);
+    flow_complex_ = stable_flow_complex_2(kernel(), complex(), critical,
+                                          [this](const Simplex& s) -> const StableManifold2& { return stable_manifold(s); });
+  }
+  return *flow_complex_;
 }
 
 GeneralizedGradient SampleContext::gradient(const ExactPoint& x) {

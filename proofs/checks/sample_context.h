@@ -8,6 +8,7 @@
 #include "algorithms/critical_points.h"
 #include "algorithms/delaunay_complex.h"
 #include "algorithms/flow.h"
+#include "algorithms/flow_complex_2.h"
 #include "algorithms/stable_manifold_2.h"
 #include "kernel/power_kernel.h"
 #include "proofs/checks/verdict.h"
@@ -131,6 +132,9 @@ class SampleContext {
   GeneralizedGradient gradient(const ExactPoint& x);
   /// Planar stable manifold of a critical simplex by Inflow (cached; unweighted R² only).
   const StableManifold2& stable_manifold(const Simplex& critical);
+  /// The planar stable flow complex with its incidence poset, from stable_manifold() (cached;
+  /// rebuilt after tampering). Planar unweighted sites only.
+  const FlowComplex2& flow_complex();
 
   // Standard hypotheses, measured on this sample.
   Hypothesis epsilon_at_most(const Rational& bound, const std::string& bound_text, bool strict = false) const;
@@ -175,6 +179,7 @@ class SampleContext {
   std::optional<std::vector<FlowLine>> probe_lines_;
   std::function<GeneralizedGradient(const ExactPoint&)> doctored_gradient_;
   std::map<Simplex, StableManifold2> stable_manifolds_;
+  std::optional<FlowComplex2> flow_complex_;
 };
 
 // ---- measuring helpers (enclosures of exact or certified vectors) -----------------------------

@@ -26,5 +26,7 @@ Command register_bounds(CLI::App& app);
 Command register_figure(CLI::App& app);
 Command register_export(CLI::App& app);
 Command register_report(CLI::App& app);
+Command register_reconstruct(CLI::App& app);
+Command register_core(CLI::App& app);
 
 }  // namespace flowcert::app

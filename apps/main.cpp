@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_figure);
   add(flowcert::app::register_export);
   add(flowcert::app::register_report);
+  add(flowcert::app::register_reconstruct);
+  add(flowcert::app::register_core);
 
   try {
     app.parse(argc, argv);

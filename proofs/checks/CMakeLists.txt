@@ -32,5 +32,6 @@ add_library(flowcert_checks
   lem_3_20_poset_separation.cpp
   lem_3_21_medial_components.cpp
   pole_classifier.cpp
+  separate.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

@@ -1,0 +1,142 @@
+#include "algorithms/medial_core.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace flowcert {
+
+namespace {
+
+Rational squared_distance(const ExactPoint& a, const ExactPoint& b) {
+  Rational s = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+  return s;
+}
+
+void note(std::vector<std::string>& list, const std::string& what) {
+  if (std::find(list.begin(), list.end(), what) == list.end()) list.push_back(what);
+}
+
+/// The exact polyline of a traced branch (its last breakpoint ends an unbounded one).
+std::vector<ExactPoint> polyline_of(const UnstableBranch& branch, std::size_t& truncated) {
+  if (branch.ray) ++truncated;
+  return branch.points;
+}
+
+enum class Filter { Selected, Rejected, Undecided };
+
+Filter filter_edge(const ExactPoint& p, const ExactPoint& q, const std::vector<ExactPoint>& vertices,
+                   const CoreExtension& extension) {
+  bool undecided = false;
+  if (extension.ratio) {
+    Rational farthest = 0;
+    for (const ExactPoint& v : vertices) farthest = std::max(farthest, squared_distance(v, p));
+    if (squared_distance(p, q) > *extension.ratio * *extension.ratio * farthest) return Filter::Selected;
+  }
+  if (extension.angle_cosine) {
+    for (const ExactPoint& v : vertices) {
+      Rational dot = 0;
+      for (std::size_t k = 0; k < p.size(); ++k) dot += (p[k] - v[k]) * (q[k] - v[k]);
+      const Rational cosine = dot / squared_distance(v, p);  // ‖v − p‖ = ‖v − q‖
+      if (cosine < extension.angle_cosine->first) return Filter::Selected;
+      if (cosine < extension.angle_cosine->second) undecided = true;
+    }
+  }
+  return undecided ? Filter::Undecided : Filter::Rejected;
+}
+
+}  // namespace
+
+MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, const FlowComplex2& fc,
+                         const std::vector<bool>& inner, const std::optional<CoreExtension>& extension) {
+  if (kernel.sites().dimension() != 2 || kernel.sites().weighted())
+    throw std::invalid_argument("medial_core_2: unweighted planar sites only");
+  if (inner.size() != fc.cells.size()) throw std::invalid_argument("medial_core_2: one flag per cell");
+  if (inner[fc.infinity().value()]) throw std::invalid_argument("medial_core_2: ∞ is not an inner critical point");
+  MedialCore core;
+  topology::ComplexBuilder builder;
+  auto add_polyline = [&](const std::vector<ExactPoint>& line) {
+    if (line.size() == 1) builder.add_simplex(std::vector<ExactPoint>{line[0]});
+    for (std::size_t i = 0; i + 1 < line.size(); ++i)
+      if (line[i] != line[i + 1]) builder.add_simplex(std::vector<ExactPoint>{line[i], line[i + 1]});
+  };
+  for (std::size_t i = 0; i < fc.cells.size(); ++i) {
+    if (!inner[i]) continue;
+    const FlowCell& cell = fc.cells[i];
+    if (cell.index == 0) throw std::invalid_argument("medial_core_2: a site cannot be an inner medial axis critical point");
+    if (cell.index == 2) {
+      core.points.push_back(cell.location);
+      builder.add_simplex(std::vector<ExactPoint>{cell.location});
+      continue;
+    }
+    const UnstableManifold2 um = saddle_unstable_manifold_2(kernel, complex, cell.simplex);
+    for (const std::string& d : um.degeneracies) note(core.degeneracies, d);
+    for (const UnstableBranch& b : um.branches) {
+      core.polylines.push_back(polyline_of(b, core.truncated_rays));
+      add_polyline(core.polylines.back());
+    }
+  }
+  if (extension) {
+    std::map<Simplex, std::size_t> cell_of;
+    for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) cell_of[fc.cells[i].simplex] = i;
+    // Every bounded Voronoi edge V(l): l a Delaunay edge with two triangles.
+    std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+    for (const DelaunayComplex::Cell& t : complex.finite_cells()) {
+      for (int a = 0; a < 3; ++a) {
+        const std::uint32_t u = std::min(t[a], t[(a + 1) % 3]), w = std::max(t[a], t[(a + 1) % 3]);
+        if (!seen.insert({u, w}).second) continue;
+        const std::optional<std::vector<SiteId>> link = complex.link({SiteId(u), SiteId(w)});
+        if (!link || link->size() != 2) continue;
+        std::vector<ExactPoint> vertices;
+        for (SiteId o : *link) vertices.push_back(kernel.weighted_circumcenter(Simplex{SiteId(u), SiteId(w), o}));
+        if (vertices[0] == vertices[1]) continue;  // four cocircular sites: V(l) is a point
+        const ExactPoint p = kernel.sites().exact_point(SiteId(u)), q = kernel.sites().exact_point(SiteId(w));
+        const Filter f = filter_edge(p, q, vertices, *extension);
+        if (f == Filter::Undecided) ++core.undecided_filters;
+        if (f != Filter::Selected) continue;
+        // W is meant to lie in the reduced shape (Thm 5.4: W ⊂ S_{2ε²}), whose points all flow
+        // into C_P: keep an edge only if both its Voronoi vertices flow to inner critical points.
+        std::vector<std::vector<ExactPoint>> lines;
+        bool inside = true;
+        for (const ExactPoint& v : vertices) {
+          FlowLine line = trace_flow(kernel, complex, v);
+          for (const std::string& d : line.degeneracies) note(core.degeneracies, d);
+          std::vector<ExactPoint> points{v};
+          bool unbounded = false;
+          for (const FlowPiece& piece : line.pieces) {
+            if (piece.end.empty()) unbounded = true;
+            else points.push_back(piece.end);
+          }
+          const auto cell = line.end == FlowEnd::CriticalPoint ? cell_of.find(line.critical) : cell_of.end();
+          if (unbounded || cell == cell_of.end() || !inner[cell->second]) inside = false;
+          lines.push_back(std::move(points));
+        }
+        if (!inside) {
+          ++core.outside_filters;
+          continue;
+        }
+        core.extension_edges.push_back({vertices[0], vertices[1]});
+        // A Gabriel l has its saddle z(l) inside V(l), where Um(z(l)) starts: split V(l) there
+        // so that the two share their vertices (no spurious cycle through a T-junction).
+        const ExactPoint m{(p[0] + q[0]) / 2, (p[1] + q[1]) / 2};
+        Rational along = 0;
+        for (int k = 0; k < 2; ++k) along += (vertices[0][k] - m[k]) * (vertices[1][k] - m[k]);
+        if (along < 0) {
+          add_polyline({vertices[0], m, vertices[1]});
+        } else {
+          add_polyline({vertices[0], vertices[1]});
+        }
+        for (auto& points : lines) {
+          add_polyline(points);
+          core.extension_lines.push_back(std::move(points));
+        }
+      }
+    }
+  }
+  core.complex = builder.build();
+  return core;
+}
+
+}  // namespace flowcert

@@ -1,0 +1,221 @@
+// flowcert reconstruct FILE [-o OUT] [--volume OUT2] [--json FILE] [--surface SPEC]
+//     algorithm Reconstruct (thesis Fig. 4.1): Σ̃ = ∂ ⋃ Sm(c) over the inner medial axis critical
+//     points, Separate run on the sample alone (pole classifier + poset, proofs/checks/separate.h)
+// flowcert core FILE [--extend ratio=R,angle=DEG] [-o OUT] [--json FILE] [--surface SPEC]
+//     the medial-axis core C_P = ⋃ Um(c) over the same points (Ch. 5), optionally extended by the
+//     flow closure of Dey–Zhao-filtered Voronoi edges (Thm 5.4, Sec. 5.4)
+// Planar unweighted samples (the flow complex poset is planar so far); 3D input exits 2.
+#include "algorithms/medial_core.h"
+#include "algorithms/reconstruct.h"
+#include "algorithms/topology/topology_summary.h"
+#include "apps/commands.h"
+#include "apps/complex_output.h"
+#include "apps/output.h"
+#include "apps/sample_input.h"
+#include "kernel/point_io.h"
+#include "proofs/claims/interval.h"
+#include "proofs/checks/separate.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace flowcert::app {
+
+namespace {
+
+using nlohmann::json;
+
+struct ReconstructArguments {
+  std::string file, out, volume, json_out, surface, extend;
+  bool exact_input = false;
+};
+
+std::unique_ptr<checks::SampleContext> load_planar_sample(const ReconstructArguments& args, const std::string& command) {
+  checks::SampleOptions options;
+  options.probes = 0;
+  options.boundary_probes = 0;
+  options.traced_lines = 0;
+  PointFileOptions read;
+  read.exact_input = args.exact_input;
+  auto sample = load_sample_points(args.file, load_surface(args.surface), options, read);
+  if (sample->points().dimension() != 2)
+    throw InputError(args.file + ": flowcert " + command +
+                     " needs planar points so far (the 3D stable flow complex is not implemented yet, issue 7)");
+  return sample;
+}
+
+/// Separate on the sample; an undecided pole label stops the command (never guessed).
+checks::Separation separate_or_stop(checks::SampleContext& sample, const std::string& file) {
+  checks::Separation s = checks::separate(sample);
+  if (s.undecided)
+    throw InputError(file + ": Separate is inconclusive: " + std::to_string(s.undecided) +
+                     " critical points have a pole angle the certified enclosure cannot separate from 70°");
+  return s;
+}
+
+json betti_json(const topology::TopologySummary& t) {
+  json j{{"euler_characteristic", t.euler_characteristic}, {"components", t.components}, {"f_vector", t.f_vector}};
+  j["betti"] = t.betti.empty() ? std::vector<int>{} : t.betti.front().values;
+  j["betti_by_field"] = json::object();
+  for (const auto& f : t.betti) j["betti_by_field"]["Z/" + std::to_string(f.prime)] = f.values;
+  return j;
+}
+
+std::string betti_text(const topology::TopologySummary& t) {
+  std::string s = "(";
+  const std::vector<int> b = t.betti.empty() ? std::vector<int>{} : t.betti.front().values;
+  for (std::size_t i = 0; i < b.size(); ++i) s += (i ? ", " : "") + std::to_string(b[i]);
+  return s + ")";
+}
+
+json separation_json(const checks::Separation& s, const FlowComplex2& fc) {
+  std::map<std::string, std::map<int, std::size_t>> counts;
+  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) {
+    const char* name = s.side[i] == MedialSide::Surface ? "surface" : s.side[i] == MedialSide::Inner ? "inner_medial" : "outer_medial";
+    counts[name][fc.cells[i].index] += 1;
+  }
+  json j{{"components", s.components}};
+  for (const auto& [name, by_index] : counts) {
+    json c = json::object();
+    for (const auto& [index, n] : by_index) c["index_" + std::to_string(index)] = n;
+    j[name] = c;
+  }
+  return j;
+}
+
+int run_reconstruct(const ReconstructArguments& args) {
+  if (!args.out.empty()) require_complex_extension(args.out, "-o");
+  if (!args.volume.empty()) require_complex_extension(args.volume, "--volume");
+  auto sample = load_planar_sample(args, "reconstruct");
+  const checks::Separation separation = separate_or_stop(*sample, args.file);
+  const FlowComplex2& fc = sample->flow_complex();
+  const Reconstruction r = reconstruct_2(sample->kernel(), fc, separation.inner(),
+                                         [&](const Simplex& s) -> const StableManifold2& { return sample->stable_manifold(s); });
+  const topology::TopologySummary surface = topology::summarize(r.surface), volume = topology::summarize(r.volume),
+                                  open_volume = topology::summarize(r.open_volume_model);
+  const bool closed_curve = is_closed_curve(r.surface);
+  std::size_t inner = 0, boundary = 0;
+  for (std::size_t i = 0; i < fc.cells.size(); ++i) {
+    inner += r.cells.selected[i];
+    boundary += r.cells.on_boundary[i];
+  }
+  if (!args.out.empty()) write_complex(args.out, r.surface, "flowcert reconstruct: the boundary of the union of inner stable manifolds");
+  if (!args.volume.empty()) write_complex(args.volume, r.volume, "flowcert reconstruct: cl of the union of inner stable manifolds");
+  if (!args.json_out.empty()) {
+    json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", 2},
+             {"arithmetic", to_string(sample->points().mode())}};
+    doc["separation"] = separation_json(separation, fc);
+    doc["inner_critical_points"] = inner;
+    doc["boundary_cells"] = boundary;
+    doc["surface"] = betti_json(surface);
+    doc["surface"]["closed_curve"] = closed_curve;
+    doc["surface"]["edges"] = r.surface.count(1);
+    doc["volume_closure"] = betti_json(volume);
+    doc["volume_closure"]["triangles"] = r.volume.count(2);
+    doc["volume"] = betti_json(open_volume);
+    doc["volume"]["note"] = "homology of the union of open stable manifolds itself, through its order-complex model";
+    doc["inconsistencies"] = r.inconsistencies;
+    doc["degeneracies"] = fc.degeneracies;
+    write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.json_out != "-" && args.out != "-" && args.volume != "-") {
+    std::cout << "flowcert reconstruct: " << args.file << ": " << sample->points().size() << " points, "
+              << fc.cells.size() - 1 << " critical points, " << inner << " inner medial axis (Separate: "
+              << separation.components << " non-surface components)\n"
+              << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
+              << surface.euler_characteristic << ", Betti " << betti_text(surface)
+              << (closed_curve ? ", a closed curve (every vertex in two edges)" : ", NOT a closed curve") << "\n"
+              << "  volume   S̃: " << r.volume.count(2) << " triangles, Betti " << betti_text(open_volume)
+              << " (its closure: " << betti_text(volume) << ")\n";
+    if (!r.inconsistencies.empty()) std::cout << "  " << r.inconsistencies.size() << " inconsistencies (see --json)\n";
+  }
+  return 0;
+}
+
+CoreExtension parse_extension(const std::string& text) {
+  CoreExtension e;
+  for (const std::string& item : split_commas(text)) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw InputError("--extend " + text + ": expected ratio=R and/or angle=DEGREES");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    Rational q;
+    std::string error;
+    if (!parse_exact_rational(value, q, error)) throw InputError("--extend " + key + "=" + value + ": " + error);
+    if (key == "ratio") {
+      if (q <= 0) throw InputError("--extend ratio must be positive");
+      e.ratio = q;
+    } else if (key == "angle") {
+      if (q <= 0 || q >= 180) throw InputError("--extend angle must lie in (0, 180) degrees");
+      const claims::Ival c = claims::cos(claims::degrees(q));
+      e.angle_cosine = std::make_pair(c.enclosure_lower(), c.enclosure_upper());
+    } else {
+      throw InputError("--extend " + key + ": unknown condition (ratio, angle)");
+    }
+  }
+  if (!e.ratio && !e.angle_cosine) throw InputError("--extend: give ratio=R and/or angle=DEGREES");
+  return e;
+}
+
+int run_core(const ReconstructArguments& args) {
+  if (!args.out.empty()) require_complex_extension(args.out, "-o");
+  std::optional<CoreExtension> extension;
+  if (!args.extend.empty()) extension = parse_extension(args.extend);
+  auto sample = load_planar_sample(args, "core");
+  const checks::Separation separation = separate_or_stop(*sample, args.file);
+  const FlowComplex2& fc = sample->flow_complex();
+  const MedialCore core = medial_core_2(sample->kernel(), sample->complex(), fc, separation.inner(), extension);
+  const topology::TopologySummary t = topology::summarize(core.complex);
+  if (!args.out.empty()) write_complex(args.out, core.complex, "flowcert core: the inner medial-axis core");
+  if (!args.json_out.empty()) {
+    json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", 2}};
+    doc["separation"] = separation_json(separation, fc);
+    const json b = betti_json(t);
+    for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
+    doc["unstable_polylines"] = core.polylines.size();
+    doc["maxima"] = core.points.size();
+    doc["extension"] = {{"edges", core.extension_edges.size()}, {"flow_lines", core.extension_lines.size()},
+                        {"undecided_filters", core.undecided_filters}, {"outside_inner_flow", core.outside_filters}};
+    if (extension && extension->ratio) doc["extension"]["ratio"] = to_exact_string(*extension->ratio);
+    doc["truncated_rays"] = core.truncated_rays;
+    doc["degeneracies"] = core.degeneracies;
+    write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.json_out != "-" && args.out != "-")
+    std::cout << "flowcert core: " << args.file << ": " << core.points.size() << " inner maxima, " << core.polylines.size()
+              << " unstable flow lines of inner saddles" << (extension ? ", " + std::to_string(core.extension_edges.size()) + " Voronoi edges in W" : "")
+              << "; the core has " << core.complex.count(0) << " vertices, " << core.complex.count(1)
+              << " edges, χ = " << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
+  return 0;
+}
+
+void add_common(CLI::App* sub, ReconstructArguments& args) {
+  sub->add_option("FILE", args.file, "planar sample points (the format of flowcert critical)")->required();
+  sub->add_option("--surface", args.surface, "the sampled surface, e.g. ellipse:a=2,b=1 (only certifies ε; Separate never reads it)");
+  sub->add_flag("--exact-input", args.exact_input, "read the points as exact rationals");
+  sub->add_option("--json", args.json_out, "machine-readable summary ('-' = stdout)");
+}
+
+}  // namespace
+
+Command register_reconstruct(CLI::App& app) {
+  auto args = std::make_shared<ReconstructArguments>();
+  CLI::App* sub = app.add_subcommand("reconstruct", "Algorithm Reconstruct (thesis Fig. 4.1): the boundary of the union of inner stable manifolds");
+  add_common(sub, *args);
+  sub->add_option("-o,--output", args->out, "Σ̃ as OUT.svg / .off / .ply / .json (exact)");
+  sub->add_option("--volume", args->volume, "cl S̃ (the union of inner stable manifolds) as .svg / .off / .ply / .json");
+  return [args] { return run_reconstruct(*args); };
+}
+
+Command register_core(CLI::App& app) {
+  auto args = std::make_shared<ReconstructArguments>();
+  CLI::App* sub = app.add_subcommand("core", "The medial-axis core (thesis Ch. 5): the union of inner unstable manifolds");
+  add_common(sub, *args);
+  sub->add_option("--extend", args->extend, "ratio=R,angle=DEGREES: add the flow closure of the Voronoi edges meeting either condition (Dey–Zhao style, Thm 5.4)");
+  sub->add_option("-o,--output", args->out, "the core as OUT.svg / .off / .ply / .json (exact)");
+  return [args] { return run_core(*args); };
+}
+
+}  // namespace flowcert::app

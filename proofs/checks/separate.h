@@ -1,0 +1,27 @@
+// Separate (thesis Fig. 4.1 line 2: "a combined version of the algorithms described in Chapter 3")
+// from the sample alone, no ground truth: the pole-angle classifier of Sec. 3.2 labels each
+// critical point surface or medial axis (Cor. 3.9 / 3.11 rule, docs/errata.md on Thm 3.12), then
+// the incidence poset of the stable flow complex splits the medial axis ones into inner and outer
+// (Sec. 3.4, Lemmas 3.20 and 3.21: the component containing ∞ is the outer one). Planar unweighted
+// samples (the poset is planar so far).
+#pragma once
+
+#include "algorithms/medial_separation.h"
+#include "proofs/checks/pole_classifier.h"
+
+namespace flowcert::checks {
+
+struct Separation {
+  std::vector<MedialSide> side;  ///< per cell of sample.flow_complex() (∞ last, Outer)
+  PoleClassification poles;      ///< per finite cell
+  std::size_t undecided = 0;     ///< pole labels the certified angles did not decide
+  std::size_t components = 0;    ///< components of non-surface cells, ∞'s included
+  std::vector<bool> inner() const;  ///< side == Inner, per cell
+};
+
+/// Throws std::invalid_argument for samples that are not planar and unweighted. Undecided pole
+/// labels are counted, not guessed: they are left medial (they are never surface critical points
+/// of the decided rule) — callers that need a decision check `undecided == 0`.
+Separation separate(SampleContext& sample);
+
+}  // namespace flowcert::checks

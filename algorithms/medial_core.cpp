@@ -79,6 +79,20 @@ MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, c
     }
   }
   if (extension) {
+    for (const ExactPoint& x : extension->points) {
+      const FlowLine line = trace_flow(kernel, complex, x);
+      for (const std::string& d : line.degeneracies) note(core.degeneracies, d);
+      std::vector<ExactPoint> points{x};
+      for (const FlowPiece& piece : line.pieces) {
+        if (piece.end.empty()) ++core.truncated_rays;
+        else points.push_back(piece.end);
+      }
+      if (line.end == FlowEnd::PieceLimit) note(core.degeneracies, "a flow line of W reached the piece limit");
+      add_polyline(points);
+      core.extension_lines.push_back(std::move(points));
+    }
+  }
+  if (extension && (extension->ratio || extension->angle_cosine)) {
     std::map<Simplex, std::size_t> cell_of;
     for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) cell_of[fc.cells[i].simplex] = i;
     // Every bounded Voronoi edge V(l): l a Delaunay edge with two triangles.

@@ -28,13 +28,16 @@ struct CoreExtension {
   /// The angle θ as a certified enclosure [lo, hi] of cos θ (exact rationals): cos∠pvq is
   /// rational (‖v − p‖ = ‖v − q‖), so ∠pvq > θ is decided unless cos∠pvq ∈ [lo, hi).
   std::optional<std::pair<Rational, Rational>> angle_cosine;
+  /// W given as points (Thm 5.4 allows any W ⊂ S_{2ε²}): their exact flow lines are added as
+  /// they are, without the filter above.
+  std::vector<ExactPoint> points;
 };
 
 struct MedialCore {
   std::vector<std::vector<ExactPoint>> polylines;  ///< Um of the saddles, each from z(l)
   std::vector<ExactPoint> points;                  ///< Um of the maxima
   std::vector<std::array<ExactPoint, 2>> extension_edges;  ///< W: the selected closed Voronoi edges
-  std::vector<std::vector<ExactPoint>> extension_lines;    ///< φ of W's Voronoi vertices
+  std::vector<std::vector<ExactPoint>> extension_lines;    ///< φ of W's Voronoi vertices and points
   std::size_t truncated_rays = 0;      ///< unbounded branches kept up to their last breakpoint
   std::size_t undecided_filters = 0;   ///< edges whose angle condition the enclosure did not decide (not selected)
   std::size_t outside_filters = 0;     ///< selected edges left out: a Voronoi vertex flows to no inner critical point

@@ -41,7 +41,7 @@ void write_coordinates(std::ostream& out, const ExactPoint& p) {
 
 void write_json(std::ostream& out, const topology::SimplicialComplex& k, const std::string& title) {
   nlohmann::json doc;
-  doc["title"] = title;
+  doc["comment"] = title;
   doc["vertices"] = nlohmann::json::array();
   for (std::size_t v = 0; v < k.vertex_count(); ++v) {
     nlohmann::json p = nlohmann::json::array();

@@ -33,5 +33,10 @@ add_library(flowcert_checks
   lem_3_21_medial_components.cpp
   pole_classifier.cpp
   separate.cpp
+  thm_4_23_homotopy.cpp
+  lem_5_1_core_in_reduced_shape.cpp
+  lem_5_2_speed_bound.cpp
+  thm_5_3_core_homotopy.cpp
+  thm_5_4_extended_core.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

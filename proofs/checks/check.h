@@ -70,5 +70,10 @@ Check lemma_3_16();
 Check lemma_3_17();
 Check lemma_3_20();
 Check lemma_3_21();
+Check theorem_4_23();
+Check lemma_5_1();
+Check lemma_5_2();
+Check theorem_5_3();
+Check theorem_5_4();
 
 }  // namespace flowcert::checks

@@ -6,6 +6,7 @@
 #include "proofs/surfaces/surface.h"
 
 #include <memory>
+#include <optional>
 
 namespace flowcert::test {
 
@@ -15,6 +16,7 @@ struct Doctoring {
   bool zero_medial_distance = false; ///< m ← 0 (every point reported on the medial axis side)
   bool reflect_centre = false;       ///< x̌ ← 2x − x̌
   bool swap_normal_axes = false;     ///< ∇F with its first two coordinates swapped (normals only)
+  std::optional<surfaces::Betti> inner_shape_betti;  ///< claimed Betti numbers of S
 };
 
 class DoctoredSurface : public surfaces::Surface {
@@ -39,7 +41,9 @@ class DoctoredSurface : public surfaces::Surface {
   double feature_size_double(int c, const double* u) const override { return real_->feature_size_double(c, u); }
   surfaces::Ival min_feature_size() const override { return real_->min_feature_size(); }
   surfaces::Betti betti_surface() const override { return real_->betti_surface(); }
-  surfaces::Betti betti_inner_shape() const override { return real_->betti_inner_shape(); }
+  surfaces::Betti betti_inner_shape() const override {
+    return d_.inner_shape_betti ? *d_.inner_shape_betti : real_->betti_inner_shape();
+  }
 
   surfaces::GroundTruth ground_truth(const std::vector<Rational>& x) const override {
     surfaces::GroundTruth t = real_->ground_truth(x);

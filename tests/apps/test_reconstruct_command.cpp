@@ -1,0 +1,73 @@
+// flowcert reconstruct / flowcert core on a certified ellipse sample: Σ̃ a closed curve with the
+// Betti numbers of a circle, S̃ and the core those of a disk (the ellipse's, not the code's), the
+// exact JSON re-read by `flowcert homology`; exit 2 with a clear message for 3D input, a bad
+// --extend and a bad output extension, writing nothing.
+#include "support/cli_run.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+using namespace flowcert::testing;
+
+namespace {
+
+fs::path ellipse_sample() {
+  const fs::path file = scratch_dir() / "reconstruct-ellipse.xy";
+  if (!fs::exists(file)) REQUIRE(run_flowcert("sample --surface ellipse:a=2,b=1 --eps 0.1 -o " + file.string()).status == 0);
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("reconstruct: Σ̃ of an ellipse sample is one closed curve, S̃ a disk", "[apps][cli][reconstruct]") {
+  const fs::path file = ellipse_sample(), svg = scratch_dir() / "rec.svg", mesh = scratch_dir() / "rec.json",
+                 volume = scratch_dir() / "rec-volume.off";
+  const Run run = run_flowcert("reconstruct " + file.string() + " -o " + mesh.string() + " --volume " + volume.string() +
+                               " --json -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  CHECK(doc["surface"]["closed_curve"] == true);
+  CHECK(doc["surface"]["betti"] == nlohmann::json::array({1, 1}));
+  CHECK(doc["volume"]["betti"] == nlohmann::json::array({1, 0, 0}));
+  CHECK(doc["inconsistencies"].empty());
+  CHECK(doc["separation"]["inner_medial"].size() > 0);
+  // the exact output is a complex `flowcert homology` reads on its own
+  const Run homology = run_flowcert("homology " + mesh.string() + " --json -");
+  REQUIRE(homology.status == 0);
+  CHECK(nlohmann::json::parse(homology.out)["betti"]["Z2"] == nlohmann::json::array({1, 1}));
+  CHECK(slurp(volume).rfind("OFF\n", 0) == 0);
+  REQUIRE(run_flowcert("reconstruct " + file.string() + " -o " + svg.string()).status == 0);
+  CHECK(slurp(svg).find("<line class=\"edge\"") != std::string::npos);
+}
+
+TEST_CASE("core: the inner medial-axis core of an ellipse sample is contractible, extended or not", "[apps][cli][core]") {
+  const fs::path file = ellipse_sample();
+  for (const std::string extend : {"", " --extend angle=120", " --extend ratio=1/4,angle=100"}) {
+    const Run run = run_flowcert("core " + file.string() + extend + " --json -");
+    INFO("core" << extend << ": " << run.err);
+    REQUIRE(run.status == 0);
+    const auto doc = nlohmann::json::parse(run.out);
+    CHECK(doc["betti"] == nlohmann::json::array({1, 0}));
+    CHECK(doc["euler_characteristic"] == 1);
+    if (!extend.empty()) CHECK(doc["extension"]["edges"].get<int>() > 0);
+  }
+}
+
+TEST_CASE("reconstruct / core: bad input exits 2 with one clear message and writes nothing", "[apps][cli][reconstruct]") {
+  const fs::path cube = write_file("reconstruct-3d.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n");
+  const fs::path out = scratch_dir() / "never-written.svg";
+  Run run = run_flowcert("reconstruct " + cube.string() + " -o " + out.string());
+  CHECK(run.status == 2);
+  CHECK(run.err.find("planar") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  const fs::path file = ellipse_sample();
+  run = run_flowcert("core " + file.string() + " --extend angle=200");
+  CHECK(run.status == 2);
+  CHECK(run.err.find("(0, 180)") != std::string::npos);
+  run = run_flowcert("core " + file.string() + " --extend speed=3");
+  CHECK(run.status == 2);
+  CHECK(run.err.find("unknown condition") != std::string::npos);
+  run = run_flowcert("reconstruct " + file.string() + " -o out.png");
+  CHECK(run.status == 2);
+  CHECK(run.err.find(".json, .off, .ply or .svg") != std::string::npos);
+}

@@ -47,10 +47,6 @@ struct Box {
 
 }  // namespace
 
-bool FlowComplex2::less(CriticalId face, CriticalId coface) const {
-  return std::binary_search(incidences.begin(), incidences.end(), Incidence{face, coface});
-}
-
 std::vector<FlowCell> flow_cells_2(const Kernel& kernel, const std::vector<Simplex>& critical) {
   require_planar_unweighted(kernel, "flow_cells_2");
   std::vector<FlowCell> cells;

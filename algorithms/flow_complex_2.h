@@ -23,6 +23,7 @@
 
 #include "algorithms/delaunay_complex.h"
 #include "algorithms/flow.h"
+#include "algorithms/flow_complex_types.h"
 #include "algorithms/stable_manifold_2.h"
 #include "kernel/ids.h"
 #include "kernel/power_kernel.h"
@@ -34,34 +35,8 @@
 
 namespace flowcert {
 
-struct CriticalTag {};
-/// Index of a critical point in a flow complex (its cells; ∞ is the last).
-using CriticalId = StrongId<CriticalTag>;
-
-/// A critical point of h_P: z(σ) of index dim σ, or the maximum at infinity (index n = 2).
-struct FlowCell {
-  Simplex simplex;      ///< empty for infinity
-  int index = 0;
-  ExactPoint location;  ///< empty for infinity
-  bool at_infinity = false;
-};
-
-/// Sm(face) < Sm(coface): Sm(face) is a proper face of cl Sm(coface).
-struct Incidence {
-  CriticalId face, coface;
-  friend bool operator<(const Incidence& a, const Incidence& b) {
-    return a.face < b.face || (a.face == b.face && a.coface < b.coface);
-  }
-  friend bool operator==(const Incidence& a, const Incidence& b) { return a.face == b.face && a.coface == b.coface; }
-};
-
-struct FlowComplex2 {
-  std::vector<FlowCell> cells;          ///< the critical points in the order given, then ∞ last
-  std::vector<Incidence> incidences;    ///< sorted, each once
-  std::vector<std::string> degeneracies;  ///< Assumption 2.2/2.17 events met
-  CriticalId infinity() const { return CriticalId(static_cast<std::uint32_t>(cells.size() - 1)); }
-  bool less(CriticalId face, CriticalId coface) const;
-};
+/// The planar stable flow complex (the shared type, algorithms/flow_complex_types.h).
+using FlowComplex2 = FlowComplex;
 
 /// The critical points of `critical` (critical simplices of planar unweighted sites) followed by
 /// the maximum at infinity, with exact locations.

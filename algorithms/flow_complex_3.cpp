@@ -1,0 +1,199 @@
+#include "algorithms/flow_complex_3.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace flowcert {
+
+namespace {
+
+CriticalId id_of(std::size_t i) { return CriticalId(static_cast<std::uint32_t>(i)); }
+
+void note(std::vector<std::string>& list, const std::string& what) {
+  if (std::find(list.begin(), list.end(), what) == list.end()) list.push_back(what);
+}
+
+void require_spatial(const Kernel& kernel, const char* what) {
+  if (kernel.sites().dimension() != 3) throw std::invalid_argument(std::string(what) + ": sites in R³ only");
+}
+
+struct Box {
+  bool empty = true;
+  Rational lo[3], hi[3];
+  void add(const ExactPoint& p) {
+    for (int a = 0; a < 3; ++a) {
+      if (empty || p[a] < lo[a]) lo[a] = p[a];
+      if (empty || p[a] > hi[a]) hi[a] = p[a];
+    }
+    empty = false;
+  }
+  bool contains(const ExactPoint& p) const {
+    for (int a = 0; a < 3; ++a)
+      if (p[a] < lo[a] || p[a] > hi[a]) return false;
+    return true;
+  }
+};
+
+const std::vector<ExactPoint>& piece_vertices(const StablePiece3& piece) {
+  return piece.dimension == 3 ? piece.vertices : piece.polygon;
+}
+
+std::string text(const Degeneracy& d) {
+  std::string t = "Assumption " + d.assumption + ": " + d.detail + " (sites";
+  for (SiteId s : d.simplex) t += " " + std::to_string(s.value());
+  return t + ")";
+}
+
+}  // namespace
+
+std::vector<FlowCell> flow_cells_3(const Kernel& kernel, const std::vector<Simplex>& critical) {
+  require_spatial(kernel, "flow_cells_3");
+  std::vector<FlowCell> cells;
+  for (const Simplex& s : critical) {
+    FlowCell c;
+    c.simplex = s;
+    c.index = s.dimension();
+    c.location = s.dimension() == 0 ? kernel.sites().exact_point(s[0]) : kernel.weighted_circumcenter(s);
+    cells.push_back(c);
+  }
+  FlowCell infinity;
+  infinity.index = 3;
+  infinity.at_infinity = true;
+  cells.push_back(infinity);
+  return cells;
+}
+
+FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex& complex,
+                                   const std::vector<Simplex>& critical) {
+  std::map<Simplex, StableManifold3> cache;
+  return stable_flow_complex_3(kernel, complex, critical, [&](const Simplex& s) -> const StableManifold3& {
+    auto it = cache.find(s);
+    if (it == cache.end()) it = cache.emplace(s, stable_manifold_3(kernel, complex, s)).first;
+    return it->second;
+  });
+}
+
+FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex&, const std::vector<Simplex>& critical,
+                                   const StableManifold3Source& manifold) {
+  FlowComplex3 out;
+  out.dimension = 3;
+  out.cells = flow_cells_3(kernel, critical);
+  const std::size_t finite = out.cells.size() - 1;
+  std::map<Simplex, std::size_t> id;
+  for (std::size_t i = 0; i < finite; ++i) id.emplace(out.cells[i].simplex, i);
+  std::vector<std::size_t> by_x(finite);
+  for (std::size_t i = 0; i < finite; ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return out.cells[a].location[0] < out.cells[b].location[0]; });
+  std::set<Incidence> incidences, drivers;
+  std::map<std::size_t, std::set<int>> covered;  // 2-saddle → sides of aff t covered by finite maxima
+  for (std::size_t j = 0; j < finite; ++j) {
+    const FlowCell& coface = out.cells[j];
+    if (coface.index == 0) continue;
+    const StableManifold3& sm = manifold(coface.simplex);
+    for (const Degeneracy& d : sm.degeneracies) note(out.degeneracies, text(d));
+    for (const std::string& v : sm.patch_violations) note(out.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
+    for (const Simplex& d : sm.boundary_drivers) {
+      const auto it = id.find(d);
+      if (it != id.end()) drivers.insert({id_of(it->second), id_of(j)});
+      else note(out.degeneracies, "Inflow met a critical driver not in the list of critical points");
+    }
+    Box box;
+    for (const StablePiece3& piece : sm.pieces)
+      for (const ExactPoint& p : piece_vertices(piece)) box.add(p);
+    if (box.empty) continue;
+    auto first = std::lower_bound(by_x.begin(), by_x.end(), box.lo[0],
+                                  [&](std::size_t i, const Rational& x) { return out.cells[i].location[0] < x; });
+    for (auto it = first; it != by_x.end() && out.cells[*it].location[0] <= box.hi[0]; ++it) {
+      const std::size_t i = *it;
+      const ExactPoint& x = out.cells[i].location;
+      if (i == j || !box.contains(x)) continue;
+      if (!stable_manifold_contains(sm, x, out.cells[i].simplex.vertices())) continue;
+      incidences.insert({id_of(i), id_of(j)});
+      if (out.cells[i].index != 2 || coface.index != 3) continue;
+      // the sides of aff t the pieces through z(t) reach (their vertices' strict sides)
+      const Simplex& t = out.cells[i].simplex;
+      const ExactPoint p = kernel.sites().exact_point(t[0]), q = kernel.sites().exact_point(t[1]),
+                       r = kernel.sites().exact_point(t[2]);
+      const ExactPoint u{q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+      const ExactPoint n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      for (const StablePiece3& piece : sm.pieces) {
+        if (!piece_contains(piece, x)) continue;
+        for (const ExactPoint& v : piece_vertices(piece)) {
+          const int side = sgn(n[0] * (v[0] - p[0]) + n[1] * (v[1] - p[1]) + n[2] * (v[2] - p[2]));
+          if (side != 0) covered[i].insert(side);
+        }
+      }
+    }
+  }
+  // The maximum at infinity: 2-saddles with an uncovered side, then what lies below them.
+  const CriticalId inf = out.infinity();
+  std::vector<std::vector<std::size_t>> cofaces(finite);
+  for (const Incidence& inc : incidences) cofaces[inc.face.value()].push_back(inc.coface.value());
+  std::vector<bool> below(finite, false);
+  for (int index = 2; index >= 0; --index)
+    for (std::size_t i = 0; i < finite; ++i) {
+      if (out.cells[i].index != index) continue;
+      bool b = false;
+      if (index == 2) {
+        const auto it = covered.find(i);
+        b = it == covered.end() || it->second.size() < 2;
+      } else {
+        bool any_above = false;
+        for (std::size_t c : cofaces[i]) {
+          if (out.cells[c].index == 3) continue;
+          any_above = true;
+          if (below[c]) b = true;
+        }
+        if (!any_above) b = std::none_of(cofaces[i].begin(), cofaces[i].end(), [&](std::size_t c) { return out.cells[c].index == 3; });
+      }
+      below[i] = b;
+      if (b) incidences.insert({id_of(i), inf});
+    }
+  out.incidences.assign(incidences.begin(), incidences.end());
+  out.driver_incidences.assign(drivers.begin(), drivers.end());
+  return out;
+}
+
+std::vector<Incidence> traced_saddle_ends_3(const Kernel& kernel, const DelaunayComplex& complex,
+                                            const std::vector<FlowCell>& cells, std::vector<std::string>& degeneracies) {
+  require_spatial(kernel, "traced_saddle_ends_3");
+  const CriticalId infinity = id_of(cells.size() - 1);
+  std::map<Simplex, CriticalId> ids;
+  for (std::size_t i = 0; i + 1 < cells.size(); ++i) ids.emplace(cells[i].simplex, id_of(i));
+  std::set<Incidence> out;
+  for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
+    if (cells[i].index != 2) continue;
+    const Simplex& t = cells[i].simplex;
+    const ExactPoint& z = cells[i].location;
+    const auto link = complex.link(t.vertices());
+    if (!link || link->empty()) continue;
+    // points of V(t) strictly between z(t) and each end of V(t)
+    std::vector<ExactPoint> starts;
+    for (SiteId o : *link) {
+      const ExactPoint w = kernel.weighted_circumcenter(Simplex{t[0], t[1], t[2], o});
+      if (w == z) {
+        note(degeneracies, "a 2-saddle is a Voronoi vertex (Assumption 2.2)");
+        continue;
+      }
+      starts.push_back({(z[0] + w[0]) / 2, (z[1] + w[1]) / 2, (z[2] + w[2]) / 2});
+      if (link->size() == 1) starts.push_back({2 * z[0] - w[0], 2 * z[1] - w[1], 2 * z[2] - w[2]});
+    }
+    for (const ExactPoint& s : starts) {
+      const FlowLine line = trace_flow(kernel, complex, s);
+      if (line.end == FlowEnd::Infinity) {
+        out.insert({id_of(i), infinity});
+      } else if (line.end == FlowEnd::CriticalPoint) {
+        const auto it = ids.find(line.critical);
+        if (it != ids.end()) out.insert({id_of(i), it->second});
+        else note(degeneracies, "a traced flow line ends at a critical point not in the list");
+      } else {
+        note(degeneracies, "a traced flow line reached the piece limit");
+      }
+    }
+  }
+  return {out.begin(), out.end()};
+}
+
+}  // namespace flowcert

@@ -12,6 +12,8 @@ add_library(flowcert_checks
   cor_2_10_energy.cpp
   thm_2_11_continuity.cpp
   prop_2_14_inflow.cpp
+  lem_2_15_boundary_index.cpp
+  lem_2_18_boundary_flow.cpp
   prop_2_20_flow_complex.cpp
   lem_2_21_unstable_poset.cpp
   bound_sweep.cpp

@@ -50,6 +50,8 @@ Check lemma_2_8();
 Check corollary_2_10();
 Check theorem_2_11();
 Check proposition_2_14();
+Check lemma_2_15();
+Check lemma_2_18();
 Check proposition_2_20();
 Check lemma_2_21();
 Check lemma_3_1();

@@ -17,9 +17,20 @@ inline Hypothesis flow_complex_implemented(SampleContext& sample) {
           planar_unweighted(sample)};
 }
 
+/// The stable flow complex (Prop. 2.20) is built for planar unweighted sites and for any sites in R³.
+inline bool stable_complex_available(SampleContext& sample) {
+  return planar_unweighted(sample) || sample.points().dimension() == 3;
+}
+
+inline Hypothesis stable_complex_implemented(SampleContext& sample) {
+  return {"stable flow complex implemented for Q", "unweighted points in R², any points in R³",
+          std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted"),
+          stable_complex_available(sample)};
+}
+
 /// Sfc of the sample with its poset, from SampleContext::stable_manifold (Inflow unless tampered),
 /// built once per sample and shared by the four flow-complex checks.
-inline const FlowComplex2& sample_flow_complex(SampleContext& sample) { return sample.flow_complex(); }
+inline const FlowComplex& sample_flow_complex(SampleContext& sample) { return sample.flow_complex(); }
 
 inline nlohmann::json cell_json(const FlowComplex2& fc, CriticalId id) {
   const FlowCell& c = fc.cells[id.value()];

@@ -2,10 +2,12 @@
 // in Rⁿ. For any critical point c of h_Q, the algorithm Inflow, when run with parameters
 // P = {c} and V = V_Q(c), returns the closure of Sm(c)."
 //
-// Measured for the implemented case — unweighted sites in the plane (algorithms/
-// stable_manifold_2.h) — by checking Inflow's output against the exact flow tracer, both ways:
-// (a) the centroid of every triangle Inflow returns for a maximum c flows to c; (b) every random
-// probe whose traced flow line ends at a maximum c lies in Inflow's cl Sm(c).
+// Measured for unweighted sites in the plane (algorithms/stable_manifold_2.h) and for weighted
+// or unweighted sites in R³ (algorithms/stable_manifold_3.h) by checking Inflow's output against
+// the exact flow tracer, both ways: (a) the centroid of every piece Inflow returns for a critical
+// point c (maxima in the plane; every index ≥ 1 in R³) flows to c; (b) every random probe whose
+// traced flow line ends at a critical point c lies in Inflow's cl Sm(c) (all probes; in R³ the
+// manifold of each c reached is computed on demand and tested in the cells of A(x)).
 #include "algorithms/stable_manifold_2.h"
 #include "proofs/checks/chapter2_common.h"
 
@@ -13,15 +15,67 @@
 
 namespace flowcert::checks {
 
+/// R³: (a) piece centroids of up to 40 manifolds per index flow to c; (b) all probes.
+static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside, InstanceTally& outside) {
+  const Kernel& k = sample.kernel();
+  const DelaunayComplex& del = sample.complex();
+  std::map<int, std::size_t> computed;
+  std::size_t pieces = 0;
+  for (const CriticalPoint& c : sample.critical_points()) {
+    if (c.index == 0 || computed[c.index] >= 40) continue;
+    ++computed[c.index];
+    const StableManifold3& sm = sample.stable_manifold_3(c.simplex);
+    if (!sm.degeneracies.empty()) {
+      inside.skip("Assumption 2.2/2.17/1.3 event in Inflow");
+      continue;
+    }
+    std::size_t used = 0;
+    for (const StablePiece3& piece : sm.pieces) {
+      if (++used > 60) break;
+      const ExactPoint centroid = piece_centroid(piece);
+      const FlowLine line = trace_flow(k, del, centroid);
+      const bool reaches = line.end == FlowEnd::CriticalPoint && line.critical == c.simplex;
+      ++pieces;
+      inside.record_decided(reaches, reaches ? 0 : 1, [&] {
+        return nlohmann::json{{"critical", site_list(c.simplex)}, {"index", c.index}, {"centroid", point_json(centroid)},
+                              {"ends_at", line.end == FlowEnd::CriticalPoint ? site_list(line.critical) : nlohmann::json("not a critical point")}};
+      });
+    }
+  }
+  const auto& probes = sample.probes();
+  std::size_t reached = 0;
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const FlowLine line = trace_flow(k, del, probes[i].x);
+    if (line.end != FlowEnd::CriticalPoint || line.critical.dimension() == 0) continue;
+    const StableManifold3& sm = sample.stable_manifold_3(line.critical);
+    ++reached;
+    const bool contained = stable_manifold_contains(sm, probes[i].x, probes[i].gradient.closest_sites);
+    outside.record_decided(contained, contained ? 0 : 1, [&] {
+      return nlohmann::json{{"probe", i}, {"x", point_json(probes[i].x)}, {"flows_to", site_list(line.critical)}};
+    });
+  }
+  v.measured["pieces_traced"] = pieces;
+  v.measured["probes_traced"] = probes.size();
+  v.measured["probes_reaching_finite_critical_points"] = reached;
+  v.bound = 0;
+  finish_verdict(v, inside, sample);
+  outside.finish_secondary(v, "probes_flowing_in", "probes flowing to c but outside Inflow's cl Sm(c) (must be 0)");
+}
+
 static Verdict run_proposition_2_14(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
   const bool planar = sample.points().dimension() == 2 && !sample.points().weighted();
-  v.hypotheses.push_back({"Inflow implemented for Q", "unweighted points in R² (3D and weighted: issue [flow])",
+  const bool spatial = sample.points().dimension() == 3;
+  v.hypotheses.push_back({"Inflow implemented for Q", "unweighted points in R², any points in R³ (weighted planar: issue [flow])",
                           std::to_string(sample.points().dimension()) + "D" +
                               (sample.points().weighted() ? ", weighted" : ", unweighted"),
-                          planar});
+                          planar || spatial});
   v.quantity = "points whose flow disagrees with Inflow's cl Sm(c) (must be 0)";
   InstanceTally inside(Bound::AtMost), outside(Bound::AtMost);
+  if (spatial) {
+    run_spatial(v, sample, inside, outside);
+    return v;
+  }
   if (!planar) {
     finish_verdict(v, inside, sample);
     return v;
@@ -51,7 +105,7 @@ static Verdict run_proposition_2_14(const Check& check, SampleContext& sample) {
     manifolds.emplace(c.simplex, &sm);
   }
   const auto& probes = sample.probes();
-  for (std::size_t i = 0; i < probes.size() && i < 300; ++i) {
+  for (std::size_t i = 0; i < probes.size(); ++i) {
     const FlowLine line = trace_flow(k, del, probes[i].x);
     if (line.end != FlowEnd::CriticalPoint || line.critical.dimension() != 2) continue;
     const auto sm = manifolds.find(line.critical);
@@ -74,7 +128,7 @@ Check proposition_2_14() {
   c.reference = "Proposition 2.14";
   c.lines = "2887-2889";
   c.statement = "Inflow({c}, V_Q(c)) returns cl Sm(c) for every critical point c";
-  c.measures = "planar unweighted maxima: Inflow's triangles flow to c; probes flowing to c lie in them";
+  c.measures = "planar unweighted maxima, 3D (weighted or not) all indices: Inflow's pieces flow to c; probes flowing to c lie in them";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_proposition_2_14(c, s); };
   return c;

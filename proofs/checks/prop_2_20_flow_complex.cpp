@@ -3,24 +3,80 @@
 // manifold of a critical point of index i is made of stable manifolds of critical points of
 // index less than i."
 //
-// Measured for unweighted sites in the plane on the incidence poset computed from Inflow's
-// stable manifolds (algorithms/flow_complex_2.h): Sm(c) < Sm(c′) iff c ≠ c′ and c ∈ cl Sm(c′),
-// an exact point-in-polytope test over all pairs, the maximum at infinity included; every pair
-// must have ind c < ind c′.
+// Measured for unweighted sites in the plane and any sites in R³ on the incidence poset computed
+// from Inflow's stable manifolds (algorithms/flow_complex_2.h, flow_complex_3.h): Sm(c) < Sm(c′)
+// iff c ≠ c′ and c ∈ cl Sm(c′), an exact point-in-polytope test over all pairs, the maximum at
+// infinity included; every pair must have ind c < ind c′. In R³ also the tiling Sfc_Q is a
+// partition of space: every random probe lies in the closure of exactly one finite maximum's
+// Sm, the one it flows to, or in none when it flows to infinity (probes on lower-dimensional
+// manifolds, a null set, are skipped).
 #include "proofs/checks/flow_complex_common.h"
+
+#include <map>
+#include <set>
 
 namespace flowcert::checks {
 
+/// R³: each probe lies in the closure of exactly the maximum it flows to (none for ∞).
+static void tiling_3(Verdict& v, SampleContext& sample, const FlowComplex& fc) {
+  InstanceTally tiles(Bound::AtMost);
+  // the finite maxima with a piece in each Voronoi cell (point location is local)
+  std::map<SiteId, std::vector<std::size_t>> by_cell;
+  std::map<Simplex, std::size_t> id;
+  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) {
+    id.emplace(fc.cells[i].simplex, i);
+    if (fc.cells[i].index != 3) continue;
+    const StableManifold3& sm = sample.stable_manifold_3(fc.cells[i].simplex);
+    for (const auto& entry : sm.by_cell) {
+      std::vector<std::size_t>& list = by_cell[entry.first];
+      if (list.empty() || list.back() != i) list.push_back(i);
+    }
+  }
+  const auto& probes = sample.probes();
+  for (std::size_t p = 0; p < probes.size(); ++p) {
+    const ExactPoint& x = probes[p].x;
+    const FlowLine line = trace_flow(sample.kernel(), sample.complex(), x);
+    std::optional<std::size_t> end;
+    if (line.end == FlowEnd::CriticalPoint) {
+      if (line.critical.dimension() != 3) {
+        tiles.skip("probe on a lower-dimensional stable manifold");
+        continue;
+      }
+      end = id.at(line.critical);
+    } else if (line.end != FlowEnd::Infinity) {
+      tiles.skip("trace reached the piece limit");
+      continue;
+    }
+    std::set<std::size_t> holders;
+    const std::vector<SiteId>& closest = probes[p].gradient.closest_sites;
+    for (SiteId s : closest) {
+      const auto it = by_cell.find(s);
+      if (it == by_cell.end()) continue;
+      for (std::size_t m : it->second)
+        if (!holders.count(m) && stable_manifold_contains(sample.stable_manifold_3(fc.cells[m].simplex), x, closest)) holders.insert(m);
+    }
+    const bool ok = end ? holders.size() == 1 && *holders.begin() == *end : holders.empty();
+    tiles.record_decided(ok, ok ? 0 : 1, [&] {
+      nlohmann::json h = nlohmann::json::array();
+      for (std::size_t m : holders) h.push_back(cell_json(fc, CriticalId(static_cast<std::uint32_t>(m))));
+      return nlohmann::json{{"probe", p}, {"x", point_json(x)},
+                            {"flows_to", end ? cell_json(fc, CriticalId(static_cast<std::uint32_t>(*end))) : nlohmann::json("infinity")},
+                            {"closures_holding_it", h}};
+    });
+  }
+  tiles.finish_secondary(v, "tiling_probes", "probes not in exactly the closure of the maximum they flow to (must be 0)");
+}
+
 static Verdict run_proposition_2_20(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
-  v.hypotheses.push_back(flow_complex_implemented(sample));
+  v.hypotheses.push_back(stable_complex_implemented(sample));
   v.quantity = "incidences Sm(c) < Sm(c′) with ind c ≥ ind c′ (must be 0)";
   InstanceTally tally(Bound::AtMost);
-  if (!planar_unweighted(sample)) {
+  if (!stable_complex_available(sample)) {
     finish_verdict(v, tally, sample);
     return v;
   }
-  const FlowComplex2& fc = sample_flow_complex(sample);
+  const FlowComplex& fc = sample_flow_complex(sample);
   for (const Incidence& i : fc.incidences) {
     const int lo = fc.cells[i.face.value()].index, hi = fc.cells[i.coface.value()].index;
     tally.record_decided(lo < hi, lo < hi ? 0 : 1, [&] {
@@ -32,6 +88,7 @@ static Verdict run_proposition_2_20(const Check& check, SampleContext& sample) {
   if (!fc.degeneracies.empty()) v.measured["inflow_degeneracies"] = fc.degeneracies;
   v.bound = 0;
   finish_verdict(v, tally, sample);
+  if (sample.points().dimension() == 3) tiling_3(v, sample, fc);
   return v;
 }
 
@@ -41,7 +98,7 @@ Check proposition_2_20() {
   c.reference = "Proposition 2.20 (2)";
   c.lines = "3136-3146";
   c.statement = "if Sm(c) < Sm(c′) in the stable flow complex then ind c < ind c′";
-  c.measures = "planar unweighted: the poset from Inflow's cl Sm(c′) ∋ c (exact, ∞ included) has ind c < ind c′";
+  c.measures = "planar unweighted and 3D (tiling by probes too): the poset from Inflow's cl Sm(c′) ∋ c (exact, ∞ included) has ind c < ind c′";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_proposition_2_20(c, s); };
   return c;

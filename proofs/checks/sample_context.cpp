@@ -285,10 +285,27 @@ void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifo
   flow_complex_.reset();
 }
 
-const FlowComplex2& SampleContext::flow_complex() {
+void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold3 doctored) {
+  stable_manifolds_3_[critical] = std::move(doctored);
+  flow_complex_.reset();
+}
+
+const StableManifold3& SampleContext::stable_manifold_3(const Simplex& critical) {
+  auto it = stable_manifolds_3_.find(critical);
+  if (it == stable_manifolds_3_.end())
+    it = stable_manifolds_3_.emplace(critical, flowcert::stable_manifold_3(kernel(), complex(), critical)).first;
+  return it->second;
+}
+
+const FlowComplex& SampleContext::flow_complex() {
   if (!flow_complex_) {
     std::vector<Simplex> critical;
     for (const CriticalPoint& c : critical_points()) critical.push_back(c.simplex);
+    if (points_.dimension() == 3) {
+      flow_complex_ = stable_flow_complex_3(kernel(), complex(), critical,
+                                            [this](const Simplex& s) -> const StableManifold3& { return stable_manifold_3(s); });
+      return *flow_complex_;
+    }
     flow_complex_ = stable_flow_complex_2(kernel(), complex(), critical,
                                           [this](const Simplex& s) -> const StableManifold2& { return stable_manifold(s); });
   }

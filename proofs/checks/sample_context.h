@@ -9,7 +9,9 @@
 #include "algorithms/delaunay_complex.h"
 #include "algorithms/flow.h"
 #include "algorithms/flow_complex_2.h"
+#include "algorithms/flow_complex_3.h"
 #include "algorithms/stable_manifold_2.h"
+#include "algorithms/stable_manifold_3.h"
 #include "kernel/power_kernel.h"
 #include "proofs/checks/verdict.h"
 #include "proofs/surfaces/epsilon_certificate.h"
@@ -132,9 +134,11 @@ class SampleContext {
   GeneralizedGradient gradient(const ExactPoint& x);
   /// Planar stable manifold of a critical simplex by Inflow (cached; unweighted R² only).
   const StableManifold2& stable_manifold(const Simplex& critical);
-  /// The planar stable flow complex with its incidence poset, from stable_manifold() (cached;
-  /// rebuilt after tampering). Planar unweighted sites only.
-  const FlowComplex2& flow_complex();
+  /// Stable manifold of a critical simplex of 3D sites by Inflow (cached; weighted or not).
+  const StableManifold3& stable_manifold_3(const Simplex& critical);
+  /// The stable flow complex with its incidence poset, from stable_manifold() (planar
+  /// unweighted) or stable_manifold_3() (3D), cached, rebuilt after tampering.
+  const FlowComplex& flow_complex();
 
   // Standard hypotheses, measured on this sample.
   Hypothesis epsilon_at_most(const Rational& bound, const std::string& bound_text, bool strict = false) const;
@@ -152,6 +156,8 @@ class SampleContext {
   void tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored);
   /// Replaces the stable manifold Inflow returned for `critical` (tests).
   void tamper_stable_manifold(const Simplex& critical, StableManifold2 doctored);
+  /// Replaces the 3D stable manifold Inflow returned for `critical` (tests).
+  void tamper_stable_manifold(const Simplex& critical, StableManifold3 doctored);
 
   /// Ground truth of an arbitrary rational point (needs a surface).
   GroundTruth truth_at(const ExactPoint& x) const { return surface_->ground_truth(x); }
@@ -179,7 +185,8 @@ class SampleContext {
   std::optional<std::vector<FlowLine>> probe_lines_;
   std::function<GeneralizedGradient(const ExactPoint&)> doctored_gradient_;
   std::map<Simplex, StableManifold2> stable_manifolds_;
-  std::optional<FlowComplex2> flow_complex_;
+  std::map<Simplex, StableManifold3> stable_manifolds_3_;
+  std::optional<FlowComplex> flow_complex_;
 };
 
 // ---- measuring helpers (enclosures of exact or certified vectors) -----------------------------

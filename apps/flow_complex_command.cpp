@@ -1,8 +1,10 @@
 // flowcert complex FILE --json OUT          the stable flow complex's cells and incidence poset
 // flowcert unstable FILE [--critical ID | --index K] -o OUT.(svg|json)   unstable manifolds
-// Planar unweighted sites only (algorithms/flow_complex_2.h); 3D and weighted input exit 2.
+// complex: planar unweighted sites (flow_complex_2.h) and 3D sites, weighted or not
+// (flow_complex_3.h); unstable: planar unweighted only (3D and weighted input exit 2).
 #include "algorithms/critical_points.h"
 #include "algorithms/flow_complex_2.h"
+#include "algorithms/flow_complex_3.h"
 #include "apps/commands.h"
 #include "apps/output.h"
 #include "kernel/point_io.h"
@@ -71,15 +73,29 @@ void warn_degenerate(const std::string& command, const CriticalAnalysis& critica
               << " degeneracies; see flowcert critical)\n";
 }
 
+/// Reads the sites for `complex`: planar unweighted, or 3D (weighted or not).
+PointSet read_for_complex(const ComplexArguments& args) {
+  PointReadOptions options;
+  options.weighted = args.weighted;
+  options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
+  PointReadResult input = read_points(args.file, options);
+  if (input.sites.dimension() != 3) return read_planar("complex", args);
+  if (affine_rank(input.sites) < 3) throw InputError(args.file + ": the points do not span R^3");
+  return std::move(input.sites);
+}
+
 int run_complex(const ComplexArguments& args) {
-  const PointSet sites = read_planar("complex", args);
+  const PointSet sites = read_for_complex(args);
   const CriticalAnalysis critical = find_critical_points(sites);
   warn_degenerate("complex", critical);
   const DelaunayComplex complex(sites);
   const Kernel kernel(sites);
-  const FlowComplex2 fc = stable_flow_complex_2(kernel, complex, critical.critical);
+  const FlowComplex fc = sites.dimension() == 3 ? stable_flow_complex_3(kernel, complex, critical.critical)
+                                                : stable_flow_complex_2(kernel, complex, critical.critical);
   nlohmann::json doc;
   doc["input"] = args.file;
+  doc["dimension"] = sites.dimension();
+  doc["weighted"] = sites.weighted();
   doc["arithmetic"] = to_string(sites.mode());
   doc["order"] = "Sm(face) < Sm(coface): Sm(face) is a proper face of cl Sm(coface) (thesis Prop. 2.20, Lemma 2.21)";
   nlohmann::json cells = nlohmann::json::array();
@@ -100,6 +116,11 @@ int run_complex(const ComplexArguments& args) {
   doc["incidences"] = incidences;
   doc["infinity"] = fc.infinity().value();
   doc["degeneracies"] = fc.degeneracies;
+  if (sites.dimension() == 3) {
+    nlohmann::json drivers = nlohmann::json::array();
+    for (const Incidence& i : fc.driver_incidences) drivers.push_back(nlohmann::json::array({i.face.value(), i.coface.value()}));
+    doc["inflow_drivers"] = drivers;  // (critical driver met by Inflow on ∂Sm(coface), coface)
+  }
   write_output(args.out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   if (args.out != "-")
     std::cout << "flowcert complex: " << fc.cells.size() << " cells (with infinity), " << fc.incidences.size()
@@ -226,9 +247,9 @@ int run_unstable(const ComplexArguments& args) {
 
 Command register_complex(CLI::App& app) {
   auto args = std::make_shared<ComplexArguments>();
-  CLI::App* sub = app.add_subcommand("complex", "Stable flow complex: cells and incidence poset (planar, unweighted sites), exact");
-  sub->add_option("FILE", args->file, "planar sites (the format of flowcert critical)")->required();
-  sub->add_flag("--weighted", args->weighted, "last column is the weight (rejected: not implemented yet)");
+  CLI::App* sub = app.add_subcommand("complex", "Stable flow complex: cells and incidence poset (planar unweighted; 3D, weighted or not), exact");
+  sub->add_option("FILE", args->file, "planar or 3D sites (the format of flowcert critical)")->required();
+  sub->add_flag("--weighted", args->weighted, "last column is the weight (3D only; planar weighted sites are rejected)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
   sub->add_option("--json", args->out, "OUT.json with cells and incidences; '-' = stdout")->required();
   return [args] { return run_complex(*args); };

@@ -1,6 +1,8 @@
-// flowcert stable FILE [--critical ID | --index K] -o OUT.(svg|json|ply|off)   (unweighted, planar)
+// flowcert stable FILE [--critical ID | --index K] [--weighted] -o OUT.(svg|json|ply|off)
+// Planar unweighted sites (SVG, JSON, PLY/OFF at z = 0) and 3D sites, weighted or not (JSON, PLY/OFF).
 #include "algorithms/critical_points.h"
 #include "algorithms/stable_manifold_2.h"
+#include "algorithms/stable_manifold_3.h"
 #include "apps/commands.h"
 #include "apps/output.h"
 #include "kernel/point_io.h"
@@ -23,7 +25,7 @@ struct StableArguments {
   std::string file, out;
   long critical_id = -1;
   int index = -1;
-  bool exact_input = false;
+  bool exact_input = false, weighted = false;
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -115,12 +117,170 @@ void write_mesh(std::ostream& out, const ManifoldMesh& mesh, bool ply) {
     for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
 }
 
+/// 3D: the top-dimensional pieces as one mesh (cone facets and patch triangles fanned into
+/// triangles, segments as edges), per-face manifold and index.
+ManifoldMesh manifold_mesh_3(const std::vector<StableManifold3>& manifolds) {
+  ManifoldMesh mesh;
+  std::map<ExactPoint, int> id;
+  auto vertex = [&](const ExactPoint& p) {
+    const auto [it, fresh] = id.emplace(p, static_cast<int>(mesh.vertices.size()));
+    if (fresh) mesh.vertices.push_back(p);
+    return it->second;
+  };
+  auto fan = [&](const std::vector<ExactPoint>& c, int m, int index) {
+    for (std::size_t i = 1; i + 1 < c.size(); ++i) mesh.faces.push_back({vertex(c[0]), vertex(c[i]), vertex(c[i + 1]), m, index});
+  };
+  for (std::size_t m = 0; m < manifolds.size(); ++m) {
+    const int index = manifolds[m].index, mi = static_cast<int>(m);
+    for (const StablePiece3& piece : manifolds[m].pieces) {
+      if (piece.dimension == 3) {
+        for (const auto& f : piece.facets) fan(f, mi, index);
+      } else if (piece.dimension == 2) {
+        fan(piece.polygon, mi, index);
+      } else if (piece.dimension == 1) {
+        mesh.edges.push_back({vertex(piece.polygon[0]), vertex(piece.polygon[1]), mi, index});
+      } else {
+        vertex(piece.polygon[0]);
+      }
+    }
+  }
+  return mesh;
+}
+
+void write_mesh_3(std::ostream& out, const ManifoldMesh& mesh, bool ply) {
+  char buffer[96];
+  if (ply) {
+    out << "ply\nformat ascii 1.0\ncomment flowcert stable: exact stable manifolds in R^3 (thesis Prop. 2.14), doubles nearest the exact vertices\n"
+        << "element vertex " << mesh.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+        << "element face " << mesh.faces.size() << "\nproperty list uchar int vertex_indices\nproperty int manifold\n"
+        << "property int index\nelement edge " << mesh.edges.size()
+        << "\nproperty int vertex1\nproperty int vertex2\nproperty int manifold\nproperty int index\nend_header\n";
+  } else {
+    out << "OFF\n# flowcert stable: exact stable manifolds in R^3 (thesis Prop. 2.14); faces only\n"
+        << mesh.vertices.size() << " " << mesh.faces.size() << " 0\n";
+  }
+  for (const ExactPoint& p : mesh.vertices) {
+    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g\n", nearest_double(p[0]), nearest_double(p[1]), nearest_double(p[2]));
+    out << buffer;
+  }
+  for (const auto& f : mesh.faces) {
+    out << "3 " << f[0] << " " << f[1] << " " << f[2];
+    if (ply) out << " " << f[3] << " " << f[4];
+    out << "\n";
+  }
+  if (ply)
+    for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
+}
+
+std::vector<Simplex> choose(const StableArguments& args, const CriticalAnalysis& critical, int default_index) {
+  std::vector<Simplex> chosen;
+  if (args.critical_id >= 0) {
+    if (static_cast<std::size_t>(args.critical_id) >= critical.critical.size())
+      throw InputError("--critical " + std::to_string(args.critical_id) + ": there are " +
+                       std::to_string(critical.critical.size()) + " critical points (ids as in flowcert critical --list)");
+    chosen.push_back(critical.critical[static_cast<std::size_t>(args.critical_id)]);
+  } else {
+    const int index = args.index < 0 ? default_index : args.index;
+    for (const Simplex& s : critical.critical)
+      if (s.dimension() == index) chosen.push_back(s);
+  }
+  return chosen;
+}
+
+int run_stable_3(const StableArguments& args, const PointSet& sites) {
+  if (affine_rank(sites) < 3) throw InputError(args.file + ": the points do not span R^3");
+  if (!ends_with(args.out, ".json") && !ends_with(args.out, ".ply") && !ends_with(args.out, ".off") && args.out != "-")
+    throw InputError("-o: in 3D the output must end in .json, .ply or .off (or be '-' for JSON on stdout)");
+  if (args.index > 3) throw InputError("--index must be 0, 1, 2 or 3 in R^3");
+  const CriticalAnalysis critical = find_critical_points(sites);
+  if (!critical.general_position())
+    std::cerr << "flowcert stable: warning: the sites are not in general position (" << critical.degeneracies.size()
+              << " degeneracies; see flowcert critical)\n";
+  const std::vector<Simplex> chosen = choose(args, critical, 3);
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  std::vector<StableManifold3> manifolds;
+  for (const Simplex& s : chosen) manifolds.push_back(stable_manifold_3(kernel, complex, s));
+  if (ends_with(args.out, ".ply") || ends_with(args.out, ".off")) {
+    const ManifoldMesh mesh = manifold_mesh_3(manifolds);
+    write_output(args.out, [&](std::ostream& out) { write_mesh_3(out, mesh, ends_with(args.out, ".ply")); });
+  } else {
+    nlohmann::json doc;
+    doc["input"] = args.file;
+    doc["dimension"] = 3;
+    doc["weighted"] = sites.weighted();
+    doc["arithmetic"] = to_string(sites.mode());
+    auto point = [](const ExactPoint& p) {
+      return nlohmann::json::array({to_exact_string(p[0]), to_exact_string(p[1]), to_exact_string(p[2])});
+    };
+    auto cycle = [&](const std::vector<ExactPoint>& c) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const ExactPoint& p : c) a.push_back(point(p));
+      return a;
+    };
+    nlohmann::json list = nlohmann::json::array();
+    for (const StableManifold3& sm : manifolds) {
+      nlohmann::json j;
+      j["critical_simplex"] = nlohmann::json::array();
+      for (SiteId v : sm.critical) j["critical_simplex"].push_back(v.value());
+      j["index"] = sm.index;
+      j["location"] = point(sm.location);
+      nlohmann::json pieces = nlohmann::json::array();
+      for (const StablePiece3& piece : sm.pieces) {
+        nlohmann::json pj{{"dimension", piece.dimension}, {"cell", piece.face[0].value()}};
+        if (piece.dimension == 3) {
+          if (piece.apex) {
+            pj["cone_base"] = cycle(piece.polygon);
+            pj["cone_apex"] = point(*piece.apex);
+          }
+          nlohmann::json facets = nlohmann::json::array();
+          for (const auto& f : piece.facets) facets.push_back(cycle(f));
+          pj["facets"] = facets;
+        } else {
+          pj["vertices"] = cycle(piece.polygon);
+        }
+        pieces.push_back(pj);
+      }
+      j["pieces"] = pieces;
+      j["boundary_drivers"] = nlohmann::json::array();
+      for (const Simplex& d : sm.boundary_drivers) {
+        nlohmann::json a = nlohmann::json::array();
+        for (SiteId v : d) a.push_back(v.value());
+        j["boundary_drivers"].push_back(a);
+      }
+      nlohmann::json degeneracies = nlohmann::json::array();
+      for (const Degeneracy& d : sm.degeneracies) {
+        nlohmann::json a = nlohmann::json::array();
+        for (SiteId v : d.simplex) a.push_back(v.value());
+        degeneracies.push_back({{"assumption", d.assumption}, {"sites", a}, {"detail", d.detail}});
+      }
+      j["degeneracies"] = degeneracies;
+      j["patch_violations"] = sm.patch_violations;
+      list.push_back(j);
+    }
+    doc["stable_manifolds"] = list;
+    write_output(args.out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.out != "-") {
+    std::size_t pieces = 0, events = 0;
+    for (const auto& sm : manifolds) {
+      pieces += sm.pieces.size();
+      events += sm.degeneracies.size();
+    }
+    std::cout << "flowcert stable: " << manifolds.size() << " stable manifolds (" << pieces << " exact pieces, " << events
+              << " general-position events) of " << args.file << " -> " << args.out << "\n";
+  }
+  return 0;
+}
+
 int run_stable(const StableArguments& args) {
   PointReadOptions options;
-  options.dimension = 2;
+  options.weighted = args.weighted;
   options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
   const PointReadResult input = read_points(args.file, options);
   const PointSet& sites = input.sites;
+  if (sites.dimension() == 3) return run_stable_3(args, sites);
+  if (sites.weighted()) throw InputError(args.file + ": weighted planar sites: stable manifolds are not implemented for them yet");
   if (affine_rank(sites) < 2) throw InputError(args.file + ": the points do not span the plane");
   if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && !ends_with(args.out, ".ply") &&
       !ends_with(args.out, ".off") && args.out != "-")
@@ -130,17 +290,7 @@ int run_stable(const StableArguments& args) {
   if (!critical.general_position())
     std::cerr << "flowcert stable: warning: the sites are not in general position (" << critical.degeneracies.size()
               << " degeneracies; see flowcert critical)\n";
-  std::vector<Simplex> chosen;
-  if (args.critical_id >= 0) {
-    if (static_cast<std::size_t>(args.critical_id) >= critical.critical.size())
-      throw InputError("--critical " + std::to_string(args.critical_id) + ": there are " +
-                       std::to_string(critical.critical.size()) + " critical points (ids as in flowcert critical --list)");
-    chosen.push_back(critical.critical[static_cast<std::size_t>(args.critical_id)]);
-  } else {
-    const int index = args.index < 0 ? 2 : args.index;
-    for (const Simplex& s : critical.critical)
-      if (s.dimension() == index) chosen.push_back(s);
-  }
+  const std::vector<Simplex> chosen = choose(args, critical, 2);
   const DelaunayComplex complex(sites);
   const Kernel kernel(sites);
   std::vector<StableManifold2> manifolds;
@@ -186,12 +336,13 @@ int run_stable(const StableArguments& args) {
 
 Command register_stable(CLI::App& app) {
   auto args = std::make_shared<StableArguments>();
-  CLI::App* sub = app.add_subcommand("stable", "Stable manifolds by Inflow (planar, unweighted sites), exact");
-  sub->add_option("FILE", args->file, "planar sites (the format of flowcert critical)")->required();
+  CLI::App* sub = app.add_subcommand("stable", "Stable manifolds by Inflow (planar unweighted sites; 3D sites, weighted or not), exact");
+  sub->add_option("FILE", args->file, "planar or 3D sites (the format of flowcert critical)")->required();
   auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
-  sub->add_option("--index", args->index, "all critical points of this index (default 2: the maxima)")->excludes(id);
+  sub->add_option("--index", args->index, "all critical points of this index (default: the maxima, 2 in the plane, 3 in R^3)")->excludes(id);
+  sub->add_flag("--weighted", args->weighted, "last column is the weight (3D only)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("-o,--output", args->out, "OUT.svg (picture), OUT.json (exact coordinates), OUT.ply / OUT.off (mesh, z = 0, for viewers); '-' = JSON on stdout")
+  sub->add_option("-o,--output", args->out, "OUT.svg (picture), OUT.json (exact coordinates), OUT.ply / OUT.off (mesh for viewers; z = 0 in the plane); '-' = JSON on stdout")
       ->required();
   return [args] { return run_stable(*args); };
 }

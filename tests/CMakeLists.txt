@@ -14,6 +14,7 @@ add_executable(flowcert_tests
   algorithms/test_stable_manifold_2.cpp
   algorithms/test_flow_complex_2.cpp
   algorithms/test_stable_manifold_3.cpp
+  algorithms/test_flow_complex_3.cpp
   apps/test_cli.cpp
   apps/test_flow_complex_command.cpp
   proofs/claims/test_interval.cpp
@@ -31,6 +32,7 @@ add_executable(flowcert_tests
   apps/test_surface_commands.cpp
   proofs/checks/test_checks.cpp
   proofs/checks/test_flow_complex_checks.cpp
+  proofs/checks/test_stable_3_checks.cpp
   apps/test_check_command.cpp
   apps/test_figure_command.cpp
   apps/test_report_command.cpp

@@ -88,9 +88,13 @@ TEST_CASE("unstable: the saddles' exact polylines, SVG, and exit 2 for 3D or wei
   run = run_flowcert("unstable " + cube.string() + " -o -");
   REQUIRE(run.status == 2);
   REQUIRE(run.err.find("not implemented in 3D yet") != std::string::npos);
-  run = run_flowcert("complex " + cube.string() + " --json -");
-  REQUIRE(run.status == 2);
-  REQUIRE(run.err.find("not implemented in 3D yet") != std::string::npos);
+  run = run_flowcert("complex " + cube.string() + " --exact-input --json -");  // 3D: implemented
+  REQUIRE(run.status == 0);
+  {
+    const nlohmann::json doc = nlohmann::json::parse(run.out);
+    REQUIRE(doc["dimension"] == 3);
+    REQUIRE(doc["cells"].size() == doc["infinity"].get<std::size_t>() + 1);
+  }
   const fs::path weighted = write_file("unstable-weighted.xyw", "0 0 0\n4 0 0.5\n2 3 0\n");
   run = run_flowcert("complex " + weighted.string() + " --weighted --json -");
   REQUIRE(run.status == 2);

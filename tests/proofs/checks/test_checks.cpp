@@ -315,7 +315,7 @@ TEST_CASE("Chapter 2 checks hold on planar and 3D samples, except the refuted mo
     const Verdict v = run("thm-2.11", *s);
     CHECK(v.status == Status::Violated);
     CHECK(v.measured["doubled_exponent"]["instances_violated"].get<std::size_t>() == 0);
-    CHECK(status_of("prop-2.14", *s) == (s->points().dimension() == 2 ? Status::Holds : Status::HypothesisUnmet));
+    CHECK(status_of("prop-2.14", *s) == Status::Holds);  // planar and 3D Inflow
   }
 }
 
@@ -362,7 +362,7 @@ TEST_CASE("Chapter 2 checks hold on weighted random sites; Chapter 3 ones need u
     REQUIRE(s->points().weighted());
     for (const char* id : {"prop-2.1", "thm-2.3", "lem-2.6", "lem-2.7", "lem-2.8", "cor-2.10"})
       CHECK(status_of(id, *s) == Status::Holds);
-    CHECK(status_of("prop-2.14", *s) == Status::HypothesisUnmet);  // Inflow: planar unweighted only
+    CHECK(status_of("prop-2.14", *s) == (n == 3 ? Status::Holds : Status::HypothesisUnmet));  // Inflow: planar unweighted, any 3D
     CHECK(status_of("lem-3.7", *s) == Status::HypothesisUnmet);    // Chapter 3: unweighted P
   }
 }

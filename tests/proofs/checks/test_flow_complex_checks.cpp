@@ -97,9 +97,9 @@ TEST_CASE("Lemma 2.21 says violated when a maximum's triangles at one saddle are
   CHECK(status_of("prop-2.20", *s) == Status::Holds);  // the doctored poset still respects the index
 }
 
-TEST_CASE("flow-complex checks: hypothesis unmet in 3D and for weighted sites", "[checks][poset]") {
+TEST_CASE("flow-complex checks: hypothesis unmet in 3D (Lemma 2.21) and for weighted planar sites", "[checks][poset]") {
   auto cube = SampleContext::from_points("random cube", random_cube_points(40, 3, 1), nullptr, options());
-  CHECK(status_of("prop-2.20", *cube) == Status::HypothesisUnmet);
+  CHECK(status_of("prop-2.20", *cube) == Status::Holds);  // the 3D stable flow complex is built
   CHECK(status_of("lem-2.21", *cube) == Status::HypothesisUnmet);
   auto weighted = SampleContext::from_points("weighted square", random_cube_points(40, 2, 1, 0.01), nullptr, options());
   CHECK(status_of("prop-2.20", *weighted) == Status::HypothesisUnmet);

@@ -1,0 +1,101 @@
+// The stable-manifold checks on 3D samples (Prop. 2.14, Prop. 2.20, Lemma 2.15, Lemma 2.18): they
+// hold on random and weighted points and on a certified torus sample, and say `violated` when
+// Inflow's 3D output is tampered with (SampleContext::tamper_stable_manifold).
+#include "algorithms/random_samples.h"
+#include "proofs/checks/check.h"
+#include "proofs/checks/flow_complex_common.h"
+#include "proofs/surfaces/samplers.h"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+
+using namespace flowcert;
+using namespace flowcert::checks;
+
+namespace {
+
+SampleOptions options() {
+  SampleOptions o;
+  o.probes = 150;
+  o.boundary_probes = 20;
+  o.traced_lines = 5;
+  o.seed = 3;
+  return o;
+}
+
+Verdict run_check(const std::string& id, SampleContext& sample) {
+  const Check* c = find_check(id);
+  REQUIRE(c != nullptr);
+  const Verdict v = c->run(sample);
+  UNSCOPED_INFO(id << " on " << sample.label() << ": " << to_string(v.status) << " (" << v.detail << ")");
+  return v;
+}
+
+Status status_of(const std::string& id, SampleContext& sample) { return run_check(id, sample).status; }
+
+std::vector<Simplex> of_index(SampleContext& s, int index) {
+  std::vector<Simplex> out;
+  for (const CriticalPoint& c : s.critical_points())
+    if (c.index == index) out.push_back(c.simplex);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("stable-manifold checks hold on 3D random and weighted points", "[checks][stable3]") {
+  for (double weight : {0.0, 0.04}) {
+    const std::uint64_t seed = 21;
+    std::printf("stable3 checks seed %llu weight %g\n", static_cast<unsigned long long>(seed), weight);
+    auto s = SampleContext::from_points("cube", random_cube_points(80, 3, seed, weight), nullptr, options());
+    for (const char* id : {"prop-2.14", "prop-2.20", "lem-2.15", "lem-2.18"}) CHECK(status_of(id, *s) == Status::Holds);
+    const Verdict v = run_check("prop-2.20", *s);
+    CHECK(v.measured["tiling_probes"]["instances"].get<std::size_t>() > 100);
+  }
+}
+
+TEST_CASE("stable-manifold checks hold on a certified torus sample", "[checks][stable3][surface]") {
+  auto s = SampleContext::sample_surface(surfaces::make_surface("torus:R=2,r=0.7"), 0.3, 0, options());
+  REQUIRE(s->points().dimension() == 3);
+  for (const char* id : {"prop-2.14", "prop-2.20", "lem-2.15", "lem-2.18"}) CHECK(status_of(id, *s) == Status::Holds);
+}
+
+TEST_CASE("stable-manifold checks say violated on tampered 3D manifolds", "[checks][stable3][violated]") {
+  auto fresh = [] { return SampleContext::from_points("cube", random_cube_points(80, 3, 21), nullptr, options()); };
+  auto s = fresh();
+  const std::vector<Simplex> maxima = of_index(*s, 3), saddles = of_index(*s, 2);
+  REQUIRE(maxima.size() >= 2);
+  REQUIRE(!saddles.empty());
+  SECTION("prop-2.14 and prop-2.20: a maximum's manifold swapped for another's") {
+    StableManifold3 other = s->stable_manifold_3(maxima[1]);
+    other.critical = maxima[0];
+    s->tamper_stable_manifold(maxima[0], other);
+    CHECK(status_of("prop-2.14", *s) == Status::Violated);
+    CHECK(status_of("prop-2.20", *s) == Status::Violated);  // probes in two closures / in the wrong one
+  }
+  SECTION("lem-2.15: a 2-saddle's manifold holding critical points of index ≥ 2") {
+    StableManifold3 big = s->stable_manifold_3(maxima[0]);  // closure holds 2-saddles
+    big.critical = saddles[0];
+    big.index = 2;
+    s->tamper_stable_manifold(saddles[0], big);
+    CHECK(status_of("lem-2.15", *s) == Status::Violated);
+  }
+  SECTION("lem-2.18: a piece whose boundary flows to a critical point outside the closure") {
+    // graft onto Sm(maxima[0]) a cone of another maximum that does not hold that maximum
+    StableManifold3 sm = s->stable_manifold_3(maxima[0]);
+    bool grafted = false;
+    for (std::size_t m = 1; m < maxima.size() && !grafted; ++m) {
+      const StableManifold3& other = s->stable_manifold_3(maxima[m]);
+      for (const StablePiece3& piece : other.pieces)
+        if (!piece_contains(piece, other.location) && !stable_manifold_contains(sm, other.location)) {
+          sm.pieces.insert(sm.pieces.begin(), piece);  // first: the check samples the first pieces
+          grafted = true;
+          break;
+        }
+    }
+    REQUIRE(grafted);
+    index_pieces(sm);
+    s->tamper_stable_manifold(maxima[0], sm);
+    CHECK(status_of("lem-2.18", *s) == Status::Violated);
+  }
+}

@@ -171,7 +171,7 @@ Poly clip(const Poly& p, const Plane& h) {
   Poly q;
   std::vector<ExactPoint> cap;
   for (const Cycle& f : p.facets) {
-    Cycle g = clip_cycle(f, h);
+    Cycle g = hull_low(clip_cycle(f, h));  // no collinear vertices: f[0..2] span the facet's plane
     for (const ExactPoint& v : g)
       if (sgn(h.value(v)) == 0) cap.push_back(v);
     if (affine_dimension(g) == 2) q.facets.push_back(std::move(g));
@@ -388,8 +388,6 @@ struct Inflow {
   }
 };
 
-int sign_relative(const Plane& h, const ExactPoint& x) { return sgn(h.value(x)); }
-
 }  // namespace
 
 void index_pieces(StableManifold3& manifold) {
@@ -443,7 +441,6 @@ StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& c
   }
   index_pieces(out);
   if (out.index == 2 && !sites.weighted()) out.patch_violations = verify_patch_triangles(kernel, out);
-  (void)sign_relative;
   return out;
 }
 

@@ -83,7 +83,7 @@ ReconstructCells reconstruct_cells(std::size_t cell_count, const std::vector<Inc
 
 Reconstruction reconstruct_from_pieces(const std::vector<int>& cell_index, const std::vector<Incidence>& incidences,
                                        const std::vector<bool>& selected, std::size_t infinity,
-                                       const std::vector<CellPieces>& pieces) {
+                                       const std::vector<CellPieces>& pieces, bool with_volume) {
   const std::size_t n = cell_index.size();
   if (pieces.size() != n) throw std::invalid_argument("reconstruct: one piece list per cell");
   Reconstruction out;
@@ -128,11 +128,12 @@ Reconstruction reconstruct_from_pieces(const std::vector<int>& cell_index, const
   }
 
   topology::ComplexBuilder volume, surface, model;
+  out.volume_computed = with_volume;
   for (std::size_t c = 0; c < n; ++c) {
     if (!out.cells.in_closure[c]) continue;
     for (const std::vector<ExactPoint>& piece : pieces[c]) {
       if (out.cells.on_boundary[c]) surface.add_simplex(piece);
-      if (!out.cells.selected[c]) continue;
+      if (!with_volume || !out.cells.selected[c]) continue;
       volume.add_simplex(piece);
       // Δ(A) restricted to this piece: every full flag of its faces, cut down to the faces in A.
       std::vector<std::size_t> order(piece.size());
@@ -182,6 +183,32 @@ Reconstruction reconstruct_2(const Kernel& kernel, const FlowComplex2& fc, const
   for (const FlowCell& c : fc.cells) index.push_back(c.index);
   return reconstruct_from_pieces(index, fc.incidences, selected, fc.infinity().value(),
                                  stable_manifold_pieces_2(kernel, fc, manifold));
+}
+
+Reconstruction reconstruct_3(const FlowComplex& fc, const std::vector<bool>& selected,
+                             const StableManifold3Source& manifold) {
+  std::vector<int> index;
+  for (const FlowCell& c : fc.cells) index.push_back(c.index);
+  const ReconstructCells cells = reconstruct_cells(fc.cells.size(), fc.incidences, selected, fc.infinity().value());
+  std::vector<CellPieces> pieces(fc.cells.size());
+  for (std::size_t i = 0; i < fc.cells.size(); ++i) {
+    const FlowCell& cell = fc.cells[i];
+    if (!cells.on_boundary[i] || cell.at_infinity) continue;
+    if (cell.index == 0) {
+      pieces[i].push_back({cell.location});
+      continue;
+    }
+    if (cell.index == 3) throw std::invalid_argument("reconstruct_3: a maximum on the boundary of S̃ (the poset is not a cell complex)");
+    for (const StablePiece3& piece : manifold(cell.simplex).pieces) {
+      const std::vector<ExactPoint>& v = piece.polygon;
+      if (v.size() <= 3) {
+        pieces[i].push_back(v);
+      } else {
+        for (std::size_t k = 1; k + 1 < v.size(); ++k) pieces[i].push_back({v[0], v[k], v[k + 1]});
+      }
+    }
+  }
+  return reconstruct_from_pieces(index, fc.incidences, selected, fc.infinity().value(), pieces, false);
 }
 
 bool is_closed_curve(const topology::SimplicialComplex& complex) {

@@ -22,6 +22,7 @@
 #pragma once
 
 #include "algorithms/flow_complex_2.h"
+#include "algorithms/flow_complex_3.h"
 #include "algorithms/topology/simplicial_complex.h"
 
 #include <string>
@@ -49,15 +50,18 @@ struct Reconstruction {
   topology::SimplicialComplex volume;             ///< cl S̃
   topology::SimplicialComplex surface;            ///< Σ̃
   topology::SimplicialComplex open_volume_model;  ///< Δ(A) ≃ S̃
+  /// false in R³: the maxima's cones are not triangulated yet (the volume complexes are empty).
+  bool volume_computed = true;
   /// Simplices of the union claimed by two cells of the same least index (the pieces do not form
   /// a cell complex there: a general-position failure or a wrong stable manifold).
   std::vector<std::string> inconsistencies;
 };
 
-/// Builds the three complexes from the cells' pieces (`pieces[i]` for cell i; empty for ∞).
+/// Builds the three complexes from the cells' pieces (`pieces[i]` for cell i; empty for ∞ and
+/// for cells outside cl S̃). `with_volume` false: only Σ̃ (the pieces of the boundary cells).
 Reconstruction reconstruct_from_pieces(const std::vector<int>& cell_index, const std::vector<Incidence>& incidences,
                                        const std::vector<bool>& selected, std::size_t infinity,
-                                       const std::vector<CellPieces>& pieces);
+                                       const std::vector<CellPieces>& pieces, bool with_volume = true);
 
 /// Pieces of the planar stable manifolds: a site; the two halves of a Gabriel edge at its
 /// midpoint; Inflow's triangles of a maximum (they meet the saddles' halves edge to edge).
@@ -67,6 +71,13 @@ std::vector<CellPieces> stable_manifold_pieces_2(const Kernel& kernel, const Flo
 /// Reconstruct in the plane: `selected[i]` marks the inner medial axis critical points (∞ false).
 Reconstruction reconstruct_2(const Kernel& kernel, const FlowComplex2& fc, const std::vector<bool>& selected,
                              const StableManifoldSource& manifold);
+
+/// Reconstruct in R³ (unweighted sites): Σ̃ from the pieces of the boundary cells — sites, halves
+/// of Gabriel edges, the 2-saddles' patch triangles (Sec. 2.4.1; a polygon piece is fanned from its
+/// first vertex). Only the boundary cells' stable manifolds are asked for. The maxima's cones are
+/// not triangulated: `volume_computed` is false.
+Reconstruction reconstruct_3(const FlowComplex& fc, const std::vector<bool>& selected,
+                             const StableManifold3Source& manifold);
 
 /// Whether a complex is a closed 1-manifold: it has edges, no triangles, and every vertex lies in
 /// exactly two edges (a disjoint union of closed polygons; the plane's Σ̃ should be one).

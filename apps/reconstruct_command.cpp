@@ -4,9 +4,11 @@
 // flowcert core FILE [--extend ratio=R,angle=DEG] [-o OUT] [--json FILE] [--surface SPEC]
 //     the medial-axis core C_P = ⋃ Um(c) over the same points (Ch. 5), optionally extended by the
 //     flow closure of Dey–Zhao-filtered Voronoi edges (Thm 5.4, Sec. 5.4)
-// Planar unweighted samples (the flow complex poset is planar so far); 3D input exits 2.
+// reconstruct: unweighted samples in R² and R³ (in R³ Σ̃ only: the maxima's cones are not
+// triangulated); core: planar (3D unstable manifolds are not in yet), 3D input exits 2.
 #include "algorithms/medial_core.h"
 #include "algorithms/reconstruct.h"
+#include "algorithms/topology/surface_topology.h"
 #include "algorithms/topology/topology_summary.h"
 #include "apps/commands.h"
 #include "apps/complex_output.h"
@@ -33,7 +35,8 @@ struct ReconstructArguments {
   bool exact_input = false;
 };
 
-std::unique_ptr<checks::SampleContext> load_planar_sample(const ReconstructArguments& args, const std::string& command) {
+std::unique_ptr<checks::SampleContext> load_sample(const ReconstructArguments& args, const std::string& command,
+                                                   bool space_too) {
   checks::SampleOptions options;
   options.probes = 0;
   options.boundary_probes = 0;
@@ -41,9 +44,9 @@ std::unique_ptr<checks::SampleContext> load_planar_sample(const ReconstructArgum
   PointFileOptions read;
   read.exact_input = args.exact_input;
   auto sample = load_sample_points(args.file, load_surface(args.surface), options, read);
-  if (sample->points().dimension() != 2)
+  if (sample->points().dimension() != 2 && !space_too)
     throw InputError(args.file + ": flowcert " + command +
-                     " needs planar points so far (the 3D stable flow complex is not implemented yet, issue 7)");
+                     " needs planar points so far (3D unstable manifolds are not implemented yet, issue 7)");
   return sample;
 }
 
@@ -89,11 +92,16 @@ json separation_json(const checks::Separation& s, const FlowComplex2& fc) {
 int run_reconstruct(const ReconstructArguments& args) {
   if (!args.out.empty()) require_complex_extension(args.out, "-o");
   if (!args.volume.empty()) require_complex_extension(args.volume, "--volume");
-  auto sample = load_planar_sample(args, "reconstruct");
+  auto sample = load_sample(args, "reconstruct", true);
   const checks::Separation separation = separate_or_stop(*sample, args.file);
-  const FlowComplex2& fc = sample->flow_complex();
-  const Reconstruction r = reconstruct_2(sample->kernel(), fc, separation.inner(),
-                                         [&](const Simplex& s) -> const StableManifold2& { return sample->stable_manifold(s); });
+  const FlowComplex& fc = sample->flow_complex();
+  const int dimension = sample->points().dimension();
+  const Reconstruction r =
+      dimension == 2
+          ? reconstruct_2(sample->kernel(), fc, separation.inner(),
+                          [&](const Simplex& s) -> const StableManifold2& { return sample->stable_manifold(s); })
+          : reconstruct_3(fc, separation.inner(),
+                          [&](const Simplex& s) -> const StableManifold3& { return sample->stable_manifold_3(s); });
   const topology::TopologySummary surface = topology::summarize(r.surface), volume = topology::summarize(r.volume),
                                   open_volume = topology::summarize(r.open_volume_model);
   const bool closed_curve = is_closed_curve(r.surface);
@@ -103,20 +111,34 @@ int run_reconstruct(const ReconstructArguments& args) {
     boundary += r.cells.on_boundary[i];
   }
   if (!args.out.empty()) write_complex(args.out, r.surface, "flowcert reconstruct: the boundary of the union of inner stable manifolds");
+  if (!args.volume.empty() && !r.volume_computed)
+    throw InputError("--volume: the 3D volume (the maxima's cones) is not triangulated yet; Σ̃ is (-o)");
   if (!args.volume.empty()) write_complex(args.volume, r.volume, "flowcert reconstruct: cl of the union of inner stable manifolds");
   if (!args.json_out.empty()) {
-    json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", 2},
+    json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", dimension},
              {"arithmetic", to_string(sample->points().mode())}};
     doc["separation"] = separation_json(separation, fc);
     doc["inner_critical_points"] = inner;
     doc["boundary_cells"] = boundary;
     doc["surface"] = betti_json(surface);
-    doc["surface"]["closed_curve"] = closed_curve;
     doc["surface"]["edges"] = r.surface.count(1);
-    doc["volume_closure"] = betti_json(volume);
-    doc["volume_closure"]["triangles"] = r.volume.count(2);
-    doc["volume"] = betti_json(open_volume);
-    doc["volume"]["note"] = "homology of the union of open stable manifolds itself, through its order-complex model";
+    if (dimension == 2) doc["surface"]["closed_curve"] = closed_curve;
+    if (surface.surface) {
+      const topology::SurfaceTopology& st = *surface.surface;
+      doc["surface"]["triangles"] = r.surface.count(2);
+      doc["surface"]["manifold"] = st.is_manifold;
+      doc["surface"]["closed"] = st.is_closed;
+      if (st.orientable) doc["surface"]["orientable"] = *st.orientable;
+      if (st.genus) doc["surface"]["genus"] = *st.genus;
+      doc["surface"]["components_of_manifold"] = st.components.size();
+      if (st.witness) doc["surface"]["non_manifold_witness"] = st.witness->reason;
+    }
+    if (r.volume_computed) {
+      doc["volume_closure"] = betti_json(volume);
+      doc["volume_closure"]["triangles"] = r.volume.count(2);
+      doc["volume"] = betti_json(open_volume);
+      doc["volume"]["note"] = "homology of the union of open stable manifolds itself, through its order-complex model";
+    }
     doc["inconsistencies"] = r.inconsistencies;
     doc["degeneracies"] = fc.degeneracies;
     write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
@@ -124,12 +146,26 @@ int run_reconstruct(const ReconstructArguments& args) {
   if (args.json_out != "-" && args.out != "-" && args.volume != "-") {
     std::cout << "flowcert reconstruct: " << args.file << ": " << sample->points().size() << " points, "
               << fc.cells.size() - 1 << " critical points, " << inner << " inner medial axis (Separate: "
-              << separation.components << " non-surface components)\n"
-              << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
-              << surface.euler_characteristic << ", Betti " << betti_text(surface)
-              << (closed_curve ? ", a closed curve (every vertex in two edges)" : ", NOT a closed curve") << "\n"
-              << "  volume   S̃: " << r.volume.count(2) << " triangles, Betti " << betti_text(open_volume)
-              << " (its closure: " << betti_text(volume) << ")\n";
+              << separation.components << " non-surface components)\n";
+    if (dimension == 2) {
+      std::cout << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
+                << surface.euler_characteristic << ", Betti " << betti_text(surface)
+                << (closed_curve ? ", a closed curve (every vertex in two edges)" : ", NOT a closed curve") << "\n"
+                << "  volume   S̃: " << r.volume.count(2) << " triangles, Betti " << betti_text(open_volume)
+                << " (its closure: " << betti_text(volume) << ")\n";
+    } else {
+      std::cout << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, "
+                << r.surface.count(2) << " patch triangles, χ = " << surface.euler_characteristic << ", Betti "
+                << betti_text(surface);
+      if (surface.surface) {
+        const topology::SurfaceTopology& st = *surface.surface;
+        if (st.is_closed) std::cout << ", a closed " << (st.orientable && *st.orientable ? "orientable" : "non-orientable") << " 2-manifold";
+        else if (st.is_manifold) std::cout << ", a 2-manifold with " << st.boundary_components << " boundary circles";
+        else std::cout << ", NOT a 2-manifold (" << (st.witness ? st.witness->reason : std::string("?")) << ")";
+        if (st.genus) std::cout << " of genus " << *st.genus;
+      }
+      std::cout << "\n";
+    }
     if (!r.inconsistencies.empty()) std::cout << "  " << r.inconsistencies.size() << " inconsistencies (see --json)\n";
   }
   return 0;
@@ -163,7 +199,7 @@ int run_core(const ReconstructArguments& args) {
   if (!args.out.empty()) require_complex_extension(args.out, "-o");
   std::optional<CoreExtension> extension;
   if (!args.extend.empty()) extension = parse_extension(args.extend);
-  auto sample = load_planar_sample(args, "core");
+  auto sample = load_sample(args, "core", false);
   const checks::Separation separation = separate_or_stop(*sample, args.file);
   const FlowComplex2& fc = sample->flow_complex();
   const MedialCore core = medial_core_2(sample->kernel(), sample->complex(), fc, separation.inner(), extension);

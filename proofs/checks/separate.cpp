@@ -11,11 +11,11 @@ std::vector<bool> Separation::inner() const {
 }
 
 Separation separate(SampleContext& sample) {
-  if (sample.points().dimension() != 2 || sample.points().weighted())
-    throw std::invalid_argument("Separate: unweighted planar samples only (the 3D incidence poset is not implemented yet)");
+  if (sample.points().weighted())
+    throw std::invalid_argument("Separate: unweighted samples only (the pole classifier reads Voronoi poles of P)");
   Separation out;
   out.poles = classify_by_poles(sample);
-  const FlowComplex2& fc = sample.flow_complex();
+  const FlowComplex& fc = sample.flow_complex();
   std::vector<bool> surface(fc.cells.size(), false);
   for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) {
     surface[i] = out.poles.labels[i] == PoleLabel::Surface;

@@ -2,8 +2,8 @@
 // from the sample alone, no ground truth: the pole-angle classifier of Sec. 3.2 labels each
 // critical point surface or medial axis (Cor. 3.9 / 3.11 rule, docs/errata.md on Thm 3.12), then
 // the incidence poset of the stable flow complex splits the medial axis ones into inner and outer
-// (Sec. 3.4, Lemmas 3.20 and 3.21: the component containing ∞ is the outer one). Planar unweighted
-// samples (the poset is planar so far).
+// (Sec. 3.4, Lemmas 3.20 and 3.21: the component containing ∞ is the outer one). Unweighted
+// samples in R² and R³.
 #pragma once
 
 #include "algorithms/medial_separation.h"
@@ -19,7 +19,7 @@ struct Separation {
   std::vector<bool> inner() const;  ///< side == Inner, per cell
 };
 
-/// Throws std::invalid_argument for samples that are not planar and unweighted. Undecided pole
+/// Throws std::invalid_argument for weighted samples. Undecided pole
 /// labels are counted, not guessed: they are left medial (they are never surface critical points
 /// of the decided rule) — callers that need a decision check `undecided == 0`.
 Separation separate(SampleContext& sample);

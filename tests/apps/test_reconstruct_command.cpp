@@ -1,6 +1,6 @@
 // flowcert reconstruct / flowcert core on a certified ellipse sample: Σ̃ a closed curve with the
 // Betti numbers of a circle, S̃ and the core those of a disk (the ellipse's, not the code's), the
-// exact JSON re-read by `flowcert homology`; exit 2 with a clear message for 3D input, a bad
+// exact JSON re-read by `flowcert homology`; exit 2 with a clear message for 3D input to core, a bad
 // --extend and a bad output extension, writing nothing.
 #include "support/cli_run.h"
 
@@ -56,10 +56,17 @@ TEST_CASE("core: the inner medial-axis core of an ellipse sample is contractible
 TEST_CASE("reconstruct / core: bad input exits 2 with one clear message and writes nothing", "[apps][cli][reconstruct]") {
   const fs::path cube = write_file("reconstruct-3d.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n");
   const fs::path out = scratch_dir() / "never-written.svg";
-  Run run = run_flowcert("reconstruct " + cube.string() + " -o " + out.string());
+  Run run = run_flowcert("core " + cube.string() + " -o " + out.string());
   CHECK(run.status == 2);
   CHECK(run.err.find("planar") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
+  run = run_flowcert("reconstruct " + cube.string() + " -o " + out.string());  // Σ̃ in R³: no SVG
+  CHECK(run.status == 2);
+  CHECK(run.err.find("planar complexes") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  run = run_flowcert("reconstruct " + cube.string() + " --volume v.off");
+  CHECK(run.status == 2);
+  CHECK(run.err.find("not triangulated") != std::string::npos);
   const fs::path file = ellipse_sample();
   run = run_flowcert("core " + file.string() + " --extend angle=200");
   CHECK(run.status == 2);

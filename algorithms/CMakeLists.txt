@@ -9,6 +9,8 @@ add_library(flowcert_algorithms
   flow.cpp
   stable_manifold_2.cpp
   flow_complex_2.cpp
+  unstable_manifold_3.cpp
+  unstable_flow_complex.cpp
   medial_separation.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)

@@ -1,4 +1,5 @@
 #include "algorithms/flow.h"
+#include "algorithms/flow_from_site.h"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
@@ -6,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <stdexcept>
 
 namespace flowcert {
@@ -99,20 +101,47 @@ bool complete_closest_sites(const Kernel& kernel, const DelaunayComplex& complex
 
 }  // namespace
 
+namespace {
+FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
+                         std::vector<SiteId> closest, Driver driver, std::vector<std::uint32_t> mark,
+                         std::size_t max_pieces);
+}  // namespace
+
 FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
                     std::size_t max_pieces) {
   const PointSet& sites = kernel.sites();
   if (static_cast<int>(x0.size()) != sites.dimension())
     throw std::invalid_argument("trace_flow: the start point has the wrong dimension");
-  FlowLine line;
-  CGAL::Interval_nt<true> total(0);
-
   // A_Q(x) and the driver at the start, by comparing all sites (filtered, exact on ties).
   const GeneralizedGradient g = kernel.generalized_gradient(x0);
+  return trace_flow_body(kernel, complex, x0, g.closest_sites, Driver{g.driver_face, g.driver},
+                         std::vector<std::uint32_t>(sites.size(), 0), max_pieces);
+}
+
+FlowLine trace_flow_from_site(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
+                              SiteId closest_site, std::size_t max_pieces) {
+  const PointSet& sites = kernel.sites();
+  if (static_cast<int>(x0.size()) != sites.dimension())
+    throw std::invalid_argument("trace_flow_from_site: the start point has the wrong dimension");
+  if (complex.star(closest_site).begin() == complex.star(closest_site).end())
+    return trace_flow(kernel, complex, x0, max_pieces);  // a hidden site: no 1-ring to walk
+  // A_Q(x) completed from one of its sites through the 1-rings (as at every breakpoint).
+  std::vector<SiteId> closest{closest_site};
+  std::vector<std::uint32_t> mark(sites.size(), 0);
+  complete_closest_sites(kernel, complex, x0, kernel.power(closest_site, x0), closest, mark,
+                         std::numeric_limits<std::uint32_t>::max());
+  const Driver driver = kernel.closest_point_of_hull(closest, x0);
+  return trace_flow_body(kernel, complex, x0, closest, driver, std::move(mark), max_pieces);
+}
+
+namespace {
+FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
+                         std::vector<SiteId> closest, Driver driver, std::vector<std::uint32_t> mark,
+                         std::size_t max_pieces) {
+  const PointSet& sites = kernel.sites();
+  FlowLine line;
+  CGAL::Interval_nt<true> total(0);
   ExactPoint x = x0;
-  std::vector<SiteId> closest = g.closest_sites;
-  Driver driver{g.driver_face, g.driver};
-  std::vector<std::uint32_t> mark(sites.size(), 0);  // scratch for complete_closest_sites
 
   while (line.pieces.size() < max_pieces) {
     const ExactPoint u = minus(x, driver.point);  // v_Q(x) / 2
@@ -208,5 +237,7 @@ FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const 
   line.total_time_upper = total.sup();
   return line;
 }
+
+}  // namespace
 
 }  // namespace flowcert

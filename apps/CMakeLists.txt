@@ -12,6 +12,7 @@ add_library(flowcert_apps
   flow_command.cpp
   stable_command.cpp
   flow_complex_command.cpp
+  unstable_3_command.cpp
   surface_commands.cpp
   check_command.cpp
   figures.cpp

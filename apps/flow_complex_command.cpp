@@ -1,10 +1,12 @@
 // flowcert complex FILE --json OUT          the stable flow complex's cells and incidence poset
 // flowcert unstable FILE [--critical ID | --index K] -o OUT.(svg|json)   unstable manifolds
-// Planar unweighted sites only (algorithms/flow_complex_2.h); 3D and weighted input exit 2.
+// Planar unweighted sites (algorithms/flow_complex_2.h); `unstable` on 3D files: Outflow
+// (apps/unstable_3_command.h). Weighted input exits 2.
 #include "algorithms/critical_points.h"
 #include "algorithms/flow_complex_2.h"
 #include "apps/commands.h"
 #include "apps/output.h"
+#include "apps/unstable_3_command.h"
 #include "kernel/point_io.h"
 
 #include <nlohmann/json.hpp>
@@ -155,6 +157,13 @@ void write_svg(std::ostream& out, const PointSet& sites, const std::vector<Unsta
 }
 
 int run_unstable(const ComplexArguments& args) {
+  {
+    PointReadOptions options;
+    options.weighted = args.weighted;
+    options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
+    const PointReadResult input = read_points(args.file, options);
+    if (input.sites.dimension() == 3) return run_unstable_3(input.sites, args.file, args.out, args.critical_id, args.index);
+  }
   if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && args.out != "-")
     throw InputError("-o: the output must end in .svg or .json (or be '-' for JSON on stdout)");
   const PointSet sites = read_planar("unstable", args);
@@ -236,13 +245,14 @@ Command register_complex(CLI::App& app) {
 
 Command register_unstable(CLI::App& app) {
   auto args = std::make_shared<ComplexArguments>();
-  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: saddles' exact flow lines, sites' Voronoi cells and their flow (planar, unweighted)");
-  sub->add_option("FILE", args->file, "planar sites (the format of flowcert critical)")->required();
+  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: exact flow closures of Voronoi faces (Prop. 2.19; unweighted, 2D and 3D)");
+  sub->add_option("FILE", args->file, "sites in R^2 or R^3 (the format of flowcert critical)")->required();
   auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
   sub->add_option("--index", args->index, "all critical points of this index (default 1: the saddles)")->excludes(id);
   sub->add_flag("--weighted", args->weighted, "last column is the weight (rejected: not implemented yet)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("-o,--output", args->out, "OUT.svg (picture) or OUT.json (exact polylines); '-' = JSON on stdout")
+  sub->add_option("-o,--output", args->out,
+                  "2D: OUT.svg or OUT.json; 3D: OUT.json (exact), OUT.ply / OUT.off (meshes for viewers); '-' = JSON on stdout")
       ->required();
   return [args] { return run_unstable(*args); };
 }

@@ -13,6 +13,7 @@ add_executable(flowcert_tests
   algorithms/test_flow.cpp
   algorithms/test_stable_manifold_2.cpp
   algorithms/test_flow_complex_2.cpp
+  algorithms/test_unstable_manifold_3.cpp
   apps/test_cli.cpp
   apps/test_flow_complex_command.cpp
   proofs/claims/test_interval.cpp
@@ -30,6 +31,7 @@ add_executable(flowcert_tests
   apps/test_surface_commands.cpp
   proofs/checks/test_checks.cpp
   proofs/checks/test_flow_complex_checks.cpp
+  proofs/checks/test_unstable_checks.cpp
   apps/test_check_command.cpp
   apps/test_figure_command.cpp
   apps/test_report_command.cpp

@@ -14,6 +14,8 @@ add_library(flowcert_checks
   prop_2_14_inflow.cpp
   prop_2_20_flow_complex.cpp
   lem_2_21_unstable_poset.cpp
+  prop_2_19_unstable_manifold.cpp
+  cor_2_22_unstable_neighbourhood.cpp
   bound_sweep.cpp
   lem_3_1_infinite_medial_ball.cpp
   lem_3_2_sample_region.cpp

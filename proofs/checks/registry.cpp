@@ -5,7 +5,7 @@ namespace flowcert::checks {
 const std::vector<Check>& registry() {
   static const std::vector<Check> checks{
       proposition_2_1(), theorem_2_3(), lemma_2_6(), lemma_2_7(), lemma_2_8(), corollary_2_10(),
-      theorem_2_11(), proposition_2_14(), proposition_2_20(), lemma_2_21(),
+      theorem_2_11(), proposition_2_14(), proposition_2_19(), proposition_2_20(), lemma_2_21(), corollary_2_22(),
       lemma_3_1(),     lemma_3_2_part1(), lemma_3_2_part2(), lemma_3_2_part3(), theorem_3_3(),
       corollary_3_4(), lemma_3_5(),       corollary_3_6(),   lemma_3_7(),       lemma_3_8(),
       corollary_3_9(), lemma_3_10(),      corollary_3_11(),  theorem_3_12(),    lemma_3_16(),

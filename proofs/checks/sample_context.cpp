@@ -285,6 +285,25 @@ void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifo
   flow_complex_.reset();
 }
 
+void SampleContext::tamper_unstable_manifold(const Simplex& critical, UnstableManifold3 doctored) {
+  unstable_manifolds_3_[critical] = std::move(doctored);
+}
+
+const UnstableManifold3& SampleContext::unstable_manifold(const Simplex& critical) {
+  auto it = unstable_manifolds_3_.find(critical);
+  if (it == unstable_manifolds_3_.end()) {
+    std::vector<Simplex> all;
+    for (const CriticalPoint& c : critical_points()) all.push_back(c.simplex);
+    if (points().dimension() == 2) {
+      it = unstable_manifolds_3_.emplace(critical, unstable_manifold_2_embedded(kernel(), complex(), critical, all)).first;
+    } else {
+      if (!voronoi3_) voronoi3_ = std::make_unique<VoronoiGeometry3>(kernel(), complex());
+      it = unstable_manifolds_3_.emplace(critical, flowcert::unstable_manifold_3(*voronoi3_, critical, all)).first;
+    }
+  }
+  return it->second;
+}
+
 const FlowComplex2& SampleContext::flow_complex() {
   if (!flow_complex_) {
     std::vector<Simplex> critical;

@@ -10,6 +10,7 @@
 #include "algorithms/flow.h"
 #include "algorithms/flow_complex_2.h"
 #include "algorithms/stable_manifold_2.h"
+#include "algorithms/unstable_manifold_3.h"
 #include "kernel/power_kernel.h"
 #include "proofs/checks/verdict.h"
 #include "proofs/surfaces/epsilon_certificate.h"
@@ -135,6 +136,9 @@ class SampleContext {
   /// The planar stable flow complex with its incidence poset, from stable_manifold() (cached;
   /// rebuilt after tampering). Planar unweighted sites only.
   const FlowComplex2& flow_complex();
+  /// Um(c) of unweighted sites (cached): in R³ by Outflow (algorithms/unstable_manifold_3.h), in
+  /// the plane the traced manifolds of flow_complex_2.h embedded at z = 0.
+  const UnstableManifold3& unstable_manifold(const Simplex& critical);
 
   // Standard hypotheses, measured on this sample.
   Hypothesis epsilon_at_most(const Rational& bound, const std::string& bound_text, bool strict = false) const;
@@ -152,6 +156,8 @@ class SampleContext {
   void tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored);
   /// Replaces the stable manifold Inflow returned for `critical` (tests).
   void tamper_stable_manifold(const Simplex& critical, StableManifold2 doctored);
+  /// Replaces the unstable manifold unstable_manifold() returns for `critical` (tests).
+  void tamper_unstable_manifold(const Simplex& critical, UnstableManifold3 doctored);
 
   /// Ground truth of an arbitrary rational point (needs a surface).
   GroundTruth truth_at(const ExactPoint& x) const { return surface_->ground_truth(x); }
@@ -180,6 +186,8 @@ class SampleContext {
   std::function<GeneralizedGradient(const ExactPoint&)> doctored_gradient_;
   std::map<Simplex, StableManifold2> stable_manifolds_;
   std::optional<FlowComplex2> flow_complex_;
+  std::unique_ptr<VoronoiGeometry3> voronoi3_;
+  std::map<Simplex, UnstableManifold3> unstable_manifolds_3_;
 };
 
 // ---- measuring helpers (enclosures of exact or certified vectors) -----------------------------

@@ -100,7 +100,7 @@ TEST_CASE("Lemma 2.21 says violated when a maximum's triangles at one saddle are
 TEST_CASE("flow-complex checks: hypothesis unmet in 3D and for weighted sites", "[checks][poset]") {
   auto cube = SampleContext::from_points("random cube", random_cube_points(40, 3, 1), nullptr, options());
   CHECK(status_of("prop-2.20", *cube) == Status::HypothesisUnmet);
-  CHECK(status_of("lem-2.21", *cube) == Status::HypothesisUnmet);
+  CHECK(status_of("lem-2.21", *cube) == Status::Holds);  // 3D: Outflow against radial witnesses
   auto weighted = SampleContext::from_points("weighted square", random_cube_points(40, 2, 1, 0.01), nullptr, options());
   CHECK(status_of("prop-2.20", *weighted) == Status::HypothesisUnmet);
   CHECK(status_of("lem-2.21", *weighted) == Status::HypothesisUnmet);

@@ -1,0 +1,122 @@
+// Proposition 2.19 (thesis.txt lines 3078-3084): "Let c be a critical point of h_Q for a set of
+// weighted points Q. Then Um(c) = φ_Q(V), where V = V_Q(c). Moreover, Um(c) is closed in the
+// topology of Rⁿ." With the remark of Sec. 2.4.2 (lines 3198-3204): for unweighted P, Um(c) lies
+// on the (n−1)-skeleton of Vor P once the cell V_p of a site is set aside.
+//
+// Measured for unweighted sites in R³ on Outflow's manifolds (SampleContext::unstable_manifold_3,
+// tamperable): (a) φ(V(c)) ⊆ Um(c): exact points of V(c), read off the Voronoi diagram (vertices
+// and rational convex combinations), are traced exactly and every breakpoint of their flow line
+// must lie in the computed Um(c) (exact closed point-in-piece tests); (b) for index ≥ 1 every
+// finite vertex of every piece lies on the closed Voronoi face the piece is tagged with
+// (equidistant to its sites, no site closer; exact). Closedness holds by construction (finite
+// unions of closed convex pieces) and is not measured.
+#include "proofs/checks/unstable_common.h"
+
+namespace flowcert::checks {
+
+static bool on_closed_voronoi_face(SampleContext& sample, const Simplex& face, const ExactPoint& x) {
+  const GeneralizedGradient g = sample.kernel().generalized_gradient(x);
+  for (SiteId s : face)
+    if (!std::binary_search(g.closest_sites.begin(), g.closest_sites.end(), s)) return false;
+  return true;
+}
+
+static Verdict run_proposition_2_19(const Check& check, SampleContext& sample) {
+  Verdict v = chapter2_verdict(check, sample, true);
+  v.hypotheses.push_back(unstable_manifolds_implemented(sample));
+  v.quantity = "breakpoints of flow lines from V(c) outside Um(c), and piece vertices off their Voronoi face (must be 0)";
+  InstanceTally tally(Bound::AtMost);
+  if (!unstable_supported(sample)) {
+    finish_verdict(v, tally, sample);
+    return v;
+  }
+  std::optional<VoronoiGeometry3> geometry;
+  if (sample.points().dimension() == 3) geometry.emplace(sample.kernel(), sample.complex());
+  const auto& critical = sample.critical_points();
+  std::size_t traced = 0, vertices = 0, limits = 0;
+  std::vector<std::string> events;
+  for (std::size_t i : examined_critical_points(sample, sample.options().traced_lines)) {
+    const CriticalPoint& c = critical[i];
+    const UnstableManifold3& um = sample.unstable_manifold(c.simplex);
+    if (um.piece_limit) ++limits;
+    for (const Degeneracy& d : um.events)
+      if (events.size() < 20) events.push_back("Assumption " + d.assumption + ": " + d.detail);
+    // (a) flow-closure of V(c)
+    const std::vector<ExactPoint> seeds =
+        geometry ? points_of_voronoi_face(*geometry, c.simplex, c.location, 2)
+                 : points_of_voronoi_face_2(sample.kernel(), sample.complex(), c.simplex, 2);
+    for (const ExactPoint& x : seeds) {
+      const FlowLine line = trace_flow(sample.kernel(), sample.complex(), x);
+      ++traced;
+      std::vector<ExactPoint> breakpoints{x};  // native dimension; containment embeds
+      for (const FlowPiece& piece : line.pieces)
+        if (!piece.end.empty()) breakpoints.push_back(piece.end);
+      for (std::size_t k = 0; k < breakpoints.size(); ++k) {
+        const bool in = unstable_manifold_contains(sample.kernel(), um, breakpoints[k]);
+        tally.record_decided(in, in ? 0 : 1, [&] {
+          return nlohmann::json{{"critical_point", critical_witness(sample, i)},
+                                {"start", point_json(x)},
+                                {"breakpoint", k},
+                                {"point", point_json(breakpoints[k])},
+                                {"in_computed_unstable_manifold", false}};
+        });
+      }
+    }
+    // (b) the (n−1)-skeleton
+    if (c.index == 0) continue;
+    auto vertex = [&](const Simplex& face, const HomPoint& p, const char* kind) {
+      if (!p.finite || face.size() == 0) return;
+      ++vertices;
+      const bool on = on_closed_voronoi_face(sample, face, p.x);
+      tally.record_decided(on, on ? 0 : 1, [&] {
+        return nlohmann::json{{"critical_point", critical_witness(sample, i)},
+                              {"piece", kind},
+                              {"voronoi_face_of", site_list(face)},
+                              {"vertex", point_json(p.x)},
+                              {"on_the_voronoi_face", false}};
+      });
+    };
+    for (const UnstablePolygon& p : um.polygons)
+      for (const HomPoint& q : p.vertices) vertex(p.face, q, "polygon");
+    for (const UnstableSegment& s : um.segments) {
+      vertex(s.face, s.a, "segment");
+      vertex(s.face, s.b, "segment");
+    }
+    // traced polylines: every breakpoint has |A(x)| ≥ 2 (it is on the (n−1)-skeleton)
+    for (const UnstableBranch& b : um.flow_lines)
+      for (const ExactPoint& p : b.points) {
+        ExactPoint x = p;
+        x.resize(static_cast<std::size_t>(sample.points().dimension()));
+        ++vertices;
+        const bool on = sample.kernel().generalized_gradient(x).closest_sites.size() >= 2;
+        tally.record_decided(on, on ? 0 : 1, [&] {
+          return nlohmann::json{{"critical_point", critical_witness(sample, i)},
+                                {"piece", "flow line"},
+                                {"vertex", point_json(x)},
+                                {"on_the_skeleton", false}};
+        });
+      }
+  }
+  v.measured["flow_lines_traced"] = traced;
+  v.measured["piece_vertices_tested"] = vertices;
+  v.measured["outflow_work_limits_hit"] = limits;
+  if (!events.empty()) v.measured["outflow_events"] = events;
+  v.bound = 0;
+  finish_verdict(v, tally, sample);
+  return v;
+}
+
+Check proposition_2_19() {
+  Check c;
+  c.id = "prop-2.19";
+  c.reference = "Proposition 2.19";
+  c.lines = "3078-3084";
+  c.statement = "Um(c) = φ_Q(V_Q(c)), and Um(c) is closed; unweighted, Um(c) lies on the (n−1)-skeleton of Vor P (index ≥ 1)";
+  c.measures = "unweighted, 2D and 3D: flow lines traced from exact points of V(c) stay in Outflow's Um(c) at every breakpoint; "
+               "every piece vertex lies on its closed Voronoi face";
+  c.needs_surface = false;
+  c.run = [c](SampleContext& s) { return run_proposition_2_19(c, s); };
+  return c;
+}
+
+}  // namespace flowcert::checks

@@ -81,7 +81,17 @@ class Outflow {
  private:
   void process(const WorkItem& item) {
     const Simplex& tri = item.edge;
-    const auto [e0, e1] = g_.edge(tri);
+    HomPoint e0, e1;
+    try {
+      std::tie(e0, e1) = g_.edge(tri);
+    } catch (const std::invalid_argument&) {
+      // V(tri) has length 0 (its Voronoi vertices coincide: cospherical sites): the segment is a
+      // point, a Voronoi vertex, which flows on its own.
+      add_event(um_.events, "1.3", tri, "a Voronoi edge of length 0 (five or more cospherical sites)");
+      for (const HomPoint* end : {&item.a, &item.b})
+        if (end->finite) trace_vertex(end->x, item.step, end->x, tri[0]);
+      return;
+    }
     // Voronoi vertices on the segment flow on their own.
     for (const HomPoint* end : {&item.a, &item.b})
       if (end->finite && ((e0.finite && *end == e0) || (e1.finite && *end == e1))) trace_vertex(end->x, item.step, end->x, tri[0]);
@@ -187,7 +197,8 @@ class Outflow {
       // it is where the flow line of a or b leaves the facet.
       const std::int64_t before = poly.label[(i + k - 1) % k], after = poly.label[i];
       if (poly.v[i].finite && before >= 0 && after >= 0) trace_vertex(poly.v[i].x, item.step, preimage(poly.v[i].x), facet_edge[0]);
-      if (poly.v[i].finite && ((before >= 0) != (after >= 0)) && (before >= 0 || after >= 0)) {
+      // (the source segment's own ends start those flow lines: not an event)
+      if (poly.v[i].finite && ((before >= 0) != (after >= 0)) && !(poly.v[i] == a) && !(poly.v[i] == b)) {
         for (const HomPoint& w : facet.polygon.vertices)
           if (w == poly.v[i]) {
             add_event(um_.events, "2.17", facet_edge, "a flow line on the boundary of a swept region runs through a Voronoi vertex");

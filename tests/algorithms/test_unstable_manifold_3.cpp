@@ -134,7 +134,7 @@ TEST_CASE("unstable manifolds of random points in a cube: exact, on the 2-skelet
       REQUIRE(std::find(um.contains.begin(), um.contains.end(), c) != um.contains.end());
       // Lemma 2.21 + Prop. 2.20 (2): every other critical point in Um(c) has a larger index.
       for (const Simplex& other : um.contains)
-        if (other != c) REQUIRE(index.at(other) > c.dimension());
+        if (!(other == c)) REQUIRE(index.at(other) > c.dimension());
       if (c.dimension() == 3) REQUIRE(um.contains.size() == 1);
       if (c.dimension() == 3) REQUIRE(um.polygons.empty());
       if (c.dimension() >= 1) require_on_skeleton(b.kernel, um);
@@ -236,4 +236,46 @@ TEST_CASE("union of two unstable manifolds sharing a 2-saddle glues along the co
   bool shared = false;
   for (const auto& s : u.simplices) shared |= s.simplex.size() == 2 && s.manifolds.size() == 2;
   REQUIRE(shared);
+}
+
+TEST_CASE("the union of the unstable manifolds of a torus sample's inner medial-axis critical points is a circle",
+          "[algorithms][unstable3][union][3d]") {
+  // Chapter 5: C_P = ∪ Um(c) over the inner medial-axis critical points. For the torus R = 2,
+  // r = 7/10 the inner shape is a solid torus whose medial axis is the core circle, so C_P should
+  // have β = (1, 1, 0) — from the surface, not from the code. A critical point is taken as inner
+  // medial when it lies within r/2 of the core circle (exactly: (ρ − R)² + z² < (r/2)², squared
+  // out); surface critical points lie within O(ε²) of Σ, at distance ≈ r from the core.
+  const std::uint64_t seed = 9;
+  std::cout << "unstable3 torus seed " << seed << std::endl;
+  const Built3 b(random_torus_points(1500, 2.0, 0.7, seed));
+  const Rational R = 2, s = Rational(7, 20);
+  auto near_core = [&](const ExactPoint& c) {
+    const Rational rho2 = c[0] * c[0] + c[1] * c[1];
+    const Rational lhs = rho2 + R * R + c[2] * c[2] - s * s;  // < 2Rρ
+    if (lhs < 0) return true;
+    return lhs * lhs < 4 * R * R * rho2;
+  };
+  VoronoiGeometry3 geometry(b.kernel, b.complex);
+  std::vector<UnstableManifold3> core;
+  std::size_t by_index[4] = {0, 0, 0, 0};
+  for (const Simplex& c : b.analysis.critical) {
+    if (c.dimension() == 0) continue;
+    if (!near_core(b.kernel.weighted_circumcenter(c))) continue;
+    ++by_index[c.dimension()];
+    core.push_back(unstable_manifold_3(geometry, c, b.analysis.critical));
+    REQUIRE_FALSE(core.back().piece_limit);
+  }
+  std::cout << "inner medial-axis critical points of index 1, 2, 3: " << by_index[1] << ", " << by_index[2] << ", " << by_index[3]
+            << std::endl;
+  REQUIRE(by_index[3] > 0);
+  const UnstableUnion u = union_of_unstable_manifolds(core);
+  REQUIRE_FALSE(u.clipped);  // the core is bounded: no inner Um reaches infinity
+  const auto betti = topology::betti_numbers(u.complex, {2, 3});
+  for (const auto& field : betti) {
+    CAPTURE(field.prime, field.values, u.complex.f_vector());
+    REQUIRE(field.values.size() >= 2);
+    REQUIRE(field.values[0] == 1);
+    REQUIRE(field.values[1] == 1);
+    for (std::size_t k = 2; k < field.values.size(); ++k) REQUIRE(field.values[k] == 0);
+  }
 }

@@ -85,9 +85,8 @@ TEST_CASE("unstable: the saddles' exact polylines, SVG, and exit 2 for 3D or wei
   REQUIRE(text.find("<polyline") != std::string::npos);
 
   const fs::path cube = write_file("unstable-tetra.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n");
-  run = run_flowcert("unstable " + cube.string() + " -o -");
+  run = run_flowcert("unstable " + cube.string() + " -o out.svg");  // 3D: json, ply or off
   REQUIRE(run.status == 2);
-  REQUIRE(run.err.find("not implemented in 3D yet") != std::string::npos);
   run = run_flowcert("complex " + cube.string() + " --json -");
   REQUIRE(run.status == 2);
   REQUIRE(run.err.find("not implemented in 3D yet") != std::string::npos);
@@ -98,4 +97,42 @@ TEST_CASE("unstable: the saddles' exact polylines, SVG, and exit 2 for 3D or wei
   REQUIRE(run_flowcert("unstable " + file.string() + " -o out.txt").status == 2);
   REQUIRE(run_flowcert("unstable " + file.string() + " --index 3 -o -").status == 2);
   REQUIRE(run_flowcert("unstable " + file.string() + " --critical 99 -o -").status == 2);
+}
+
+TEST_CASE("unstable on a 3D file: exact JSON, PLY with per-face manifold ids, exit 2 on bad usage", "[apps][cli][unstable][unstable3]") {
+  // An acute tetrahedron: 4 sites, 6 saddles of index 1 (the Gabriel edges), 4 of index 2, 1 maximum.
+  const fs::path file = write_file("unstable-acute.xyz", "0 0 0\n4 0 0\n2 4 0\n2 1 3\n");
+  Run run = run_flowcert("unstable " + file.string() + " --exact-input --index 1 -o -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["unstable_manifolds"].size() == 6);
+  for (const auto& um : doc["unstable_manifolds"]) {
+    REQUIRE(um["index"] == 1);
+    REQUIRE(!um["polygons"].empty());
+    REQUIRE(um["contains_infinity"] == true);
+    // the maximum z = (2, 3/2, 1/2) (circumcenter of the four sites, by hand) is in every saddle's Um
+    REQUIRE(std::find(um["contains_critical"].begin(), um["contains_critical"].end(), nlohmann::json::array({0, 1, 2, 3})) !=
+            um["contains_critical"].end());
+    bool direction = false;
+    for (const auto& p : um["polygons"])
+      for (const auto& v : p["vertices"]) direction |= v.contains("direction");
+    REQUIRE(direction);  // the facets of hull edges are unbounded
+  }
+  run = run_flowcert("unstable " + file.string() + " --exact-input --index 3 -o -");
+  REQUIRE(run.status == 0);
+  REQUIRE(nlohmann::json::parse(run.out)["unstable_manifolds"][0]["location"] == nlohmann::json::array({"2", "3/2", "1/2"}));
+  const fs::path ply = scratch_dir() / "unstable3.ply";
+  REQUIRE(run_flowcert("unstable " + file.string() + " --index 0 -o " + ply.string()).status == 0);
+  const std::string text = slurp(ply);
+  REQUIRE(text.rfind("ply\n", 0) == 0);
+  REQUIRE(text.find("property int manifold") != std::string::npos);
+  const fs::path off = scratch_dir() / "unstable3.off";
+  REQUIRE(run_flowcert("unstable " + file.string() + " -o " + off.string()).status == 0);
+  REQUIRE(slurp(off).rfind("OFF\n", 0) == 0);
+  const fs::path bad = scratch_dir() / "never-written.ply";
+  REQUIRE(run_flowcert("unstable " + file.string() + " --index 4 -o " + bad.string()).status == 2);
+  REQUIRE(run_flowcert("unstable " + file.string() + " --critical 999 -o " + bad.string()).status == 2);
+  REQUIRE_FALSE(fs::exists(bad));
+  const fs::path flat = write_file("unstable-flat.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0\n");
+  REQUIRE(run_flowcert("unstable " + flat.string() + " -o -").status == 2);
 }

@@ -103,10 +103,16 @@ TEST_CASE("Cor. 2.22 says violated when a 2-saddle's manifold is given a spuriou
   const ExactPoint m = s->kernel().weighted_circumcenter(edge);
   const ExactPoint a = s->points().exact_point(edge[0]);
   // a segment from m(ab) towards the site a: off the facet V(ab), so off Um(m(ab))
-  doctored.segments.push_back({triangle, {m, true}, {ExactPoint{(m[0] + a[0]) / 2, (m[1] + a[1]) / 2, (m[2] + a[2]) / 2}, true}});
-  doctored.segment_step.push_back(-1);
+  const ExactPoint z = s->kernel().weighted_circumcenter(triangle);
+  // a triangle (m(ab), midpoint of m(ab) and a, z(abc)), claimed to lie in V(ab): it leaves the
+  // facet's plane at m(ab), so it is not in Um(m(ab)) near m(ab)
+  doctored.polygons.push_back(
+      {edge, {{m, true}, {ExactPoint{(m[0] + a[0]) / 2, (m[1] + a[1]) / 2, (m[2] + a[2]) / 2}, true}, {z, true}}});
+  doctored.polygon_step.push_back(-1);
+  doctored.polygon_driver.push_back(m);
   s->tamper_unstable_manifold(triangle, doctored);
   // the examined set must include the tampered 2-saddle: examine everything
   const Verdict v = run("cor-2.22", *s);
   CHECK(v.status == Status::Violated);
 }
+

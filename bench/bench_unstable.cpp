@@ -1,0 +1,72 @@
+// bench_unstable: 3D unstable manifolds by Outflow (algorithms/unstable_manifold_3.h) of a torus
+// sample against CGAL's Delaunay_triangulation_3 of the same points, in the same process.
+//
+//   bench_unstable [N [MAX_MANIFOLDS]]   defaults: 20000 points on the torus R = 2, r = 0.7; all
+// critical points (MAX_MANIFOLDS > 0: the first that many of each index, and the
+// total is extrapolated per index from their mean). Thread CPU seconds; peak RSS.
+#include "algorithms/critical_points.h"
+#include "algorithms/delaunay_complex.h"
+#include "algorithms/random_samples.h"
+#include "algorithms/unstable_manifold_3.h"
+#include "bench/bench_clock.h"
+#include "kernel/triangulations.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+using namespace flowcert;
+using flowcert::bench::cpu_seconds;
+using flowcert::bench::peak_memory_mib;
+
+int main(int argc, char** argv) {
+  const std::size_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 20000;
+  const std::size_t cap = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 0;
+  const PointSet sites = random_torus_points(n, 2.0, 0.7, 9);
+  double baseline = 0;
+  {
+    using K = triangulation::DoubleKernel;
+    std::vector<std::pair<K::Point_3, std::uint32_t>> points;
+    for (std::uint32_t i = 0; i < sites.size(); ++i)
+      points.emplace_back(K::Point_3(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1), sites.approx(SiteId(i), 2)), i);
+    const double t = cpu_seconds();
+    triangulation::Delaunay3<K> tr(points.begin(), points.end());
+    baseline = cpu_seconds() - t;
+    if (tr.number_of_vertices() != sites.size()) std::abort();
+  }
+  const double t0 = cpu_seconds();
+  const Kernel kernel(sites);
+  const DelaunayComplex complex(sites);
+  const CriticalAnalysis analysis = find_critical_points(sites);
+  const double setup = cpu_seconds() - t0;
+  std::printf("torus N=%zu: CGAL Delaunay_3 %.3f s; complex + critical points %.3f s (ratio %.2f); %zu critical points\n", n,
+              baseline, setup, setup / baseline, analysis.critical.size());
+  VoronoiGeometry3 geometry(kernel, complex);
+  double total_estimate = 0;
+  for (int index = 0; index <= 3; ++index) {
+    std::size_t all = 0, done = 0, polygons = 0, segments = 0, lines = 0, events = 0, limits = 0;
+    const double t = cpu_seconds();
+    for (const Simplex& c : analysis.critical) {
+      if (c.dimension() != index) continue;
+      ++all;
+      if (cap && done >= cap) continue;
+      const UnstableManifold3 um = unstable_manifold_3(geometry, c, analysis.critical);
+      ++done;
+      polygons += um.polygons.size();
+      segments += um.segments.size();
+      lines += um.flow_lines.size();
+      events += um.events.size();
+      limits += um.piece_limit;
+    }
+    const double elapsed = cpu_seconds() - t;
+    const double estimate = done ? elapsed * double(all) / double(done) : 0;
+    total_estimate += estimate;
+    std::printf("  index %d: %zu of %zu manifolds, %zu polygons, %zu segments, %zu traced lines, %zu events, %zu work limits: "
+                "%.3f s CPU (%.2f ms each); all %zu: %.1f s%s = %.2f x Delaunay\n",
+                index, done, all, polygons, segments, lines, events, limits, elapsed, done ? 1e3 * elapsed / double(done) : 0.0,
+                all, estimate, done < all ? " (extrapolated)" : "", estimate / baseline);
+  }
+  std::printf("  all unstable manifolds (index 0..3): %.1f s CPU, ratio to the Delaunay construction %.1f; peak memory %.0f MiB\n",
+              total_estimate, total_estimate / baseline, peak_memory_mib());
+  return 0;
+}

@@ -234,7 +234,46 @@ class Outflow {
   std::set<P3> traced_;
 };
 
-void collect_contents(const Kernel& kernel, UnstableManifold3& um, const std::vector<Simplex>& critical_set) {
+/// Delaunay simplices σ ⊇ face: the subsets of the finite cells holding face.
+std::vector<Simplex> cofaces(const DelaunayComplex& complex, const Simplex& face) {
+  std::set<Simplex> out;
+  if (face.size() == 0) return {};
+  auto holds = [&](const std::vector<SiteId>& v) {
+    return std::all_of(face.begin(), face.end(), [&](SiteId s) { return std::find(v.begin(), v.end(), s) != v.end(); });
+  };
+  for (std::uint32_t cell : complex.star(face[0])) {
+    const auto& c = complex.finite_cells()[cell];
+    const std::vector<SiteId> v{SiteId(c[0]), SiteId(c[1]), SiteId(c[2]), SiteId(c[3])};
+    if (!holds(v)) continue;
+    for (int mask = 1; mask < 16; ++mask) {
+      std::vector<SiteId> sub;
+      for (int i = 0; i < 4; ++i)
+        if (mask & (1 << i)) sub.push_back(v[static_cast<std::size_t>(i)]);
+      if (holds(sub)) out.insert(Simplex(sub));
+    }
+  }
+  return {out.begin(), out.end()};
+}
+
+/// The critical simplices of a list as a set, kept for the last list seen by this thread (the
+/// same list is passed for every manifold of a sample).
+const std::set<Simplex>& critical_set_of(const std::vector<Simplex>& critical) {
+  thread_local const void* key = nullptr;
+  thread_local std::size_t size = 0;
+  thread_local std::vector<Simplex> copy;
+  thread_local std::set<Simplex> set;
+  if (key != critical.data() || size != critical.size() || copy != critical) {
+    copy = critical;
+    set = std::set<Simplex>(critical.begin(), critical.end());
+    key = critical.data();
+    size = critical.size();
+  }
+  return set;
+}
+
+/// The critical points on the pieces: a critical z(σ) lies on the Voronoi face V(τ) only if
+/// τ ⊆ σ, so only the Delaunay cofaces of the pieces' faces are tested (exact containment).
+void collect_contents(VoronoiGeometry3& geometry, UnstableManifold3& um, const std::vector<Simplex>& critical_set) {
   std::set<Simplex> in;
   in.insert(um.critical);
   for (const UnstableBranch& b : um.flow_lines) {
@@ -244,32 +283,19 @@ void collect_contents(const Kernel& kernel, UnstableManifold3& um, const std::ve
   for (const UnstablePolygon& p : um.polygons) um.contains_infinity |= p.unbounded();
   for (const UnstablePolygon& p : um.cell_facets) um.contains_infinity |= p.unbounded();
   for (const UnstableSegment& s : um.segments) um.contains_infinity |= !s.a.finite || !s.b.finite;
-  // Index 1, 2 and 3 critical points on the pieces of their Voronoi faces.
-  std::map<Simplex, std::vector<const UnstablePolygon*>> by_facet;
-  std::map<Simplex, std::vector<const UnstableSegment*>> by_edge;
-  for (const UnstablePolygon& p : um.polygons) by_facet[p.face].push_back(&p);
-  for (const UnstablePolygon& p : um.cell_facets) by_facet[p.face].push_back(&p);
-  for (const UnstableSegment& s : um.segments) by_edge[s.face].push_back(&s);
-  for (const Simplex& c : critical_set) {
-    if (c.size() < 2 || in.count(c)) continue;
-    const ExactPoint z = kernel.weighted_circumcenter(c);
-    bool found = false;
-    const std::vector<SiteId> v = c.vertices();
-    for (std::size_t i = 0; i < v.size() && !found; ++i)
-      for (std::size_t j = i + 1; j < v.size() && !found; ++j) {
-        const auto it = by_facet.find(Simplex{v[i], v[j]});
-        if (it == by_facet.end()) continue;
-        for (const UnstablePolygon* p : it->second) found |= piece_contains(*p, z);
-      }
-    for (std::size_t i = 0; i < v.size() && !found && v.size() >= 3; ++i)
-      for (std::size_t j = i + 1; j < v.size() && !found; ++j)
-        for (std::size_t l = j + 1; l < v.size() && !found; ++l) {
-          const auto it = by_edge.find(Simplex{v[i], v[j], v[l]});
-          if (it == by_edge.end()) continue;
-          for (const UnstableSegment* s : it->second) found |= piece_contains(*s, z);
-        }
-    if (found) in.insert(c);
-  }
+  const std::set<Simplex>& critical = critical_set_of(critical_set);
+  std::map<Simplex, ExactPoint> location;
+  auto test = [&](const Simplex& face, const auto& contains) {
+    for (const Simplex& sigma : cofaces(geometry.complex(), face)) {
+      if (sigma.size() < 2 || in.count(sigma) || !critical.count(sigma)) continue;
+      auto it = location.find(sigma);
+      if (it == location.end()) it = location.emplace(sigma, geometry.kernel().weighted_circumcenter(sigma)).first;
+      if (contains(it->second)) in.insert(sigma);
+    }
+  };
+  for (const UnstablePolygon& p : um.polygons) test(p.face, [&](const ExactPoint& z) { return piece_contains(p, z); });
+  for (const UnstablePolygon& p : um.cell_facets) test(p.face, [&](const ExactPoint& z) { return piece_contains(p, z); });
+  for (const UnstableSegment& s : um.segments) test(s.face, [&](const ExactPoint& z) { return piece_contains(s, z); });
   um.contains.assign(in.begin(), in.end());
 }
 
@@ -598,7 +624,7 @@ UnstableManifold3 unstable_manifold_3(VoronoiGeometry3& geometry, const Simplex&
     }
   }
   outflow.run();
-  collect_contents(kernel, um, critical_set);
+  collect_contents(geometry, um, critical_set);
   return um;
 }
 

@@ -197,7 +197,9 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
   auto label = [&](std::vector<ExactPoint> simplex, const std::set<std::uint32_t>& ms) {
     out.simplices.push_back({std::move(simplex), std::vector<std::uint32_t>(ms.begin(), ms.end())});
   };
+  std::vector<std::size_t> cell_first;  // each convex piece's first triangle in out.simplices
   for (const Cell& c : cells) {
+    cell_first.push_back(out.simplices.size());
     std::vector<P3> boundary;
     for (std::size_t i = 0; i < c.v.size(); ++i) {
       boundary.push_back(c.v[i]);
@@ -212,6 +214,7 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
       label(t, c.manifolds);
     }
   }
+  const std::size_t triangles_end = out.simplices.size();
   // 1D pieces, subdivided at the pool points on them (merged with the cells' sides where they meet).
   std::map<std::pair<P3, P3>, std::set<std::uint32_t>> edges;
   for (const Segment1& s : segments) {
@@ -229,6 +232,42 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
   }
   for (const P3& p : points) builder.add_simplex(std::vector<ExactPoint>{p});
   out.complex = builder.build();
+
+  // 2-cells: union-find over the convex pieces (their triangles are consecutive in `simplices`).
+  std::vector<std::size_t> parent(cells.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::map<std::pair<P3, P3>, std::vector<std::size_t>> side_cells;  // boundary edge → pieces
+  std::vector<std::pair<std::size_t, std::size_t>> triangle_range(cells.size());
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::size_t last = i + 1 < cells.size() ? cell_first[i + 1] : cell_first.empty() ? 0 : triangles_end;
+    triangle_range[i] = {cell_first[i], last};
+    for (std::size_t t = cell_first[i]; t < last; ++t) {
+      const P3& x = out.simplices[t].simplex[1];
+      const P3& y = out.simplices[t].simplex[2];
+      side_cells[x < y ? std::make_pair(x, y) : std::make_pair(y, x)].push_back(i);
+    }
+  }
+  for (const auto& [side, list] : side_cells) {
+    if (list.size() != 2) continue;
+    const Cell& a = cells[list[0]];
+    const Cell& b = cells[list[1]];
+    if (a.manifolds != b.manifolds) continue;
+    const auto e = edges.find(side);
+    if (e != edges.end() && !std::includes(a.manifolds.begin(), a.manifolds.end(), e->second.begin(), e->second.end()))
+      continue;  // the side lies in a further manifold: a 1-cell between them
+    parent[find(list[0])] = find(list[1]);
+  }
+  std::map<std::size_t, std::size_t> cell_of_root;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::size_t r = find(i);
+    auto [it, fresh] = cell_of_root.emplace(r, out.cells.size());
+    if (fresh) out.cells.push_back({{}, std::vector<std::uint32_t>(cells[i].manifolds.begin(), cells[i].manifolds.end())});
+    for (std::size_t t = triangle_range[i].first; t < triangle_range[i].second; ++t) out.cells[it->second].triangles.push_back(t);
+  }
   if (out.clipped) out.notes.push_back("unbounded pieces cut by the box [-" + to_exact_string(out.box) + ", " + to_exact_string(out.box) + "]^3");
   return out;
 }

@@ -33,7 +33,15 @@ struct UnstableUnion {
     std::vector<std::uint32_t> manifolds;
   };
   std::vector<Labelled> simplices;
-  std::size_t refined_cells = 0;  ///< 2-cells of the refinement (convex, before triangulation)
+  std::size_t refined_cells = 0;  ///< convex 2D pieces of the refinement (before triangulation)
+  /// The 2-cells of the refined complex: maximal connected unions of convex pieces with one
+  /// signature, glued across sides whose points have that signature too (indices into
+  /// `simplices` of their triangles, and the signature).
+  struct Cell2 {
+    std::vector<std::size_t> triangles;
+    std::vector<std::uint32_t> manifolds;
+  };
+  std::vector<Cell2> cells;
   bool clipped = false;           ///< some piece was unbounded: the box [−box, box]³ cut it
   Rational box;
   std::vector<std::string> notes;

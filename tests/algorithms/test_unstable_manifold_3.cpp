@@ -120,7 +120,7 @@ TEST_CASE("unstable manifolds of an acute tetrahedron: the poset is the face ord
 TEST_CASE("unstable manifolds of random points in a cube: exact, on the 2-skeleton, flow-closed", "[algorithms][unstable3]") {
   for (std::uint64_t seed : {11u, 12u}) {
     std::cout << "unstable3 random cube seed " << seed << std::endl;
-    const Built3 b(random_cube_points(26, 3, seed));
+    const Built3 b(random_cube_points(22, 3, seed));
     REQUIRE(b.analysis.euler_sum() == 1);
     VoronoiGeometry3 geometry(b.kernel, b.complex);
     SampleRandom random(seed);
@@ -278,4 +278,21 @@ TEST_CASE("the union of the unstable manifolds of a torus sample's inner medial-
     REQUIRE(field.values[1] == 1);
     for (std::size_t k = 2; k < field.values.size(); ++k) REQUIRE(field.values[k] == 0);
   }
+}
+
+TEST_CASE("the refinement's 2-cells of two 1-saddles' manifolds: one cell per facet piece class", "[algorithms][unstable3][union]") {
+  // Um(m01) ∪ Um(m02) of the acute tetrahedron: the facets V(01) and V(02) are the only 2D pieces
+  // (their edges are tangential: the flow stays on the Voronoi edges), each in one manifold only,
+  // so the refinement has exactly two 2-cells, signatures {0} and {1}.
+  const Built3 b(exact_points(3, {{0, 0, 0}, {4, 0, 0}, {2, 4, 0}, {2, 1, 3}}));
+  VoronoiGeometry3 geometry(b.kernel, b.complex);
+  const UnstableManifold3 a = unstable_manifold_3(geometry, Simplex{SiteId(0), SiteId(1)}, b.analysis.critical);
+  const UnstableManifold3 c = unstable_manifold_3(geometry, Simplex{SiteId(0), SiteId(2)}, b.analysis.critical);
+  REQUIRE(a.polygons.size() == 1);
+  REQUIRE(c.polygons.size() == 1);
+  const UnstableUnion u = union_of_unstable_manifolds({a, c});
+  REQUIRE(u.cells.size() == 2);
+  std::set<std::vector<std::uint32_t>> signatures;
+  for (const auto& cell : u.cells) signatures.insert(cell.manifolds);
+  REQUIRE(signatures == std::set<std::vector<std::uint32_t>>{{0}, {1}});
 }

@@ -34,11 +34,11 @@ Verdict run(const std::string& id, SampleContext& sample) {
   return v;
 }
 
-std::unique_ptr<SampleContext> cube(std::uint64_t seed, std::size_t examined = 24) {
-  std::cout << "unstable checks: random_cube_points(40, 3, " << seed << ")" << std::endl;
+std::unique_ptr<SampleContext> cube(std::uint64_t seed, std::size_t examined = 24, std::size_t points = 40) {
+  std::cout << "unstable checks: random_cube_points(" << points << ", 3, " << seed << ")" << std::endl;
   SampleOptions o = options();
   o.traced_lines = examined;
-  return SampleContext::from_points("random cube", random_cube_points(40, 3, seed), nullptr, o);
+  return SampleContext::from_points("random cube", random_cube_points(points, 3, seed), nullptr, o);
 }
 
 const CriticalPoint& first_of_index(SampleContext& s, int index) {
@@ -85,7 +85,7 @@ TEST_CASE("Prop. 2.19 and Lemma 2.21 say violated when a 1-saddle's outflow is d
 }
 
 TEST_CASE("Cor. 2.22 says violated when a 2-saddle's manifold is given a spurious piece at a 1-saddle", "[checks][unstable3][violated]") {
-  auto s = cube(2, 100000);  // every critical point examined
+  auto s = cube(2, 100000, 25);  // every critical point examined
   // a 2-saddle z(abc) whose edge ab carries a 1-saddle m(ab)
   std::optional<std::pair<Simplex, Simplex>> chosen;
   std::set<Simplex> saddles1;

@@ -85,7 +85,13 @@ inline HomPoint intersect(const HomPoint& x, const Rational& fx, const HomPoint&
     v = scale(-1, v);
     w = -w;
   }
-  if (w == 0) return {v, false};
+  if (w == 0) {
+    // a direction: scale it so that its largest |component| is 1 (keeps the numbers small)
+    Rational m = 0;
+    for (const Rational& c : v) m = std::max(m, Rational(abs(c)));
+    if (m != 0) v = scale(1 / m, v);
+    return {v, false};
+  }
   return {scale(1 / w, v), true};
 }
 

@@ -40,6 +40,12 @@ UnstableBranch branch_from(const Kernel& kernel, const DelaunayComplex& complex,
   return b;
 }
 
+SiteId entry_site_of(const Simplex& tri, const Simplex& facet_edge) {
+  for (SiteId s : tri)
+    if (!facet_edge.contains(s)) return s;
+  return SiteId();
+}
+
 /// The running Outflow of one manifold.
 class Outflow {
  public:
@@ -178,7 +184,14 @@ class Outflow {
       poly.label.push_back(facet.side_at_infinity[i] ? kInfinity : static_cast<std::int64_t>(facet.side_site[i].value()));
     poly = clip(clip(clip(poly, fa), fb), fab);
     if (!has_area(poly.v, plane_normal)) {
-      add_event(um_.events, "2.17", item.edge, "the shadow of a swept segment in facet " + sites_text(facet_edge) + " has no area");
+      std::string detail = "the shadow of a swept segment in facet " + sites_text(facet_edge) + " has no area (";
+      detail += std::to_string(poly.v.size()) + " vertices left; f(d) across the segment's line: " +
+                std::to_string(sign_of(fab(hd))) + ", a " + (a.finite ? "point" : "direction") + ", b " +
+                (b.finite ? "point" : "direction") + ", facet " + std::to_string(facet.polygon.vertices.size()) + " vertices" +
+                ", segment on the facet: " + std::to_string((a.finite ? polygon_contains(facet.polygon.vertices, a.x) : true) &&
+                                                            (b.finite ? polygon_contains(facet.polygon.vertices, b.x) : true)) +
+                ", entry " + std::to_string(entry_site_of(item.edge, facet_edge).value()) + ")";
+      add_event(um_.events, "2.17", item.edge, detail);
       return;
     }
     um_.polygons.push_back({facet_edge, poly.v});

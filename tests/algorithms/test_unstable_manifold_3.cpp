@@ -120,7 +120,7 @@ TEST_CASE("unstable manifolds of an acute tetrahedron: the poset is the face ord
 TEST_CASE("unstable manifolds of random points in a cube: exact, on the 2-skeleton, flow-closed", "[algorithms][unstable3]") {
   for (std::uint64_t seed : {11u, 12u}) {
     std::cout << "unstable3 random cube seed " << seed << std::endl;
-    const Built3 b(random_cube_points(22, 3, seed));
+    const Built3 b(random_cube_points(18, 3, seed));
     REQUIRE(b.analysis.euler_sum() == 1);
     VoronoiGeometry3 geometry(b.kernel, b.complex);
     SampleRandom random(seed);

@@ -81,7 +81,10 @@ inline HomPoint intersect(const HomPoint& x, const Rational& fx, const HomPoint&
   const Rational wx = x.finite ? 1 : 0, wy = y.finite ? 1 : 0;
   P3 v = sub(scale(fx, y.x), scale(fy, x.x));
   Rational w = fx * wy - fy * wx;
-  if (w < 0) {
+  // Oriented: the point is fx·Y + |fy|·X with both coefficients ≥ 0 when X is inside (fx > 0);
+  // for X outside negate — for two directions (a side at infinity) w = 0 and only this sign
+  // picks the right one of the two antipodal directions.
+  if (fx < 0) {
     v = scale(-1, v);
     w = -w;
   }

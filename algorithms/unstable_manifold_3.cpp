@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
 #include <tuple>
 
 namespace flowcert {

@@ -16,6 +16,7 @@ add_executable(flowcert_tests
   algorithms/test_reconstruct.cpp
   algorithms/test_stable_manifold_3.cpp
   algorithms/test_flow_complex_3.cpp
+  algorithms/test_unstable_manifold_3.cpp
   apps/test_cli.cpp
   apps/test_flow_complex_command.cpp
   apps/test_reconstruct_command.cpp
@@ -36,6 +37,7 @@ add_executable(flowcert_tests
   proofs/checks/test_flow_complex_checks.cpp
   proofs/checks/test_chapter45_checks.cpp
   proofs/checks/test_stable_3_checks.cpp
+  proofs/checks/test_unstable_checks.cpp
   apps/test_check_command.cpp
   apps/test_figure_command.cpp
   apps/test_report_command.cpp

@@ -10,6 +10,8 @@ add_library(flowcert_algorithms
   stable_manifold_2.cpp
   flow_complex_2.cpp
   medial_separation.cpp
+  wrap_flow.cpp
+  wrap.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)
 

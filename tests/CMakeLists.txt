@@ -11,6 +11,7 @@ add_executable(flowcert_tests
   kernel/test_nearest_double.cpp
   algorithms/test_critical_points.cpp
   algorithms/test_flow.cpp
+  algorithms/test_wrap.cpp
   algorithms/test_stable_manifold_2.cpp
   algorithms/test_flow_complex_2.cpp
   apps/test_cli.cpp

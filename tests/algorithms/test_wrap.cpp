@@ -1,0 +1,197 @@
+// The flow of h_Q on Del P and Wrap (thesis Ch. 6): hand-checked configurations, the precedence
+// relation against exact flow-line tracing of h_Q (Q = Voronoi vertices weighted by R²), critical
+// simplices of h_Q = those of h_P, and Edelsbrunner's theorem for original Wrap (homology).
+#include "algorithms/critical_points.h"
+#include "algorithms/flow.h"
+#include "algorithms/random_samples.h"
+#include "algorithms/topology/topology_summary.h"
+#include "algorithms/wrap.h"
+#include "support/point_sets.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <iostream>
+#include <set>
+
+using namespace flowcert;
+using flowcert::testing::exact_points;
+
+namespace {
+
+Simplex S(std::initializer_list<unsigned> v) {
+  std::vector<SiteId> s;
+  for (unsigned x : v) s.emplace_back(x);
+  return Simplex(s);
+}
+
+WrapSimplexId id_of(const WrapFlow& flow, const Simplex& s) {
+  const auto id = flow.find(s);
+  REQUIRE(id);
+  return *id;
+}
+
+// Q: the circumcentres of the Delaunay cells of P, weighted by their squared circumradius.
+PointSet dual_weighted_sites(const PointSet& sites, const DelaunayComplex& complex, std::vector<Simplex>& cells) {
+  const Kernel kernel(sites);
+  PointSet q(sites.dimension(), true, ArithmeticMode::ExactRational);
+  for (const DelaunayComplex::Cell& c : complex.finite_cells()) {
+    std::vector<SiteId> v;
+    for (int k = 0; k <= sites.dimension(); ++k) v.emplace_back(c[static_cast<std::size_t>(k)]);
+    const Simplex cell(v);
+    q.add_exact(kernel.weighted_circumcenter(cell), kernel.circumcenter_power(cell));
+    cells.push_back(cell);
+  }
+  return q;
+}
+
+// The Delaunay simplex of P dual to the Voronoi face of Q with sites A (cells of Del P): the
+// common face of those cells.
+Simplex simplex_of(const std::vector<SiteId>& a, const std::vector<Simplex>& cells) {
+  std::vector<SiteId> common = cells[a.front().value()].vertices();
+  for (SiteId q : a) {
+    const Simplex& c = cells[q.value()];
+    common.erase(std::remove_if(common.begin(), common.end(), [&](SiteId v) { return !c.contains(v); }), common.end());
+  }
+  return Simplex(common);
+}
+
+// Traces flow lines of h_Q from random points in random cells and checks that each change of the
+// Delaunay simplex holding the flow is a precedence τ ≺ σ of WrapFlow, until the flow reaches a
+// hull simplex (where the finite Q and Q⁺ differ: Sec. 6.2). Returns the transitions checked.
+std::size_t cross_check_precedence(const PointSet& sites, std::uint64_t seed, std::size_t lines) {
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const WrapFlow flow(kernel, complex);
+  std::vector<Simplex> cells;
+  const PointSet q = dual_weighted_sites(sites, complex, cells);
+  const DelaunayComplex q_complex(q);
+  REQUIRE(q_complex.hidden_sites().empty());
+  const Kernel q_kernel(q);
+  SampleRandom random(seed);
+  std::size_t transitions = 0;
+  const int n = sites.dimension();
+  for (std::size_t line = 0; line < lines; ++line) {
+    const Simplex& cell = cells[static_cast<std::size_t>(random.next() % cells.size())];
+    // A random rational point in the cell's interior.
+    std::vector<Rational> weight;
+    Rational total(0);
+    for (int k = 0; k <= n; ++k) {
+      weight.emplace_back(static_cast<long>(1 + random.next() % 1000));
+      total += weight.back();
+    }
+    ExactPoint x(static_cast<std::size_t>(n), Rational(0));
+    for (int k = 0; k <= n; ++k)
+      for (int a = 0; a < n; ++a) x[a] += weight[k] / total * sites.exact(cell[k], a);
+    const FlowLine traced = trace_flow(q_kernel, q_complex, x, 2000);
+    std::vector<Simplex> path;
+    auto visit = [&](const Simplex& s) {
+      if (path.empty() || !(path.back() == s)) path.push_back(s);
+    };
+    for (const FlowPiece& piece : traced.pieces) {
+      visit(simplex_of(piece.voronoi_face, cells));
+      if (piece.end.empty()) break;
+      visit(simplex_of(q_kernel.generalized_gradient(piece.end).closest_sites, cells));
+    }
+    REQUIRE(path.front() == cell);
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const WrapSimplexId from = id_of(flow, path[k]), to = id_of(flow, path[k + 1]);
+      INFO("line " << line << " step " << k << ": " << to_string(flow.type(from)) << " dim " << path[k].dimension()
+                   << " → dim " << path[k + 1].dimension());
+      REQUIRE(flow.precedes(from, to));
+      ++transitions;
+      if (flow.on_hull(to)) break;
+    }
+  }
+  return transitions;
+}
+
+}  // namespace
+
+TEST_CASE("wrap flow: an obtuse triangle's long edge is equivocal, crossed into the triangle", "[wrap]") {
+  // a(0,0), b(4,0), c(2,1) and d(2,-10): abc is obtuse at c, so the circumcentre (2, −3/2) of abc
+  // lies below ab, between ab and z(abd) = (2, −24/5); V(ab) is the segment between them and its
+  // closest point to the midpoint (2, 0) is z(abc): the flow of h_Q crosses ab from abd into abc
+  // (Sec. 6.1, the 2D picture of Fig. 6.1).
+  const PointSet sites = exact_points(2, {{0, 0}, {4, 0}, {2, 1}, {2, -10}});
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const WrapFlow flow(kernel, complex);
+  REQUIRE(flow.general_position());
+  const WrapSimplexId ab = id_of(flow, S({0, 1})), abc = id_of(flow, S({0, 1, 2})), abd = id_of(flow, S({0, 1, 3}));
+  REQUIRE(flow.type(ab) == WrapFlowType::Equivocal);
+  REQUIRE(flow.driver_face(ab) == abc);
+  // z(abc) = (2, −3/2), R² = 4 + 9/4 = 25/4: the smallest empty circle through a, b.
+  REQUIRE(flow.alpha(ab) == Rational(25, 4));
+  REQUIRE(flow.driver_point(ab) == ExactPoint{2, Rational(-3, 2)});
+  REQUIRE(flow.precedes(ab, abc));
+  REQUIRE_FALSE(flow.precedes(ab, abd));
+  // abd is acute (at d: (−2,10)·(2,10) = 96 > 0; at a: (4,0)·(2,−10) = 8 > 0): centred.
+  REQUIRE(flow.type(abd) == WrapFlowType::Centred);
+  // abd is tangential and flows into all its faces: ab among them.
+  REQUIRE(flow.precedes(abd, ab));
+  // abc: circumcentre below ab, outside abc, on abc's side of ac and bc: abc ≺ ac, bc, c only.
+  REQUIRE(flow.type(abc) == WrapFlowType::Confident);
+  REQUIRE(flow.precedes(abc, id_of(flow, S({0, 2}))));
+  REQUIRE(flow.precedes(abc, id_of(flow, S({1, 2}))));
+  REQUIRE(flow.precedes(abc, id_of(flow, S({2}))));
+  REQUIRE_FALSE(flow.precedes(abc, ab));
+  REQUIRE_FALSE(flow.precedes(abc, id_of(flow, S({0}))));
+  // Edelsbrunner's ◁ needs an equivocal end: abd ◁ ab, but not abc ◁ ac (both tangential).
+  REQUIRE(flow.edelsbrunner_precedes(abd, ab));
+  REQUIRE_FALSE(flow.edelsbrunner_precedes(abc, id_of(flow, S({0, 2}))));
+  // Hull: everything but the diagonal ab and the triangles.
+  REQUIRE(flow.on_hull(id_of(flow, S({0, 2}))));
+  REQUIRE_FALSE(flow.on_hull(ab));
+}
+
+TEST_CASE("wrap flow: centred simplices are the critical simplices of h_P", "[wrap]") {
+  for (int dim : {2, 3}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      const PointSet sites = random_cube_points(dim == 2 ? 300 : 200, dim, seed);
+      std::cout << "[wrap] centred = critical: dim " << dim << " seed " << seed << "\n";
+      const DelaunayComplex complex(sites);
+      const Kernel kernel(sites);
+      const WrapFlow flow(kernel, complex);
+      const CriticalAnalysis critical = find_critical_points(sites);
+      REQUIRE(critical.general_position());
+      REQUIRE(flow.general_position());
+      std::vector<Simplex> centred;
+      for (WrapSimplexId id : flow.centred()) centred.push_back(flow.simplex(id));
+      std::vector<Simplex> expected = critical.critical;
+      std::sort(expected.begin(), expected.end());
+      REQUIRE(centred == expected);
+    }
+  }
+}
+
+TEST_CASE("wrap flow: precedence agrees with exact flow lines of h_Q (Q weighted)", "[wrap]") {
+  for (int dim : {2, 3}) {
+    for (std::uint64_t seed : {11u, 12u}) {
+      std::cout << "[wrap] precedence vs traced h_Q: dim " << dim << " seed " << seed << "\n";
+      const PointSet sites = random_cube_points(dim == 2 ? 120 : 60, dim, seed);
+      const std::size_t checked = cross_check_precedence(sites, seed, dim == 2 ? 150 : 60);
+      REQUIRE(checked > 50);
+    }
+  }
+}
+
+TEST_CASE("original Wrap bounds a contractible volume (Edelsbrunner), 2D and 3D", "[wrap]") {
+  for (int dim : {2, 3}) {
+    for (std::uint64_t seed : {5u, 6u, 7u}) {
+      std::cout << "[wrap] original Wrap contractible: dim " << dim << " seed " << seed << "\n";
+      const PointSet sites = dim == 2 ? random_cube_points(200, 2, seed) : random_torus_points(400, 2, 0.7, seed);
+      const DelaunayComplex complex(sites);
+      const Kernel kernel(sites);
+      const WrapFlow flow(kernel, complex);
+      const WrapResult result = wrap_original(flow);
+      REQUIRE(result.closed);
+      const topology::TopologySummary t = topology::summarize(kept_complex(flow, result, sites.size()));
+      const std::vector<int> expected = dim == 2 ? std::vector<int>{1, 0, 0} : std::vector<int>{1, 0, 0, 0};
+      std::vector<int> betti = t.betti_over(2);
+      betti.resize(expected.size(), 0);
+      REQUIRE(betti == expected);
+      REQUIRE(t.euler_characteristic == 1);
+    }
+  }
+}

@@ -32,5 +32,8 @@ add_library(flowcert_checks
   lem_3_20_poset_separation.cpp
   lem_3_21_medial_components.cpp
   pole_classifier.cpp
+  wrap_common.cpp
+  thm_6_11_wrap_geometry.cpp
+  thm_6_15_wrap_homotopy.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

@@ -9,7 +9,8 @@ const std::vector<Check>& registry() {
       lemma_3_1(),     lemma_3_2_part1(), lemma_3_2_part2(), lemma_3_2_part3(), theorem_3_3(),
       corollary_3_4(), lemma_3_5(),       corollary_3_6(),   lemma_3_7(),       lemma_3_8(),
       corollary_3_9(), lemma_3_10(),      corollary_3_11(),  theorem_3_12(),    lemma_3_16(),
-      lemma_3_17(),     lemma_3_20(),      lemma_3_21()};
+      lemma_3_17(),     lemma_3_20(),      lemma_3_21(),
+      theorem_6_11(),   theorem_6_15()};
   return checks;
 }
 

@@ -18,6 +18,7 @@ add_library(flowcert_apps
   figure_command.cpp
   report_html.cpp
   report_command.cpp
+  wrap_command.cpp
 )
 # the version the program and its reports print
 target_compile_definitions(flowcert_apps PUBLIC FLOWCERT_VERSION="${PROJECT_VERSION}")

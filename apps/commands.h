@@ -26,5 +26,6 @@ Command register_bounds(CLI::App& app);
 Command register_figure(CLI::App& app);
 Command register_export(CLI::App& app);
 Command register_report(CLI::App& app);
+Command register_wrap(CLI::App& app);
 
 }  // namespace flowcert::app

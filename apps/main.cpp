@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_figure);
   add(flowcert::app::register_export);
   add(flowcert::app::register_report);
+  add(flowcert::app::register_wrap);
 
   try {
     app.parse(argc, argv);

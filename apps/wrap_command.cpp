@@ -1,0 +1,249 @@
+// flowcert wrap FILE [--original] [--simulate-infinity] [--surface SPEC] -o OUT.(off|ply|svg) [--json FILE]
+//
+// Wrap (thesis Ch. 6) on unweighted sites in R² or R³: the flow of h_Q on Del P (algorithms/
+// wrap_flow.h), original Wrap (Fig. 6.2) or modified Wrap (Fig. 6.5, the default). Modified Wrap
+// needs Separate's outer medial-axis critical points; here they come from the certified ground
+// truth of --surface SPEC (docs/wrap.md explains why). --simulate-infinity adds a sampled enclosing
+// sphere (Sec. 6.2) and reports I ∩ Del P.
+#include "algorithms/topology/topology_summary.h"
+#include "algorithms/wrap.h"
+#include "apps/commands.h"
+#include "apps/output.h"
+#include "apps/sample_input.h"
+#include "kernel/point_io.h"
+#include "proofs/checks/wrap_common.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace flowcert::app {
+
+namespace {
+
+struct WrapArguments {
+  std::string file, out, json, surface;
+  bool original = false, simulate = false, exact_input = false;
+  std::size_t sphere_points = 0;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void write_mesh(std::ostream& out, const PointSet& sites, std::size_t vertex_count, const std::vector<Simplex>& faces,
+                bool ply, const std::string& what) {
+  char buffer[128];
+  if (ply)
+    out << "ply\nformat ascii 1.0\ncomment flowcert wrap: " << what << "\nelement vertex " << vertex_count
+        << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << faces.size()
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
+  else
+    out << "OFF\n# flowcert wrap: " << what << "\n" << vertex_count << " " << faces.size() << " 0\n";
+  for (std::uint32_t i = 0; i < vertex_count; ++i) {
+    const SiteId s(i);
+    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g\n", sites.approx(s, 0), sites.approx(s, 1),
+                  sites.dimension() == 3 ? sites.approx(s, 2) : 0.0);
+    out << buffer;
+  }
+  for (const Simplex& f : faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+}
+
+// Fig. 6.3 style: kept triangles grey, removed ones red, critical simplices marked.
+void write_svg(std::ostream& out, const PointSet& sites, const WrapFlow& flow, const WrapResult& r, std::size_t keep_below) {
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  for (std::uint32_t i = 0; i < keep_below; ++i)
+    for (int a = 0; a < 2; ++a) {
+      lo[a] = std::min(lo[a], sites.approx(SiteId(i), a));
+      hi[a] = std::max(hi[a], sites.approx(SiteId(i), a));
+    }
+  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]), margin = 0.05 * span, size = 800;
+  auto X = [&](SiteId s) { return (sites.approx(s, 0) - lo[0] + margin) / (span + 2 * margin) * size; };
+  auto Y = [&](SiteId s) { return size - (sites.approx(s, 1) - lo[1] + margin) / (span + 2 * margin) * size; };
+  auto inside = [&](const Simplex& s) {
+    for (SiteId v : s)
+      if (v.value() >= keep_below) return false;
+    return true;
+  };
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size
+      << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
+      << "<title>Wrap (flowcert wrap): kept simplices grey, removed red; drawn in doubles, computed exactly</title>\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (std::uint32_t i = flow.first(2); i < flow.first(3); ++i) {
+    const Simplex& t = flow.simplex(WrapSimplexId(i));
+    if (!inside(t)) continue;
+    out << "<polygon class=\"" << (r.removed[i] ? "removed" : "kept") << "\" points=\"" << X(t[0]) << "," << Y(t[0])
+        << " " << X(t[1]) << "," << Y(t[1]) << " " << X(t[2]) << "," << Y(t[2]) << "\" fill=\""
+        << (r.removed[i] ? "#f4a0a0" : "#c8c8c8") << "\" stroke=\"white\" stroke-width=\"0.5\"/>\n";
+  }
+  for (std::uint32_t i = flow.first(1); i < flow.first(2); ++i) {
+    const Simplex& e = flow.simplex(WrapSimplexId(i));
+    if (!inside(e)) continue;
+    out << "<line class=\"" << (r.removed[i] ? "removed" : "kept") << "\" x1=\"" << X(e[0]) << "\" y1=\"" << Y(e[0])
+        << "\" x2=\"" << X(e[1]) << "\" y2=\"" << Y(e[1]) << "\" stroke=\"" << (r.removed[i] ? "#d62728" : "#333333")
+        << "\" stroke-width=\"" << (flow.type(WrapSimplexId(i)) == WrapFlowType::Centred ? 2.5 : 0.8) << "\"/>\n";
+  }
+  for (std::uint32_t i = 0; i < keep_below; ++i)
+    out << "<circle class=\"site\" cx=\"" << X(SiteId(i)) << "\" cy=\"" << Y(SiteId(i)) << "\" r=\"2\" fill=\"black\"/>\n";
+  out << "</svg>\n";
+}
+
+// Separate's outer medial-axis critical simplices of the flow on P1 = P ∪ P0 (simulation): the
+// classes of P's own critical simplices, every critical simplex mixing P and P0 (it lies between
+// Σ and the sphere Σ0: the outer medial axis of Σ ∪ Σ0), none of the sphere's own.
+std::vector<WrapSimplexId> outer_with_sphere(checks::SampleContext& sample, const WrapFlow& flow, std::size_t original,
+                                             std::size_t& undecided) {
+  std::vector<WrapSimplexId> outer;
+  const WrapFlow own(sample.kernel(), sample.complex());
+  std::vector<WrapSimplexId> own_outer = checks::outer_by_ground_truth(sample, own, undecided);
+  std::vector<Simplex> own_outer_simplices;
+  for (WrapSimplexId id : own_outer) own_outer_simplices.push_back(own.simplex(id));
+  std::sort(own_outer_simplices.begin(), own_outer_simplices.end());
+  for (WrapSimplexId id : flow.centred()) {
+    const Simplex& s = flow.simplex(id);
+    std::size_t in_p = 0;
+    for (SiteId v : s) in_p += v.value() < original;
+    if (in_p == 0) continue;
+    if (in_p < static_cast<std::size_t>(s.size()) ||
+        std::binary_search(own_outer_simplices.begin(), own_outer_simplices.end(), s))
+      outer.push_back(id);
+  }
+  return outer;
+}
+
+int run_wrap(const WrapArguments& args) {
+  const bool svg = ends_with(args.out, ".svg"), ply = ends_with(args.out, ".ply"), off = ends_with(args.out, ".off");
+  if (!svg && !ply && !off) throw InputError("-o: the output must end in .off, .ply or .svg");
+  const auto surface = load_surface(args.surface);
+  if (!args.original && !surface)
+    throw InputError("modified Wrap needs Separate's outer medial-axis critical points: give --surface SPEC (their "
+                     "certified ground truth) or use --original");
+  checks::SampleOptions sample_options;
+  sample_options.probes = 0;
+  sample_options.boundary_probes = 0;
+  sample_options.traced_lines = 0;
+  PointFileOptions read;
+  read.exact_input = args.exact_input;
+  auto sample = load_sample_points(args.file, surface, sample_options, read);
+  const PointSet& sites = sample->points();
+  const int n = sites.dimension();
+  if (svg && n != 2) throw InputError("-o " + args.out + ": SVG output is for planar sites; use .off or .ply");
+
+  std::optional<InfinitySimulation> simulation;
+  std::unique_ptr<DelaunayComplex> extended_complex;
+  std::unique_ptr<Kernel> extended_kernel;
+  const PointSet* analysed = &sites;
+  if (args.simulate) {
+    const std::size_t count = args.sphere_points > 0 ? args.sphere_points : (n == 2 ? 128 : 600);
+    simulation = simulate_infinity(sites, sample->complex(), count);
+    analysed = &simulation->points;
+    extended_complex = std::make_unique<DelaunayComplex>(*analysed);
+    extended_kernel = std::make_unique<Kernel>(*analysed);
+  }
+  const DelaunayComplex& complex = extended_complex ? *extended_complex : sample->complex();
+  const Kernel& kernel = extended_kernel ? *extended_kernel : sample->kernel();
+  const WrapFlow flow(kernel, complex);
+  std::size_t undecided = 0;
+  std::vector<WrapSimplexId> outer;
+  WrapResult result;
+  if (args.original) {
+    result = wrap_original(flow);
+  } else {
+    outer = simulation ? outer_with_sphere(*sample, flow, sites.size(), undecided)
+                       : checks::outer_by_ground_truth(*sample, flow, undecided);
+    result = wrap_modified(flow, outer);
+  }
+  const std::size_t keep_below = sites.size();
+  const auto in_p = [&](SiteId v) { return v.value() < keep_below; };
+  const topology::SimplicialComplex kept = kept_complex(flow, result, keep_below, simulation ? in_p : std::function<bool(SiteId)>());
+  const topology::TopologySummary topo = topology::summarize(kept);
+
+  std::vector<Simplex> faces;
+  for (const Simplex& f : kept_boundary(flow, result)) {
+    bool ok = true;
+    for (SiteId v : f) ok = ok && in_p(v);
+    if (ok) faces.push_back(f);
+  }
+  const std::string what = std::string(args.original ? "original" : "modified") + " Wrap of " + args.file +
+                           (n == 3 ? ": boundary triangles of I" : ": triangles of I, z = 0");
+  if (svg)
+    write_output(args.out, [&](std::ostream& o) { write_svg(o, *analysed, flow, result, keep_below); });
+  else
+    write_output(args.out, [&](std::ostream& o) { write_mesh(o, *analysed, keep_below, faces, ply, what); });
+
+  nlohmann::json doc;
+  doc["input"] = args.file;
+  doc["arithmetic"] = to_string(sites.mode());
+  doc["dimension"] = n;
+  doc["points"] = sites.size();
+  doc["variant"] = args.original ? "original" : "modified";
+  if (surface) doc["surface"] = surface->spec();
+  if (sample->epsilon()) doc["epsilon_upper"] = sample->epsilon()->upper;
+  if (!args.original) {
+    doc["classification"] = "certified ground truth of the surface (CriticalClass::OuterMedial)";
+    doc["outer_medial_critical_simplices"] = outer.size();
+    doc["undecided_critical_points"] = undecided;
+  }
+  if (simulation) {
+    doc["simulate_infinity"] = {{"sphere_points", simulation->points.size() - simulation->original},
+                                {"sphere_radius", simulation->radius},
+                                {"largest_delaunay_radius", simulation->delaunay_radius},
+                                {"delaunay_P_subcomplex_of_delaunay_P1", delaunay_is_subcomplex(sample->complex(), flow)}};
+  }
+  std::vector<std::size_t> per_dim;
+  for (int d = 0; d <= n; ++d) per_dim.push_back(flow.first(d + 1) - flow.first(d));
+  doc["delaunay_simplices"] = per_dim;
+  const auto counts = flow.type_counts();
+  doc["flow_types"] = {{"centred", counts[0]}, {"confident", counts[1]}, {"equivocal", counts[2]}};
+  doc["kept_per_dimension"] = result.kept_per_dimension;
+  doc["removed_per_dimension"] = result.removed_per_dimension;
+  doc["I_is_subcomplex"] = result.closed;
+  nlohmann::json degeneracies = nlohmann::json::array();
+  for (std::size_t i = 0; i < flow.degeneracies().size() && i < 20; ++i) {
+    const WrapDegeneracy& g = flow.degeneracies()[i];
+    nlohmann::json simplices = nlohmann::json::array();
+    for (const Simplex& s : g.simplices) simplices.push_back(checks::site_list(s));
+    degeneracies.push_back({{"assumption", g.assumption}, {"simplices", simplices}, {"detail", g.detail}});
+  }
+  doc["degeneracies"] = {{"count", flow.degeneracies().size()}, {"first", degeneracies}};
+  doc["general_position_h_P"] = sample->analysis().general_position();
+  nlohmann::json betti = nlohmann::json::object();
+  for (const topology::FieldBetti& b : topo.betti) betti["Z/" + std::to_string(b.prime)] = b.values;
+  doc["betti"] = betti;
+  doc["euler_characteristic"] = topo.euler_characteristic;
+  doc["f_vector"] = topo.f_vector;
+  if (!args.json.empty()) write_output(args.json, [&](std::ostream& o) { o << doc.dump(2) << "\n"; });
+  if (args.json != "-") {
+    std::cout << "flowcert wrap: " << (args.original ? "original" : "modified") << " Wrap of " << args.file << " ("
+              << sites.size() << " points" << (simulation ? ", minimum at infinity simulated" : "") << "): I keeps";
+    for (std::size_t k : result.kept_per_dimension) std::cout << " " << k;
+    std::cout << " simplices per dimension; betti(Z/2) =";
+    for (int b : topo.betti_over(2)) std::cout << " " << b;
+    std::cout << "; euler characteristic " << topo.euler_characteristic
+              << (result.closed ? "" : "; WARNING: I is not closed under faces") << " -> " << args.out << "\n";
+    if (!flow.general_position())
+      std::cout << "  " << flow.degeneracies().size() << " general-position failures of the flow (see --json)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command register_wrap(CLI::App& app) {
+  auto args = std::make_shared<WrapArguments>();
+  CLI::App* sub = app.add_subcommand("wrap", "Wrap (thesis Ch. 6): original or modified, exact precedence of the flow of h_Q");
+  sub->add_option("FILE", args->file, "unweighted sites in R² or R³ (the format of flowcert critical)")->required();
+  sub->add_flag("--original", args->original, "Edelsbrunner's original Wrap (Fig. 6.2); default: modified Wrap (Fig. 6.5)");
+  sub->add_flag("--simulate-infinity", args->simulate, "add a sampled enclosing sphere (Sec. 6.2); report I ∩ Del P");
+  sub->add_option("--sphere-points", args->sphere_points, "points on the enclosing sphere (default 128 in 2D, 600 in 3D)");
+  sub->add_option("--surface", args->surface, "SPEC of the sampled surface: the ground truth that classifies outer medial-axis critical points (modified Wrap)");
+  sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
+  sub->add_option("-o,--output", args->out, "OUT.off / OUT.ply (3D: the boundary triangles of I; 2D: its triangles) or OUT.svg (2D, Fig. 6.3 style)")
+      ->required();
+  sub->add_option("--json", args->json, "machine-readable result ('-' = stdout): betti, euler_characteristic, counts");
+  return [args] { return run_wrap(*args); };
+}
+
+}  // namespace flowcert::app

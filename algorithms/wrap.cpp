@@ -7,9 +7,20 @@
 namespace flowcert {
 
 std::vector<bool> reachable(const WrapFlow& flow, const std::vector<WrapSimplexId>& sources, bool from_omega,
-                            bool edelsbrunner) {
+                            bool edelsbrunner, WrapClosure closure) {
   std::vector<bool> seen(flow.size(), false);
   std::vector<std::uint32_t> stack;
+  // Intervals: the simplices sharing each driver face (CSR by driver face).
+  std::vector<std::size_t> interval_begin;
+  std::vector<std::uint32_t> interval;
+  if (closure == WrapClosure::Intervals) {
+    interval_begin.assign(flow.size() + 1, 0);
+    for (std::uint32_t i = 0; i < flow.size(); ++i) ++interval_begin[flow.driver_face(WrapSimplexId(i)).value() + 1];
+    for (std::size_t i = 0; i < flow.size(); ++i) interval_begin[i + 1] += interval_begin[i];
+    interval.resize(flow.size());
+    std::vector<std::size_t> fill(interval_begin.begin(), interval_begin.end() - 1);
+    for (std::uint32_t i = 0; i < flow.size(); ++i) interval[fill[flow.driver_face(WrapSimplexId(i)).value()]++] = i;
+  }
   for (WrapSimplexId s : sources)
     if (!seen[s.value()]) {
       seen[s.value()] = true;
@@ -24,6 +35,14 @@ std::vector<bool> reachable(const WrapFlow& flow, const std::vector<WrapSimplexI
   while (!stack.empty()) {
     const WrapSimplexId tau(stack.back());
     stack.pop_back();
+    if (closure == WrapClosure::Intervals) {
+      const std::uint32_t u = flow.driver_face(tau).value();
+      for (std::size_t k = interval_begin[u]; k < interval_begin[u + 1]; ++k)
+        if (!seen[interval[k]]) {
+          seen[interval[k]] = true;
+          stack.push_back(interval[k]);
+        }
+    }
     const bool tau_tangential = flow.tangential(tau);
     for (std::uint32_t next : flow.successors(tau)) {
       if (seen[next]) continue;
@@ -65,18 +84,18 @@ void finish(const WrapFlow& flow, WrapResult& r) {
 
 }  // namespace
 
-WrapResult wrap_original(const WrapFlow& flow) {
+WrapResult wrap_original(const WrapFlow& flow, WrapClosure closure) {
   WrapResult r;
   r.variant = WrapVariant::Original;
-  const std::vector<bool> from_omega = reachable(flow, {}, true, true);
-  const std::vector<bool> from_critical = reachable(flow, flow.centred(), false, true);
+  const std::vector<bool> from_omega = reachable(flow, {}, true, true, closure);
+  const std::vector<bool> from_critical = reachable(flow, flow.centred(), false, true, closure);
   r.removed.assign(flow.size(), false);
   for (std::size_t i = 0; i < flow.size(); ++i) r.removed[i] = from_omega[i] && !from_critical[i];
   finish(flow, r);
   return r;
 }
 
-WrapResult wrap_modified(const WrapFlow& flow, const std::vector<WrapSimplexId>& outer) {
+WrapResult wrap_modified(const WrapFlow& flow, const std::vector<WrapSimplexId>& outer, WrapClosure closure) {
   WrapResult r;
   r.variant = WrapVariant::Modified;
   std::vector<bool> is_outer(flow.size(), false);
@@ -89,8 +108,8 @@ WrapResult wrap_modified(const WrapFlow& flow, const std::vector<WrapSimplexId>&
   std::vector<WrapSimplexId> others;
   for (WrapSimplexId s : flow.centred())
     if (!is_outer[s.value()]) others.push_back(s);
-  const std::vector<bool> from_outer = reachable(flow, outer, true, false);
-  const std::vector<bool> from_others = reachable(flow, others, false, false);
+  const std::vector<bool> from_outer = reachable(flow, outer, true, false, closure);
+  const std::vector<bool> from_others = reachable(flow, others, false, false, closure);
   r.removed.assign(flow.size(), false);
   for (std::size_t i = 0; i < flow.size(); ++i) r.removed[i] = from_outer[i] && !from_others[i];
   finish(flow, r);

@@ -35,16 +35,24 @@ struct WrapResult {
   std::vector<WrapSimplexId> open_witnesses;  ///< at most 20
 };
 
+/// How reachability is closed. `Literal`: the relations as the thesis defines them, simplex by
+/// simplex. `Intervals`: reaching a simplex reaches its whole interval — every simplex with the
+/// same driver face τ* (they share the driver z(τ*); Edelsbrunner's flow works on these intervals
+/// of the face lattice). The literal reading can leave I not closed under faces (a kept triangle
+/// whose edge is removed, both crossed into the same tetrahedron); see docs/wrap.md.
+enum class WrapClosure { Literal, Intervals };
+
 /// The original Wrap of Fig. 6.2.
-WrapResult wrap_original(const WrapFlow& flow);
+WrapResult wrap_original(const WrapFlow& flow, WrapClosure closure = WrapClosure::Literal);
 /// The modified Wrap of Fig. 6.5; `outer` = the critical simplices Separate labels outer
 /// medial-axis (centred simplices of `flow`; std::invalid_argument otherwise).
-WrapResult wrap_modified(const WrapFlow& flow, const std::vector<WrapSimplexId>& outer);
+WrapResult wrap_modified(const WrapFlow& flow, const std::vector<WrapSimplexId>& outer,
+                         WrapClosure closure = WrapClosure::Literal);
 
 /// Simplices reachable from `sources` (reflexively) by ≺ (or ◁ if `edelsbrunner`), plus, if
 /// `from_omega`, those reachable from the hull simplices (ω ≺ τ for every hull τ).
 std::vector<bool> reachable(const WrapFlow& flow, const std::vector<WrapSimplexId>& sources, bool from_omega,
-                            bool edelsbrunner);
+                            bool edelsbrunner, WrapClosure closure = WrapClosure::Literal);
 
 /// I = D ∖ O as a simplicial complex on the site ids of `flow` (closure of the kept simplices;
 /// equals I when result.closed). `keep(site)` may restrict it to the simplices all of whose

@@ -56,4 +56,23 @@ class DoctoredSurface : public surfaces::Surface {
   Doctoring d_;
 };
 
+/// A surface whose local feature size is `scale` times the real one everywhere (ground truth,
+/// certified bounds and the sampler's doubles): a sample of it is a (scale-times) finer ε-sample
+/// on paper. Tests only: it lets a check whose hypotheses need a tiny ε run on a small sample.
+class InflatedFeature : public DoctoredSurface {
+ public:
+  InflatedFeature(std::shared_ptr<const surfaces::Surface> real, int scale)
+      : DoctoredSurface(real, Doctoring{Rational(scale)}), real_(std::move(real)), scale_(scale) {}
+  std::string spec() const override { return "inflated-f(" + real_->spec() + ")"; }
+  surfaces::Ival feature_size_over(const surfaces::ParamBox& b) const override {
+    return real_->feature_size_over(b) * surfaces::Ival(scale_);
+  }
+  double feature_size_double(int c, const double* u) const override { return real_->feature_size_double(c, u) * scale_; }
+  surfaces::Ival min_feature_size() const override { return real_->min_feature_size() * surfaces::Ival(scale_); }
+
+ private:
+  std::shared_ptr<const surfaces::Surface> real_;
+  int scale_;
+};
+
 }  // namespace flowcert::test

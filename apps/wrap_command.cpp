@@ -200,6 +200,23 @@ int run_wrap(const WrapArguments& args) {
   doc["kept_per_dimension"] = result.kept_per_dimension;
   doc["removed_per_dimension"] = result.removed_per_dimension;
   doc["I_is_subcomplex"] = result.closed;
+  nlohmann::json open = nlohmann::json::array();  // kept simplices with a removed facet (I not closed)
+  for (WrapSimplexId w : result.open_witnesses) {
+    const Simplex& t = flow.simplex(w);
+    nlohmann::json removed = nlohmann::json::array();
+    for (int k = 0; k < t.size(); ++k) {
+      std::vector<SiteId> f;
+      for (int j = 0; j < t.size(); ++j)
+        if (j != k) f.push_back(t[j]);
+      const WrapSimplexId fid = *flow.find(Simplex(f));
+      if (result.removed[fid.value()])
+        removed.push_back({{"simplex", checks::site_list(flow.simplex(fid))}, {"flow", to_string(flow.type(fid))},
+                           {"driver_face", checks::site_list(flow.simplex(flow.driver_face(fid)))}});
+    }
+    open.push_back({{"kept", checks::site_list(t)}, {"flow", to_string(flow.type(w))},
+                    {"driver_face", checks::site_list(flow.simplex(flow.driver_face(w)))}, {"removed_facets", removed}});
+  }
+  doc["open_witnesses"] = open;
   nlohmann::json degeneracies = nlohmann::json::array();
   for (std::size_t i = 0; i < flow.degeneracies().size() && i < 20; ++i) {
     const WrapDegeneracy& g = flow.degeneracies()[i];

@@ -33,6 +33,7 @@ add_library(flowcert_checks
   lem_3_21_medial_components.cpp
   pole_classifier.cpp
   wrap_common.cpp
+  prop_6_2_power_minimality.cpp
   thm_6_11_wrap_geometry.cpp
   thm_6_15_wrap_homotopy.cpp
 )

@@ -69,6 +69,7 @@ Check theorem_3_12();
 Check lemma_3_16();
 Check lemma_3_17();
 Check lemma_3_20();
+Check proposition_6_2();
 Check theorem_6_11();
 Check theorem_6_15();
 Check lemma_3_21();

@@ -36,6 +36,10 @@ void tamper_wrap(std::function<void(WrapRun&)> doctor);
 std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const WrapFlow& flow, std::size_t& undecided,
                                                  std::map<std::string, std::size_t>* classes = nullptr);
 
+/// Tests: prop-6.2 takes B as the circumball of doctor(τ) instead of τ's (a constructed
+/// counterexample). Empty function = no tampering.
+void tamper_prop_6_2_ball(std::function<Simplex(const Simplex&)> doctor);
+
 /// Hypothesis "n = 3" (the Chapter 6 guarantees are proven in R³ only, Sec. 6.4).
 Hypothesis in_space(SampleContext& sample);
 

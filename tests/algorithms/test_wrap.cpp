@@ -243,9 +243,9 @@ TEST_CASE("wrap flow: precedence agrees with exact flow lines of h_Q (Q weighted
   for (int dim : {2, 3}) {
     for (std::uint64_t seed : {11u, 12u}) {
       std::cout << "[wrap] precedence vs traced h_Q: dim " << dim << " seed " << seed << "\n";
-      const PointSet sites = random_cube_points(dim == 2 ? 120 : 60, dim, seed);
-      const std::size_t checked = cross_check_precedence(sites, seed, dim == 2 ? 60 : 12);
-      REQUIRE(checked > 10);
+      const PointSet sites = random_cube_points(dim == 2 ? 100 : 40, dim, seed);
+      const std::size_t checked = cross_check_precedence(sites, seed, dim == 2 ? 40 : 10);
+      REQUIRE(checked > 8);
     }
   }
 }

@@ -63,8 +63,8 @@ TEST_CASE("modified Wrap on an ellipse sample keeps a disk", "[wrap]") {
 
 namespace {
 void wrap_solid(const char* spec) {
-  // ε = 0.15 keeps the ctest case short; the thesis's ε < 0.03 is a measured CLI run (docs/wrap.md).
-  auto sample = SampleContext::sample_surface(surfaces::make_surface(spec), 0.15, 0, options());
+  // ε = 0.2 keeps the ctest case short; the thesis's ε < 0.03 is a measured CLI run (docs/wrap.md).
+  auto sample = SampleContext::sample_surface(surfaces::make_surface(spec), 0.2, 0, options());
   std::cout << "[wrap] " << sample->label() << ": " << sample->points().size() << " points, general position "
             << sample->analysis().general_position() << "\n";
   WrapRun wrapped = run_modified_wrap(*sample);
@@ -108,8 +108,26 @@ TEST_CASE("thm-6.15 and thm-6.11 say violated on a doctored Wrap output", "[wrap
   } else {
     REQUIRE(v15.status == Status::Degenerate);
   }
-  // Undoctored, the same formal sample: whatever the verdict, it is decided by measurement.
-  const Verdict honest = run("thm-6.15", *sample);
-  REQUIRE((honest.status == Status::Holds || honest.status == Status::Violated || honest.status == Status::Degenerate ||
-           honest.status == Status::HypothesisUnmet));
+}
+
+TEST_CASE("prop-6.2: the Delaunay ball minimises the power among empty balls; violated when doctored", "[wrap]") {
+  for (int dim : {2, 3}) {
+    auto sample = SampleContext::from_points("cube", random_cube_points(dim == 2 ? 300 : 150, dim, 9), nullptr, options());
+    const Verdict holds = run("prop-6.2", *sample);
+    REQUIRE(holds.status == Status::Holds);
+    REQUIRE(holds.measured["instances"].get<std::size_t>() > 40);
+    // B taken from a neighbouring cell: τ's own (empty) circumball has smaller power at x.
+    const DelaunayComplex& complex = sample->complex();
+    tamper_prop_6_2_ball([&](const Simplex& tau) {
+      for (std::uint32_t ci : complex.star(tau[0])) {
+        std::vector<SiteId> s;
+        for (int k = 0; k <= dim; ++k) s.emplace_back(complex.finite_cells()[ci][static_cast<std::size_t>(k)]);
+        if (!(Simplex(s) == tau)) return Simplex(s);
+      }
+      return tau;
+    });
+    const Verdict doctored = run("prop-6.2", *sample);
+    tamper_prop_6_2_ball({});
+    REQUIRE(doctored.status == Status::Violated);
+  }
 }

@@ -34,6 +34,7 @@ add_library(flowcert_checks
   pole_classifier.cpp
   wrap_common.cpp
   prop_6_2_power_minimality.cpp
+  lem_6_4_circumcentre_side.cpp
   thm_6_11_wrap_geometry.cpp
   thm_6_15_wrap_homotopy.cpp
 )

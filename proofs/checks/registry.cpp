@@ -1,4 +1,5 @@
 #include "proofs/checks/check.h"
+#include "proofs/checks/wrap_common.h"
 
 namespace flowcert::checks {
 
@@ -10,7 +11,7 @@ const std::vector<Check>& registry() {
       corollary_3_4(), lemma_3_5(),       corollary_3_6(),   lemma_3_7(),       lemma_3_8(),
       corollary_3_9(), lemma_3_10(),      corollary_3_11(),  theorem_3_12(),    lemma_3_16(),
       lemma_3_17(),     lemma_3_20(),      lemma_3_21(),
-      proposition_6_2(), theorem_6_11(), theorem_6_15()};
+      proposition_6_2(), lemma_6_4(), theorem_6_11(), theorem_6_15()};
   return checks;
 }
 

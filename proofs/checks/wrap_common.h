@@ -40,6 +40,14 @@ std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const Wr
 /// counterexample). Empty function = no tampering.
 void tamper_prop_6_2_ball(std::function<Simplex(const Simplex&)> doctor);
 
+/// Tests: lem-6.4 uses doctor(c, x, x̂) as the circumcentre (a constructed counterexample; x̂ is
+/// the midpoint of the closest point's enclosure).
+void tamper_lemma_6_4_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor);
+
+/// The Chapter 6 checks beyond Chapter 3 (declared here, not in check.h, to keep the shared
+/// header stable; registry.cpp includes this file).
+Check lemma_6_4();
+
 /// Hypothesis "n = 3" (the Chapter 6 guarantees are proven in R³ only, Sec. 6.4).
 Hypothesis in_space(SampleContext& sample);
 

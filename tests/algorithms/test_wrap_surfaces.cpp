@@ -131,3 +131,22 @@ TEST_CASE("prop-6.2: the Delaunay ball minimises the power among empty balls; vi
     REQUIRE(doctored.status == Status::Violated);
   }
 }
+
+TEST_CASE("lem-6.4: circumcentres of cells at ∂Σ_δ lie on x's side; violated when doctored", "[wrap]") {
+  auto sample = SampleContext::sample_surface(surfaces::make_surface("ellipse:a=2,b=1"), 0.05, 0, options());
+  const Verdict v = run("lem-6.4", *sample);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.measured["instances"].get<std::size_t>() > 20);
+  const bool held = v.status == Status::Holds;
+  std::cout << "[wrap] lem-6.4 undoctored: " << to_string(v.status) << "\n";
+  REQUIRE((held || v.status == Status::Violated));  // a violation here is a finding (docs/errata.md)
+  // The "circumcentre" replaced by the mirror image of x through x̂, on the other side of Σ.
+  tamper_lemma_6_4_centre([](const ExactPoint&, const ExactPoint& x, const ExactPoint& xhat) {
+    ExactPoint r(x.size());
+    for (std::size_t a = 0; a < x.size(); ++a) r[a] = 2 * xhat[a] - x[a];
+    return r;
+  });
+  const Verdict doctored = run("lem-6.4", *sample);
+  tamper_lemma_6_4_centre({});
+  REQUIRE(doctored.status == Status::Violated);
+}

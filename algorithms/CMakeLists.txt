@@ -16,6 +16,8 @@ add_library(flowcert_algorithms
   medial_separation.cpp
   reconstruct.cpp
   medial_core.cpp
+  wrap_flow.cpp
+  wrap.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)
 

@@ -28,5 +28,6 @@ Command register_export(CLI::App& app);
 Command register_report(CLI::App& app);
 Command register_reconstruct(CLI::App& app);
 Command register_core(CLI::App& app);
+Command register_wrap(CLI::App& app);
 
 }  // namespace flowcert::app

@@ -11,6 +11,9 @@ add_executable(flowcert_tests
   kernel/test_nearest_double.cpp
   algorithms/test_critical_points.cpp
   algorithms/test_flow.cpp
+  algorithms/test_wrap.cpp
+  algorithms/test_wrap_surfaces.cpp
+  algorithms/test_wrap_cli.cpp
   algorithms/test_stable_manifold_2.cpp
   algorithms/test_flow_complex_2.cpp
   algorithms/test_reconstruct.cpp

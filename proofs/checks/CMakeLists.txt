@@ -42,5 +42,10 @@ add_library(flowcert_checks
   lem_5_2_speed_bound.cpp
   thm_5_3_core_homotopy.cpp
   thm_5_4_extended_core.cpp
+  wrap_common.cpp
+  prop_6_2_power_minimality.cpp
+  lem_6_4_circumcentre_side.cpp
+  thm_6_11_wrap_geometry.cpp
+  thm_6_15_wrap_homotopy.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

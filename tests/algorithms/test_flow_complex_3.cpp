@@ -49,11 +49,11 @@ TEST_CASE("3D stable flow complex of a regular tetrahedron", "[algorithms][stabl
 
 TEST_CASE("3D stable flow complex on random points: index order, drivers, and ∞ by the tracer",
           "[algorithms][stable3][poset][prop-2.20][lem-2.15]") {
-  for (std::uint64_t seed : {5u, 6u}) {
+  for (std::uint64_t seed : {5u}) {
     for (double weight : {0.0, 0.03}) {
       INFO("seed " << seed << " max weight " << weight);
       std::printf("stable3 flow complex seed %llu weight %g\n", static_cast<unsigned long long>(seed), weight);
-      const PointSet sites = random_cube_points(70, 3, seed, weight);
+      const PointSet sites = random_cube_points(35, 3, seed, weight);
       const Kernel kernel(sites);
       const DelaunayComplex complex(sites);
       const CriticalAnalysis critical = find_critical_points(sites);

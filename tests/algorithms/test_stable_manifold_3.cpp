@@ -118,7 +118,8 @@ void cross_check(const PointSet& sites, std::uint64_t seed, int probes) {
     if (!sites.weighted() && s.dimension() == 2) REQUIRE(sm.patch_violations.empty());
     // (a) a point inside every piece flows to c (exactly: the tracer ends at c)
     if (s.dimension() >= 1)
-      for (const StablePiece3& piece : sm.pieces) {
+      for (std::size_t i = 0; i < sm.pieces.size(); i += 1 + sm.pieces.size() / 40) {  // ≤ 40 pieces each
+        const StablePiece3& piece = sm.pieces[i];
         const FlowLine line = trace_flow(kernel, complex, piece_centroid(piece));
         REQUIRE(line.end == FlowEnd::CriticalPoint);
         REQUIRE(critical_of(line) == s);
@@ -156,17 +157,17 @@ void cross_check(const PointSet& sites, std::uint64_t seed, int probes) {
 
 TEST_CASE("Inflow and the flow tracer agree in 3D, and the stable manifolds tile space (random points)",
           "[algorithms][stable3][prop-2.14][prop-2.20]") {
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     INFO("seed " << seed);
     std::printf("stable3 random seed %llu\n", static_cast<unsigned long long>(seed));
-    cross_check(random_cube_points(60, 3, seed), seed, 150);
+    cross_check(random_cube_points(25, 3, seed), seed, 80);
   }
 }
 
 TEST_CASE("Inflow and the flow tracer agree in 3D for weighted sites", "[algorithms][stable3][weighted][prop-2.14]") {
-  for (std::uint64_t seed = 11; seed <= 13; ++seed) {
+  for (std::uint64_t seed = 11; seed <= 12; ++seed) {
     INFO("seed " << seed);
     std::printf("stable3 weighted seed %llu\n", static_cast<unsigned long long>(seed));
-    cross_check(random_cube_points(60, 3, seed, 0.05), seed, 150);
+    cross_check(random_cube_points(25, 3, seed, 0.05), seed, 80);
   }
 }

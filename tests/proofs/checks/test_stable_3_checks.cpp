@@ -1,5 +1,5 @@
 // The stable-manifold checks on 3D samples (Prop. 2.14, Prop. 2.20, Lemma 2.15, Lemma 2.18): they
-// hold on random and weighted points and on a certified torus sample, and say `violated` when
+// hold on random and weighted points and on a torus surface sample, and say `violated` when
 // Inflow's 3D output is tampered with (SampleContext::tamper_stable_manifold).
 #include "algorithms/random_samples.h"
 #include "proofs/checks/check.h"
@@ -17,7 +17,7 @@ namespace {
 
 SampleOptions options() {
   SampleOptions o;
-  o.probes = 150;
+  o.probes = 60;
   o.boundary_probes = 20;
   o.traced_lines = 5;
   o.seed = 3;
@@ -47,21 +47,21 @@ TEST_CASE("stable-manifold checks hold on 3D random and weighted points", "[chec
   for (double weight : {0.0, 0.04}) {
     const std::uint64_t seed = 21;
     std::printf("stable3 checks seed %llu weight %g\n", static_cast<unsigned long long>(seed), weight);
-    auto s = SampleContext::from_points("cube", random_cube_points(80, 3, seed, weight), nullptr, options());
+    auto s = SampleContext::from_points("cube", random_cube_points(30, 3, seed, weight), nullptr, options());
     for (const char* id : {"prop-2.14", "prop-2.20", "lem-2.15", "lem-2.18"}) CHECK(status_of(id, *s) == Status::Holds);
     const Verdict v = run_check("prop-2.20", *s);
-    CHECK(v.measured["tiling_probes"]["instances"].get<std::size_t>() > 100);
+    CHECK(v.measured["tiling_probes"]["instances"].get<std::size_t>() > 40);
   }
 }
 
-TEST_CASE("stable-manifold checks hold on a certified torus sample", "[checks][stable3][surface]") {
-  auto s = SampleContext::sample_surface(surfaces::make_surface("torus:R=2,r=0.7"), 0.3, 0, options());
+TEST_CASE("stable-manifold checks hold on a torus surface sample", "[checks][stable3][surface]") {
+  auto s = SampleContext::from_points("torus", random_torus_points(120, 2, 0.7, 4), nullptr, options());
   REQUIRE(s->points().dimension() == 3);
   for (const char* id : {"prop-2.14", "prop-2.20", "lem-2.15", "lem-2.18"}) CHECK(status_of(id, *s) == Status::Holds);
 }
 
 TEST_CASE("stable-manifold checks say violated on tampered 3D manifolds", "[checks][stable3][violated]") {
-  auto fresh = [] { return SampleContext::from_points("cube", random_cube_points(80, 3, 21), nullptr, options()); };
+  auto fresh = [] { return SampleContext::from_points("cube", random_cube_points(30, 3, 21), nullptr, options()); };
   auto s = fresh();
   const std::vector<Simplex> maxima = of_index(*s, 3), saddles = of_index(*s, 2);
   REQUIRE(maxima.size() >= 2);

@@ -310,9 +310,6 @@ struct Inflow {
         event("2.2", tau, "the driver of V" + sites_text(tau) + " lies in the affine hull of the inflow polytope (tangential flow)");
         continue;
       }
-      Poly q = conv;
-      for (SiteId s : *lk) q = clip(q, bisector(tau[0], s));
-      if (q.dim <= p.dim) continue;  // S ∩ V′ ⊆ P
       // the driver: a critical point on ∂Sm(c) when it lies in V′
       bool d_outside = false;
       const std::vector<SiteId> d_tight = tight(tau, *lk, d.point, &d_outside);
@@ -324,6 +321,17 @@ struct Inflow {
           event("2.2", tau, "the critical point of " + sites_text(tau) + " lies on the relative boundary of its Voronoi face");
         }
       }
+      if (!d_outside && d_tight.empty()) {
+        // d′ ∈ rel int V′ and P ⊂ V′: conv(P ∪ {d′}) ⊂ V′ needs no clipping, and its relative
+        // interior S lies in rel int V′ (convexity), so V″ = V′ is the only face S meets.
+        if (conv.dim <= p.dim) continue;
+        record(conv, tau);
+        if (tau.size() > 1) run(conv, tau);
+        continue;
+      }
+      Poly q = conv;
+      for (SiteId s : *lk) q = clip(q, bisector(tau[0], s));
+      if (q.dim <= p.dim) continue;  // S ∩ V′ ⊆ P
       record(q, tau);
       // V″ = V′ itself and the proper faces V(τ ∪ A) of V′ met by S, not faces of V
       std::vector<std::vector<SiteId>> tights;

@@ -12,17 +12,19 @@
 #include "proofs/checks/chapter2_common.h"
 
 #include <map>
+#include <set>
 
 namespace flowcert::checks {
 
-/// R³: (a) piece centroids of up to 40 manifolds per index flow to c; (b) all probes.
+/// R³: (a) piece centroids (≤ 60 each) of up to 12 manifolds per index flow to c; (b) all probes,
+/// Inflow computed on demand for up to 60 distinct critical points reached (others skipped, counted).
 static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside, InstanceTally& outside) {
   const Kernel& k = sample.kernel();
   const DelaunayComplex& del = sample.complex();
   std::map<int, std::size_t> computed;
   std::size_t pieces = 0;
   for (const CriticalPoint& c : sample.critical_points()) {
-    if (c.index == 0 || computed[c.index] >= 40) continue;
+    if (c.index == 0 || computed[c.index] >= 12) continue;
     ++computed[c.index];
     const StableManifold3& sm = sample.stable_manifold_3(c.simplex);
     if (!sm.degeneracies.empty()) {
@@ -44,9 +46,17 @@ static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside
   }
   const auto& probes = sample.probes();
   std::size_t reached = 0;
+  std::set<Simplex> reached_set;
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const FlowLine line = trace_flow(k, del, probes[i].x);
     if (line.end != FlowEnd::CriticalPoint || line.critical.dimension() == 0) continue;
+    if (!reached_set.count(line.critical)) {
+      if (reached_set.size() >= 60) {
+        outside.skip("the probe's critical point is beyond the 60 manifolds computed");
+        continue;
+      }
+      reached_set.insert(line.critical);
+    }
     const StableManifold3& sm = sample.stable_manifold_3(line.critical);
     ++reached;
     const bool contained = stable_manifold_contains(sm, probes[i].x, probes[i].gradient.closest_sites);

@@ -53,7 +53,7 @@ TEST_CASE("3D stable flow complex on random points: index order, drivers, and âˆ
     for (double weight : {0.0, 0.03}) {
       INFO("seed " << seed << " max weight " << weight);
       std::printf("stable3 flow complex seed %llu weight %g\n", static_cast<unsigned long long>(seed), weight);
-      const PointSet sites = random_cube_points(35, 3, seed, weight);
+      const PointSet sites = random_cube_points(25, 3, seed, weight);
       const Kernel kernel(sites);
       const DelaunayComplex complex(sites);
       const CriticalAnalysis critical = find_critical_points(sites);

@@ -118,8 +118,8 @@ static Verdict run_proposition_2_14(const Check& check, SampleContext& sample) {
   for (std::size_t i = 0; i < probes.size(); ++i) {
     const FlowLine line = trace_flow(k, del, probes[i].x);
     if (line.end != FlowEnd::CriticalPoint || line.critical.dimension() != 2) continue;
-    const auto sm = manifolds.find(line.critical);
-    if (sm == manifolds.end()) continue;  // a maximum whose manifold was not computed
+    auto sm = manifolds.find(line.critical);
+    if (sm == manifolds.end()) sm = manifolds.emplace(line.critical, &sample.stable_manifold(line.critical)).first;  // on demand
     const bool contained = stable_manifold_contains(*sm->second, probes[i].x);
     outside.record_decided(contained, contained ? 0 : 1, [&] {
       return nlohmann::json{{"probe", i}, {"x", point_json(probes[i].x)}, {"flows_to", site_list(line.critical)}};

@@ -6,7 +6,7 @@
 // Measured for unweighted sites in the plane and any sites in R³ on the incidence poset computed
 // from Inflow's stable manifolds (algorithms/flow_complex_2.h, flow_complex_3.h): Sm(c) < Sm(c′)
 // iff c ≠ c′ and c ∈ cl Sm(c′), an exact point-in-polytope test over all pairs, the maximum at
-// infinity included; every pair must have ind c < ind c′. In R³ also the tiling Sfc_Q is a
+// infinity included; every pair must have ind c < ind c′. Also the tiling (in R² and R³): Sfc_Q is a
 // partition of space: every random probe lies in the closure of exactly one finite maximum's
 // Sm, the one it flows to, or in none when it flows to infinity (probes on lower-dimensional
 // manifolds, a null set, are skipped).
@@ -67,6 +67,63 @@ static void tiling_3(Verdict& v, SampleContext& sample, const FlowComplex& fc) {
   tiles.finish_secondary(v, "tiling_probes", "probes not in exactly the closure of the maximum they flow to (must be 0)");
 }
 
+/// The plane: each probe lies in exactly the closure of the maximum it flows to (none for ∞),
+/// candidates by exact bounding boxes.
+static void tiling_2(Verdict& v, SampleContext& sample, const FlowComplex& fc) {
+  InstanceTally tiles(Bound::AtMost);
+  struct Candidate {
+    std::size_t id;
+    Rational lo[2], hi[2];
+  };
+  std::vector<Candidate> maxima;
+  std::map<Simplex, std::size_t> id;
+  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) {
+    id.emplace(fc.cells[i].simplex, i);
+    if (fc.cells[i].index != 2) continue;
+    const StableManifold2& sm = sample.stable_manifold(fc.cells[i].simplex);
+    Candidate c{i, {}, {}};
+    bool first = true;
+    for (const auto& t : sm.triangles)
+      for (const ExactPoint& p : t)
+        for (int a = 0; a < 2; ++a) {
+          if (first || p[a] < c.lo[a]) c.lo[a] = p[a];
+          if (first || p[a] > c.hi[a]) c.hi[a] = p[a];
+          if (a == 1) first = false;
+        }
+    if (!first) maxima.push_back(std::move(c));
+  }
+  const auto& probes = sample.probes();
+  for (std::size_t p = 0; p < probes.size(); ++p) {
+    const ExactPoint& x = probes[p].x;
+    const FlowLine line = trace_flow(sample.kernel(), sample.complex(), x);
+    std::optional<std::size_t> end;
+    if (line.end == FlowEnd::CriticalPoint) {
+      if (line.critical.dimension() != 2) {
+        tiles.skip("probe on a lower-dimensional stable manifold");
+        continue;
+      }
+      end = id.at(line.critical);
+    } else if (line.end != FlowEnd::Infinity) {
+      tiles.skip("trace reached the piece limit");
+      continue;
+    }
+    std::vector<std::size_t> holders;
+    for (const Candidate& c : maxima)
+      if (x[0] >= c.lo[0] && x[0] <= c.hi[0] && x[1] >= c.lo[1] && x[1] <= c.hi[1] &&
+          stable_manifold_contains(sample.stable_manifold(fc.cells[c.id].simplex), x))
+        holders.push_back(c.id);
+    const bool ok = end ? holders.size() == 1 && holders[0] == *end : holders.empty();
+    tiles.record_decided(ok, ok ? 0 : 1, [&] {
+      nlohmann::json h = nlohmann::json::array();
+      for (std::size_t m : holders) h.push_back(cell_json(fc, CriticalId(static_cast<std::uint32_t>(m))));
+      return nlohmann::json{{"probe", p}, {"x", point_json(x)},
+                            {"flows_to", end ? cell_json(fc, CriticalId(static_cast<std::uint32_t>(*end))) : nlohmann::json("infinity")},
+                            {"closures_holding_it", h}};
+    });
+  }
+  tiles.finish_secondary(v, "tiling_probes", "probes not in exactly the closure of the maximum they flow to (must be 0)");
+}
+
 static Verdict run_proposition_2_20(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
   v.hypotheses.push_back(stable_complex_implemented(sample));
@@ -89,6 +146,7 @@ static Verdict run_proposition_2_20(const Check& check, SampleContext& sample) {
   v.bound = 0;
   finish_verdict(v, tally, sample);
   if (sample.points().dimension() == 3) tiling_3(v, sample, fc);
+  else tiling_2(v, sample, fc);
   return v;
 }
 
@@ -98,7 +156,7 @@ Check proposition_2_20() {
   c.reference = "Proposition 2.20 (2)";
   c.lines = "3136-3146";
   c.statement = "if Sm(c) < Sm(c′) in the stable flow complex then ind c < ind c′";
-  c.measures = "planar unweighted and 3D (tiling by probes too): the poset from Inflow's cl Sm(c′) ∋ c (exact, ∞ included) has ind c < ind c′";
+  c.measures = "planar unweighted and 3D: the tiling by probes, and the poset from Inflow's cl Sm(c′) ∋ c (exact, ∞ included) has ind c < ind c′";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_proposition_2_20(c, s); };
   return c;

@@ -226,3 +226,35 @@ TEST_CASE("stable: JSON with exact triangles, SVG well-formed, bad usage exits 2
   REQUIRE(run_flowcert("stable " + file.string() + " --critical 99 -o -").status == 2);
   REQUIRE(run_flowcert("stable " + file.string() + " --index 3 -o -").status == 2);
 }
+
+TEST_CASE("stable in 3D: exact JSON cones, PLY/OFF meshes, SVG and bad usage exit 2", "[apps][cli][stable][stable3]") {
+  const fs::path file = write_file("regular-tetrahedron.xyz", "1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n");
+  Run run = run_flowcert("stable " + file.string() + " --exact-input -o -");
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  REQUIRE(doc["dimension"] == 3);
+  REQUIRE(doc["stable_manifolds"].size() == 1);  // the one maximum, at the origin
+  const auto& sm = doc["stable_manifolds"][0];
+  REQUIRE(sm["index"] == 3);
+  REQUIRE(sm["location"] == nlohmann::json::array({"0", "0", "0"}));
+  REQUIRE(!sm["pieces"].empty());
+  for (const auto& piece : sm["pieces"]) {
+    REQUIRE(piece["dimension"] == 3);
+    REQUIRE(piece.contains("cone_apex"));  // unweighted: a cone over a facet polygon with apex the site
+  }
+  run = run_flowcert("stable " + file.string() + " --exact-input --index 2 -o -");
+  REQUIRE(run.status == 0);
+  REQUIRE(nlohmann::json::parse(run.out)["stable_manifolds"].size() == 4);
+  const fs::path ply = scratch_dir() / "tetra.ply", off = scratch_dir() / "tetra.off";
+  REQUIRE(run_flowcert("stable " + file.string() + " --exact-input -o " + ply.string()).status == 0);
+  const std::string mesh = slurp(ply);
+  REQUIRE(mesh.rfind("ply\nformat ascii 1.0\n", 0) == 0);
+  REQUIRE(mesh.find("property int manifold\nproperty int index\n") != std::string::npos);
+  REQUIRE(run_flowcert("stable " + file.string() + " -o " + off.string()).status == 0);
+  REQUIRE(slurp(off).rfind("OFF\n", 0) == 0);
+  REQUIRE(run_flowcert("stable " + file.string() + " -o " + (scratch_dir() / "tetra.svg").string()).status == 2);
+  REQUIRE_FALSE(fs::exists(scratch_dir() / "tetra.svg"));
+  REQUIRE(run_flowcert("stable " + file.string() + " --index 4 -o -").status == 2);
+  const fs::path flat = write_file("flat.xyz", "0 0 0\n1 0 0\n0 1 0\n1 1 0\n");
+  REQUIRE(run_flowcert("stable " + flat.string() + " -o -").status == 2);
+}

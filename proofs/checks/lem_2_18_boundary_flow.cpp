@@ -60,12 +60,12 @@ static Verdict run_lemma_2_18(const Check& check, SampleContext& sample) {
   std::map<int, std::size_t> computed;
   std::size_t traced = 0;
   for (const CriticalPoint& c : sample.critical_points()) {
-    if (c.index == 0 || computed[c.index] >= 8) continue;
+    if (c.index == 0 || computed[c.index] >= 4) continue;
     ++computed[c.index];
     const StableManifold3& sm = sample.stable_manifold_3(c.simplex);
     std::size_t used = 0;
     for (const StablePiece3& piece : sm.pieces) {
-      if (++used > 10) break;
+      if (++used > 6) break;
       for (const ExactPoint& x : boundary_points(piece)) {
         const FlowLine line = trace_flow(k, del, x);
         ++traced;

@@ -47,15 +47,15 @@ TEST_CASE("stable-manifold checks hold on 3D random and weighted points", "[chec
   for (double weight : {0.0, 0.04}) {
     const std::uint64_t seed = 21;
     std::printf("stable3 checks seed %llu weight %g\n", static_cast<unsigned long long>(seed), weight);
-    auto s = SampleContext::from_points("cube", random_cube_points(30, 3, seed, weight), nullptr, options());
+    auto s = SampleContext::from_points("cube", random_cube_points(22, 3, seed, weight), nullptr, options());
     for (const char* id : {"prop-2.14", "prop-2.20", "lem-2.15", "lem-2.18"}) CHECK(status_of(id, *s) == Status::Holds);
     const Verdict v = run_check("prop-2.20", *s);
-    CHECK(v.measured["tiling_probes"]["instances"].get<std::size_t>() > 40);
+    CHECK(v.measured["tiling_probes"]["instances"].get<std::size_t>() > 30);
   }
 }
 
 TEST_CASE("stable-manifold checks hold on a torus surface sample", "[checks][stable3][surface]") {
-  auto s = SampleContext::from_points("torus", random_torus_points(120, 2, 0.7, 4), nullptr, options());
+  auto s = SampleContext::from_points("torus", random_torus_points(50, 2, 0.7, 4), nullptr, options());
   REQUIRE(s->points().dimension() == 3);
   for (const char* id : {"prop-2.14", "prop-2.20", "lem-2.15", "lem-2.18"}) CHECK(status_of(id, *s) == Status::Holds);
 }

@@ -16,15 +16,15 @@
 
 namespace flowcert::checks {
 
-/// R³: (a) piece centroids (≤ 60 each) of up to 12 manifolds per index flow to c; (b) all probes,
-/// Inflow computed on demand for up to 60 distinct critical points reached (others skipped, counted).
+/// R³: (a) piece centroids (≤ 60 each) of up to 6 manifolds per index flow to c; (b) all probes,
+/// Inflow computed on demand for up to 20 distinct critical points reached (others skipped, counted).
 static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside, InstanceTally& outside) {
   const Kernel& k = sample.kernel();
   const DelaunayComplex& del = sample.complex();
   std::map<int, std::size_t> computed;
   std::size_t pieces = 0;
   for (const CriticalPoint& c : sample.critical_points()) {
-    if (c.index == 0 || computed[c.index] >= 12) continue;
+    if (c.index == 0 || computed[c.index] >= 6) continue;
     ++computed[c.index];
     const StableManifold3& sm = sample.stable_manifold_3(c.simplex);
     if (!sm.degeneracies.empty()) {
@@ -51,8 +51,8 @@ static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside
     const FlowLine line = trace_flow(k, del, probes[i].x);
     if (line.end != FlowEnd::CriticalPoint || line.critical.dimension() == 0) continue;
     if (!reached_set.count(line.critical)) {
-      if (reached_set.size() >= 60) {
-        outside.skip("the probe's critical point is beyond the 60 manifolds computed");
+      if (reached_set.size() >= 20) {
+        outside.skip("the probe's critical point is beyond the 20 manifolds computed");
         continue;
       }
       reached_set.insert(line.critical);

@@ -1,0 +1,81 @@
+// bench_reconstruct: Reconstruct (Fig. 4.1) and the medial-axis core (Ch. 5) on a planar sample,
+// against CGAL's Delaunay_triangulation_2 of the same points in the same process (issue
+// [reconstruct-core] item 6, planar part; the 3D stable flow complex is too slow for 1e5 yet).
+//
+//   bench_reconstruct [N]   default 20000: N points on the ellipse a = 2, b = 1 at equal parameter
+//   steps, jittered by a pseudo-random fraction of a step (doubles; no certificate is needed here).
+// Phases (thread CPU seconds): the sample context (triangulation, critical points), Separate
+// (pole classifier + the stable flow complex with its poset: Inflow for every maximum),
+// Reconstruct (poset rule + complexes), the core, their Betti numbers.
+#include "algorithms/medial_core.h"
+#include "algorithms/random_samples.h"
+#include "algorithms/reconstruct.h"
+#include "algorithms/topology/topology_summary.h"
+#include "bench/bench_clock.h"
+#include "kernel/triangulations.h"
+#include "proofs/checks/separate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+using namespace flowcert;
+using flowcert::bench::cpu_seconds;
+using flowcert::bench::peak_memory_mib;
+
+int main(int argc, char** argv) {
+  const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 20000;
+  SampleRandom random(2026);
+  PointSet sites(2, false, ArithmeticMode::DoubleInput);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (static_cast<double>(i) + 0.3 * random.uniform()) / static_cast<double>(n);
+    sites.add_double({2 * std::cos(t), std::sin(t)}, 0);
+  }
+  using K = triangulation::DoubleKernel;
+  double start = cpu_seconds();
+  {
+    std::vector<std::pair<K::Point_2, std::uint32_t>> points;
+    for (std::uint32_t i = 0; i < sites.size(); ++i)
+      points.emplace_back(K::Point_2(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1)), i);
+    triangulation::Delaunay2<K> tr(points.begin(), points.end());
+    if (tr.number_of_vertices() != sites.size()) std::abort();
+  }
+  const double baseline = cpu_seconds() - start;
+  checks::SampleOptions options;
+  options.probes = options.boundary_probes = options.traced_lines = 0;
+  start = cpu_seconds();
+  auto sample = checks::SampleContext::from_points("ellipse", sites, nullptr, options);
+  const std::size_t critical = sample->critical_points().size();
+  const double t_critical = cpu_seconds() - start;
+  start = cpu_seconds();
+  const checks::Separation sep = checks::separate(*sample);
+  const double t_separate = cpu_seconds() - start;
+  start = cpu_seconds();
+  const Reconstruction r = reconstruct_2(sample->kernel(), sample->flow_complex(), sep.inner(),
+                                         [&](const Simplex& s) -> const StableManifold2& { return sample->stable_manifold(s); });
+  const double t_reconstruct = cpu_seconds() - start;
+  start = cpu_seconds();
+  const MedialCore core = medial_core_2(sample->kernel(), sample->complex(), sample->flow_complex(), sep.inner());
+  const double t_core = cpu_seconds() - start;
+  start = cpu_seconds();
+  const auto sigma = topology::summarize(r.surface, {2}), volume = topology::summarize(r.open_volume_model, {2}),
+             c = topology::summarize(core.complex, {2});
+  const double t_topology = cpu_seconds() - start;
+  auto row = [&](const char* what, double t) { std::printf("  %-46s %9.3f s  %8.2f x\n", what, t, t / baseline); };
+  std::printf("bench_reconstruct: %zu points on the ellipse a=2, b=1; %zu critical points, %zu inner (Separate)\n", n,
+              critical, static_cast<std::size_t>(std::count(sep.inner().begin(), sep.inner().end(), true)));
+  std::printf("  %-46s %9.3f s  %8s\n", "CGAL Delaunay_triangulation_2 (baseline)", baseline, "1 x");
+  row("triangulation + exact critical points", t_critical);
+  row("Separate (poles + Inflow for all maxima + poset)", t_separate);
+  row("Reconstruct (poset rule, Σ̃, S̃ and its model)", t_reconstruct);
+  row("core (exact unstable flow lines)", t_core);
+  row("Betti numbers of Σ̃, S̃, C_P (Z/2)", t_topology);
+  row("total", t_critical + t_separate + t_reconstruct + t_core + t_topology);
+  std::printf("  Σ̃: %zu edges, closed curve %s, β = (%d, %d); S̃: β0 = %d; core: β = (%d, %d); peak memory %.0f MiB\n",
+              r.surface.count(1), is_closed_curve(r.surface) ? "yes" : "no", sigma.betti[0].values[0],
+              sigma.betti[0].values.size() > 1 ? sigma.betti[0].values[1] : 0, volume.betti[0].values[0],
+              c.betti[0].values[0], c.betti[0].values.size() > 1 ? c.betti[0].values[1] : 0, peak_memory_mib());
+  return 0;
+}

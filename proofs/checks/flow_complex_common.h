@@ -17,14 +17,24 @@ inline Hypothesis flow_complex_implemented(SampleContext& sample) {
           planar_unweighted(sample)};
 }
 
-/// The stable flow complex (Prop. 2.20) is built for planar unweighted sites and for any sites in R³.
+/// Sites in R³ up to which the checks build the whole 3D stable flow complex: Inflow in R³ is
+/// exact but slow on surface samples (chained rational vertices; docs/flow.md: 100 torus points
+/// take ~5 s), so a larger 3D sample gets `hypothesis-unmet` naming this budget, not a guess.
+constexpr std::size_t kSpatialFlowComplexBudget = 400;
+
+/// The stable flow complex (Prop. 2.20) is built for planar unweighted sites and for sites in R³
+/// within the budget above.
 inline bool stable_complex_available(SampleContext& sample) {
-  return planar_unweighted(sample) || sample.points().dimension() == 3;
+  return planar_unweighted(sample) ||
+         (sample.points().dimension() == 3 && sample.points().size() <= kSpatialFlowComplexBudget);
 }
 
 inline Hypothesis stable_complex_implemented(SampleContext& sample) {
-  return {"stable flow complex implemented for Q", "unweighted points in R², any points in R³",
-          std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted"),
+  return {"stable flow complex implemented for Q",
+          "unweighted points in R², any points in R³ up to " + std::to_string(kSpatialFlowComplexBudget) +
+              " sites (the 3D complex's cost, docs/flow.md)",
+          std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted") +
+              ", " + std::to_string(sample.points().size()) + " sites",
           stable_complex_available(sample)};
 }
 

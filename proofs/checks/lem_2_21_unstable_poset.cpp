@@ -26,6 +26,10 @@ static Verdict run_lemma_2_21_3d(Verdict v, SampleContext& sample) {
   v.hypotheses.push_back(unstable_manifolds_implemented(sample));
   v.quantity = "pairs (c, c′) in exactly one of Sm(c) < Sm(c′) (radial witnesses) and c′ ∈ Um(c) (Outflow) (must be 0)";
   InstanceTally tally(Bound::AtMost);
+  if (!unstable_supported(sample)) {  // beyond the 3D budget: hypothesis-unmet, said so
+    finish_verdict(v, tally, sample);
+    return v;
+  }
   VoronoiGeometry3 geometry(sample.kernel(), sample.complex());
   const auto& critical = sample.critical_points();
   std::size_t forward = 0, backward = 0, no_witness = 0;

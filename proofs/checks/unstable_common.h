@@ -8,12 +8,22 @@
 namespace flowcert::checks {
 
 /// Unweighted sites in R² or R³: the unstable manifolds are implemented there.
-inline bool unstable_supported(SampleContext& sample) { return !sample.points().weighted(); }
+/// Sites in R³ up to which the checks compute 3D unstable manifolds: Outflow is exact but slow
+/// on surface samples (docs/flow.md: Um(site) ≈ 31 s, Um(1-saddle) ≈ 3 s on a 20k torus), so a
+/// larger 3D sample gets `hypothesis-unmet` naming this budget.
+constexpr std::size_t kSpatialUnstableBudget = 400;
+
+inline bool unstable_supported(SampleContext& sample) {
+  return !sample.points().weighted() &&
+         (sample.points().dimension() == 2 || sample.points().size() <= kSpatialUnstableBudget);
+}
 
 inline Hypothesis unstable_manifolds_implemented(SampleContext& sample) {
   return {"unstable manifolds implemented for Q",
-          "unweighted points in R² (flow_complex_2.h) or R³ (Outflow, unstable_manifold_3.h); weighted: not implemented",
-          std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted"),
+          "unweighted points in R² (flow_complex_2.h) or R³ up to " + std::to_string(kSpatialUnstableBudget) +
+              " sites (Outflow's cost, docs/flow.md); weighted: not implemented",
+          std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted") +
+              ", " + std::to_string(sample.points().size()) + " sites",
           unstable_supported(sample)};
 }
 

@@ -93,6 +93,9 @@ int run_reconstruct(const ReconstructArguments& args) {
   if (!args.out.empty()) require_complex_extension(args.out, "-o");
   if (!args.volume.empty()) require_complex_extension(args.volume, "--volume");
   auto sample = load_sample(args, "reconstruct", true);
+  for (const std::string* path : {&args.out, &args.volume})
+    if (sample->points().dimension() == 3 && path->size() >= 4 && path->compare(path->size() - 4, 4, ".svg") == 0)
+      throw InputError(*path + ": SVG output is for planar complexes; write .off, .ply or .json");
   const checks::Separation separation = separate_or_stop(*sample, args.file);
   const FlowComplex& fc = sample->flow_complex();
   const int dimension = sample->points().dimension();

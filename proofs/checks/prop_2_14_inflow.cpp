@@ -10,6 +10,7 @@
 // manifold of each c reached is computed on demand and tested in the cells of A(x)).
 #include "algorithms/stable_manifold_2.h"
 #include "proofs/checks/chapter2_common.h"
+#include "proofs/checks/flow_complex_common.h"
 
 #include <map>
 #include <set>
@@ -75,10 +76,13 @@ static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside
 static Verdict run_proposition_2_14(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
   const bool planar = sample.points().dimension() == 2 && !sample.points().weighted();
-  const bool spatial = sample.points().dimension() == 3;
-  v.hypotheses.push_back({"Inflow implemented for Q", "unweighted points in R², any points in R³ (weighted planar: issue [flow])",
+  const bool spatial = sample.points().dimension() == 3 && sample.points().size() <= kSpatialFlowComplexBudget;
+  v.hypotheses.push_back({"Inflow implemented for Q",
+                          "unweighted points in R², any points in R³ up to " + std::to_string(kSpatialFlowComplexBudget) +
+                              " sites (3D Inflow's cost, docs/flow.md; weighted planar: issue [flow])",
                           std::to_string(sample.points().dimension()) + "D" +
-                              (sample.points().weighted() ? ", weighted" : ", unweighted"),
+                              (sample.points().weighted() ? ", weighted" : ", unweighted") + ", " +
+                              std::to_string(sample.points().size()) + " sites",
                           planar || spatial});
   v.quantity = "points whose flow disagrees with Inflow's cl Sm(c) (must be 0)";
   InstanceTally inside(Bound::AtMost), outside(Bound::AtMost);

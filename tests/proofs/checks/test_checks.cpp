@@ -140,12 +140,12 @@ TEST_CASE("every check holds on a certified ellipse sample, except the refuted s
   for (const Check& c : registry()) {
     const Verdict v = c.run(*s);
     INFO(c.id << ": " << to_string(v.status) << " - " << v.detail);
-    if (c.id == "thm-6.11" || c.id == "thm-6.15") {  // R³ and ε < 0.03 only (tests/algorithms/test_wrap_surfaces.cpp)
+    if (c.id == "thm-6.11" || c.id == "thm-6.15" || c.id == "lem-2.18") {  // R³ only (test_wrap_surfaces.cpp, test_stable_3_checks.cpp)
       REQUIRE(v.status == Status::HypothesisUnmet);
       continue;
     }
     REQUIRE(v.hypotheses_met());
-    if (c.id == "lem-3.2-2" || c.id == "thm-3.12" || c.id == "thm-2.11")
+    if (c.id == "lem-3.2-2" || c.id == "thm-3.12" || c.id == "thm-2.11" || c.id == "lem-5.2")
       REQUIRE(v.status == Status::Violated);  // docs/errata.md
     else
       REQUIRE(v.status == Status::Holds);

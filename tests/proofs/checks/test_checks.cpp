@@ -4,6 +4,7 @@
 // on cocircular input.
 #include "algorithms/random_samples.h"
 #include "proofs/checks/check.h"
+#include "proofs/checks/flow_complex_common.h"
 #include "proofs/checks/pole_classifier.h"
 #include "proofs/surfaces/samplers.h"
 #include "support/doctored_surface.h"
@@ -319,7 +320,9 @@ TEST_CASE("Chapter 2 checks hold on planar and 3D samples, except the refuted mo
     const Verdict v = run("thm-2.11", *s);
     CHECK(v.status == Status::Violated);
     CHECK(v.measured["doubled_exponent"]["instances_violated"].get<std::size_t>() == 0);
-    CHECK(status_of("prop-2.14", *s) == Status::Holds);  // planar and 3D Inflow
+    // planar Inflow; in R³ within the budget (tests/proofs/checks/test_stable_3_checks.cpp), beyond it said so
+    const bool within = s->points().dimension() == 2 || s->points().size() <= kSpatialFlowComplexBudget;
+    CHECK(status_of("prop-2.14", *s) == (within ? Status::Holds : Status::HypothesisUnmet));
   }
 }
 

@@ -25,6 +25,28 @@ std::vector<ExactPoint> polyline_of(const UnstableBranch& branch, std::size_t& t
   return branch.points;
 }
 
+/// The exact flow line from x as a polyline through its breakpoints; `unbounded` when the last
+/// piece goes to infinity (the polyline stops at its start). Degeneracies are noted.
+struct TracedPolyline {
+  std::vector<ExactPoint> points;
+  bool unbounded = false;
+  FlowLine line;
+};
+
+TracedPolyline traced_polyline(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x,
+                               std::vector<std::string>& degeneracies) {
+  TracedPolyline out;
+  out.line = trace_flow(kernel, complex, x);
+  for (const std::string& d : out.line.degeneracies) note(degeneracies, d);
+  if (out.line.end == FlowEnd::PieceLimit) note(degeneracies, "a flow line of W reached the piece limit");
+  out.points.push_back(x);
+  for (const FlowPiece& piece : out.line.pieces) {
+    if (piece.end.empty()) out.unbounded = true;
+    else out.points.push_back(piece.end);
+  }
+  return out;
+}
+
 enum class Filter { Selected, Rejected, Undecided };
 
 Filter filter_edge(const ExactPoint& p, const ExactPoint& q, const std::vector<ExactPoint>& vertices,
@@ -80,14 +102,9 @@ MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, c
   }
   if (extension) {
     for (const ExactPoint& x : extension->points) {
-      const FlowLine line = trace_flow(kernel, complex, x);
-      for (const std::string& d : line.degeneracies) note(core.degeneracies, d);
-      std::vector<ExactPoint> points{x};
-      for (const FlowPiece& piece : line.pieces) {
-        if (piece.end.empty()) ++core.truncated_rays;
-        else points.push_back(piece.end);
-      }
-      if (line.end == FlowEnd::PieceLimit) note(core.degeneracies, "a flow line of W reached the piece limit");
+      TracedPolyline traced = traced_polyline(kernel, complex, x, core.degeneracies);
+      core.truncated_rays += traced.unbounded;
+      std::vector<ExactPoint>& points = traced.points;
       add_polyline(points);
       core.extension_lines.push_back(std::move(points));
     }
@@ -115,16 +132,11 @@ MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, c
         std::vector<std::vector<ExactPoint>> lines;
         bool inside = true;
         for (const ExactPoint& v : vertices) {
-          FlowLine line = trace_flow(kernel, complex, v);
-          for (const std::string& d : line.degeneracies) note(core.degeneracies, d);
-          std::vector<ExactPoint> points{v};
-          bool unbounded = false;
-          for (const FlowPiece& piece : line.pieces) {
-            if (piece.end.empty()) unbounded = true;
-            else points.push_back(piece.end);
-          }
+          TracedPolyline traced = traced_polyline(kernel, complex, v, core.degeneracies);
+          const FlowLine& line = traced.line;
+          std::vector<ExactPoint>& points = traced.points;
           const auto cell = line.end == FlowEnd::CriticalPoint ? cell_of.find(line.critical) : cell_of.end();
-          if (unbounded || cell == cell_of.end() || !inner[cell->second]) inside = false;
+          if (traced.unbounded || cell == cell_of.end() || !inner[cell->second]) inside = false;
           lines.push_back(std::move(points));
         }
         if (!inside) {

@@ -39,6 +39,19 @@ void write_coordinates(std::ostream& out, const ExactPoint& p) {
   for (std::size_t a = 0; a < 3; ++a) out << (a ? " " : "") << (a < p.size() ? nearest_double(p[a]) : 0.0);
 }
 
+/// The vertex lines (nearest doubles, z = 0 in the plane) and "3 i j k" triangle lines that OFF
+/// and PLY share.
+void write_vertices_and_triangles(std::ostream& out, const topology::SimplicialComplex& k) {
+  for (std::size_t v = 0; v < k.vertex_count(); ++v) {
+    write_coordinates(out, k.position(topology::VertexId(static_cast<std::uint32_t>(v))));
+    out << "\n";
+  }
+  for (std::size_t t = 0; t < k.count(2); ++t) {
+    const auto s = k.simplex(2, t);
+    out << "3 " << s[0].value() << " " << s[1].value() << " " << s[2].value() << "\n";
+  }
+}
+
 void write_json(std::ostream& out, const topology::SimplicialComplex& k, const std::string& title) {
   nlohmann::json doc;
   doc["comment"] = title;
@@ -62,14 +75,7 @@ void write_json(std::ostream& out, const topology::SimplicialComplex& k, const s
 void write_off(std::ostream& out, const topology::SimplicialComplex& k) {
   const auto edges = k.count(2) == 0 ? free_edges(k) : std::vector<topology::SimplexView>{};
   out << "OFF\n" << k.vertex_count() << " " << k.count(2) + edges.size() << " 0\n";
-  for (std::size_t v = 0; v < k.vertex_count(); ++v) {
-    write_coordinates(out, k.position(topology::VertexId(static_cast<std::uint32_t>(v))));
-    out << "\n";
-  }
-  for (std::size_t t = 0; t < k.count(2); ++t) {
-    const auto s = k.simplex(2, t);
-    out << "3 " << s[0].value() << " " << s[1].value() << " " << s[2].value() << "\n";
-  }
+  write_vertices_and_triangles(out, k);
   for (const auto& e : edges) out << "2 " << e[0].value() << " " << e[1].value() << "\n";
 }
 
@@ -79,14 +85,7 @@ void write_ply(std::ostream& out, const topology::SimplicialComplex& k, const st
       << "element vertex " << k.vertex_count() << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "element face " << k.count(2) << "\nproperty list uchar int vertex_indices\n"
       << "element edge " << edges.size() << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
-  for (std::size_t v = 0; v < k.vertex_count(); ++v) {
-    write_coordinates(out, k.position(topology::VertexId(static_cast<std::uint32_t>(v))));
-    out << "\n";
-  }
-  for (std::size_t t = 0; t < k.count(2); ++t) {
-    const auto s = k.simplex(2, t);
-    out << "3 " << s[0].value() << " " << s[1].value() << " " << s[2].value() << "\n";
-  }
+  write_vertices_and_triangles(out, k);
   for (const auto& e : edges) out << e[0].value() << " " << e[1].value() << "\n";
 }
 

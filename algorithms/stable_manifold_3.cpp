@@ -1,5 +1,7 @@
 #include "algorithms/stable_manifold_3.h"
 
+#include "kernel/filtered_geometry_3.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -9,108 +11,91 @@ namespace flowcert {
 
 namespace {
 
-using Cycle = std::vector<ExactPoint>;
+// Every vertex is a FilteredPoint3: exact rational coordinates plus an interval box, so that the
+// signs below are decided by intervals and reach the rationals only at exact zeros.
+using Point = FilteredPoint3;
+using Cycle = std::vector<Point>;
 
-ExactPoint sub(const ExactPoint& a, const ExactPoint& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Rational dot(const ExactPoint& a, const ExactPoint& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-ExactPoint cross(const ExactPoint& a, const ExactPoint& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+Point lerp(const Point& a, const Point& b, const Rational& t) {
+  return Point({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
 }
-bool is_zero(const ExactPoint& v) { return sgn(v[0]) == 0 && sgn(v[1]) == 0 && sgn(v[2]) == 0; }
-ExactPoint lerp(const ExactPoint& a, const ExactPoint& b, const Rational& t) {
-  return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
-}
-ExactPoint centroid(const std::vector<ExactPoint>& points) {
+Point centroid(const std::vector<Point>& points) {
   ExactPoint g{0, 0, 0};
-  for (const ExactPoint& p : points)
+  for (const Point& p : points)
     for (int a = 0; a < 3; ++a) g[a] += p[a];
   const Rational n(static_cast<long>(points.size()));
   for (int a = 0; a < 3; ++a) g[a] /= n;
-  return g;
+  return Point(std::move(g));
 }
-/// Orientation of d with respect to the plane through a, b, c: sign of det(b − a, c − a, d − a).
-int orient(const ExactPoint& a, const ExactPoint& b, const ExactPoint& c, const ExactPoint& d) {
-  return sgn(dot(cross(sub(b, a), sub(c, a)), sub(d, a)));
+std::vector<ExactPoint> exact_points(const Cycle& points) {
+  std::vector<ExactPoint> out;
+  out.reserve(points.size());
+  for (const Point& p : points) out.push_back(p.exact);
+  return out;
+}
+Cycle filtered_points(const std::vector<ExactPoint>& points) {
+  Cycle out;
+  out.reserve(points.size());
+  for (const ExactPoint& p : points) out.emplace_back(p);
+  return out;
 }
 
-/// A hyperplane ⟨n, x⟩ + b; the halfspace is value ≤ 0.
-struct Plane {
-  ExactPoint normal;
-  Rational offset;
-  Rational value(const ExactPoint& x) const { return dot(normal, x) + offset; }
-};
-
-/// Affine dimension of a point set (exact rank of the differences).
-int affine_dimension(const std::vector<ExactPoint>& points) {
+/// Affine dimension of a point set (exact). `coplanar`: the caller knows the points lie in one
+/// plane (a clipped polygon, points on a bisector), so the answer is at most 2 and the
+/// coplanarity of the rest — exact zeros, which no filter decides — is not re-tested.
+int affine_dimension(const std::vector<Point>& points, bool coplanar = false) {
   if (points.empty()) return -1;
-  const ExactPoint& o = points[0];
+  const Point& o = points[0];
   std::size_t i = 1;
-  ExactPoint u;
-  for (; i < points.size(); ++i) {
-    u = sub(points[i], o);
-    if (!is_zero(u)) break;
-  }
+  while (i < points.size() && same_point(points[i], o)) ++i;
   if (i == points.size()) return 0;
-  ExactPoint n;
-  for (++i; i < points.size(); ++i) {
-    n = cross(u, sub(points[i], o));
-    if (!is_zero(n)) break;
-  }
-  if (i >= points.size()) return 1;
-  for (++i; i < points.size(); ++i)
-    if (sgn(dot(n, sub(points[i], o))) != 0) return 3;
+  std::size_t j = i + 1;
+  while (j < points.size() && collinear(o, points[i], points[j])) ++j;
+  if (j >= points.size()) return 1;
+  if (coplanar) return 2;
+  for (std::size_t k = j + 1; k < points.size(); ++k)
+    if (orientation(o, points[i], points[j], points[k]) != CGAL::ZERO) return 3;
   return 2;
 }
 
-void dedupe(std::vector<ExactPoint>& points) {
-  std::vector<ExactPoint> out;
-  for (ExactPoint& p : points)
-    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(std::move(p));
+void dedupe(std::vector<Point>& points) {
+  std::vector<Point> out;
+  for (Point& p : points)
+    if (std::none_of(out.begin(), out.end(), [&](const Point& q) { return same_point(p, q); })) out.push_back(std::move(p));
   points = std::move(out);
 }
 
 /// Convex hull of a point set of affine dimension ≤ 2, as a cycle (point, segment, polygon with
 /// no collinear vertices). Exact: the polygon is hulled in the coordinate plane its normal is
 /// not parallel to (Andrew's monotone chain).
-Cycle hull_low(std::vector<ExactPoint> points) {
+Cycle hull_low(std::vector<Point> points, bool coplanar = false) {
   dedupe(points);
-  const int dim = affine_dimension(points);
+  const int dim = affine_dimension(points, coplanar);
   if (dim <= 0) return points;
   if (dim == 1) {
-    const ExactPoint u = sub(points[1], points[0]);
-    auto key = [&](const ExactPoint& p) { return dot(u, sub(p, points[0])); };
-    auto lo = points.begin(), hi = points.begin();
-    for (auto it = points.begin(); it != points.end(); ++it) {
-      if (key(*it) < key(*lo)) lo = it;
-      if (key(*it) > key(*hi)) hi = it;
+    // the extremes along u = p1 − p0: b is further than a iff ⟨u, b − a⟩ > 0
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      if (sign_of_dot(points[0], points[1], points[i], points[lo]) == CGAL::POSITIVE) lo = i;
+      if (sign_of_dot(points[0], points[1], points[hi], points[i]) == CGAL::POSITIVE) hi = i;
     }
-    return {*lo, *hi};
+    return {points[lo], points[hi]};
   }
   if (dim == 3) throw std::logic_error("hull_low: a 3-dimensional point set");
-  // the normal, and the axis it has a nonzero component on
-  ExactPoint n;
-  for (std::size_t i = 2; i < points.size(); ++i) {
-    n = cross(sub(points[1], points[0]), sub(points[i], points[0]));
-    if (!is_zero(n)) break;
-  }
-  int drop = 0;
-  for (int a = 1; a < 3; ++a)
-    if (abs(n[a]) > abs(n[drop])) drop = a;
+  // a non-collinear triple gives the normal; project along an axis it has a nonzero component on
+  std::size_t j = 2;
+  while (collinear(points[0], points[1], points[j])) ++j;
+  const int drop = dominant_normal_axis(points[0], points[1], points[j]);
   const int ax = (drop + 1) % 3, ay = (drop + 2) % 3;
-  std::sort(points.begin(), points.end(), [&](const ExactPoint& a, const ExactPoint& b) {
-    return a[ax] < b[ax] || (a[ax] == b[ax] && a[ay] < b[ay]);
-  });
-  auto turn = [&](const ExactPoint& o, const ExactPoint& a, const ExactPoint& b) {
-    return sgn((a[ax] - o[ax]) * (b[ay] - o[ay]) - (a[ay] - o[ay]) * (b[ax] - o[ax]));
-  };
-  std::vector<ExactPoint> hull(2 * points.size());
+  std::sort(points.begin(), points.end(), [&](const Point& a, const Point& b) { return lexicographically_less(a, b, ax, ay); });
+  std::vector<Point> hull(2 * points.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && turn(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    while (k >= 2 && planar_turn(hull[k - 2], hull[k - 1], points[i], ax, ay) != CGAL::POSITIVE) --k;
     hull[k++] = points[i];
   }
   for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && turn(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    while (k >= t && planar_turn(hull[k - 2], hull[k - 1], points[i], ax, ay) != CGAL::POSITIVE) --k;
     hull[k++] = points[i];
   }
   hull.resize(k - 1);
@@ -122,62 +107,69 @@ struct Poly {
   int dim = -1;  ///< −1: empty
   Cycle cycle;   ///< dim ≤ 2
   std::vector<Cycle> facets;  ///< dim 3
-  std::vector<ExactPoint> vertices;  ///< all vertices (dim 3; for dim ≤ 2 the cycle)
-  std::optional<ExactPoint> apex;    ///< dim 3 built as conv(base ∪ apex), unclipped
+  std::vector<Point> vertices;  ///< all vertices (dim 3; for dim ≤ 2 the cycle)
+  std::optional<Point> apex;    ///< dim 3 built as conv(base ∪ apex), unclipped
   Cycle base;
 };
 
-Poly make_low(Cycle c) {
+Poly make_low(Cycle c, bool coplanar = false) {
   Poly p;
-  p.cycle = hull_low(std::move(c));
-  p.dim = affine_dimension(p.cycle);
+  p.cycle = hull_low(std::move(c), coplanar);
+  p.dim = affine_dimension(p.cycle, true);
   p.vertices = p.cycle;
   return p;
 }
 
-/// Sutherland-Hodgman of a cycle against value ≤ 0; consecutive duplicates removed.
-Cycle clip_cycle(const Cycle& c, const Plane& h) {
-  if (c.size() == 1) return h.value(c[0]) <= 0 ? c : Cycle{};
-  Cycle out;
+/// Sutherland-Hodgman of a cycle against value ≤ 0; consecutive duplicates removed. The points
+/// of the result on the plane are appended to `on_plane` (known by construction, not re-tested).
+Cycle clip_cycle(const Cycle& c, const FilteredPlane3& h, std::vector<Point>* on_plane = nullptr) {
   const std::size_t n = c.size();
-  std::vector<Rational> v(n);
-  for (std::size_t i = 0; i < n; ++i) v[i] = h.value(c[i]);
+  std::vector<CGAL::Sign> s(n);
+  for (std::size_t i = 0; i < n; ++i) s[i] = h.side(c[i]);
+  if (n == 1) {
+    if (on_plane && s[0] == CGAL::ZERO) on_plane->push_back(c[0]);
+    return s[0] != CGAL::POSITIVE ? c : Cycle{};
+  }
+  Cycle out;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    if (sgn(v[i]) <= 0) out.push_back(c[i]);
-    if ((sgn(v[i]) < 0 && sgn(v[j]) > 0) || (sgn(v[i]) > 0 && sgn(v[j]) < 0))
-      out.push_back(lerp(c[i], c[j], v[i] / (v[i] - v[j])));
+    if (s[i] != CGAL::POSITIVE) out.push_back(c[i]);
+    if (on_plane && s[i] == CGAL::ZERO) on_plane->push_back(c[i]);
+    if ((s[i] == CGAL::NEGATIVE && s[j] == CGAL::POSITIVE) || (s[i] == CGAL::POSITIVE && s[j] == CGAL::NEGATIVE)) {
+      const Rational vi = h.value(c[i].exact), vj = h.value(c[j].exact);
+      out.push_back(lerp(c[i], c[j], vi / (vi - vj)));
+      if (on_plane) on_plane->push_back(out.back());
+    }
   }
   dedupe(out);
   return out;
 }
 
-Poly clip(const Poly& p, const Plane& h) {
+Poly clip(const Poly& p, const FilteredPlane3& h) {
   if (p.dim < 0) return p;
   bool inside = true, outside = true;
-  for (const ExactPoint& v : p.vertices) {
-    const int s = sgn(h.value(v));
-    if (s > 0) inside = false;
-    if (s < 0) outside = false;
+  std::vector<CGAL::Sign> sides;
+  for (const Point& v : p.vertices) {
+    sides.push_back(h.side(v));
+    if (sides.back() == CGAL::POSITIVE) inside = false;
+    if (sides.back() == CGAL::NEGATIVE) outside = false;
   }
   if (inside) return p;
-  if (p.dim <= 2) return make_low(clip_cycle(p.cycle, h));
+  if (p.dim <= 2) return make_low(clip_cycle(p.cycle, h), true);
   if (outside) {  // at most a face on the plane
-    std::vector<ExactPoint> on;
-    for (const ExactPoint& v : p.vertices)
-      if (sgn(h.value(v)) == 0) on.push_back(v);
-    return make_low(on);
+    std::vector<Point> on;
+    for (std::size_t i = 0; i < p.vertices.size(); ++i)
+      if (sides[i] == CGAL::ZERO) on.push_back(p.vertices[i]);
+    return make_low(on, true);
   }
   Poly q;
-  std::vector<ExactPoint> cap;
+  std::vector<Point> cap;
   for (const Cycle& f : p.facets) {
-    Cycle g = hull_low(clip_cycle(f, h));  // no collinear vertices: f[0..2] span the facet's plane
-    for (const ExactPoint& v : g)
-      if (sgn(h.value(v)) == 0) cap.push_back(v);
-    if (affine_dimension(g) == 2) q.facets.push_back(std::move(g));
+    Cycle g = hull_low(clip_cycle(f, h, &cap), true);  // no collinear vertices: g[0..2] span the facet's plane
+    if (affine_dimension(g, true) == 2) q.facets.push_back(std::move(g));
   }
-  Cycle capc = hull_low(cap);
-  if (affine_dimension(capc) == 2) q.facets.push_back(capc);
+  Cycle capc = hull_low(cap, true);
+  if (affine_dimension(capc, true) == 2) q.facets.push_back(capc);
   for (const Cycle& f : q.facets) q.vertices.insert(q.vertices.end(), f.begin(), f.end());
   dedupe(q.vertices);
   q.dim = affine_dimension(q.vertices);
@@ -186,12 +178,17 @@ Poly clip(const Poly& p, const Plane& h) {
 }
 
 /// conv(P ∪ {d}); `degenerate` when d ∈ aff P (the result is then not of dimension dim P + 1).
-Poly join(const Poly& p, const ExactPoint& d, bool& degenerate) {
-  std::vector<ExactPoint> all = p.vertices;
+Poly join(const Poly& p, const Point& d, bool& degenerate) {
+  bool in_hull_plane = true;  // d ∈ aff P
+  if (p.dim == 0) in_hull_plane = same_point(d, p.cycle[0]);
+  if (p.dim == 1) in_hull_plane = collinear(p.cycle[0], p.cycle[1], d);
+  if (p.dim == 2) in_hull_plane = orientation(p.cycle[0], p.cycle[1], p.cycle[2], d) == CGAL::ZERO;
+  degenerate = in_hull_plane;
+  std::vector<Point> all = p.vertices;
   all.push_back(d);
-  const int dim = affine_dimension(all);
-  degenerate = dim != p.dim + 1;
-  if (dim <= 2) return make_low(all);
+  const int dim = p.dim + (in_hull_plane ? 0 : 1);
+  if (dim <= 2) return make_low(all, true);
+  if (p.dim == 3) return p;
   Poly q;
   q.dim = 3;
   q.base = p.cycle;
@@ -204,16 +201,16 @@ Poly join(const Poly& p, const ExactPoint& d, bool& degenerate) {
 }
 
 /// Whether g, a point of the closed polytope C, lies in its relative interior.
-bool in_relative_interior(const Poly& c, const ExactPoint& g) {
-  if (c.dim == 0) return g == c.cycle[0];
-  if (c.dim == 1) return g != c.cycle[0] && g != c.cycle[1];
+bool in_relative_interior(const Poly& c, const Point& g) {
+  if (c.dim == 0) return same_point(g, c.cycle[0]);
+  if (c.dim == 1) return !same_point(g, c.cycle[0]) && !same_point(g, c.cycle[1]);
   if (c.dim == 2) {
     for (std::size_t i = 0; i < c.cycle.size(); ++i)
-      if (is_zero(cross(sub(c.cycle[(i + 1) % c.cycle.size()], c.cycle[i]), sub(g, c.cycle[i])))) return false;
+      if (collinear(c.cycle[i], c.cycle[(i + 1) % c.cycle.size()], g)) return false;
     return true;
   }
   for (const Cycle& f : c.facets)
-    if (orient(f[0], f[1], f[2], g) == 0) return false;
+    if (orientation(f[0], f[1], f[2], g) == CGAL::ZERO) return false;
   return true;
 }
 
@@ -226,38 +223,50 @@ std::string sites_text(const Simplex& s) {
 }
 
 struct Inflow {
+  Inflow(const Kernel& kernel_in, const DelaunayComplex& complex_in, StableManifold3& out_in)
+      : kernel(kernel_in), complex(complex_in), out(out_in) {}
   const Kernel& kernel;
   const DelaunayComplex& complex;
   StableManifold3& out;
   std::vector<StablePiece3> all;
   std::map<Simplex, std::optional<Driver>> drivers;
   std::map<Simplex, std::optional<std::vector<SiteId>>> links;
-  std::map<SiteId, ExactPoint> site_points;
+  std::map<SiteId, Point> site_points;
   std::map<SiteId, Rational> lifted;  // ‖p̃‖² − w_p
+  std::map<std::pair<SiteId, SiteId>, FilteredPlane3> bisectors;
+  std::map<Simplex, Point> driver_points;
   std::set<std::pair<Simplex, std::vector<ExactPoint>>> visited;
   std::set<std::string> noted;
   std::size_t calls = 0;
 
-  const ExactPoint& point(SiteId s) {
+  const Point& point(SiteId s) {
     auto it = site_points.find(s);
-    if (it == site_points.end()) it = site_points.emplace(s, kernel.sites().exact_point(s)).first;
+    if (it == site_points.end()) it = site_points.emplace(s, Point(kernel.sites().exact_point(s))).first;
     return it->second;
   }
   const Rational& lift(SiteId s) {
     auto it = lifted.find(s);
     if (it == lifted.end()) {
-      const ExactPoint& p = point(s);
-      it = lifted.emplace(s, dot(p, p) - kernel.sites().exact_weight(s)).first;
+      const Point& p = point(s);
+      it = lifted.emplace(s, p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - kernel.sites().exact_weight(s)).first;
     }
     return it->second;
   }
   /// π_a(x) − π_s(x) = 2⟨x, s̃ − ã⟩ + (‖ã‖² − w_a) − (‖s̃‖² − w_s) ≤ 0 on the side of a.
-  Plane bisector(SiteId a, SiteId s) {
-    const ExactPoint& pa = point(a);
-    const ExactPoint& ps = point(s);
-    ExactPoint n = sub(ps, pa);
-    for (Rational& c : n) c *= 2;
-    return {n, lift(a) - lift(s)};
+  const FilteredPlane3& bisector(SiteId a, SiteId s) {
+    auto it = bisectors.find({a, s});
+    if (it == bisectors.end()) {
+      const Point& pa = point(a);
+      const Point& ps = point(s);
+      ExactPoint n{2 * (ps[0] - pa[0]), 2 * (ps[1] - pa[1]), 2 * (ps[2] - pa[2])};
+      it = bisectors.emplace(std::make_pair(a, s), FilteredPlane3(std::move(n), lift(a) - lift(s))).first;
+    }
+    return it->second;
+  }
+  const Point& driver_point(const Simplex& s, const Driver& d) {
+    auto it = driver_points.find(s);
+    if (it == driver_points.end()) it = driver_points.emplace(s, Point(d.point)).first;
+    return it->second;
   }
   const std::optional<std::vector<SiteId>>& link(const Simplex& s) {
     auto it = links.find(s);
@@ -277,21 +286,21 @@ struct Inflow {
 
   /// T(x) = the link sites of τ tight at x (π_a(x) = π_s(x)); `violated` if some is negative
   /// side (x ∉ V(τ)).
-  std::vector<SiteId> tight(const Simplex& tau, const std::vector<SiteId>& link_sites, const ExactPoint& x,
+  std::vector<SiteId> tight(const Simplex& tau, const std::vector<SiteId>& link_sites, const Point& x,
                             bool* outside = nullptr) {
     std::vector<SiteId> t;
     if (outside) *outside = false;
     for (SiteId s : link_sites) {
-      const int v = sgn(bisector(tau[0], s).value(x));
-      if (v == 0) t.push_back(s);
-      if (v > 0 && outside) *outside = true;
+      const CGAL::Sign v = bisector(tau[0], s).side(x);
+      if (v == CGAL::ZERO) t.push_back(s);
+      if (v == CGAL::POSITIVE && outside) *outside = true;
     }
     return t;
   }
 
   void run(const Poly& p, const Simplex& sigma) {
     if (++calls > 2000000) throw std::runtime_error("stable_manifold_3: Inflow did not terminate");
-    std::vector<ExactPoint> key = p.vertices;
+    std::vector<ExactPoint> key = exact_points(p.vertices);
     std::sort(key.begin(), key.end());
     if (!visited.insert({sigma, key}).second) return;
     const int n = sigma.size();
@@ -305,14 +314,15 @@ struct Inflow {
       const std::optional<std::vector<SiteId>>& lk = link(tau);
       if (!lk) continue;
       bool degenerate = false;
-      const Poly conv = join(p, d.point, degenerate);
+      const Point& d_point = driver_point(tau, d);
+      const Poly conv = join(p, d_point, degenerate);
       if (degenerate) {
         event("2.2", tau, "the driver of V" + sites_text(tau) + " lies in the affine hull of the inflow polytope (tangential flow)");
         continue;
       }
       // the driver: a critical point on ∂Sm(c) when it lies in V′
       bool d_outside = false;
-      const std::vector<SiteId> d_tight = tight(tau, *lk, d.point, &d_outside);
+      const std::vector<SiteId> d_tight = tight(tau, *lk, d_point, &d_outside);
       if (!d_outside) {
         if (d_tight.empty()) {
           if (std::find(out.boundary_drivers.begin(), out.boundary_drivers.end(), tau) == out.boundary_drivers.end())
@@ -335,7 +345,7 @@ struct Inflow {
       record(q, tau);
       // V″ = V′ itself and the proper faces V(τ ∪ A) of V′ met by S, not faces of V
       std::vector<std::vector<SiteId>> tights;
-      for (const ExactPoint& v : q.vertices) tights.push_back(tight(tau, *lk, v));
+      for (const Point& v : q.vertices) tights.push_back(tight(tau, *lk, v));
       std::set<std::vector<SiteId>> candidates{{}};
       for (const std::vector<SiteId>& t : tights) {
         const int room = 4 - tau.size();
@@ -358,11 +368,11 @@ struct Inflow {
         rho_sites.insert(rho_sites.end(), a.begin(), a.end());
         const Simplex rho(rho_sites);
         if (std::includes(rho.begin(), rho.end(), sigma.begin(), sigma.end())) continue;  // a face of V
-        std::vector<ExactPoint> face;
+        std::vector<Point> face;
         for (std::size_t i = 0; i < q.vertices.size(); ++i)
           if (std::includes(tights[i].begin(), tights[i].end(), a.begin(), a.end())) face.push_back(q.vertices[i]);
         if (face.empty()) continue;
-        const ExactPoint g = centroid(face);
+        const Point g = centroid(face);
         if (!in_relative_interior(conv, g)) continue;
         if (tight(tau, *lk, g) != a) continue;  // not in rel int V(ρ)
         // Assumption 2.17: an index-k Sm meets a face of dimension ≤ n − k − 1 iff |ρ| ≥ k + 2
@@ -372,7 +382,7 @@ struct Inflow {
         if (a.empty()) {
           run(q, tau);
         } else {
-          run(q.dim == 3 ? make_low(face) : make_low(face), rho);
+          run(make_low(face, true), rho);  // on the bisectors of A: coplanar
         }
       }
     }
@@ -383,13 +393,13 @@ struct Inflow {
     piece.dimension = q.dim;
     piece.face = tau;
     if (q.dim <= 2) {
-      piece.polygon = q.cycle;
+      piece.polygon = exact_points(q.cycle);
     } else {
-      piece.facets = q.facets;
-      piece.vertices = q.vertices;
+      for (const Cycle& f : q.facets) piece.facets.push_back(exact_points(f));
+      piece.vertices = exact_points(q.vertices);
       if (q.apex) {
-        piece.polygon = q.base;
-        piece.apex = q.apex;
+        piece.polygon = exact_points(q.base);
+        piece.apex = q.apex->exact;
       }
     }
     all.push_back(std::move(piece));
@@ -398,10 +408,51 @@ struct Inflow {
 
 }  // namespace
 
+namespace {
+
+/// The planes bounding a closed piece, each oriented so that the piece is where all values are
+/// ≤ 0 (dimension 3: the facets; dimension 2: the edges' planes perpendicular to the polygon,
+/// after the support plane, whose value must be 0). Dimensions 0 and 1 need none.
+std::vector<FilteredPlane3> containment_planes(const StablePiece3& piece) {
+  std::vector<FilteredPlane3> planes;
+  if (piece.dimension == 3) {
+    const Cycle vertices = filtered_points(piece.vertices);
+    for (const std::vector<ExactPoint>& f : piece.facets) {
+      const FilteredPlane3 h = FilteredPlane3::through(Point(f[0]), Point(f[1]), Point(f[2]));
+      planes.push_back(h.side_of_centroid(vertices) == CGAL::POSITIVE ? h.flipped() : h);
+    }
+  } else if (piece.dimension == 2) {
+    // x is outside the edge c_i c_{i+1} of the counter-clockwise cycle (seen from the normal of
+    // c0 c1 c2) iff it is on the positive side of the edge's perpendicular plane
+    const Cycle c = filtered_points(piece.polygon);
+    planes.push_back(FilteredPlane3::through(c[0], c[1], c[2]));
+    for (std::size_t i = 0; i < c.size(); ++i) planes.push_back(FilteredPlane3::edge_plane(c[i], c[(i + 1) % c.size()], c[0], c[1], c[2]));
+  }
+  return planes;
+}
+
+bool piece_contains_point(const StablePiece3& piece, const std::vector<FilteredPlane3>& planes, const Point& x) {
+  if (piece.dimension == 3) {
+    return std::all_of(planes.begin(), planes.end(), [&](const FilteredPlane3& h) { return h.side(x) != CGAL::POSITIVE; });
+  }
+  if (piece.dimension == 2) {
+    if (planes.front().side(x) != CGAL::ZERO) return false;
+    return std::all_of(planes.begin() + 1, planes.end(), [&](const FilteredPlane3& h) { return h.side(x) != CGAL::POSITIVE; });
+  }
+  const Cycle c = filtered_points(piece.polygon);
+  if (c.size() == 1) return same_point(x, c[0]);
+  return collinear(c[0], c[1], x) && sign_of_dot(x, c[0], x, c[1]) != CGAL::POSITIVE;
+}
+
+}  // namespace
+
 void index_pieces(StableManifold3& manifold) {
   manifold.by_cell.clear();
-  for (std::uint32_t i = 0; i < manifold.pieces.size(); ++i)
-    for (SiteId s : manifold.pieces[i].face) manifold.by_cell.emplace_back(s, i);
+  for (std::uint32_t i = 0; i < manifold.pieces.size(); ++i) {
+    StablePiece3& piece = manifold.pieces[i];
+    for (SiteId s : piece.face) manifold.by_cell.emplace_back(s, i);
+    piece.containment = containment_planes(piece);
+  }
   std::sort(manifold.by_cell.begin(), manifold.by_cell.end());
 }
 
@@ -414,12 +465,12 @@ StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& c
   StableManifold3 out;
   out.critical = critical;
   out.index = critical.dimension();
-  Inflow inflow{kernel, complex, out, {}, {}, {}, {}, {}, {}, {}, 0};
+  Inflow inflow(kernel, complex, out);
   const std::optional<std::vector<SiteId>>& lk = inflow.link(critical);
   if (!lk) throw std::invalid_argument("stable_manifold_3: " + sites_text(critical) + " is no simplex of the triangulation");
   if (critical.dimension() > 0 && kernel.is_flat(critical)) throw std::invalid_argument("stable_manifold_3: a flat simplex");
   // c = z(σ) must lie in σ (barycentric signs) and in V(σ) (the link halfspaces)
-  out.location = critical.dimension() == 0 ? inflow.point(critical[0]) : kernel.weighted_circumcenter(critical);
+  out.location = critical.dimension() == 0 ? inflow.point(critical[0]).exact : kernel.weighted_circumcenter(critical);
   if (critical.dimension() > 0) {
     const BarycentricSigns signs = kernel.circumcenter_barycentric_signs(critical);
     if (signs.any_negative())
@@ -427,11 +478,11 @@ StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& c
     if (signs.any_zero()) inflow.event("2.2", critical, "the critical point lies on the relative boundary of its simplex");
   }
   bool outside = false;
-  const std::vector<SiteId> t = inflow.tight(critical, *lk, out.location, &outside);
+  const std::vector<SiteId> t = inflow.tight(critical, *lk, Point(out.location), &outside);
   if (outside)
     throw std::invalid_argument("stable_manifold_3: z" + sites_text(critical) + " lies outside its Voronoi face (no critical point)");
   if (!t.empty()) inflow.event("2.2", critical, "the critical point lies on the relative boundary of its Voronoi face");
-  Poly start = make_low({out.location});
+  Poly start = make_low({Point(out.location)});
   if (critical.dimension() == 0) {
     inflow.record(start, critical);
   } else {
@@ -453,44 +504,32 @@ StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& c
 }
 
 ExactPoint piece_centroid(const StablePiece3& piece) {
-  return centroid(piece.dimension == 3 ? piece.vertices : piece.polygon);
+  return centroid(filtered_points(piece.dimension == 3 ? piece.vertices : piece.polygon)).exact;
 }
 
 bool piece_contains(const StablePiece3& piece, const ExactPoint& x) {
-  if (piece.dimension == 3) {
-    const ExactPoint g = centroid(piece.vertices);
-    for (const Cycle& f : piece.facets) {
-      const int inside = orient(f[0], f[1], f[2], g), side = orient(f[0], f[1], f[2], x);
-      if (side != 0 && side != inside) return false;
-    }
-    return true;
-  }
-  const Cycle& c = piece.polygon;
-  if (c.size() == 1) return x == c[0];
-  if (c.size() == 2) {
-    if (!is_zero(cross(sub(c[1], c[0]), sub(x, c[0])))) return false;
-    return sgn(dot(sub(c[0], x), sub(c[1], x))) <= 0;
-  }
-  const ExactPoint n = cross(sub(c[1], c[0]), sub(c[2], c[0]));
-  if (sgn(dot(n, sub(x, c[0]))) != 0) return false;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const ExactPoint e = cross(sub(c[(i + 1) % c.size()], c[i]), sub(x, c[i]));
-    if (sgn(dot(e, n)) < 0) return false;
-  }
-  return true;
+  const bool indexed = piece.dimension <= 1 || !piece.containment.empty();
+  return piece_contains_point(piece, indexed ? piece.containment : containment_planes(piece), Point(x));
 }
 
 bool stable_manifold_contains(const StableManifold3& manifold, const ExactPoint& x) {
-  for (const StablePiece3& piece : manifold.pieces)
-    if (piece_contains(piece, x)) return true;
+  const Point fx(x);
+  for (const StablePiece3& piece : manifold.pieces) {
+    const bool indexed = piece.dimension <= 1 || !piece.containment.empty();
+    if (piece_contains_point(piece, indexed ? piece.containment : containment_planes(piece), fx)) return true;
+  }
   return false;
 }
 
 bool stable_manifold_contains(const StableManifold3& manifold, const ExactPoint& x, const std::vector<SiteId>& closest) {
+  const Point fx(x);
   for (SiteId s : closest) {
     auto it = std::lower_bound(manifold.by_cell.begin(), manifold.by_cell.end(), std::make_pair(s, std::uint32_t(0)));
-    for (; it != manifold.by_cell.end() && it->first == s; ++it)
-      if (piece_contains(manifold.pieces[it->second], x)) return true;
+    for (; it != manifold.by_cell.end() && it->first == s; ++it) {
+      const StablePiece3& piece = manifold.pieces[it->second];
+      const bool indexed = piece.dimension <= 1 || !piece.containment.empty();
+      if (piece_contains_point(piece, indexed ? piece.containment : containment_planes(piece), fx)) return true;
+    }
   }
   return false;
 }

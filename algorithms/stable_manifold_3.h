@@ -33,6 +33,7 @@
 
 #include "algorithms/critical_points.h"
 #include "algorithms/delaunay_complex.h"
+#include "kernel/filtered_geometry_3.h"
 #include "kernel/power_kernel.h"
 
 #include <optional>
@@ -53,6 +54,10 @@ struct StablePiece3 {
   std::vector<std::vector<ExactPoint>> facets;
   /// dimension 3: all vertices.
   std::vector<ExactPoint> vertices;
+  /// Filled by `index_pieces`: the piece's bounding planes, oriented so that it is where their
+  /// values are ≤ 0 (dimension 2: the support plane first, whose value must be 0). A piece
+  /// edited after indexing must be re-indexed (piece_contains recomputes them when empty).
+  std::vector<FilteredPlane3> containment;
 };
 
 struct StableManifold3 {

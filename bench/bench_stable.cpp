@@ -11,6 +11,7 @@
 #include "algorithms/delaunay_complex.h"
 #include "algorithms/stable_manifold_3.h"
 #include "bench/bench_clock.h"
+#include "kernel/filtered_geometry_3.h"
 #include "kernel/triangulations.h"
 #include "proofs/surfaces/samplers.h"
 #include "proofs/surfaces/surface.h"
@@ -77,6 +78,9 @@ int main(int argc, char** argv) {
   std::printf("  all stable manifolds: %.3f s CPU; ratio to the Delaunay construction %.2f (with the critical points %.2f)\n",
               t_stable, t_stable / t_delaunay, (t_stable + t_critical) / t_delaunay);
   std::printf("  Inflow general-position events %zu, patch-triangle violations %zu, failures %zu\n", events, patch_violations, failures);
+  const FilterStats& filter = geometry_3_filter_stats();
+  std::printf("  Inflow's filtered signs: %llu, exact fallbacks %llu (%.2f%%)\n", static_cast<unsigned long long>(filter.evaluations),
+              static_cast<unsigned long long>(filter.failures), 100.0 * filter.failure_rate());
   std::printf("  peak memory %.1f MiB\n", peak_memory_mib());
   return failures == 0 ? 0 : 1;
 }

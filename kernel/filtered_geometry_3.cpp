@@ -1,0 +1,248 @@
+#include "kernel/filtered_geometry_3.h"
+
+#include <cfloat>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+namespace flowcert {
+
+namespace {
+
+/// The sign an enclosure certifies ([0, 0] encloses only zero), or nullopt.
+std::optional<CGAL::Sign> certified(const Interval& value) {
+  if (value.inf() > 0) return CGAL::POSITIVE;
+  if (value.sup() < 0) return CGAL::NEGATIVE;
+  if (value.inf() == 0 && value.sup() == 0) return CGAL::ZERO;
+  return std::nullopt;
+}
+
+/// Decides a sign: `approximate` on the intervals (under upward rounding), `exact` on failure.
+template <class Approximate, class Exact>
+CGAL::Sign filtered_sign(Approximate&& approximate, Exact&& exact) {
+  FilterStats& stats = geometry_3_filter_stats();
+  ++stats.evaluations;
+  {
+    RoundingGuard rounding;
+    if (const std::optional<CGAL::Sign> s = certified(approximate())) return *s;
+  }
+  ++stats.failures;
+  return sign_of(exact());
+}
+
+Interval ival_cross_component(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c, int axis) {
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  return (b.box[i] - a.box[i]) * (c.box[j] - a.box[j]) - (b.box[j] - a.box[j]) * (c.box[i] - a.box[i]);
+}
+Rational exact_cross_component(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c, int axis) {
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  return (b[i] - a[i]) * (c[j] - a[j]) - (b[j] - a[j]) * (c[i] - a[i]);
+}
+
+}  // namespace
+
+FilterStats& geometry_3_filter_stats() {
+  thread_local FilterStats stats;
+  return stats;
+}
+
+Interval enclose_rational(const Rational& value) {
+  const double d = value.get_d();  // truncated towards zero: |value − d| < ulp(d)
+  if (std::isinf(d)) return d > 0 ? Interval(DBL_MAX, HUGE_VAL) : Interval(-HUGE_VAL, -DBL_MAX);
+  if (sgn(value) == 0) return Interval(0);
+  if (std::fabs(d) < DBL_MIN) return Interval(d - DBL_MIN, d + DBL_MIN);
+  return Interval(std::nextafter(d, -HUGE_VAL), std::nextafter(d, HUGE_VAL));
+}
+
+FilteredPoint3::FilteredPoint3(ExactPoint point) : exact(std::move(point)) {
+  if (exact.size() != 3) throw std::invalid_argument("FilteredPoint3: a point of R³ needs 3 coordinates");
+  for (int a = 0; a < 3; ++a) box[static_cast<std::size_t>(a)] = enclose_rational(exact[static_cast<std::size_t>(a)]);
+}
+
+bool same_point(const FilteredPoint3& a, const FilteredPoint3& b) {
+  for (int i = 0; i < 3; ++i)
+    if (a.box[i].sup() < b.box[i].inf() || b.box[i].sup() < a.box[i].inf()) return false;
+  return a.exact == b.exact;
+}
+
+bool lexicographically_less(const FilteredPoint3& a, const FilteredPoint3& b, int first_axis, int second_axis) {
+  for (int axis : {first_axis, second_axis}) {
+    if (a.box[axis].sup() < b.box[axis].inf()) return true;
+    if (b.box[axis].sup() < a.box[axis].inf()) return false;
+    const int c = cmp(a[axis], b[axis]);
+    if (c != 0) return c < 0;
+  }
+  return false;
+}
+
+CGAL::Sign orientation(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c, const FilteredPoint3& d) {
+  return filtered_sign(
+      [&] {
+        Interval s(0);
+        for (int axis = 0; axis < 3; ++axis) s += ival_cross_component(a, b, c, axis) * (d.box[axis] - a.box[axis]);
+        return s;
+      },
+      [&] {
+        Rational s = 0;
+        for (int axis = 0; axis < 3; ++axis) s += exact_cross_component(a, b, c, axis) * (d[axis] - a[axis]);
+        return s;
+      });
+}
+
+bool collinear(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const CGAL::Sign s = filtered_sign([&] { return ival_cross_component(a, b, c, axis); },
+                                       [&] { return exact_cross_component(a, b, c, axis); });
+    if (s != CGAL::ZERO) return false;
+  }
+  return true;
+}
+
+CGAL::Sign planar_turn(const FilteredPoint3& o, const FilteredPoint3& a, const FilteredPoint3& b, int ax, int ay) {
+  return filtered_sign(
+      [&] { return (a.box[ax] - o.box[ax]) * (b.box[ay] - o.box[ay]) - (a.box[ay] - o.box[ay]) * (b.box[ax] - o.box[ax]); },
+      [&] { return Rational((a[ax] - o[ax]) * (b[ay] - o[ay]) - (a[ay] - o[ay]) * (b[ax] - o[ax])); });
+}
+
+CGAL::Sign sign_of_dot(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c, const FilteredPoint3& d) {
+  return filtered_sign(
+      [&] {
+        Interval s(0);
+        for (int axis = 0; axis < 3; ++axis) s += (b.box[axis] - a.box[axis]) * (d.box[axis] - c.box[axis]);
+        return s;
+      },
+      [&] {
+        Rational s = 0;
+        for (int axis = 0; axis < 3; ++axis) s += (b[axis] - a[axis]) * (d[axis] - c[axis]);
+        return s;
+      });
+}
+
+int dominant_normal_axis(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c) {
+  int best = -1;
+  double best_magnitude = -1;
+  {
+    RoundingGuard rounding;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Interval n = ival_cross_component(a, b, c, axis);
+      if (!certified(n) || *certified(n) == CGAL::ZERO) continue;
+      const double magnitude = std::min(std::fabs(n.inf()), std::fabs(n.sup()));
+      if (magnitude > best_magnitude) best = axis, best_magnitude = magnitude;
+    }
+  }
+  if (best >= 0) return best;
+  Rational best_exact = -1;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Rational n = abs(exact_cross_component(a, b, c, axis));
+    if (sgn(n) != 0 && n > best_exact) best = axis, best_exact = n;
+  }
+  return best;
+}
+
+FilteredPlane3::FilteredPlane3(ExactPoint normal, Rational offset) : normal_(std::move(normal)), offset_(std::move(offset)) {
+  if (normal_.size() != 3) throw std::invalid_argument("FilteredPlane3: a normal of R³ needs 3 coordinates");
+  for (int a = 0; a < 3; ++a) normal_box_[static_cast<std::size_t>(a)] = enclose_rational(normal_[static_cast<std::size_t>(a)]);
+  offset_box_ = enclose_rational(offset_);
+}
+
+FilteredPlane3 FilteredPlane3::through(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c) {
+  FilteredPlane3 plane;
+  plane.points_ = {a, b, c};
+  RoundingGuard rounding;
+  for (int axis = 0; axis < 3; ++axis) plane.normal_box_[static_cast<std::size_t>(axis)] = ival_cross_component(a, b, c, axis);
+  return plane;
+}
+
+FilteredPlane3 FilteredPlane3::edge_plane(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& p,
+                                          const FilteredPoint3& q, const FilteredPoint3& r) {
+  FilteredPlane3 plane;
+  plane.points_ = {a, b, p, q, r};
+  RoundingGuard rounding;
+  std::array<Interval, 3> n, e;
+  for (int axis = 0; axis < 3; ++axis) {
+    n[static_cast<std::size_t>(axis)] = ival_cross_component(p, q, r, axis);
+    e[static_cast<std::size_t>(axis)] = b.box[axis] - a.box[axis];
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    plane.normal_box_[static_cast<std::size_t>(axis)] = e[i] * n[j] - e[j] * n[i];
+  }
+  return plane;
+}
+
+ExactPoint FilteredPlane3::exact_normal() const {
+  ExactPoint normal(3);
+  const FilteredPoint3& a = points_[0];
+  const FilteredPoint3& b = points_[1];
+  if (points_.size() == 3) {
+    for (int axis = 0; axis < 3; ++axis) normal[static_cast<std::size_t>(axis)] = exact_cross_component(a, b, points_[2], axis);
+    return normal;
+  }
+  Rational n[3], e[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    n[axis] = exact_cross_component(points_[2], points_[3], points_[4], axis);
+    e[axis] = b[axis] - a[axis];
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    normal[static_cast<std::size_t>(axis)] = e[i] * n[j] - e[j] * n[i];
+  }
+  return normal;
+}
+
+CGAL::Sign FilteredPlane3::side_of_centroid(const std::vector<FilteredPoint3>& points) const {
+  if (points.empty()) throw std::invalid_argument("FilteredPlane3::side_of_centroid: no points");
+  {
+    RoundingGuard rounding;
+    FilteredPoint3 g;
+    for (int axis = 0; axis < 3; ++axis) {
+      Interval sum(0);
+      for (const FilteredPoint3& p : points) sum += p.box[axis];
+      g.box[static_cast<std::size_t>(axis)] = sum / Interval(static_cast<double>(points.size()));
+    }
+    const Interval v = approximate_value(g);
+    if (v.inf() > 0) return negated_ ? CGAL::NEGATIVE : CGAL::POSITIVE;
+    if (v.sup() < 0) return negated_ ? CGAL::POSITIVE : CGAL::NEGATIVE;
+  }
+  ExactPoint g{0, 0, 0};
+  for (const FilteredPoint3& p : points)
+    for (std::size_t axis = 0; axis < 3; ++axis) g[axis] += p.exact[axis];
+  for (Rational& x : g) x /= static_cast<long>(points.size());
+  return side(FilteredPoint3(std::move(g)));
+}
+
+FilteredPlane3 FilteredPlane3::flipped() const {
+  FilteredPlane3 plane = *this;
+  plane.negated_ = !negated_;
+  return plane;
+}
+
+Rational FilteredPlane3::value(const ExactPoint& x) const {
+  const Rational v = unoriented_value(x);
+  return negated_ ? Rational(-v) : v;
+}
+
+Rational FilteredPlane3::unoriented_value(const ExactPoint& x) const {
+  Rational v = 0;
+  if (points_.empty()) {
+    v = normal_[0] * x[0] + normal_[1] * x[1] + normal_[2] * x[2] + offset_;
+  } else {
+    const FilteredPoint3& a = points_[0];
+    const ExactPoint normal = exact_normal();
+    for (int axis = 0; axis < 3; ++axis) v += normal[static_cast<std::size_t>(axis)] * (x[static_cast<std::size_t>(axis)] - a[axis]);
+  }
+  return v;
+}
+
+Interval FilteredPlane3::approximate_value(const FilteredPoint3& x) const {
+  if (points_.empty()) return normal_box_[0] * x.box[0] + normal_box_[1] * x.box[1] + normal_box_[2] * x.box[2] + offset_box_;
+  const FilteredPoint3& a = points_[0];
+  return normal_box_[0] * (x.box[0] - a.box[0]) + normal_box_[1] * (x.box[1] - a.box[1]) + normal_box_[2] * (x.box[2] - a.box[2]);
+}
+
+CGAL::Sign FilteredPlane3::side(const FilteredPoint3& x) const {
+  const CGAL::Sign s = filtered_sign([&] { return approximate_value(x); }, [&] { return unoriented_value(x.exact); });
+  return negated_ ? CGAL::Sign(-static_cast<int>(s)) : s;
+}
+
+}  // namespace flowcert

@@ -1,4 +1,5 @@
 #include "algorithms/flow.h"
+#include "algorithms/flow_end_cache.h"
 #include "algorithms/flow_from_site.h"
 
 #include <CGAL/Interval_nt.h>
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -102,9 +104,12 @@ bool complete_closest_sites(const Kernel& kernel, const DelaunayComplex& complex
 }  // namespace
 
 namespace {
+/// `stop_at` (optional): called at every breakpoint with A_Q there; true ends the trace (the
+/// line then ends with FlowEnd::PieceLimit and its last piece ends at that breakpoint).
+using StopAt = std::function<bool(const std::vector<SiteId>& closest)>;
 FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
                          std::vector<SiteId> closest, Driver driver, std::vector<std::uint32_t> mark,
-                         std::size_t max_pieces);
+                         std::size_t max_pieces, const StopAt& stop_at = {});
 }  // namespace
 
 FlowLine trace_flow(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
@@ -137,7 +142,7 @@ FlowLine trace_flow_from_site(const Kernel& kernel, const DelaunayComplex& compl
 namespace {
 FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x0,
                          std::vector<SiteId> closest, Driver driver, std::vector<std::uint32_t> mark,
-                         std::size_t max_pieces) {
+                         std::size_t max_pieces, const StopAt& stop_at) {
   const PointSet& sites = kernel.sites();
   FlowLine line;
   CGAL::Interval_nt<true> total(0);
@@ -231,6 +236,7 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
                                   std::to_string(closest.size()) +
                                   " sites are equidistant, more than the triangulation shows (a non-simplicial "
                                   "Delaunay cell, Assumption 1.3)");
+    if (stop_at && stop_at(closest)) break;
     driver = kernel.closest_point_of_hull(closest, x);
   }
   line.total_time_lower = total.inf();
@@ -239,5 +245,52 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
 }
 
 }  // namespace
+
+FlowEndCache::FlowEndCache(const Kernel& kernel, const DelaunayComplex& complex, std::size_t max_pieces)
+    : kernel_(kernel), complex_(complex), max_pieces_(max_pieces) {}
+
+FlowLineEnd FlowEndCache::end_of(const ExactPoint& x0) {
+  const PointSet& sites = kernel_.sites();
+  if (static_cast<int>(x0.size()) != sites.dimension()) throw std::invalid_argument("FlowEndCache: the point has the wrong dimension");
+  const std::size_t vertex_size = static_cast<std::size_t>(sites.dimension()) + 1;
+  // the Voronoi vertices this trace passes, and whether it stopped at a remembered one
+  std::vector<std::vector<SiteId>> passed;
+  const FlowLineEnd* known = nullptr;
+  const StopAt stop_at = [&](const std::vector<SiteId>& closest) {
+    if (closest.size() < vertex_size) return false;
+    std::vector<SiteId> key = closest;
+    std::sort(key.begin(), key.end());
+    const auto it = at_vertex_.find(key);
+    if (it != at_vertex_.end()) {
+      known = &it->second;
+      return true;
+    }
+    passed.push_back(std::move(key));
+    return false;
+  };
+  const GeneralizedGradient g = kernel_.generalized_gradient(x0);
+  std::vector<SiteId> start = g.closest_sites;
+  std::sort(start.begin(), start.end());
+  if (start.size() >= vertex_size) {
+    const auto it = at_vertex_.find(start);
+    if (it != at_vertex_.end()) return it->second;
+    passed.push_back(start);
+  }
+  const FlowLine line = trace_flow_body(kernel_, complex_, x0, g.closest_sites, Driver{g.driver_face, g.driver},
+                                        std::vector<std::uint32_t>(sites.size(), 0), max_pieces_, stop_at);
+  pieces_traced_ += line.pieces.size();
+  FlowLineEnd result;
+  if (known) {
+    result = *known;
+  } else {
+    result.end = line.end;
+    result.critical = line.critical;
+  }
+  result.degeneracies.insert(result.degeneracies.end(), line.degeneracies.begin(), line.degeneracies.end());
+  // a piece limit is a property of this trace's length, not of the vertices: remember only ends
+  if (result.end != FlowEnd::PieceLimit)
+    for (std::vector<SiteId>& key : passed) at_vertex_.emplace(std::move(key), result);
+  return result;
+}
 
 }  // namespace flowcert

@@ -1,5 +1,8 @@
 #include "algorithms/flow_complex_3.h"
 
+#include "algorithms/flow_end_cache.h"
+#include "algorithms/saddle_poset_3.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -38,12 +41,6 @@ struct Box {
 
 const std::vector<ExactPoint>& piece_vertices(const StablePiece3& piece) {
   return piece.dimension == 3 ? piece.vertices : piece.polygon;
-}
-
-std::string text(const Degeneracy& d) {
-  std::string t = "Assumption " + d.assumption + ": " + d.detail + " (sites";
-  for (SiteId s : d.simplex) t += " " + std::to_string(s.value());
-  return t + ")";
 }
 
 }  // namespace
@@ -92,7 +89,7 @@ FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex&,
     const FlowCell& coface = out.cells[j];
     if (coface.index == 0) continue;
     const StableManifold3& sm = manifold(coface.simplex);
-    for (const Degeneracy& d : sm.degeneracies) note(out.degeneracies, text(d));
+    for (const Degeneracy& d : sm.degeneracies) note(out.degeneracies, describe_degeneracy(d));
     for (const std::string& v : sm.patch_violations) note(out.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
     for (const Simplex& d : sm.boundary_drivers) {
       const auto it = id.find(d);
@@ -163,6 +160,7 @@ std::vector<Incidence> traced_saddle_ends_3(const Kernel& kernel, const Delaunay
   std::map<Simplex, CriticalId> ids;
   for (std::size_t i = 0; i + 1 < cells.size(); ++i) ids.emplace(cells[i].simplex, id_of(i));
   std::set<Incidence> out;
+  FlowEndCache ends(kernel, complex);  // the saddles' lines merge at Voronoi vertices
   for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
     if (cells[i].index != 2) continue;
     const Simplex& t = cells[i].simplex;
@@ -181,7 +179,7 @@ std::vector<Incidence> traced_saddle_ends_3(const Kernel& kernel, const Delaunay
       if (link->size() == 1) starts.push_back({2 * z[0] - w[0], 2 * z[1] - w[1], 2 * z[2] - w[2]});
     }
     for (const ExactPoint& s : starts) {
-      const FlowLine line = trace_flow(kernel, complex, s);
+      const FlowLineEnd line = ends.end_of(s);
       if (line.end == FlowEnd::Infinity) {
         out.insert({id_of(i), infinity});
       } else if (line.end == FlowEnd::CriticalPoint) {

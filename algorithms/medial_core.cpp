@@ -1,5 +1,7 @@
 #include "algorithms/medial_core.h"
 
+#include "algorithms/unstable_flow_complex.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -162,6 +164,24 @@ MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, c
     }
   }
   core.complex = builder.build();
+  return core;
+}
+
+MedialCore3 medial_core_3(const std::vector<UnstableManifold3>& inner) {
+  MedialCore3 core;
+  for (const UnstableManifold3& um : inner) {
+    const int index = um.critical.dimension();
+    if (index == 0) throw std::invalid_argument("medial_core_3: a site is no medial axis critical point");
+    core.maxima += index == 3;
+    core.saddles_2 += index == 2;
+    core.saddles_1 += index == 1;
+    core.incomplete += um.piece_limit;
+  }
+  if (inner.empty()) return core;
+  UnstableUnion u = union_of_unstable_manifolds(inner);
+  core.complex = std::move(u.complex);
+  core.clipped = u.clipped;
+  core.notes = std::move(u.notes);
   return core;
 }
 

@@ -11,6 +11,7 @@
 
 #include "algorithms/flow_complex_2.h"
 #include "algorithms/topology/simplicial_complex.h"
+#include "algorithms/unstable_manifold_3.h"
 
 #include <optional>
 #include <string>
@@ -49,5 +50,18 @@ struct MedialCore {
 /// they lie on Σ, never on the medial axis). `extension` empty: the core alone.
 MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, const FlowComplex2& fc,
                          const std::vector<bool>& inner, const std::optional<CoreExtension>& extension = std::nullopt);
+
+/// The core in R³ (unweighted): C_P = ⋃ Um(c) over the inner critical points' unstable manifolds
+/// `inner` (Outflow's, algorithms/unstable_manifold_3.h: a maximum's is the point, a 2-saddle's
+/// its two exact flow lines, a 1-saddle's a polygonal surface), as the refined simplicial complex
+/// of algorithms/unstable_flow_complex.h. No extension (W) in R³ yet.
+struct MedialCore3 {
+  topology::SimplicialComplex complex;
+  std::size_t maxima = 0, saddles_2 = 0, saddles_1 = 0;
+  bool clipped = false;                  ///< an unbounded piece was cut by the union's exact box
+  std::size_t incomplete = 0;            ///< manifolds Outflow stopped at its work limit
+  std::vector<std::string> notes;
+};
+MedialCore3 medial_core_3(const std::vector<UnstableManifold3>& inner);
 
 }  // namespace flowcert

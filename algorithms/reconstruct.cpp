@@ -83,7 +83,8 @@ ReconstructCells reconstruct_cells(std::size_t cell_count, const std::vector<Inc
 
 Reconstruction reconstruct_from_pieces(const std::vector<int>& cell_index, const std::vector<Incidence>& incidences,
                                        const std::vector<bool>& selected, std::size_t infinity,
-                                       const std::vector<CellPieces>& pieces, bool with_volume) {
+                                       const std::vector<CellPieces>& pieces, bool with_volume,
+                                       bool lower_cells_given) {
   const std::size_t n = cell_index.size();
   if (pieces.size() != n) throw std::invalid_argument("reconstruct: one piece list per cell");
   Reconstruction out;
@@ -115,7 +116,8 @@ Reconstruction reconstruct_from_pieces(const std::vector<int>& cell_index, const
         if (inserted || it->second.cell == c) continue;
         if (cell_index[c] < it->second.index) {
           it->second = Owner{cell_index[c], c};
-        } else if (cell_index[c] == it->second.index && !conflict_reported[face]) {
+        } else if (cell_index[c] == it->second.index && !conflict_reported[face] &&
+                   (lower_cells_given || static_cast<int>(face.size()) - 1 == cell_index[c])) {
           conflict_reported[face] = true;
           std::vector<ExactPoint> where;
           for (std::uint32_t v : face) where.push_back(vertex_position[v]);
@@ -186,7 +188,7 @@ Reconstruction reconstruct_2(const Kernel& kernel, const FlowComplex2& fc, const
 }
 
 Reconstruction reconstruct_3(const FlowComplex& fc, const std::vector<bool>& selected,
-                             const StableManifold3Source& manifold) {
+                             const StableManifold3Source& manifold, bool lower_cells_given) {
   std::vector<int> index;
   for (const FlowCell& c : fc.cells) index.push_back(c.index);
   const ReconstructCells cells = reconstruct_cells(fc.cells.size(), fc.incidences, selected, fc.infinity().value());
@@ -208,7 +210,7 @@ Reconstruction reconstruct_3(const FlowComplex& fc, const std::vector<bool>& sel
       }
     }
   }
-  return reconstruct_from_pieces(index, fc.incidences, selected, fc.infinity().value(), pieces, false);
+  return reconstruct_from_pieces(index, fc.incidences, selected, fc.infinity().value(), pieces, false, lower_cells_given);
 }
 
 bool is_closed_curve(const topology::SimplicialComplex& complex) {

@@ -59,9 +59,13 @@ struct Reconstruction {
 
 /// Builds the three complexes from the cells' pieces (`pieces[i]` for cell i; empty for ∞ and
 /// for cells outside cl S̃). `with_volume` false: only Σ̃ (the pieces of the boundary cells).
+/// `lower_cells_given` false: the poset lists no incidences of the cells below the 2-saddles
+/// (algorithms/saddle_poset_3.h), so a lower-dimensional simplex shared by two cells of one index
+/// is their common boundary, not an inconsistency; only top-dimensional ones are reported.
 Reconstruction reconstruct_from_pieces(const std::vector<int>& cell_index, const std::vector<Incidence>& incidences,
                                        const std::vector<bool>& selected, std::size_t infinity,
-                                       const std::vector<CellPieces>& pieces, bool with_volume = true);
+                                       const std::vector<CellPieces>& pieces, bool with_volume = true,
+                                       bool lower_cells_given = true);
 
 /// Pieces of the planar stable manifolds: a site; the two halves of a Gabriel edge at its
 /// midpoint; Inflow's triangles of a maximum (they meet the saddles' halves edge to edge).
@@ -76,8 +80,9 @@ Reconstruction reconstruct_2(const Kernel& kernel, const FlowComplex2& fc, const
 /// of Gabriel edges, the 2-saddles' patch triangles (Sec. 2.4.1; a polygon piece is fanned from its
 /// first vertex). Only the boundary cells' stable manifolds are asked for. The maxima's cones are
 /// not triangulated: `volume_computed` is false.
+/// `lower_cells_given`: as for reconstruct_from_pieces (false for the saddle poset).
 Reconstruction reconstruct_3(const FlowComplex& fc, const std::vector<bool>& selected,
-                             const StableManifold3Source& manifold);
+                             const StableManifold3Source& manifold, bool lower_cells_given = true);
 
 /// Whether a complex is a closed 1-manifold: it has edges, no triangles, and every vertex lies in
 /// exactly two edges (a disjoint union of closed polygons; the plane's Σ̃ should be one).

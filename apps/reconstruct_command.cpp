@@ -35,8 +35,7 @@ struct ReconstructArguments {
   bool exact_input = false;
 };
 
-std::unique_ptr<checks::SampleContext> load_sample(const ReconstructArguments& args, const std::string& command,
-                                                   bool space_too) {
+std::unique_ptr<checks::SampleContext> load_sample(const ReconstructArguments& args) {
   checks::SampleOptions options;
   options.probes = 0;
   options.boundary_probes = 0;
@@ -44,11 +43,10 @@ std::unique_ptr<checks::SampleContext> load_sample(const ReconstructArguments& a
   PointFileOptions read;
   read.exact_input = args.exact_input;
   auto sample = load_sample_points(args.file, load_surface(args.surface), options, read);
-  if (sample->points().dimension() != 2 && !space_too)
-    throw InputError(args.file + ": flowcert " + command +
-                     " needs planar points so far (3D unstable manifolds are not implemented yet, issue 7)");
   return sample;
 }
+
+bool is_svg(const std::string& path) { return path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0; }
 
 /// Separate on the sample; an undecided pole label stops the command (never guessed).
 checks::Separation separate_or_stop(checks::SampleContext& sample, const std::string& file) {
@@ -56,6 +54,9 @@ checks::Separation separate_or_stop(checks::SampleContext& sample, const std::st
   if (s.undecided)
     throw InputError(file + ": Separate is inconclusive: " + std::to_string(s.undecided) +
                      " critical points have a pole angle the certified enclosure cannot separate from 70°");
+  if (s.incomplete)
+    throw InputError(file + ": Separate is inconclusive: Outflow stopped at its work limit on " + std::to_string(s.incomplete) +
+                     " medial 1-saddles, whose cofaces decide inner versus outer");
   return s;
 }
 
@@ -92,19 +93,22 @@ json separation_json(const checks::Separation& s, const FlowComplex2& fc) {
 int run_reconstruct(const ReconstructArguments& args) {
   if (!args.out.empty()) require_complex_extension(args.out, "-o");
   if (!args.volume.empty()) require_complex_extension(args.volume, "--volume");
-  auto sample = load_sample(args, "reconstruct", true);
+  auto sample = load_sample(args);
   for (const std::string* path : {&args.out, &args.volume})
-    if (sample->points().dimension() == 3 && path->size() >= 4 && path->compare(path->size() - 4, 4, ".svg") == 0)
+    if (sample->points().dimension() == 3 && is_svg(*path))
       throw InputError(*path + ": SVG output is for planar complexes; write .off, .ply or .json");
-  const checks::Separation separation = separate_or_stop(*sample, args.file);
-  const FlowComplex& fc = sample->flow_complex();
   const int dimension = sample->points().dimension();
+  if (dimension == 3 && !args.volume.empty())
+    throw InputError("--volume: the 3D volume (the maxima's cones) is not triangulated yet; Σ̃ is (-o)");
+  const checks::Separation separation = separate_or_stop(*sample, args.file);
+  const FlowComplex& fc = separation.poset;
   const Reconstruction r =
       dimension == 2
           ? reconstruct_2(sample->kernel(), fc, separation.inner(),
                           [&](const Simplex& s) -> const StableManifold2& { return sample->stable_manifold(s); })
           : reconstruct_3(fc, separation.inner(),
-                          [&](const Simplex& s) -> const StableManifold3& { return sample->stable_manifold_3(s); });
+                          [&](const Simplex& s) -> const StableManifold3& { return sample->stable_manifold_3(s); },
+                          false);  // the saddle poset: no cells below the 2-saddles
   const topology::TopologySummary surface = topology::summarize(r.surface), volume = topology::summarize(r.volume),
                                   open_volume = topology::summarize(r.open_volume_model);
   const bool closed_curve = is_closed_curve(r.surface);
@@ -114,8 +118,6 @@ int run_reconstruct(const ReconstructArguments& args) {
     boundary += r.cells.on_boundary[i];
   }
   if (!args.out.empty()) write_complex(args.out, r.surface, "flowcert reconstruct: the boundary of the union of inner stable manifolds");
-  if (!args.volume.empty() && !r.volume_computed)
-    throw InputError("--volume: the 3D volume (the maxima's cones) is not triangulated yet; Σ̃ is (-o)");
   if (!args.volume.empty()) write_complex(args.volume, r.volume, "flowcert reconstruct: cl of the union of inner stable manifolds");
   if (!args.json_out.empty()) {
     json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", dimension},
@@ -198,11 +200,52 @@ CoreExtension parse_extension(const std::string& text) {
   return e;
 }
 
+/// The core in R³: Separate (saddle poset), then the union of the inner unstable manifolds.
+int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample) {
+  if (is_svg(args.out))
+    throw InputError(args.out + ": SVG output is for planar complexes; write .off, .ply or .json");
+  const checks::Separation separation = separate_or_stop(sample, args.file);
+  const FlowComplex& fc = separation.poset;
+  std::vector<UnstableManifold3> inner;
+  const std::vector<bool> selected = separation.inner();
+  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i)
+    if (selected[i]) inner.push_back(sample.unstable_manifold(fc.cells[i].simplex));
+  const MedialCore3 core = medial_core_3(inner);
+  if (core.incomplete)
+    throw InputError(args.file + ": the core is incomplete: Outflow stopped at its work limit on " +
+                     std::to_string(core.incomplete) + " inner critical points");
+  const topology::TopologySummary t = topology::summarize(core.complex);
+  if (!args.out.empty()) write_complex(args.out, core.complex, "flowcert core: the inner medial-axis core");
+  if (!args.json_out.empty()) {
+    json doc{{"input", args.file}, {"points", sample.points().size()}, {"dimension", 3}};
+    doc["separation"] = separation_json(separation, fc);
+    const json b = betti_json(t);
+    for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
+    doc["inner_maxima"] = core.maxima;
+    doc["inner_2_saddles"] = core.saddles_2;
+    doc["inner_1_saddles"] = core.saddles_1;
+    doc["clipped_by_box"] = core.clipped;
+    doc["notes"] = core.notes;
+    doc["degeneracies"] = fc.degeneracies;
+    write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.json_out != "-" && args.out != "-")
+    std::cout << "flowcert core: " << args.file << ": " << core.maxima << " inner maxima, " << core.saddles_2
+              << " inner 2-saddles, " << core.saddles_1 << " inner 1-saddles; the core has " << core.complex.count(0)
+              << " vertices, " << core.complex.count(1) << " edges, " << core.complex.count(2) << " triangles, χ = "
+              << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
+  return 0;
+}
+
 int run_core(const ReconstructArguments& args) {
   if (!args.out.empty()) require_complex_extension(args.out, "-o");
   std::optional<CoreExtension> extension;
   if (!args.extend.empty()) extension = parse_extension(args.extend);
-  auto sample = load_sample(args, "core", false);
+  auto sample = load_sample(args);
+  if (sample->points().dimension() == 3) {
+    if (extension) throw InputError("--extend: the extended core is planar so far (R³: the core alone)");
+    return run_core_3(args, *sample);
+  }
   const checks::Separation separation = separate_or_stop(*sample, args.file);
   const FlowComplex2& fc = sample->flow_complex();
   const MedialCore core = medial_core_2(sample->kernel(), sample->complex(), fc, separation.inner(), extension);
@@ -231,7 +274,7 @@ int run_core(const ReconstructArguments& args) {
 }
 
 void add_common(CLI::App* sub, ReconstructArguments& args) {
-  sub->add_option("FILE", args.file, "planar sample points (the format of flowcert critical)")->required();
+  sub->add_option("FILE", args.file, "sample points in R² or R³ (the formats of flowcert critical)")->required();
   sub->add_option("--surface", args.surface, "the sampled surface, e.g. ellipse:a=2,b=1 (only certifies ε; Separate never reads it)");
   sub->add_flag("--exact-input", args.exact_input, "read the points as exact rationals");
   sub->add_option("--json", args.json_out, "machine-readable summary ('-' = stdout)");

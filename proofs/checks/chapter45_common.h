@@ -17,10 +17,9 @@ namespace flowcert::checks {
 /// Cells of sample.flow_complex() that are inner medial axis critical points by ground truth;
 /// nullopt when some class is undecided (then S̃ and C_P are not determined). ∞ is false.
 inline std::optional<std::vector<bool>> inner_by_truth(SampleContext& sample) {
-  const FlowComplex2& fc = sample.flow_complex();
-  const auto& truth = sample.critical_truth();
-  std::vector<bool> inner(fc.cells.size(), false);
-  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) {
+  const auto& truth = sample.critical_truth();  // one per critical point, in the cells' order
+  std::vector<bool> inner(truth.size() + 1, false);
+  for (std::size_t i = 0; i < truth.size(); ++i) {
     if (truth[i].kind == CriticalClass::Undecided) return std::nullopt;
     inner[i] = truth[i].kind == CriticalClass::InnerMedial;
   }
@@ -35,11 +34,20 @@ inline Hypothesis classes_decided(SampleContext& sample) {
 }
 
 /// The hypotheses of the Chapter 4/5 statements measured here: a certified ε-sample with
-/// ε ≤ 0.14, P ⊂ Σ, general position, a planar unweighted flow complex, classes decided.
+/// ε ≤ 0.14, P ⊂ Σ, general position, a planar unweighted flow complex (or, `spatial_too`,
+/// unweighted in R² or R³), classes decided.
 /// Returns false (verdict finished as hypothesis-unmet) when the sample cannot be measured.
-inline bool chapter45_hypotheses(Verdict& v, SampleContext& sample) {
-  v.hypotheses = {sample.has_surface(), flow_complex_implemented(sample)};
-  if (!sample.surface() || !planar_unweighted(sample)) {
+inline Hypothesis core_implemented(SampleContext& sample) {
+  return {"core implemented for P", "unweighted points in R² or R³",
+          std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted"),
+          !sample.points().weighted()};
+}
+
+/// `spatial_too`: the statement is measured in R³ as well (the core: union of Outflow's unstable
+/// manifolds, algorithms/medial_core.h), not only on the planar flow complex.
+inline bool chapter45_hypotheses(Verdict& v, SampleContext& sample, bool spatial_too = false) {
+  v.hypotheses = {sample.has_surface(), spatial_too ? core_implemented(sample) : flow_complex_implemented(sample)};
+  if (!sample.surface() || !v.hypotheses.back().met) {
     InstanceTally none(Bound::AtMost);
     finish_verdict(v, none, sample);
     if (!sample.surface()) v.detail = "needs a surface";

@@ -1,6 +1,7 @@
 // flowcert reconstruct / flowcert core on a certified ellipse sample: Σ̃ a closed curve with the
 // Betti numbers of a circle, S̃ and the core those of a disk (the ellipse's, not the code's), the
-// exact JSON re-read by `flowcert homology`; exit 2 with a clear message for 3D input to core, a bad
+// exact JSON re-read by `flowcert homology`; on a torus sample in R³ Σ̃ a closed orientable genus-1
+// surface and the core a circle; exit 2 with a clear message for SVG output of 3D input, a bad
 // --extend and a bad output extension, writing nothing.
 #include "support/cli_run.h"
 
@@ -51,6 +52,36 @@ TEST_CASE("core: the inner medial-axis core of an ellipse sample is contractible
     CHECK(doc["euler_characteristic"] == 1);
     if (!extend.empty()) CHECK(doc["extension"]["edges"].get<int>() > 0);
   }
+}
+
+TEST_CASE("reconstruct / core in R³: a torus sample gives a closed orientable genus-1 Σ̃ and a core circle",
+          "[apps][cli][reconstruct][3d]") {
+  // torus R = 2, r = 0.7 at certified ε ≈ 0.27: Σ is a torus (genus 1, Betti 1 2 1) and the
+  // solid it bounds has Betti 1 1 0 — the surface's numbers, not the code's.
+  const fs::path file = scratch_dir() / "reconstruct-torus.xyz", mesh = scratch_dir() / "rec-torus.off";
+  if (!fs::exists(file)) REQUIRE(run_flowcert("sample --surface torus:R=2,r=0.7 --eps 0.3 -o " + file.string()).status == 0);
+  const Run run = run_flowcert("reconstruct " + file.string() + " -o " + mesh.string() + " --json -");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const auto doc = nlohmann::json::parse(run.out);
+  CHECK(doc["surface"]["betti"] == nlohmann::json::array({1, 2, 1}));
+  CHECK(doc["surface"]["manifold"] == true);
+  CHECK(doc["surface"]["closed"] == true);
+  CHECK(doc["surface"]["orientable"] == true);
+  CHECK(doc["surface"]["genus"] == 1);
+  CHECK(doc["inconsistencies"].empty());
+  CHECK(slurp(mesh).rfind("OFF\n", 0) == 0);
+  const Run core = run_flowcert("core " + file.string() + " --json -");
+  INFO(core.err);
+  REQUIRE(core.status == 0);
+  const auto c = nlohmann::json::parse(core.out);
+  std::vector<int> betti = c["betti"].get<std::vector<int>>();
+  betti.resize(3, 0);  // a 1-complex lists two numbers; inner 1-saddles add triangles
+  CHECK(betti == std::vector<int>{1, 1, 0});
+  CHECK(c["inner_maxima"].get<int>() > 0);
+  const Run extended = run_flowcert("core " + file.string() + " --extend angle=120");
+  CHECK(extended.status == 2);
+  CHECK(extended.err.find("planar so far") != std::string::npos);
 }
 
 TEST_CASE("reconstruct / core: bad input exits 2 with one clear message and writes nothing", "[apps][cli][reconstruct]") {

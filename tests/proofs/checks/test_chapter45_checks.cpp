@@ -98,6 +98,22 @@ TEST_CASE("Lemma 5.2 holds on probes once no inner medial axis critical point is
   CHECK(v.measured["probes_in_cl_S_2eps2"].get<int>() > 0);
 }
 
+TEST_CASE("Thm 5.3 in R³: the core of a torus sample has the solid torus's Betti numbers; violated for a claimed ball",
+          "[checks][chapter45][3d]") {
+  // certified ε ≈ 0.14 ≤ 0.14: the hypothesis holds; S is a solid torus (Betti 1 1 0)
+  auto s = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.15);
+  const Verdict v = run("thm-5.3", *s);
+  INFO(v.detail);
+  REQUIRE(v.status == Status::Holds);
+  CHECK(v.measured["core"]["Z/2"] == nlohmann::json::array({1, 1}));
+  test::Doctoring d;
+  d.inner_shape_betti = surfaces::Betti{1, 0, 0};
+  auto ball = sample_of(std::make_shared<test::DoctoredSurface>(surfaces::make_surface("torus:R=2,r=0.7"), d), 0.15);
+  const Verdict doctored = run("thm-5.3", *ball);
+  CHECK(doctored.status == Status::Violated);
+  CHECK(doctored.witness["betti_of_S"] == nlohmann::json::array({1, 0, 0}));
+}
+
 TEST_CASE("Chapter 4/5 checks say hypothesis-unmet on a sparse and on a 3D sample", "[checks][chapter45]") {
   auto sparse = sample_of(surfaces::make_surface("ellipse:a=2,b=1"), 0.3);
   auto torus = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.3);

@@ -37,11 +37,20 @@ add_library(flowcert_checks
   lem_3_21_medial_components.cpp
   pole_classifier.cpp
   separate.cpp
+  lem_4_2_sink_cones.cpp
+  lem_4_3_normal_ray.cpp
+  lem_4_4_cone_distance.cpp
+  cor_4_7_sample_distance.cpp
+  lem_4_8_segment_normal.cpp
+  lem_4_9_triangle_normal.cpp
+  lem_4_10_patch_normal.cpp
   thm_4_23_homotopy.cpp
   lem_5_1_core_in_reduced_shape.cpp
   lem_5_2_speed_bound.cpp
   thm_5_3_core_homotopy.cpp
   thm_5_4_extended_core.cpp
+  lem_5_6_driving_angle.cpp
+  cor_5_11_flow_medial_distance.cpp
   wrap_common.cpp
   prop_6_2_power_minimality.cpp
   lem_6_4_circumcentre_side.cpp

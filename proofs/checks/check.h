@@ -77,10 +77,19 @@ Check proposition_6_2();
 Check theorem_6_11();
 Check theorem_6_15();
 Check lemma_3_21();
+Check lemma_4_2();
+Check lemma_4_3();
+Check lemma_4_4();
+Check corollary_4_7();
+Check lemma_4_8();
+Check lemma_4_9();
+Check lemma_4_10();
 Check theorem_4_23();
 Check lemma_5_1();
 Check lemma_5_2();
 Check theorem_5_3();
 Check theorem_5_4();
+Check lemma_5_6();
+Check corollary_5_11();
 
 }  // namespace flowcert::checks

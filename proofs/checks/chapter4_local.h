@@ -1,0 +1,93 @@
+// Shared by the Chapter 4 checks that need only local structures (thesis.txt lines 4590-4960):
+// the Delaunay edges and triangles of the sample, the sample points p̂ ∈ Σ as enclosures, and the
+// sink cones O_p, M_p of Lemma 4.2 with the fixed angle θ(ε) = π/2 − 1.1ε (line 4630).
+#pragma once
+
+#include "proofs/checks/chapter2_common.h"
+
+#include <cmath>
+#include <set>
+
+namespace flowcert::checks {
+
+using claims::pi;
+using claims::q;
+
+/// The k-simplices (k + 1 vertices) of the finite Delaunay cells of the sample, sorted.
+inline std::vector<Simplex> delaunay_faces(SampleContext& sample, int k) {
+  std::set<Simplex> out;
+  const int n = sample.complex().dimension();
+  for (const DelaunayComplex::Cell& cell : sample.complex().finite_cells()) {
+    // every (k+1)-subset of the n+1 vertices: bitmask over at most 4 vertices
+    for (unsigned mask = 0; mask < (1u << (n + 1)); ++mask) {
+      if (__builtin_popcount(mask) != k + 1) continue;
+      std::vector<SiteId> v;
+      for (int i = 0; i <= n; ++i)
+        if (mask & (1u << i)) v.push_back(SiteId(cell[static_cast<std::size_t>(i)]));
+      out.insert(Simplex(v));
+    }
+  }
+  return {out.begin(), out.end()};
+}
+
+/// p̂ ∈ Σ, the point of Σ the double sample p stands for (an enclosure; the statements of
+/// Sec. 4.1.2 are about points of Σ).
+inline const std::vector<Ival>& on_surface(SampleContext& sample, SiteId p) {
+  return sample.site_truth(p).truth.closest;
+}
+
+/// θ(ε) = π/2 − 1.1ε, the fixed cone angle of Sec. 4.1.1 (line 4630), in radians.
+inline Ival cone_angle(const Rational& eps) { return pi() / Ival(2) - Ival(Rational(11, 10)) * Ival(eps); }
+
+/// The site p of a witness with its surface point and f.
+inline nlohmann::json site_witness(SampleContext& sample, SiteId p) {
+  const SiteTruth& t = sample.site_truth(p);
+  return nlohmann::json{{"site", p.value()},
+                        {"point", point_json(sample.points().exact_point(p))},
+                        {"f", interval_json(t.truth.feature_size)},
+                        {"normal", point_json(t.normal)}};
+}
+
+/// Unit tangent directions at a point with unit normal n (enclosures): ±(−n₂, n₁) in the plane;
+/// in R³ `count` directions cos φ·t₁ + sin φ·t₂, φ = 2πk/count, for an orthonormal frame t₁, t₂ ⊥ n
+/// (t₁ from the coordinate axis least aligned with n; the choice of directions decides nothing).
+inline std::vector<std::vector<Ival>> tangent_directions(const std::vector<Ival>& n, int count) {
+  if (n.size() == 2) return {{Ival(0) - n[1], n[0]}, {n[1], Ival(0) - n[0]}};
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::abs(surfaces::upper_double(n[a])) < std::abs(surfaces::upper_double(n[axis]))) axis = a;
+  std::vector<Ival> t1(3, Ival(0));
+  t1[axis] = Ival(1);
+  const Ival along = n[axis];
+  for (int a = 0; a < 3; ++a) t1[a] = t1[a] - along * n[a];
+  const Ival len = sqrt(squared_norm(t1));
+  for (Ival& x : t1) x = x / len;
+  const std::vector<Ival> t2{n[1] * t1[2] - n[2] * t1[1], n[2] * t1[0] - n[0] * t1[2], n[0] * t1[1] - n[1] * t1[0]};
+  std::vector<std::vector<Ival>> out;
+  for (int k = 0; k < count; ++k) {
+    const Ival phi = Ival(2) * pi() * Ival(k) / Ival(count);
+    const Ival c = cos(phi), s = sin(phi);
+    out.push_back({c * t1[0] + s * t2[0], c * t1[1] + s * t2[1], c * t1[2] + s * t2[2]});
+  }
+  return out;
+}
+
+/// Midpoint of an enclosure as a double (placing probe points only; never a decision).
+inline double mid(const Ival& x) { return 0.5 * surfaces::lower_double(x) + 0.5 * surfaces::upper_double(x); }
+
+/// a + t·u for enclosures.
+inline std::vector<Ival> along(const std::vector<Ival>& a, const Ival& t, const std::vector<Ival>& u) {
+  std::vector<Ival> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] + t * u[i];
+  return out;
+}
+
+/// The normal direction ±n_p of cone O_p (sign +1) or M_p (sign −1).
+inline std::vector<Ival> signed_normal(const std::vector<Ival>& n, int sign) {
+  std::vector<Ival> out(n);
+  if (sign < 0)
+    for (Ival& x : out) x = Ival(0) - x;
+  return out;
+}
+
+}  // namespace flowcert::checks

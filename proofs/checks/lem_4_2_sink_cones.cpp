@@ -1,0 +1,137 @@
+// Lemma 4.2 (thesis.txt lines 4590-4597): "For any point p ∈ P, the two cones
+// O_p = cone(p, n⁺_p, θ, r) and M_p = cone(p, n⁻_p, θ, r) are sinks for any 0 < θ < π/2 and
+// r = f(p) cos θ. Furthermore, the interior of the convex hulls of O_p and M_p do not contain any
+// critical points." (cone(p, n, θ, r) = {x : ‖x − p‖ ≤ r, ∠(n, x − p) = θ}, line 4577; a sink: at
+// every point of its relative interior the flow is tangential or directed toward the interior of
+// its convex hull, lines 4580-4584.)
+//
+// Over all θ ∈ (0, π/2) the relative interiors of the cones (and the interiors of their hulls)
+// sweep exactly the open ball B±_p with diameter [p, p ± f(p)n_p]: y = p + w lies in
+// int conv cone(p, n, θ, f cos θ) for some θ iff ‖w‖² < f⟨w, n⟩, and then y is in the relative
+// interior of the cone with θ = ∠(n, w). So the lemma says, exactly:
+//   (a) no critical point c of h_P lies in B±_p: f(p)⟨c − p, ±n_p⟩ − ‖c − p‖² ≤ 0;
+//   (b) at every y ∈ B±_p off the axis, v_P(y) points into the cone's hull or along it:
+//       ⟨v_P(y), u⟩ ≥ 0 with u = ‖w‖²n − ⟨n, w⟩w the inward normal of the cone at y.
+// (a) at every critical point and every p whose ball it can reach; (b) at the random probes and
+// at rational points placed in every B±_p (angles 60°-88° from the axis, where the cone is
+// flattest), membership certified. The apex is the exact sample point p (P ⊂ Σ up to rounding,
+// a hypothesis), n_p and f(p) the certified normal and feature size at p̂. Inside V_p the flow is
+// v_P(y) = 2(y − p), along the cone's generator through y: tangential, decided exactly
+// (A_P(y) = {p}). No ε hypothesis: the statement has none.
+#include "proofs/checks/chapter4_local.h"
+
+#include <cmath>
+
+namespace flowcert::checks {
+
+namespace {
+
+/// f⟨y − a, n⟩ − ‖y − a‖² (> 0 ⟺ y in the open ball with diameter [a, a + f n]).
+Ival ball_excess(const std::vector<Ival>& y, const std::vector<Ival>& a, const std::vector<Ival>& n, const Ival& f) {
+  const auto w = difference(y, a);
+  return f * dot(w, n) - squared_norm(w);
+}
+
+/// Rational points in the open ball with diameter [a, a + f n] (doubles; membership is certified
+/// by the caller).
+std::vector<ExactPoint> ball_points(const std::vector<Ival>& a, const std::vector<Ival>& n, const Ival& f) {
+  std::vector<ExactPoint> out;
+  const int directions = a.size() == 2 ? 2 : 4;
+  for (const auto& t : tangent_directions(n, directions))
+    for (double degrees : {60.0, 80.0, 85.0, 88.0})
+      for (double fraction : {0.5, 0.9}) {
+        const double phi = degrees * M_PI / 180, length = fraction * surfaces::lower_double(f) * std::cos(phi);
+        ExactPoint y;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          y.push_back(Rational(mid(a[i]) + length * (std::cos(phi) * mid(n[i]) + std::sin(phi) * mid(t[i]))));
+        }
+        out.push_back(std::move(y));
+      }
+  return out;
+}
+
+}  // namespace
+
+static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
+  Verdict v = start_verdict(check, sample);
+  if (missing_surface(v, sample)) return v;
+  v.hypotheses.push_back(sample.samples_on_surface());
+  v.quantity = "max over critical points c and balls B±_p of f(p)⟨c − p, ±n_p⟩ − ‖c − p‖² (≤ 0: c outside)";
+  InstanceTally critical(Bound::AtMost), sink(Bound::AtLeast);
+  const auto& points = sample.critical_points();
+  const std::size_t sites = sample.points().size();
+  const int n = sample.points().dimension();
+  std::vector<ExactPoint> probes;
+  for (const Probe& p : sample.probes()) probes.push_back(p.x);
+  for (std::uint32_t i = 0; i < sites; ++i) {
+    const SiteId p(i);
+    const SiteTruth& t = sample.site_truth(p);
+    const std::vector<Ival> a = to_ival(sample.points().exact_point(p));
+    const Ival& f = t.truth.feature_size;
+    const double reach2 = 1.5 * std::pow(surfaces::upper_double(f), 2) + 1e-9;
+    auto far = [&](const ExactPoint& y) {  // certainly outside B(a, f) ⊃ B±_p: a filter whose
+      double d2 = 0;                       // rounding error is far below its margin
+      for (int k = 0; k < n; ++k) d2 += std::pow(y[k].get_d() - surfaces::lower_double(a[k]), 2);
+      return d2 > reach2;
+    };
+    for (int sign : {+1, -1}) {
+      const auto normal = signed_normal(t.normal, sign);
+      const char* cone = sign > 0 ? "O_p (n+)" : "M_p (n-)";
+      for (std::size_t ci = 0; ci < points.size(); ++ci) {
+        const CriticalPoint& c = points[ci];
+        if ((c.index == 0 && c.simplex[0] == p) || far(c.location)) continue;  // the apex itself
+        critical.record(ball_excess(to_ival(c.location), a, normal, f), Ival(0), [&, ci] {
+          nlohmann::json w = critical_witness(sample, ci);
+          w["p"] = site_witness(sample, p);
+          w["cone"] = cone;
+          return w;
+        });
+      }
+      std::vector<ExactPoint> ys = ball_points(a, normal, f);
+      for (const ExactPoint& y : probes)
+        if (!far(y)) ys.push_back(y);
+      for (const ExactPoint& y : ys) {
+        const auto yi = to_ival(y);
+        if (compare(ball_excess(yi, a, normal, f), Bound::Above, Ival(0)) != std::optional<bool>(true)) continue;
+        const GeneralizedGradient g = sample.gradient(y);
+        if (g.closest_sites.size() == 1 && g.closest_sites[0] == p) {
+          sink.record_decided(true, 0, [&] { return nlohmann::json{{"y", point_json(y)}, {"tangential", "v = 2(y - p)"}}; });
+          continue;
+        }
+        const auto w = difference(yi, a);
+        std::vector<Ival> inward(n);
+        const Ival w2 = squared_norm(w), wn = dot(w, normal);
+        for (int k = 0; k < n; ++k) inward[k] = w2 * normal[k] - wn * w[k];
+        const Ival speed2 = Ival(squared_length(g.vector));
+        if (g.critical()) {
+          sink.record_decided(true, 0, [&] { return nlohmann::json{{"y", point_json(y)}, {"tangential", "v = 0"}}; });
+          continue;
+        }
+        const Ival cosine = dot(to_ival(g.vector), inward) / sqrt(speed2 * squared_norm(inward));
+        sink.record(cosine, Ival(0), [&] {
+          return nlohmann::json{{"y", point_json(y)}, {"p", site_witness(sample, p)}, {"cone", cone},
+                                {"v_P", point_json(g.vector)}, {"cos_angle_v_inward_normal", interval_json(cosine)},
+                                {"cone_angle_degrees", interval_json(angle_degrees(w, normal))}};
+        });
+      }
+    }
+  }
+  v.bound = 0;
+  finish_verdict(v, critical, sample);
+  sink.finish_secondary(v, "sink", "min cos ∠(v_P(y), inward cone normal) over y ∈ B±_p (≥ 0: a sink)");
+  return v;
+}
+
+Check lemma_4_2() {
+  Check c;
+  c.id = "lem-4.2";
+  c.reference = "Lemma 4.2";
+  c.lines = "4590-4597";
+  c.statement = "p ∈ P, 0 < θ < π/2, r = f(p) cos θ: O_p, M_p are sinks; int conv O_p, int conv M_p hold no critical point";
+  c.measures = "the union over θ is the open ball with diameter [p, p ± f n_p]: every critical point outside it (certified), "
+               "⟨v_P(y), inward cone normal⟩ ≥ 0 at probes and placed points y in it";
+  c.run = [c](SampleContext& s) { return run_lemma_4_2(c, s); };
+  return c;
+}
+
+}  // namespace flowcert::checks

@@ -8,7 +8,8 @@
 // ξ is what is measured (a finite sample cannot test an O(·)). κ = 2√ε/(1 − 2√ε) needs ε < 1/4.
 // Instances: along every traced exact probe line, every breakpoint x with |A_P(x)| ≥ 2 (the
 // (n − 1)-skeleton) whose m(x) = ‖x − x̌‖ is certainly ≤ κρ(x) starts a path; the points y are the
-// breakpoints and piece midpoints from x on. The value dist(y, M)/(κρ(x)(ρ(y)/ρ(x))^ξ) must be
+// breakpoints and piece midpoints from x on. The paths are quadratic in a line's length, so at most
+// 12 start points per line are used, spread evenly over the qualifying breakpoints (counted). The value dist(y, M)/(κρ(x)(ρ(y)/ρ(x))^ξ) must be
 // ≤ 1 (dist(y, M) certified by the surface, M = inner ∪ outer medial axis; ρ exact under √).
 // ε = the certified ε of P.
 #include "proofs/checks/chapter5_flow_points.h"
@@ -32,7 +33,7 @@ static Verdict run_corollary_5_11(const Check& check, SampleContext& sample) {
   v.measured["xi"] = interval_json(xi);
   v.measured["kappa"] = interval_json(kappa);
   InstanceTally tally(Bound::AtMost);
-  std::size_t paths = 0;
+  std::size_t paths = 0, qualifying = 0;
   const auto& lines = sample.probe_lines();
   for (std::size_t li = 0; li < lines.size(); ++li) {
     struct OnPath {
@@ -47,12 +48,19 @@ static Verdict run_corollary_5_11(const Check& check, SampleContext& sample) {
         const GeneralizedGradient g = sample.gradient(y);
         path.push_back({y, pi, sqrt(Ival(g.h)), sample.surface()->medial_distance(y), g.closest_sites.size()});
       }
+    std::vector<std::pair<std::size_t, Ival>> starts;  // qualifying x: index on the path, m(x)
     for (std::size_t i = 0; i < path.size(); ++i) {
       if (path[i].sites < 2) continue;
       const GroundTruth t = sample.truth_at(path[i].y);
       if (t.centre_at_infinity || t.centre.empty()) continue;  // x̌ at infinity or x ∈ Σ: ‖x − x̌‖ undefined
       const Ival m = t.closest_status == GroundTruth::Closest::OnMedialAxis ? Ival(0) : t.m;
-      if (compare(m, Bound::AtMost, kappa * path[i].rho) != std::optional<bool>(true)) continue;
+      if (compare(m, Bound::AtMost, kappa * path[i].rho) == std::optional<bool>(true)) starts.emplace_back(i, m);
+    }
+    qualifying += starts.size();
+    const std::size_t keep = std::min<std::size_t>(starts.size(), 12);
+    for (std::size_t k = 0; k < keep; ++k) {
+      const std::size_t i = starts[k * starts.size() / keep].first;
+      const Ival& m = starts[k * starts.size() / keep].second;
       ++paths;
       for (std::size_t j = i; j < path.size(); ++j) {
         const Ival bound = kappa * path[i].rho * exp(xi * log(path[j].rho / path[i].rho));
@@ -67,6 +75,7 @@ static Verdict run_corollary_5_11(const Check& check, SampleContext& sample) {
     }
   }
   v.measured["paths"] = paths;
+  v.measured["qualifying_start_points"] = qualifying;
   v.bound = 1;
   finish_verdict(v, tally, sample);
   return v;

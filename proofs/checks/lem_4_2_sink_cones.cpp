@@ -17,7 +17,8 @@
 // flattest), membership certified. The apex is the exact sample point p (P ⊂ Σ up to rounding,
 // a hypothesis), n_p and f(p) the certified normal and feature size at p̂. Inside V_p the flow is
 // v_P(y) = 2(y − p), along the cone's generator through y: tangential, decided exactly
-// (A_P(y) = {p}). No ε hypothesis: the statement has none.
+// (v_P(y) = 2(y − p) compared as rationals). No ε hypothesis: the statement has none.
+#include "kernel/error_bounded_double.h"
 #include "proofs/checks/chapter4_local.h"
 
 #include <cmath>
@@ -30,6 +31,46 @@ namespace {
 Ival ball_excess(const std::vector<Ival>& y, const std::vector<Ival>& a, const std::vector<Ival>& n, const Ival& f) {
   const auto w = difference(y, a);
   return f * dot(w, n) - squared_norm(w);
+}
+
+/// The apex p, normal n and f of one ball as doubles with rigorous radii, for the first stage:
+/// the double estimate of the excess when y is certainly outside the open ball with diameter [p, p + f n], i.e.
+/// f⟨w, n⟩ − ‖w‖² < 0 (w = y − p), proved with error-bounded doubles: the midpoints fm, nm are
+/// exact doubles, |f⟨w, n⟩ − fm⟨w, nm⟩| ≤ ‖w‖₁(rf(1 + rn) + fm·rn) (rf, rn the enclosures' radii),
+/// and the remaining round-off is ErrorBoundedDouble's. Undecided instances go to MPFI.
+struct BallFilter {
+  std::vector<double> apex, nm;
+  double fm = 0, slack = 0;  ///< slack = rf(1 + rn) + fm·rn, rounded up
+  BallFilter(const ExactPoint& p, const std::vector<Ival>& n, const Ival& f) {
+    double rn = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      apex.push_back(p[k].get_d());
+      nm.push_back(mid(n[k]));
+      rn = std::max(rn, surfaces::upper_double(n[k]) - surfaces::lower_double(n[k]));
+    }
+    fm = mid(f);
+    const double rf = surfaces::upper_double(f) - surfaces::lower_double(f);  // ≥ the radii, doubled
+    slack = (rf * (1 + rn) + fm * rn) * (1 + 1e-6);
+  }
+  std::optional<double> certainly_outside(const std::vector<double>& y) const {
+    ErrorBoundedDouble squared(0.0), along(0.0);
+    double l1 = 0;
+    for (std::size_t k = 0; k < apex.size(); ++k) {
+      const ErrorBoundedDouble w = ErrorBoundedDouble(y[k], 1) - ErrorBoundedDouble(apex[k], 1);
+      squared += w * w;
+      along += w * ErrorBoundedDouble(nm[k]);
+      l1 += std::fabs(w.value()) + w.magnitude() * 0x1.0p-50;
+    }
+    const ErrorBoundedDouble excess = ErrorBoundedDouble(fm) * along - squared + ErrorBoundedDouble(l1 * slack * (1 + 1e-6), 1);
+    if (certain_sign(excess) != std::optional<CGAL::Sign>(CGAL::NEGATIVE)) return std::nullopt;
+    return (ErrorBoundedDouble(fm) * along - squared).value();
+  }
+};
+
+std::vector<double> to_doubles(const ExactPoint& y) {
+  std::vector<double> out;
+  for (const Rational& c : y) out.push_back(c.get_d());
+  return out;
 }
 
 /// Rational points in the open ball with diameter [a, a + f n] (doubles; membership is certified
@@ -62,39 +103,45 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
   const std::size_t sites = sample.points().size();
   const int n = sample.points().dimension();
   std::vector<ExactPoint> probes;
-  for (const Probe& p : sample.probes()) probes.push_back(p.x);
+  std::vector<std::vector<double>> probe_doubles, critical_doubles;
+  for (const Probe& p : sample.probes()) probes.push_back(p.x), probe_doubles.push_back(to_doubles(p.x));
+  for (const CriticalPoint& c : points) critical_doubles.push_back(to_doubles(c.location));
+  std::size_t filtered = 0;
   for (std::uint32_t i = 0; i < sites; ++i) {
     const SiteId p(i);
     const SiteTruth& t = sample.site_truth(p);
     const std::vector<Ival> a = to_ival(sample.points().exact_point(p));
     const Ival& f = t.truth.feature_size;
-    const double reach2 = 1.5 * std::pow(surfaces::upper_double(f), 2) + 1e-9;
-    auto far = [&](const ExactPoint& y) {  // certainly outside B(a, f) ⊃ B±_p: a filter whose
-      double d2 = 0;                       // rounding error is far below its margin
-      for (int k = 0; k < n; ++k) d2 += std::pow(y[k].get_d() - surfaces::lower_double(a[k]), 2);
-      return d2 > reach2;
-    };
     for (int sign : {+1, -1}) {
       const auto normal = signed_normal(t.normal, sign);
+      const BallFilter filter(sample.points().exact_point(p), normal, f);
       const char* cone = sign > 0 ? "O_p (n+)" : "M_p (n-)";
       for (std::size_t ci = 0; ci < points.size(); ++ci) {
         const CriticalPoint& c = points[ci];
-        if ((c.index == 0 && c.simplex[0] == p) || far(c.location)) continue;  // the apex itself
-        critical.record(ball_excess(to_ival(c.location), a, normal, f), Ival(0), [&, ci] {
+        if (c.index == 0 && c.simplex[0] == p) continue;  // the apex itself
+        const Witness witness = [&, ci] {
           nlohmann::json w = critical_witness(sample, ci);
           w["p"] = site_witness(sample, p);
           w["cone"] = cone;
           return w;
-        });
+        };
+        if (const std::optional<double> excess = filter.certainly_outside(critical_doubles[ci])) {
+          ++filtered;  // holds, proved by the first stage (the value is its double estimate)
+          critical.record_decided(true, *excess, witness);
+          continue;
+        }
+        critical.record(ball_excess(to_ival(c.location), a, normal, f), Ival(0), witness);
       }
       std::vector<ExactPoint> ys = ball_points(a, normal, f);
-      for (const ExactPoint& y : probes)
-        if (!far(y)) ys.push_back(y);
+      for (std::size_t k = 0; k < probes.size(); ++k)
+        if (!filter.certainly_outside(probe_doubles[k])) ys.push_back(probes[k]);
       for (const ExactPoint& y : ys) {
         const auto yi = to_ival(y);
         if (compare(ball_excess(yi, a, normal, f), Bound::Above, Ival(0)) != std::optional<bool>(true)) continue;
         const GeneralizedGradient g = sample.gradient(y);
-        if (g.closest_sites.size() == 1 && g.closest_sites[0] == p) {
+        ExactPoint radial = minus(y, sample.points().exact_point(p));
+        for (Rational& c : radial) c *= 2;
+        if (g.vector == radial) {
           sink.record_decided(true, 0, [&] { return nlohmann::json{{"y", point_json(y)}, {"tangential", "v = 2(y - p)"}}; });
           continue;
         }
@@ -118,6 +165,7 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
   }
   v.bound = 0;
   finish_verdict(v, critical, sample);
+  v.measured["pairs_outside_by_first_stage"] = filtered;
   sink.finish_secondary(v, "sink", "min cos ∠(v_P(y), inward cone normal) over y ∈ B±_p (≥ 0: a sink)");
   return v;
 }

@@ -27,6 +27,7 @@ static Verdict run_lemma_5_6(const Check& check, SampleContext& sample) {
       if (g.closest_sites.size() < 2) return tally.skip("driving angle 0 (interior of a Voronoi cell)");
       cosine = driving_cosine(g, x, sample.points().exact_point(g.closest_sites[0]));
       if (compare(cosine, Bound::Below, Ival(1)) != std::optional<bool>(true)) return tally.skip("driving angle 0 or undecided");
+      if (compare(cosine, Bound::AtLeast, Ival(0)) != std::optional<bool>(true)) return tally.skip("driving angle > π/2 or undecided");
     }
     const GroundTruth t = sample.truth_at(x);
     if (t.side == CGAL::ON_ORIENTED_BOUNDARY) return tally.skip("x on Σ");

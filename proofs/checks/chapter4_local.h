@@ -39,6 +39,16 @@ inline const std::vector<Ival>& on_surface(SampleContext& sample, SiteId p) {
 /// θ(ε) = π/2 − 1.1ε, the fixed cone angle of Sec. 4.1.1 (line 4630), in radians.
 inline Ival cone_angle(const Rational& eps) { return pi() / Ival(2) - Ival(Rational(11, 10)) * Ival(eps); }
 
+/// Starts the verdict of a statement about the fixed cones "when ε ≤ 0.05" (Lemmas 4.3, 4.4):
+/// hypotheses ε ≤ 0.05 and P ⊂ Σ; false (the verdict finished) without a surface.
+inline bool start_cone_verdict(Verdict& v, const Check& check, SampleContext& sample) {
+  v = start_verdict(check, sample);
+  if (missing_surface(v, sample)) return false;
+  v.hypotheses.push_back(sample.epsilon_at_most(q(1, 20), "0.05"));
+  v.hypotheses.push_back(sample.samples_on_surface());
+  return true;
+}
+
 /// The site p of a witness with its surface point and f.
 inline nlohmann::json site_witness(SampleContext& sample, SiteId p) {
   const SiteTruth& t = sample.site_truth(p);

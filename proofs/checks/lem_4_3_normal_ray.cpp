@@ -64,10 +64,8 @@ std::optional<SiteId> nearest_site(SampleContext& sample, const std::vector<Ival
 }  // namespace
 
 static Verdict run_lemma_4_3(const Check& check, SampleContext& sample) {
-  Verdict v = start_verdict(check, sample);
-  if (missing_surface(v, sample)) return v;
-  v.hypotheses.push_back(sample.epsilon_at_most(q(1, 20), "0.05"));
-  v.hypotheses.push_back(sample.samples_on_surface());
+  Verdict v;
+  if (!start_cone_verdict(v, check, sample)) return v;
   v.quantity = "max ‖y − p‖/(f(p) cos θ) where the ray from x ∈ V_p ∩ Σ along ±n_x meets the cone's nappe";
   const Surface& surface = *sample.surface();
   const Ival cos_theta = cos(cone_angle(sample.epsilon_rational())), c2 = sqr(cos_theta);

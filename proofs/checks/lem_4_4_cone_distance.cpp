@@ -13,10 +13,8 @@
 namespace flowcert::checks {
 
 static Verdict run_lemma_4_4(const Check& check, SampleContext& sample) {
-  Verdict v = start_verdict(check, sample);
-  if (missing_surface(v, sample)) return v;
-  v.hypotheses.push_back(sample.epsilon_at_most(q(1, 20), "0.05"));
-  v.hypotheses.push_back(sample.samples_on_surface());
+  Verdict v;
+  if (!start_cone_verdict(v, check, sample)) return v;
   v.quantity = "max s(x)/(3ε²f(x̂)) over points x of the cones O_p, M_p";
   const Rational eps = sample.epsilon_rational();
   const Ival theta = cone_angle(eps), cos_theta = cos(theta), sin_theta = sin(theta);

@@ -6,6 +6,7 @@
 #include "proofs/checks/chapter2_common.h"
 
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace flowcert::checks {
@@ -81,6 +82,72 @@ inline std::vector<std::vector<Ival>> tangent_directions(const std::vector<Ival>
   }
   return out;
 }
+
+/// A uniform grid over double approximations of points, for box queries. `near` returns every
+/// point whose double lies in the box centre ± radius (per axis), a superset of the points of the
+/// ball B(centre, radius) when the caller pads radius beyond the doubles' rounding error.
+class PointGrid {
+ public:
+  explicit PointGrid(std::vector<std::vector<double>> points) : points_(std::move(points)) {
+    if (points_.empty()) return;
+    n_ = points_[0].size();
+    lo_.assign(n_, INFINITY);
+    std::vector<double> hi(n_, -INFINITY);
+    for (const auto& x : points_)
+      for (std::size_t k = 0; k < n_; ++k) lo_[k] = std::min(lo_[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+    double volume = 1;
+    for (std::size_t k = 0; k < n_; ++k) volume *= std::max(hi[k] - lo_[k], 1e-9);
+    cell_ = std::pow(volume / static_cast<double>(points_.size()), 1.0 / static_cast<double>(n_)) * 2;
+    for (std::size_t k = 0; k < n_; ++k) dims_.push_back(static_cast<long>((hi[k] - lo_[k]) / cell_) + 1);
+    for (std::size_t i = 0; i < points_.size(); ++i) cells_[key(points_[i])].push_back(i);
+  }
+  const std::vector<double>& point(std::size_t i) const { return points_[i]; }
+  std::size_t size() const { return points_.size(); }
+
+  std::vector<std::size_t> near(const std::vector<double>& centre, double radius) const {
+    std::vector<std::size_t> out;
+    if (points_.empty()) return out;
+    std::vector<long> from(n_), to(n_);
+    for (std::size_t k = 0; k < n_; ++k) {
+      from[k] = std::max(0L, coordinate(centre[k] - radius, k));
+      to[k] = std::min(dims_[k] - 1, coordinate(centre[k] + radius, k));
+      if (from[k] > to[k]) return out;
+    }
+    std::vector<long> at = from;
+    while (true) {
+      const auto it = cells_.find(flatten(at));
+      if (it != cells_.end())
+        for (std::size_t i : it->second) {
+          bool inside = true;
+          for (std::size_t k = 0; k < n_ && inside; ++k) inside = std::fabs(points_[i][k] - centre[k]) <= radius;
+          if (inside) out.push_back(i);
+        }
+      std::size_t k = 0;
+      while (k < n_ && ++at[k] > to[k]) at[k] = from[k], ++k;
+      if (k == n_) break;
+    }
+    return out;
+  }
+
+ private:
+  long coordinate(double x, std::size_t k) const { return static_cast<long>(std::floor((x - lo_[k]) / cell_)); }
+  long flatten(const std::vector<long>& c) const {
+    long key = 0;
+    for (std::size_t k = n_; k-- > 0;) key = key * dims_[k] + c[k];
+    return key;
+  }
+  long key(const std::vector<double>& x) const {
+    std::vector<long> c(n_);
+    for (std::size_t k = 0; k < n_; ++k) c[k] = std::min(dims_[k] - 1, std::max(0L, coordinate(x[k], k)));
+    return flatten(c);
+  }
+  std::vector<std::vector<double>> points_;
+  std::size_t n_ = 0;
+  std::vector<double> lo_;
+  std::vector<long> dims_;
+  double cell_ = 1;
+  std::map<long, std::vector<std::size_t>> cells_;
+};
 
 /// Midpoint of an enclosure as a double (placing probe points only; never a decision).
 inline double mid(const Ival& x) { return 0.5 * surfaces::lower_double(x) + 0.5 * surfaces::upper_double(x); }

@@ -10,6 +10,7 @@
 // the structure the statement names (measured.patch_structure; a failure is `violated`) — and
 // the certified acute angle ∠(n_t, n_p) (n_t exact from t's vertices, n_p at p̂) is compared with
 // the formula at ε = the certified ε of P and ρ = δ/ε with δ the certified lower spacing bound.
+// At most 2000 saddles are measured (evenly spread; measured.surface_2_saddles_measured).
 // The statement has no numeric hypothesis — it asserts the bound only below an unspecified ε0 —
 // so an angle above the formula on one sample is reported (`inconclusive`, with the measured
 // angle), never `violated`; within the formula it `holds` for this sample.
@@ -17,6 +18,9 @@
 #include "proofs/checks/flow_complex_common.h"
 
 namespace flowcert::checks {
+
+/// Sm(c) is computed for at most this many surface 2-saddles (a few seconds on the torus).
+constexpr std::size_t kSaddleBudget = 2000;
 
 static Verdict run_lemma_4_10(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
@@ -45,14 +49,16 @@ static Verdict run_lemma_4_10(const Check& check, SampleContext& sample) {
   InstanceTally angles(Bound::AtMost), structure(Bound::AtMost);
   const auto& critical = sample.critical_points();
   const auto& truth = sample.critical_truth();
-  std::size_t saddles = 0;
+  std::vector<std::size_t> saddles;
   for (std::size_t ci = 0; ci < critical.size(); ++ci) {
     if (critical[ci].index != 2) continue;
-    if (truth[ci].kind != CriticalClass::Surface) {
-      if (truth[ci].kind == CriticalClass::Undecided) angles.skip("class undecided");
-      continue;
-    }
-    ++saddles;
+    if (truth[ci].kind == CriticalClass::Surface) saddles.push_back(ci);
+    if (truth[ci].kind == CriticalClass::Undecided) angles.skip("class undecided");
+  }
+  // the budget: Inflow for at most kSaddleBudget saddles, spread evenly over their order
+  const std::size_t measured = std::min(saddles.size(), kSaddleBudget);
+  for (std::size_t j = 0; j < measured; ++j) {
+    const std::size_t ci = saddles[j * saddles.size() / measured];
     const StableManifold3& sm = sample.stable_manifold_3(critical[ci].simplex);
     for (std::size_t k = 0; k < sm.pieces.size(); ++k) {
       const StablePiece3& t = sm.pieces[k];
@@ -92,7 +98,8 @@ static Verdict run_lemma_4_10(const Check& check, SampleContext& sample) {
       });
     }
   }
-  v.measured["surface_2_saddles"] = saddles;
+  v.measured["surface_2_saddles"] = saddles.size();
+  v.measured["surface_2_saddles_measured"] = measured;
   v.bound = surfaces::upper_double(bound);
   finish_verdict(v, angles, sample);
   if (v.status == Status::Violated) {

@@ -12,7 +12,8 @@
 //   (a) no critical point c of h_P lies in B±_p: f(p)⟨c − p, ±n_p⟩ − ‖c − p‖² ≤ 0;
 //   (b) at every y ∈ B±_p off the axis, v_P(y) points into the cone's hull or along it:
 //       ⟨v_P(y), u⟩ ≥ 0 with u = ‖w‖²n − ⟨n, w⟩w the inward normal of the cone at y.
-// (a) at every critical point and every p whose ball it can reach; (b) at the random probes and
+// (a) at every critical point and every p whose ball it can reach (a grid of the critical points'
+// doubles finds them; a padded box around each ball); (b) at the random probes and
 // at rational points placed in every B±_p (angles 60°-88° from the axis, where the cone is
 // flattest), membership certified. The apex is the exact sample point p (P ⊂ Σ up to rounding,
 // a hypothesis), n_p and f(p) the certified normal and feature size at p̂. Inside V_p the flow is
@@ -106,7 +107,8 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
   std::vector<std::vector<double>> probe_doubles, critical_doubles;
   for (const Probe& p : sample.probes()) probes.push_back(p.x), probe_doubles.push_back(to_doubles(p.x));
   for (const CriticalPoint& c : points) critical_doubles.push_back(to_doubles(c.location));
-  std::size_t filtered = 0;
+  const PointGrid critical_grid(critical_doubles), probe_grid(probe_doubles);
+  std::size_t filtered = 0, queried = 0;
   for (std::uint32_t i = 0; i < sites; ++i) {
     const SiteId p(i);
     const SiteTruth& t = sample.site_truth(p);
@@ -116,7 +118,19 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
       const auto normal = signed_normal(t.normal, sign);
       const BallFilter filter(sample.points().exact_point(p), normal, f);
       const char* cone = sign > 0 ? "O_p (n+)" : "M_p (n-)";
-      for (std::size_t ci = 0; ci < points.size(); ++ci) {
+      // B±_p = B(p ± (f/2)n, f/2): a box around its double centre, padded far beyond the doubles'
+      // error and the enclosures' radii, holds every point of the ball (the rest is outside)
+      std::vector<double> centre;
+      double pad = 0;
+      for (int k = 0; k < n; ++k) {
+        centre.push_back(filter.apex[k] + 0.5 * filter.fm * filter.nm[k]);
+        pad = std::max(pad, surfaces::upper_double(normal[k]) - surfaces::lower_double(normal[k]));
+      }
+      const double radius = surfaces::upper_double(f) * (0.5 * (1 + 1e-6) + pad) +
+                            (surfaces::upper_double(f) - surfaces::lower_double(f)) + 1e-9;
+      const std::vector<std::size_t> near = critical_grid.near(centre, radius);
+      queried += near.size();
+      for (std::size_t ci : near) {
         const CriticalPoint& c = points[ci];
         if (c.index == 0 && c.simplex[0] == p) continue;  // the apex itself
         const Witness witness = [&, ci] {
@@ -133,7 +147,7 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
         critical.record(ball_excess(to_ival(c.location), a, normal, f), Ival(0), witness);
       }
       std::vector<ExactPoint> ys = ball_points(a, normal, f);
-      for (std::size_t k = 0; k < probes.size(); ++k)
+      for (std::size_t k : probe_grid.near(centre, radius))
         if (!filter.certainly_outside(probe_doubles[k])) ys.push_back(probes[k]);
       for (const ExactPoint& y : ys) {
         const auto yi = to_ival(y);
@@ -165,6 +179,7 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
   }
   v.bound = 0;
   finish_verdict(v, critical, sample);
+  v.measured["pairs_near_a_ball"] = queried;  // the other (critical point, ball) pairs are certainly apart
   v.measured["pairs_outside_by_first_stage"] = filtered;
   sink.finish_secondary(v, "sink", "min cos ∠(v_P(y), inward cone normal) over y ∈ B±_p (≥ 0: a sink)");
   return v;

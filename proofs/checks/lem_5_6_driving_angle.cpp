@@ -20,7 +20,8 @@ static Verdict run_lemma_5_6(const Check& check, SampleContext& sample) {
   v.quantity = "max min{‖x − x̂‖, ‖x − x̌‖}(1 − cos θ)/(2εµ(x)) over points with driving angle θ > 0";
   const Ival two_eps = Ival(2) * Ival(sample.epsilon_rational());
   InstanceTally tally(Bound::AtMost);
-  auto measure = [&](const ExactPoint& x, const Witness& about) {
+  // `known`: the ground truth when already computed (critical points), else null
+  auto measure = [&](const ExactPoint& x, const GroundTruth* known, const Witness& about) {
     const GeneralizedGradient g = sample.gradient(x);
     Ival cosine(0);
     if (!g.critical()) {
@@ -29,7 +30,7 @@ static Verdict run_lemma_5_6(const Check& check, SampleContext& sample) {
       if (compare(cosine, Bound::Below, Ival(1)) != std::optional<bool>(true)) return tally.skip("driving angle 0 or undecided");
       if (compare(cosine, Bound::AtLeast, Ival(0)) != std::optional<bool>(true)) return tally.skip("driving angle > π/2 or undecided");
     }
-    const GroundTruth t = sample.truth_at(x);
+    const GroundTruth t = known ? *known : sample.truth_at(x);
     if (t.side == CGAL::ON_ORIENTED_BOUNDARY) return tally.skip("x on Σ");
     if (t.centre_at_infinity) return tally.skip("µ(x) = ∞");
     const Ival nearest = t.closest_status == GroundTruth::Closest::OnMedialAxis ? Ival(0) : surfaces::ival_min(t.distance, t.m);
@@ -47,12 +48,12 @@ static Verdict run_lemma_5_6(const Check& check, SampleContext& sample) {
   };
   const auto& critical = sample.critical_points();
   for (std::size_t ci = 0; ci < critical.size(); ++ci)
-    if (critical[ci].index > 0) measure(critical[ci].location, [&, ci] { return critical_witness(sample, ci); });
+    if (critical[ci].index > 0) measure(critical[ci].location, &sample.critical_truth()[ci].truth, [&, ci] { return critical_witness(sample, ci); });
   const auto& lines = sample.probe_lines();
   for (std::size_t li = 0; li < lines.size(); ++li)
     for (std::size_t pi = 0; pi < lines[li].pieces.size(); ++pi)
       for (const ExactPoint& x : piece_points(lines[li].pieces[pi]))
-        measure(x, [li, pi] { return nlohmann::json{{"flow_line", li}, {"piece", pi}}; });
+        measure(x, nullptr, [li, pi] { return nlohmann::json{{"flow_line", li}, {"piece", pi}}; });
   v.bound = 1;
   finish_verdict(v, tally, sample);
   return v;

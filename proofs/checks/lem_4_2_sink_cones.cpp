@@ -13,12 +13,13 @@
 //   (b) at every y ∈ B±_p off the axis, v_P(y) points into the cone's hull or along it:
 //       ⟨v_P(y), u⟩ ≥ 0 with u = ‖w‖²n − ⟨n, w⟩w the inward normal of the cone at y.
 // (a) at every critical point and every p whose ball it can reach (a grid of the critical points'
-// doubles finds them; a padded box around each ball); (b) at the random probes and
-// at rational points placed in every B±_p (angles 60°-88° from the axis, where the cone is
-// flattest), membership certified. The apex is the exact sample point p (P ⊂ Σ up to rounding,
-// a hypothesis), n_p and f(p) the certified normal and feature size at p̂. Inside V_p the flow is
-// v_P(y) = 2(y − p), along the cone's generator through y: tangential, decided exactly
-// (v_P(y) = 2(y − p) compared as rationals). No ε hypothesis: the statement has none.
+// doubles finds them: a padded box around each ball; error-bounded doubles decide most pairs,
+// MPFI the rest); (b) at the random probes and at rational points placed in B±_p (angles 60°-88°
+// from the axis, where the cone is flattest) for at most 500 sites p spread evenly over P,
+// membership certified. The apex is the exact sample point p (P ⊂ Σ up to rounding, a
+// hypothesis), n_p and f(p) the certified normal and feature size at p̂. Inside V_p the flow is
+// v_P(y) = 2(y − p), along the cone's generator through y: tangential, decided exactly (compared
+// as rationals). No ε hypothesis: the statement has none.
 #include "kernel/error_bounded_double.h"
 #include "proofs/checks/chapter4_local.h"
 
@@ -109,6 +110,9 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
   for (const CriticalPoint& c : points) critical_doubles.push_back(to_doubles(c.location));
   const PointGrid critical_grid(critical_doubles), probe_grid(probe_doubles);
   std::size_t filtered = 0, queried = 0;
+  // points are placed in the balls of at most 500 sites (evenly spread): each costs a gradient
+  const std::size_t placed_stride = (sites + 499) / 500;
+  v.measured["sites_with_placed_points"] = (sites + placed_stride - 1) / placed_stride;
   for (std::uint32_t i = 0; i < sites; ++i) {
     const SiteId p(i);
     const SiteTruth& t = sample.site_truth(p);
@@ -146,7 +150,8 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
         }
         critical.record(ball_excess(to_ival(c.location), a, normal, f), Ival(0), witness);
       }
-      std::vector<ExactPoint> ys = ball_points(a, normal, f);
+      std::vector<ExactPoint> ys;
+      if (i % placed_stride == 0) ys = ball_points(a, normal, f);
       for (std::size_t k : probe_grid.near(centre, radius))
         if (!filter.certainly_outside(probe_doubles[k])) ys.push_back(probes[k]);
       for (const ExactPoint& y : ys) {

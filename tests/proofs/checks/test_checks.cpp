@@ -141,7 +141,9 @@ TEST_CASE("every check holds on a certified ellipse sample, except the refuted s
   for (const Check& c : registry()) {
     const Verdict v = c.run(*s);
     INFO(c.id << ": " << to_string(v.status) << " - " << v.detail);
-    if (c.id == "thm-6.11" || c.id == "thm-6.15" || c.id == "lem-2.18") {  // R³ only (test_wrap_surfaces.cpp, test_stable_3_checks.cpp)
+    if (c.id == "thm-6.11" || c.id == "thm-6.15" || c.id == "lem-2.18" ||  // R³ only (test_wrap_surfaces.cpp,
+        c.id == "lem-4.9" || c.id == "lem-4.10" ||                       // test_stable_3_checks.cpp,
+        c.id == "lem-4.3" || c.id == "lem-4.4") {  // ε ≤ 0.05 (test_chapter45_checks.cpp)
       REQUIRE(v.status == Status::HypothesisUnmet);
       continue;
     }

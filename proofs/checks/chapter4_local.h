@@ -41,13 +41,16 @@ inline const std::vector<Ival>& on_surface(SampleContext& sample, SiteId p) {
 inline Ival cone_angle(const Rational& eps) { return pi() / Ival(2) - Ival(Rational(11, 10)) * Ival(eps); }
 
 /// Starts the verdict of a statement about the fixed cones "when ε ≤ 0.05" (Lemmas 4.3, 4.4):
-/// hypotheses ε ≤ 0.05 and P ⊂ Σ; false (the verdict finished) without a surface.
+/// hypotheses ε ≤ 0.05 and P ⊂ Σ. False (the verdict finished, nothing measured) without a
+/// surface or when a hypothesis is unmet: ε > 0.05 is outside the statement.
 inline bool start_cone_verdict(Verdict& v, const Check& check, SampleContext& sample) {
   v = start_verdict(check, sample);
   if (missing_surface(v, sample)) return false;
   v.hypotheses.push_back(sample.epsilon_at_most(q(1, 20), "0.05"));
   v.hypotheses.push_back(sample.samples_on_surface());
-  return true;
+  if (v.hypotheses_met()) return true;
+  finish_verdict(v, InstanceTally(Bound::AtMost), sample);
+  return false;
 }
 
 /// The site p of a witness with its surface point and f.

@@ -66,10 +66,6 @@ std::optional<SiteId> nearest_site(SampleContext& sample, const std::vector<Ival
 static Verdict run_lemma_4_3(const Check& check, SampleContext& sample) {
   Verdict v;
   if (!start_cone_verdict(v, check, sample)) return v;
-  if (!v.hypotheses_met()) {  // not measured: ε > 0.05 is outside the statement
-    finish_verdict(v, InstanceTally(Bound::AtMost), sample);
-    return v;
-  }
   v.quantity = "max ‖y − p‖/(f(p) cos θ) where the ray from x ∈ V_p ∩ Σ along ±n_x meets the cone's nappe";
   const Surface& surface = *sample.surface();
   const Ival cos_theta = cos(cone_angle(sample.epsilon_rational())), c2 = sqr(cos_theta);

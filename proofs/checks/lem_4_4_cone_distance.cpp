@@ -15,10 +15,6 @@ namespace flowcert::checks {
 static Verdict run_lemma_4_4(const Check& check, SampleContext& sample) {
   Verdict v;
   if (!start_cone_verdict(v, check, sample)) return v;
-  if (!v.hypotheses_met()) {  // not measured: ε > 0.05 is outside the statement
-    finish_verdict(v, InstanceTally(Bound::AtMost), sample);
-    return v;
-  }
   v.quantity = "max s(x)/(3ε²f(x̂)) over points x of the cones O_p, M_p";
   const Rational eps = sample.epsilon_rational();
   const Ival theta = cone_angle(eps), cos_theta = cos(theta), sin_theta = sin(theta);

@@ -9,13 +9,19 @@ namespace flowcert::checks {
 
 using claims::q;
 
-/// The rational points of a bounded flow piece used as instances: its start, its midpoint and
-/// its end (the piece is the segment from start to end; start and end are its breakpoints).
-inline std::vector<ExactPoint> piece_points(const FlowPiece& piece) {
-  if (piece.end.empty()) return {piece.start};
-  ExactPoint middle(piece.start.size());
-  for (std::size_t i = 0; i < middle.size(); ++i) middle[i] = (piece.start[i] + piece.end[i]) / 2;
-  return {piece.start, middle, piece.end};
+/// The rational points of a flow line used as instances, in flow order: every piece's start
+/// (a breakpoint) and midpoint, and the last piece's end; an unbounded piece gives its start only.
+inline std::vector<ExactPoint> line_points(const FlowLine& line) {
+  std::vector<ExactPoint> out;
+  for (const FlowPiece& piece : line.pieces) {
+    out.push_back(piece.start);
+    if (piece.end.empty()) break;
+    ExactPoint middle(piece.start.size());
+    for (std::size_t i = 0; i < middle.size(); ++i) middle[i] = (piece.start[i] + piece.end[i]) / 2;
+    out.push_back(std::move(middle));
+  }
+  if (!line.pieces.empty() && !line.pieces.back().end.empty()) out.push_back(line.pieces.back().end);
+  return out;
 }
 
 /// cos θ_P(x) for a non-critical x with A_P(x) ∋ p: ⟨d − x, p − x⟩/(‖d − x‖‖p − x‖) (−v = 2(d − x)).

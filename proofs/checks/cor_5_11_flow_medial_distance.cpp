@@ -38,16 +38,16 @@ static Verdict run_corollary_5_11(const Check& check, SampleContext& sample) {
   for (std::size_t li = 0; li < lines.size(); ++li) {
     struct OnPath {
       ExactPoint y;
-      std::size_t piece;
+      std::size_t index;  ///< position among line_points()
       Ival rho, medial;
       std::size_t sites;
     };
     std::vector<OnPath> path;
-    for (std::size_t pi = 0; pi < lines[li].pieces.size(); ++pi)
-      for (const ExactPoint& y : piece_points(lines[li].pieces[pi])) {
-        const GeneralizedGradient g = sample.gradient(y);
-        path.push_back({y, pi, sqrt(Ival(g.h)), sample.surface()->medial_distance(y), g.closest_sites.size()});
-      }
+    const std::vector<ExactPoint> points = line_points(lines[li]);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const GeneralizedGradient g = sample.gradient(points[k]);
+      path.push_back({points[k], k, sqrt(Ival(g.h)), sample.surface()->medial_distance(points[k]), g.closest_sites.size()});
+    }
     std::vector<std::pair<std::size_t, Ival>> starts;  // qualifying x: index on the path, m(x)
     for (std::size_t i = 0; i < path.size(); ++i) {
       if (path[i].sites < 2) continue;
@@ -66,9 +66,9 @@ static Verdict run_corollary_5_11(const Check& check, SampleContext& sample) {
         const Ival bound = kappa * path[i].rho * exp(xi * log(path[j].rho / path[i].rho));
         tally.record(path[j].medial / bound, Ival(1), [&] {
           return nlohmann::json{{"flow_line", li},           {"x", point_json(path[i].y)},
-                                {"x_piece", path[i].piece},  {"m_x", interval_json(m)},
+                                {"x_point_on_line", path[i].index},  {"m_x", interval_json(m)},
                                 {"rho_x", interval_json(path[i].rho)}, {"y", point_json(path[j].y)},
-                                {"y_piece", path[j].piece},  {"rho_y", interval_json(path[j].rho)},
+                                {"y_point_on_line", path[j].index},  {"rho_y", interval_json(path[j].rho)},
                                 {"dist_y_M", interval_json(path[j].medial)}, {"bound", interval_json(bound)}};
         });
       }

@@ -20,11 +20,13 @@ static Verdict run_lemma_5_6(const Check& check, SampleContext& sample) {
   v.quantity = "max min{‖x − x̂‖, ‖x − x̌‖}(1 − cos θ)/(2εµ(x)) over points with driving angle θ > 0";
   const Ival two_eps = Ival(2) * Ival(sample.epsilon_rational());
   InstanceTally tally(Bound::AtMost);
-  // `known`: the ground truth when already computed (critical points), else null
+  // `known`: the ground truth of a critical point (θ = π/2 by definition: no gradient is
+  // evaluated there), else null
   auto measure = [&](const ExactPoint& x, const GroundTruth* known, const Witness& about) {
-    const GeneralizedGradient g = sample.gradient(x);
+    GeneralizedGradient g;
     Ival cosine(0);
-    if (!g.critical()) {
+    if (!known) g = sample.gradient(x);
+    if (!known && !g.critical()) {
       if (g.closest_sites.size() < 2) return tally.skip("driving angle 0 (interior of a Voronoi cell)");
       cosine = driving_cosine(g, x, sample.points().exact_point(g.closest_sites[0]));
       if (compare(cosine, Bound::Below, Ival(1)) != std::optional<bool>(true)) return tally.skip("driving angle 0 or undecided");
@@ -42,7 +44,7 @@ static Verdict run_lemma_5_6(const Check& check, SampleContext& sample) {
       w["s"] = interval_json(t.distance);
       w["m"] = interval_json(t.m);
       w["mu"] = interval_json(t.mu);
-      w["closest_sites"] = site_list(Simplex(g.closest_sites));
+      if (!known) w["closest_sites"] = site_list(Simplex(g.closest_sites));
       return w;
     });
   };
@@ -50,10 +52,11 @@ static Verdict run_lemma_5_6(const Check& check, SampleContext& sample) {
   for (std::size_t ci = 0; ci < critical.size(); ++ci)
     if (critical[ci].index > 0) measure(critical[ci].location, &sample.critical_truth()[ci].truth, [&, ci] { return critical_witness(sample, ci); });
   const auto& lines = sample.probe_lines();
-  for (std::size_t li = 0; li < lines.size(); ++li)
-    for (std::size_t pi = 0; pi < lines[li].pieces.size(); ++pi)
-      for (const ExactPoint& x : piece_points(lines[li].pieces[pi]))
-        measure(x, nullptr, [li, pi] { return nlohmann::json{{"flow_line", li}, {"piece", pi}}; });
+  for (std::size_t li = 0; li < lines.size(); ++li) {
+    const std::vector<ExactPoint> points = line_points(lines[li]);
+    for (std::size_t k = 0; k < points.size(); ++k)
+      measure(points[k], nullptr, [li, k] { return nlohmann::json{{"flow_line", li}, {"point_on_line", k}}; });
+  }
   v.bound = 1;
   finish_verdict(v, tally, sample);
   return v;

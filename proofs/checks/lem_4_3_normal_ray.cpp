@@ -9,7 +9,8 @@
 // with A > 0 and C < 0 (x outside the solid double cone: certified) there is exactly one root
 // s₊ > 0. The ray hits O_p iff y(s₊) is on the upper nappe (⟨y − p, n⟩ > 0) and ‖y − p‖ ≤ f(p) cos θ:
 // the value ‖y(s₊) − p‖/(f(p) cos θ) must be ≤ 1 (lower nappe: a miss). Points with A, C not
-// certainly signed are skipped (counted). p = p̂ ∈ Σ; ε = the certified ε of P.
+// certainly signed are skipped (counted). The apex is the sample point p (P ⊂ Σ up to rounding),
+// n_p and f(p) are taken at p̂; ε = the certified ε of P.
 #include "proofs/checks/chapter4_local.h"
 
 namespace flowcert::checks {
@@ -78,7 +79,7 @@ static Verdict run_lemma_4_3(const Check& check, SampleContext& sample) {
       continue;
     }
     const SiteTruth& t = sample.site_truth(*p);
-    const auto w = difference(x, t.truth.closest);
+    const auto w = difference(x, to_ival(sample.points().exact_point(*p)));
     const Ival reach = t.truth.feature_size * cos_theta;
     const std::vector<Ival> normal_x = surface_normal(surface, x);
     for (int sign : {+1, -1}) {

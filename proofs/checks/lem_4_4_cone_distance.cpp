@@ -2,12 +2,13 @@
 // ‖x − x̂‖ ≤ 3ε²f(x̂) when ε ≤ 0.05." (O_p = cone(p, n⁺_p, θ, f(p) cos θ), M_p likewise with n⁻_p,
 // θ = θ(ε) = π/2 − 1.1ε, lines 4630-4637.)
 //
-// Measured at points of every cone: x = p̂ + t(cos θ·(±n_p) + sin θ·u), u a unit tangent at p̂
+// Measured at points of every cone: x = p + t(cos θ·(±n_p) + sin θ·u), u a unit tangent at p̂
 // (both in the plane, 4 in R³), t ∈ {¼, ½, ¾, 1}·r, r = f(p) cos θ — enclosures of genuine cone
-// points (θ, n_p, u, f(p) certified). Ground truth is taken at a rational z next to x (the
-// enclosure's midpoint, e = sup‖x − z‖ ≈ 2⁻⁶⁰) and carried to x rigorously: s is 1-Lipschitz, so
-// s(x) ∈ s(z) ± e; f is 1-Lipschitz and ‖x̂ − ẑ‖ ≤ s(x) + e + s(z) ≤ 2s(z) + 2e, so
-// f(x̂) ∈ f(ẑ) ± (2s(z) + 2e). The value s(x)/(3ε²f(x̂)) must be ≤ 1; ε = the certified ε of P.
+// points (θ, n_p, u, f(p) certified at p̂; the apex is the sample point p, P ⊂ Σ up to
+// rounding). Ground truth is taken at a rational z next to x (the enclosure's midpoint,
+// e = sup‖x − z‖ ≈ 2⁻⁶⁰) and carried to x rigorously: s is 1-Lipschitz, so s(x) ∈ s(z) ± e; f is
+// 1-Lipschitz and ‖x̂ − ẑ‖ ≤ s(x) + e + s(z) ≤ 2s(z) + 2e, so f(x̂) ∈ f(ẑ) ± (2s(z) + 2e). The
+// value s(x)/(3ε²f(x̂)) must be ≤ 1; ε = the certified ε of P.
 #include "proofs/checks/chapter4_local.h"
 
 namespace flowcert::checks {
@@ -25,13 +26,14 @@ static Verdict run_lemma_4_4(const Check& check, SampleContext& sample) {
     const SiteId p(i);
     const SiteTruth& t = sample.site_truth(p);
     const Ival reach = t.truth.feature_size * cos_theta;
+    const std::vector<Ival> apex = to_ival(sample.points().exact_point(p));
     for (int sign : {+1, -1}) {
       const auto normal = signed_normal(t.normal, sign);
       for (const auto& u : tangent_directions(t.normal, n == 2 ? 2 : 4)) {
         std::vector<Ival> direction(n);
         for (int k = 0; k < n; ++k) direction[k] = cos_theta * normal[k] + sin_theta * u[k];
         for (int quarter = 1; quarter <= 4; ++quarter) {
-          const std::vector<Ival> x = along(t.truth.closest, reach * Ival(quarter) / Ival(4), direction);
+          const std::vector<Ival> x = along(apex, reach * Ival(quarter) / Ival(4), direction);
           const std::vector<Rational> z = surfaces::midpoint(x);
           const GroundTruth g = sample.truth_at(z);
           const Ival e = surfaces::distance(x, z);

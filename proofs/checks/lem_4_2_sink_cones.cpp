@@ -109,7 +109,8 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
   for (const Probe& p : sample.probes()) probes.push_back(p.x), probe_doubles.push_back(to_doubles(p.x));
   for (const CriticalPoint& c : points) critical_doubles.push_back(to_doubles(c.location));
   const PointGrid critical_grid(critical_doubles), probe_grid(probe_doubles);
-  std::size_t filtered = 0, queried = 0;
+  std::size_t filtered = 0, queried = 0, tangential = 0;
+  std::optional<double> off_generator;  // min of the cosine's lower end where v_P is not radial
   // points are placed in the balls of at most 500 sites (evenly spread): each costs a gradient
   const std::size_t placed_stride = (sites + 499) / 500;
   v.measured["sites_with_placed_points"] = (sites + placed_stride - 1) / placed_stride;
@@ -161,6 +162,7 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
         ExactPoint radial = minus(y, sample.points().exact_point(p));
         for (Rational& c : radial) c *= 2;
         if (g.vector == radial) {
+          ++tangential;
           sink.record_decided(true, 0, [&] { return nlohmann::json{{"y", point_json(y)}, {"tangential", "v = 2(y - p)"}}; });
           continue;
         }
@@ -170,10 +172,13 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
         for (int k = 0; k < n; ++k) inward[k] = w2 * normal[k] - wn * w[k];
         const Ival speed2 = Ival(squared_length(g.vector));
         if (g.critical()) {
+          ++tangential;
           sink.record_decided(true, 0, [&] { return nlohmann::json{{"y", point_json(y)}, {"tangential", "v = 0"}}; });
           continue;
         }
         const Ival cosine = dot(to_ival(g.vector), inward) / sqrt(speed2 * squared_norm(inward));
+        const double lower = surfaces::lower_double(cosine);
+        if (!off_generator || lower < *off_generator) off_generator = lower;
         sink.record(cosine, Ival(0), [&] {
           return nlohmann::json{{"y", point_json(y)}, {"p", site_witness(sample, p)}, {"cone", cone},
                                 {"v_P", point_json(g.vector)}, {"cos_angle_v_inward_normal", interval_json(cosine)},
@@ -187,6 +192,8 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
   v.measured["pairs_near_a_ball"] = queried;  // the other (critical point, ball) pairs are certainly apart
   v.measured["pairs_outside_by_first_stage"] = filtered;
   sink.finish_secondary(v, "sink", "min cos ∠(v_P(y), inward cone normal) over y ∈ B±_p (≥ 0: a sink)");
+  v.measured["sink"]["tangential"] = tangential;  // v_P = 2(y − p) or 0: exactly tangential
+  if (off_generator) v.measured["sink"]["min_cos_where_not_tangential"] = *off_generator;
   return v;
 }
 

@@ -13,6 +13,7 @@ add_executable(flowcert_tests
   algorithms/test_flow.cpp
   algorithms/test_wrap.cpp
   algorithms/test_wrap_surfaces.cpp
+  algorithms/test_wrap_chapter6_checks.cpp
   algorithms/test_wrap_cli.cpp
   algorithms/test_stable_manifold_2.cpp
   algorithms/test_flow_complex_2.cpp

@@ -43,9 +43,13 @@ add_library(flowcert_checks
   thm_5_3_core_homotopy.cpp
   thm_5_4_extended_core.cpp
   wrap_common.cpp
+  prop_6_1_surface_critical_points.cpp
   prop_6_2_power_minimality.cpp
+  lem_6_3_circumcentre_angle.cpp
   lem_6_4_circumcentre_side.cpp
+  lem_6_7_dual_near_surface.cpp
   thm_6_11_wrap_geometry.cpp
+  lem_6_14_wrap_flow_tight.cpp
   thm_6_15_wrap_homotopy.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

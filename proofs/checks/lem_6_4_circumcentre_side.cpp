@@ -36,67 +36,38 @@ static Verdict run_lemma_6_4(const Check& check, SampleContext& sample) {
   v.quantity = "probes x on ∂Σ_δ (9ε² < δ < 1) whose Delaunay cell's circumcentre is on the other side of Σ (must be 0)";
   v.bound = 0;
   InstanceTally tally(Bound::AtMost);
-  const PointSet& points = sample.points();
-  const int n = points.dimension();
   const Kernel& kernel = sample.kernel();
-  const DelaunayComplex& complex = sample.complex();
   const Rational e = sample.epsilon_rational();
   const Ival nine_eps2 = Ival(9) * Ival(e) * Ival(e);
-  SampleRandom random(sample.options().seed * 6151 + 5);
-  const std::size_t sites = std::min<std::size_t>(points.size(), 200);
-  for (std::size_t k = 0; k < sites; ++k) {
-    const SiteId p(static_cast<std::uint32_t>(random.next() % points.size()));
-    const GroundTruth tp = sample.truth_at(points.exact_point(p));
-    const std::vector<Ival> normal = surface_normal(*sample.surface(), tp.closest);
-    const double f = surfaces::lower_double(tp.feature_size), eps2 = e.get_d() * e.get_d();
-    for (double scale : {12.0, -12.0, 20.0, -20.0}) {
-      ExactPoint x = points.exact_point(p);
-      for (int a = 0; a < n; ++a) {
-        const double na = 0.5 * (surfaces::lower_double(normal[a]) + surfaces::upper_double(normal[a]));
-        x[a] += Rational(scale * eps2 * f * na);  // a rational point near the normal line; δ_x is certified below
-      }
-      const GroundTruth tx = sample.truth_at(x);
-      if (tx.closest_status != GroundTruth::Closest::Unique || tx.side == CGAL::ON_ORIENTED_BOUNDARY) {
-        tally.skip("x on Σ or on the medial axis");
-        continue;
-      }
-      const Ival delta = tx.distance / tx.feature_size;
-      const auto above = compare(delta, Bound::Above, nine_eps2), below = compare(delta, Bound::Below, Ival(1));
-      if (!above || !below || !*above || !*below) {
-        tally.skip("δ_x not certainly in (9ε², 1)");
-        continue;
-      }
-      std::optional<Simplex> tau;
-      for (std::uint32_t ci : complex.star(p)) {
-        std::vector<SiteId> s;
-        for (int j = 0; j <= n; ++j) s.emplace_back(complex.finite_cells()[ci][static_cast<std::size_t>(j)]);
-        const BarycentricSigns b = kernel.barycentric_signs(Simplex(s), x);
-        if (!b.any_negative()) {
-          tau = Simplex(s);
-          break;
-        }
-      }
-      if (!tau) {
-        tally.skip("x in no cell of the star of p");
-        continue;
-      }
-      ExactPoint c = kernel.weighted_circumcenter(*tau);
-      if (centre_doctor()) {
-        ExactPoint xhat(static_cast<std::size_t>(n));
-        for (int a = 0; a < n; ++a)
-          xhat[a] = Rational(0.5 * (surfaces::lower_double(tx.closest[a]) + surfaces::upper_double(tx.closest[a])));
-        c = centre_doctor()(c, x, xhat);
-      }
-      const GroundTruth tc = sample.truth_at(c);
-      const bool same = tc.side == tx.side;
-      tally.record_decided(same, same ? 0 : 1, [&, c, x] {
-        return nlohmann::json{{"site", p.value()}, {"x", point_json(x)}, {"delta_x", interval_json(delta)},
-                              {"tau", site_list(*tau)}, {"circumcentre", point_json(c)},
-                              {"side_x", tx.side == CGAL::ON_NEGATIVE_SIDE ? "inside" : "outside"},
-                              {"side_c", tc.side == CGAL::ON_NEGATIVE_SIDE ? "inside"
-                                                                          : (tc.side == CGAL::ON_POSITIVE_SIDE ? "outside" : "on Σ")}};
-      });
+  const double eps2 = e.get_d() * e.get_d();
+  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 6151 + 5, 200,
+                                                {12 * eps2, -12 * eps2, 20 * eps2, -20 * eps2}, false)) {
+    if (!probe.skip.empty()) {
+      tally.skip(probe.skip);
+      continue;
     }
+    const auto above = compare(probe.delta, Bound::Above, nine_eps2), below = compare(probe.delta, Bound::Below, Ival(1));
+    if (!above || !below || !*above || !*below) {
+      tally.skip("δ_x not certainly in (9ε², 1)");
+      continue;
+    }
+    if (!probe.cell) {
+      tally.skip("x in no cell of the star of p");
+      continue;
+    }
+    const ExactPoint& x = probe.x;
+    const GroundTruth& tx = probe.truth;
+    ExactPoint c = kernel.weighted_circumcenter(*probe.cell);
+    if (centre_doctor()) c = centre_doctor()(c, x, midpoint(tx.closest));
+    const GroundTruth tc = sample.truth_at(c);
+    const bool same = tc.side == tx.side;
+    tally.record_decided(same, same ? 0 : 1, [&, c] {
+      return nlohmann::json{{"site", probe.site.value()}, {"x", point_json(x)}, {"delta_x", interval_json(probe.delta)},
+                            {"tau", site_list(*probe.cell)}, {"circumcentre", point_json(c)},
+                            {"side_x", tx.side == CGAL::ON_NEGATIVE_SIDE ? "inside" : "outside"},
+                            {"side_c", tc.side == CGAL::ON_NEGATIVE_SIDE ? "inside"
+                                                                        : (tc.side == CGAL::ON_POSITIVE_SIDE ? "outside" : "on Σ")}};
+    });
   }
   finish_verdict(v, tally, sample);
   return v;

@@ -50,4 +50,82 @@ Hypothesis in_space(SampleContext& sample) {
 
 Ival relative_distance(const GroundTruth& t) { return t.distance / t.feature_size; }
 
+Simplex cell_simplex(const DelaunayComplex& complex, std::uint32_t cell) {
+  std::vector<SiteId> s;
+  for (int j = 0; j <= complex.dimension(); ++j) s.emplace_back(complex.finite_cells()[cell][static_cast<std::size_t>(j)]);
+  return Simplex(s);
+}
+
+ExactPoint midpoint(const std::vector<Ival>& x) {
+  ExactPoint m(x.size());
+  for (std::size_t a = 0; a < x.size(); ++a)
+    m[a] = Rational(0.5 * (surfaces::lower_double(x[a]) + surfaces::upper_double(x[a])));
+  return m;
+}
+
+ExactPoint point_in_simplex(const PointSet& points, const Simplex& sigma, SampleRandom* random) {
+  const int n = points.dimension();
+  std::vector<Rational> w;
+  Rational total(0);
+  for (int k = 0; k < sigma.size(); ++k) {
+    w.emplace_back(random ? static_cast<long>(1 + random->next() % 97) : 1L);
+    total += w.back();
+  }
+  ExactPoint y(static_cast<std::size_t>(n), Rational(0));
+  for (int k = 0; k < sigma.size(); ++k)
+    for (int a = 0; a < n; ++a) y[a] += w[k] / total * points.exact(sigma[k], a);
+  return y;
+}
+
+std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed, std::size_t sites,
+                                       const std::vector<double>& offsets, bool ring) {
+  const PointSet& points = sample.points();
+  const int n = points.dimension();
+  const Kernel& kernel = sample.kernel();
+  const DelaunayComplex& complex = sample.complex();
+  SampleRandom random(seed);
+  std::vector<NormalProbe> out;
+  sites = std::min<std::size_t>(points.size(), sites);
+  auto holding = [&](std::uint32_t ci, const ExactPoint& x) -> std::optional<Simplex> {
+    const Simplex s = cell_simplex(complex, ci);
+    if (kernel.barycentric_signs(s, x).any_negative()) return std::nullopt;
+    return s;
+  };
+  for (std::size_t k = 0; k < sites; ++k) {
+    const SiteId p(static_cast<std::uint32_t>(random.next() % points.size()));
+    const GroundTruth tp = sample.truth_at(points.exact_point(p));
+    const std::vector<Ival> normal = surface_normal(*sample.surface(), tp.closest);
+    const double f = surfaces::lower_double(tp.feature_size);
+    for (double offset : offsets) {
+      NormalProbe probe;
+      probe.site = p;
+      probe.x = points.exact_point(p);
+      for (int a = 0; a < n; ++a) {
+        const double na = 0.5 * (surfaces::lower_double(normal[a]) + surfaces::upper_double(normal[a]));
+        probe.x[a] += Rational(offset * f * na);  // a rational point near the normal line; δ_x is certified
+      }
+      probe.truth = sample.truth_at(probe.x);
+      if (probe.truth.closest_status != GroundTruth::Closest::Unique ||
+          probe.truth.side == CGAL::ON_ORIENTED_BOUNDARY) {
+        probe.skip = "x on Σ or on the medial axis";
+        out.push_back(std::move(probe));
+        continue;
+      }
+      probe.delta = relative_distance(probe.truth);
+      for (std::uint32_t ci : complex.star(p))
+        if ((probe.cell = holding(ci, probe.x))) break;
+      if (!probe.cell && ring) {
+        for (std::uint32_t ci : complex.star(p)) {
+          for (int j = 0; j <= n && !probe.cell; ++j)
+            for (std::uint32_t cj : complex.star(SiteId(complex.finite_cells()[ci][static_cast<std::size_t>(j)])))
+              if ((probe.cell = holding(cj, probe.x))) break;
+          if (probe.cell) break;
+        }
+      }
+      out.push_back(std::move(probe));
+    }
+  }
+  return out;
+}
+
 }  // namespace flowcert::checks

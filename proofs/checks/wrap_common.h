@@ -4,6 +4,7 @@
 // classification is an input; docs/wrap.md), and the modified Wrap's output.
 #pragma once
 
+#include "algorithms/random_samples.h"
 #include "algorithms/topology/topology_summary.h"
 #include "algorithms/wrap.h"
 #include "proofs/checks/check.h"
@@ -11,6 +12,8 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
+#include <string>
 
 namespace flowcert::checks {
 
@@ -47,6 +50,45 @@ void tamper_lemma_6_4_centre(std::function<ExactPoint(const ExactPoint& c, const
 /// The Chapter 6 checks beyond Chapter 3 (declared here, not in check.h, to keep the shared
 /// header stable; registry.cpp includes this file).
 Check lemma_6_4();
+
+Check lemma_6_3();
+Check lemma_6_7();
+Check lemma_6_14();
+Check proposition_6_1();
+
+/// Tests: lem-6.3 uses doctor(c, x, x̂) as the circumcentre (a constructed counterexample; x̂ is
+/// the midpoint of the closest point's enclosure).
+void tamper_lemma_6_3_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor);
+
+/// Tests: lem-6.7 measures doctor(τ) in place of each instance τ (a constructed counterexample).
+void tamper_lemma_6_7_simplex(std::function<Simplex(const Simplex&)> doctor);
+
+/// Tests: prop-6.1 passes h_Q1's critical simplices through doctor (a constructed counterexample).
+void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor);
+
+/// A rational point x near the normal line of Σ at a sample point p: x = p + k·f(p)·n_p with n_p
+/// rounded to doubles, so x lies on ∂Σ_{δ_x} for δ_x = s(x)/f(x̂), certified (Lemmas 6.3, 6.4).
+struct NormalProbe {
+  SiteId site;
+  ExactPoint x;
+  GroundTruth truth;            ///< of x
+  Ival delta;                   ///< δ_x (meaningful when `skip` is empty)
+  std::optional<Simplex> cell;  ///< a Delaunay n-simplex holding x (exact signs), if one was found
+  std::string skip;             ///< non-empty: why x is no instance ("x on Σ or on the medial axis")
+};
+/// Up to `sites` random sample points p (seeded), each with the offsets k ∈ `offsets` (signed, in
+/// units of f(p)). The cell holding x is searched among the cells of p's star, then (`ring`) of
+/// the stars of its vertices; `xhat` gets the midpoint of x̂'s enclosure if non-null.
+std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed, std::size_t sites,
+                                       const std::vector<double>& offsets, bool ring);
+/// The midpoint of an enclosure, as a rational (tests' doctors only: it decides nothing).
+ExactPoint midpoint(const std::vector<Ival>& x);
+
+/// A rational point of σ: the barycentre, or a random interior point (weights 1..97).
+ExactPoint point_in_simplex(const PointSet& points, const Simplex& sigma, SampleRandom* random);
+
+/// The simplex of finite cell `cell` of `complex`.
+Simplex cell_simplex(const DelaunayComplex& complex, std::uint32_t cell);
 
 /// Hypothesis "n = 3" (the Chapter 6 guarantees are proven in R³ only, Sec. 6.4).
 Hypothesis in_space(SampleContext& sample);

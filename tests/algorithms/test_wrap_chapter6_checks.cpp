@@ -1,0 +1,132 @@
+// The Chapter 6 checks beyond Wrap's output (prop-6.1, lem-6.3, lem-6.7, lem-6.14): each holds
+// (or is honestly refuted) on a certified sample and says `violated` on a constructed
+// counterexample (a tamper hook, as for lem-6.4 in test_wrap_surfaces.cpp).
+#include "proofs/checks/wrap_common.h"
+#include "proofs/surfaces/samplers.h"
+#include "support/doctored_surface.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+using namespace flowcert;
+using namespace flowcert::checks;
+
+namespace {
+
+SampleOptions options() {
+  SampleOptions o;
+  o.probes = 0;
+  o.boundary_probes = 0;
+  o.traced_lines = 0;
+  o.seed = 3;
+  return o;
+}
+
+Verdict run(const std::string& id, SampleContext& sample) {
+  const Check* c = find_check(id);
+  REQUIRE(c != nullptr);
+  Verdict v = c->run(sample);
+  std::cout << "[wrap] " << id << " on " << sample.label() << ": " << to_string(v.status) << " (" << v.detail << ")"
+            << (v.worst ? " worst " + std::to_string(*v.worst) : "") << "\n";
+  return v;
+}
+
+std::unique_ptr<SampleContext> ellipse(double eps) {
+  return SampleContext::sample_surface(surfaces::make_surface("ellipse:a=2,b=1"), eps, 0, options());
+}
+
+}  // namespace
+
+TEST_CASE("prop-6.1: surface critical points of h_Q and h_Q1 agree; violated when doctored", "[wrap]") {
+  auto sample = ellipse(0.05);
+  const Verdict v = run("prop-6.1", *sample);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.status == Status::Holds);
+  REQUIRE(v.measured["critical_of_both"].get<std::size_t>() >= sample->points().size());
+  REQUIRE(v.measured["critical_of_h_Q1_only"].get<std::size_t>() > 0);  // the sphere's and those between Σ and Σ0
+  // h_Q1 loses P's critical edges: each is a surface critical point of h_Q only.
+  tamper_prop_6_1_critical([](std::vector<Simplex>& critical) {
+    critical.erase(std::remove_if(critical.begin(), critical.end(), [](const Simplex& s) { return s.dimension() == 1; }),
+                   critical.end());
+  });
+  const Verdict doctored = run("prop-6.1", *sample);
+  tamper_prop_6_1_critical({});
+  REQUIRE(doctored.status == Status::Violated);
+  REQUIRE(doctored.witness["critical_of"] == "h_Q only");
+}
+
+TEST_CASE("lem-6.3: cos ∠(c − x, x − x̂) ≥ 1 − δ − 6ε at ∂Σ_δ; violated when doctored", "[wrap]") {
+  auto sample = ellipse(0.05);
+  const Verdict v = run("lem-6.3", *sample);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.measured["instances"].get<std::size_t>() > 100);
+  std::cout << "[wrap] lem-6.3 undoctored: " << to_string(v.status) << "\n";
+  REQUIRE((v.status == Status::Holds || v.status == Status::Violated));  // violated: a finding (docs/errata.md)
+  // The "circumcentre" moved to x + ρ(u + 3w), u = (x − x̂)/|x − x̂|, w ⊥ u: same side, cos α = 1/√10.
+  tamper_lemma_6_3_centre([](const ExactPoint&, const ExactPoint& x, const ExactPoint& xhat) {
+    const double u0 = Rational(x[0] - xhat[0]).get_d(), u1 = Rational(x[1] - xhat[1]).get_d();
+    const double rho = 0.1;  // ρ = |x − x̂|/10 with u unnormalised
+    ExactPoint c(x);
+    c[0] += Rational(rho * (u0 - 3 * u1));
+    c[1] += Rational(rho * (u1 + 3 * u0));
+    return c;
+  });
+  const Verdict doctored = run("lem-6.3", *sample);
+  tamper_lemma_6_3_centre({});
+  REQUIRE(doctored.status == Status::Violated);
+}
+
+TEST_CASE("lem-6.7: simplices whose dual meets Σ_{1/2} lie in Σ_{5ε²/2}; violated when doctored", "[wrap]") {
+  auto sample = ellipse(0.05);
+  const Verdict v = run("lem-6.7", *sample);
+  REQUIRE(v.hypotheses_met());
+  // In the plane Voronoi vertices of a dense curve sample sit near the medial axis: the instances
+  // are the edges whose dual crosses Σ.
+  REQUIRE(v.measured["facets_whose_dual_crosses_sigma"].get<std::size_t>() > 10);
+  std::cout << "[wrap] lem-6.7 undoctored: " << to_string(v.status) << "\n";
+  REQUIRE((v.status == Status::Holds || v.status == Status::Violated));  // violated: a finding (docs/errata.md)
+  // Each instance replaced by a triangle spanning the ellipse (sites far apart along Σ): its
+  // interior lies deep inside S.
+  const std::uint32_t m = static_cast<std::uint32_t>(sample->points().size());
+  tamper_lemma_6_7_simplex([m](const Simplex&) { return Simplex{SiteId(0), SiteId(m / 3), SiteId(2 * m / 3)}; });
+  const Verdict doctored = run("lem-6.7", *sample);
+  tamper_lemma_6_7_simplex({});
+  REQUIRE(doctored.status == Status::Violated);
+}
+
+TEST_CASE("lem-6.14: I is flow-tight and misses the outer critical points; violated when doctored", "[wrap]") {
+  // Within the hypotheses formally (torus at ε = 0.2 with f inflated tenfold: certified ε < 0.03),
+  // as the doctored thm-6.15 test; and below them on the real torus sample.
+  const std::shared_ptr<const Surface> real = surfaces::make_surface("torus:R=2,r=0.7");
+  auto coarse = SampleContext::sample_surface(real, 0.2, 0, options());
+  const Verdict below = run("lem-6.14", *coarse);
+  REQUIRE(below.status == Status::HypothesisUnmet);
+  REQUIRE(below.measured["precedences_leaving_I"].get<std::size_t>() == 0);
+  REQUIRE(below.measured["outer_critical_simplices_in_closure_of_I"].get<std::size_t>() == 0);
+  REQUIRE(below.measured["outer_medial_critical_simplices"].get<std::size_t>() > 0);
+  const auto inflated = std::make_shared<flowcert::test::InflatedFeature>(real, 10);
+  auto sample = SampleContext::from_points("torus eps 0.2, f x10", coarse->points(), inflated, options());
+  REQUIRE(sample->epsilon()->upper < 0.03);
+  const Verdict v = run("lem-6.14", *sample);
+  if (!sample->analysis().general_position()) {
+    REQUIRE(v.status == Status::Degenerate);
+    return;
+  }
+  REQUIRE(v.status == Status::Holds);
+  REQUIRE(v.measured["precedences_leaving_I"].get<std::size_t>() == 0);
+  // Doctored: every kept successor of a kept tangential triangle moved to O.
+  tamper_wrap([](WrapRun& run) {
+    const WrapFlow& flow = *run.flow;
+    for (std::uint32_t i = flow.first(2); i < flow.first(3); ++i) {
+      if (run.result.removed[i] || flow.successors(WrapSimplexId(i)).size() == 0) continue;
+      run.result.removed[*flow.successors(WrapSimplexId(i)).begin()] = true;
+      break;
+    }
+  });
+  const Verdict doctored = run("lem-6.14", *sample);
+  tamper_wrap({});
+  REQUIRE(doctored.measured["precedences_leaving_I"].get<std::size_t>() > 0);
+  REQUIRE(doctored.status == Status::Violated);
+}

@@ -47,6 +47,7 @@ add_library(flowcert_checks
   prop_6_2_power_minimality.cpp
   lem_6_3_circumcentre_angle.cpp
   lem_6_4_circumcentre_side.cpp
+  cor_6_6_tubular_flow_tight.cpp
   lem_6_7_dual_near_surface.cpp
   thm_6_11_wrap_geometry.cpp
   lem_6_14_wrap_flow_tight.cpp

@@ -35,13 +35,8 @@ static Verdict run_proposition_6_1(const Check& check, SampleContext& sample) {
   v.quantity = "min s(c)/(ε² f(ĉ)) over critical points of only one of h_Q, h_Q1 (≥ 1: outside Σ_ε²)";
   v.bound = 1;
   InstanceTally tally(Bound::AtLeast);
-  const PointSet& points = sample.points();
-  const int n = points.dimension();
   const Rational e = sample.epsilon_rational();
-  const double eps = e.get_d();
-  const std::size_t count = n == 2 ? static_cast<std::size_t>(std::ceil(2 * M_PI / eps))
-                                   : std::min<std::size_t>(20000, static_cast<std::size_t>(std::ceil(8 / (eps * eps))));
-  const InfinitySimulation sim = simulate_infinity(points, sample.complex(), std::max<std::size_t>(count, 2 * n + 2));
+  const InfinitySimulation sim = sphere_extension(sample);
   const CriticalAnalysis extended = find_critical_points(sim.points);
   v.hypotheses.push_back({"general position of P1 = P ∪ P0", "no degeneracy of h_P1",
                           std::to_string(extended.degeneracies.size()) + " degeneracies", extended.general_position()});

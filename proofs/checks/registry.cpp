@@ -13,7 +13,8 @@ const std::vector<Check>& registry() {
       corollary_3_9(), lemma_3_10(),      corollary_3_11(),  theorem_3_12(),    lemma_3_16(),
       lemma_3_17(),     lemma_3_20(),      lemma_3_21(),
       theorem_4_23(),   lemma_5_1(),       lemma_5_2(),       theorem_5_3(),     theorem_5_4(),
-      proposition_6_1(), proposition_6_2(), lemma_6_3(),        lemma_6_4(),       lemma_6_7(),
+      proposition_6_1(), proposition_6_2(), lemma_6_3(),        lemma_6_4(),       corollary_6_6(),
+      lemma_6_7(),
       theorem_6_11(),    lemma_6_14(),      theorem_6_15()};
   return checks;
 }

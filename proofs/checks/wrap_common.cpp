@@ -1,5 +1,6 @@
 #include "proofs/checks/wrap_common.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace flowcert::checks {
@@ -49,6 +50,46 @@ Hypothesis in_space(SampleContext& sample) {
 }
 
 Ival relative_distance(const GroundTruth& t) { return t.distance / t.feature_size; }
+
+InfinitySimulation sphere_extension(SampleContext& sample) {
+  const int n = sample.points().dimension();
+  const double eps = sample.epsilon_rational().get_d();
+  const std::size_t count = n == 2 ? static_cast<std::size_t>(std::ceil(2 * M_PI / eps))
+                                   : std::min<std::size_t>(20000, static_cast<std::size_t>(std::ceil(8 / (eps * eps))));
+  return simulate_infinity(sample.points(), sample.complex(), std::max<std::size_t>(count, 2 * n + 2));
+}
+
+PointSet dual_weighted_sites(const PointSet& sites, const DelaunayComplex& complex) {
+  const Kernel kernel(sites);
+  PointSet q(sites.dimension(), true, ArithmeticMode::ExactRational);
+  for (std::uint32_t ci = 0; ci < complex.finite_cells().size(); ++ci) {
+    const Simplex cell = cell_simplex(complex, ci);
+    q.add_exact(kernel.weighted_circumcenter(cell), kernel.circumcenter_power(cell));
+  }
+  return q;
+}
+
+std::optional<FlowLine> trace_flow_within_limits(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x,
+                                                 std::size_t max_pieces, bool* truncated) {
+  if (truncated) *truncated = false;
+  try {
+    return trace_flow(kernel, complex, x, max_pieces);
+  } catch (const std::invalid_argument&) {
+  }
+  std::size_t ok = 0, bad = max_pieces;
+  while (bad - ok > 1) {
+    const std::size_t mid = (ok + bad) / 2;
+    try {
+      trace_flow(kernel, complex, x, mid);
+      ok = mid;
+    } catch (const std::invalid_argument&) {
+      bad = mid;
+    }
+  }
+  if (ok == 0) return std::nullopt;
+  if (truncated) *truncated = true;
+  return trace_flow(kernel, complex, x, ok);
+}
 
 Simplex cell_simplex(const DelaunayComplex& complex, std::uint32_t cell) {
   std::vector<SiteId> s;

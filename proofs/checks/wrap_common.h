@@ -55,6 +55,7 @@ Check lemma_6_3();
 Check lemma_6_7();
 Check lemma_6_14();
 Check proposition_6_1();
+Check corollary_6_6();
 
 /// Tests: lem-6.3 uses doctor(c, x, x̂) as the circumcentre (a constructed counterexample; x̂ is
 /// the midpoint of the closest point's enclosure).
@@ -65,6 +66,9 @@ void tamper_lemma_6_7_simplex(std::function<Simplex(const Simplex&)> doctor);
 
 /// Tests: prop-6.1 passes h_Q1's critical simplices through doctor (a constructed counterexample).
 void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor);
+
+/// Tests: cor-6.6 passes each traced flow line through doctor(line, x, x̂) (a counterexample).
+void tamper_corollary_6_6_line(std::function<void(FlowLine& line, const ExactPoint& x, const ExactPoint& xhat)> doctor);
 
 /// A rational point x near the normal line of Σ at a sample point p: x = p + k·f(p)·n_p with n_p
 /// rounded to doubles, so x lies on ∂Σ_{δ_x} for δ_x = s(x)/f(x̂), certified (Lemmas 6.3, 6.4).
@@ -89,6 +93,22 @@ ExactPoint point_in_simplex(const PointSet& points, const Simplex& sigma, Sample
 
 /// The simplex of finite cell `cell` of `complex`.
 Simplex cell_simplex(const DelaunayComplex& complex, std::uint32_t cell);
+
+/// P1 = P ∪ P0 of Sec. 6.2 for the sample: simulate_infinity's sphere with ⌈2π/ε⌉ points in the
+/// plane and ⌈8/ε²⌉ (at most 20000) in space, ε the certified epsilon_upper (about an ε-sample of
+/// the sphere, not certified as one).
+InfinitySimulation sphere_extension(SampleContext& sample);
+
+/// Q: the circumcentres of the Delaunay cells of `sites` weighted by their squared circumradius
+/// (Sec. 6.1), exact rationals, in the order of complex.finite_cells().
+PointSet dual_weighted_sites(const PointSet& sites, const DelaunayComplex& complex);
+
+/// trace_flow on weighted sites, kept within the tracer's limit: at a site of P the driver is the
+/// closest point of the hull of the cells around it, supported for at most 16 of them, so a line
+/// reaching a larger star is traced up to the piece before (the largest piece limit that works;
+/// `truncated` says so). nullopt if not even the first piece can be traced.
+std::optional<FlowLine> trace_flow_within_limits(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x,
+                                                 std::size_t max_pieces, bool* truncated = nullptr);
 
 /// Hypothesis "n = 3" (the Chapter 6 guarantees are proven in R³ only, Sec. 6.4).
 Hypothesis in_space(SampleContext& sample);

@@ -130,3 +130,22 @@ TEST_CASE("lem-6.14: I is flow-tight and misses the outer critical points; viola
   REQUIRE(doctored.measured["precedences_leaving_I"].get<std::size_t>() > 0);
   REQUIRE(doctored.status == Status::Violated);
 }
+
+TEST_CASE("cor-6.6: flow lines of h_Q1 from ∂Σ_δ stay in Σ_δ; violated when doctored", "[wrap]") {
+  auto sample = ellipse(0.05);
+  const Verdict v = run("cor-6.6", *sample);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.measured["lines"].get<std::size_t>() > 20);
+  std::cout << "[wrap] cor-6.6 undoctored: " << to_string(v.status) << "\n";
+  REQUIRE((v.status == Status::Holds || v.status == Status::Violated));  // violated: a finding (docs/errata.md)
+  // Each line's first piece doctored to run from x away from Σ, to x + 3(x − x̂).
+  tamper_corollary_6_6_line([](FlowLine& line, const ExactPoint& x, const ExactPoint& xhat) {
+    if (line.pieces.empty()) return;
+    line.pieces.front().start = x;
+    line.pieces.front().end = x;
+    for (std::size_t a = 0; a < x.size(); ++a) line.pieces.front().end[a] += 3 * (x[a] - xhat[a]);
+  });
+  const Verdict doctored = run("cor-6.6", *sample);
+  tamper_corollary_6_6_line({});
+  REQUIRE(doctored.status == Status::Violated);
+}

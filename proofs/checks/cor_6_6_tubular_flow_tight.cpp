@@ -1,0 +1,131 @@
+// Corollary 6.6 (thesis.txt lines 7434-7467): "For ε ≤ 1/10 and 9ε² < δ ≤ 3/10 − 2ε, no flow line
+// of φ_Q1 leaves the δ-tubular neighborhood Σ_δ. In other words, Σ_δ is flow-tight for φ_Q."
+//
+// Measured with exact flow lines of h_Q1 (trace_flow on the weighted set Q1 = the circumcentres of
+// Del P1 weighted by their squared circumradius, P1 = P ∪ P0 with P0 the sphere of Sec. 6.2,
+// `sphere_extension`). Starting points: the rational points x = p ± k·f(p)·n_p near the normal
+// lines at up to 40 random sample points p, k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with
+// δ_x = s(x)/f(x̂) certified in (9ε², 3/10 − 2ε] (x ∈ ∂Σ_{δ_x}; other k are skipped). Each line is
+// traced to its critical point (at most 400 pieces), and at exact points y of every piece (fractions
+// 1/1024, 1/32, 1/4, 1/2, 3/4, 1 of it) s(y)/f(ŷ) ≤ δ_x must hold, certified (Σ_δ taken closed: x
+// itself is on its boundary); a piece to infinity leaves Σ_δ. Probes on the medial axis are skipped.
+// Points between the probes are not covered: this samples the statement, it does not prove it.
+// `tamper_corollary_6_6_line` lets tests doctor the traced lines (a constructed counterexample).
+#include "proofs/checks/wrap_common.h"
+
+namespace flowcert::checks {
+
+namespace {
+std::function<void(FlowLine&, const ExactPoint&, const ExactPoint&)>& line_doctor() {
+  static std::function<void(FlowLine&, const ExactPoint&, const ExactPoint&)> d;
+  return d;
+}
+}  // namespace
+
+void tamper_corollary_6_6_line(std::function<void(FlowLine& line, const ExactPoint& x, const ExactPoint& xhat)> doctor) {
+  line_doctor() = std::move(doctor);
+}
+
+static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
+  Verdict v = start_verdict(check, sample);
+  if (missing_surface(v, sample)) return v;
+  v.hypotheses.push_back(sample.epsilon_at_most(Rational(1, 10), "1/10"));
+  v.hypotheses.push_back(sample.samples_on_surface());
+  v.hypotheses.push_back(sample.general_position());
+  v.quantity = "max s(y)/(δ f(ŷ)) over points y of flow lines of φ_Q1 from x ∈ ∂Σ_δ, 9ε² < δ ≤ 3/10 − 2ε";
+  v.bound = 1;
+  InstanceTally tally(Bound::AtMost);
+  const Rational e = sample.epsilon_rational();
+  const double eps = e.get_d();
+  const Ival nine_eps2 = Ival(9) * Ival(e) * Ival(e);
+  const Ival top = Ival(Rational(3, 10)) - Ival(2) * Ival(e);
+  if (!v.hypotheses_met()) {  // the δ range may be empty (ε > 1/10), and the tracing is costly
+    finish_verdict(v, tally, sample);
+    return v;
+  }
+  const InfinitySimulation sim = sphere_extension(sample);
+  const DelaunayComplex complex1(sim.points);
+  const PointSet q1 = dual_weighted_sites(sim.points, complex1);
+  const DelaunayComplex q_complex(q1);
+  const Kernel q_kernel(q1);
+  v.hypotheses.push_back({"Vor Q1 = Del P1 (no hidden weighted site)", "0 hidden sites",
+                          std::to_string(q_complex.hidden_sites().size()) + " hidden", q_complex.hidden_sites().empty()});
+  std::vector<double> offsets;
+  for (double k : {12 * eps * eps, 0.05, 0.1, 0.2, 0.3 - 2 * eps}) {
+    offsets.push_back(k);
+    offsets.push_back(-k);
+  }
+  const std::vector<Rational> fractions{Rational(1, 1024), Rational(1, 32), Rational(1, 4), Rational(1, 2),
+                                        Rational(3, 4), Rational(1)};
+  std::size_t lines = 0, pieces = 0, truncated_lines = 0, degenerate_lines = 0;
+  std::string first_degeneracy;
+  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 8209 + 13, 40, offsets, false)) {
+    if (!probe.skip.empty()) {
+      tally.skip(probe.skip);
+      continue;
+    }
+    const auto above = compare(probe.delta, Bound::Above, nine_eps2), below = compare(probe.delta, Bound::AtMost, top);
+    if (!above || !below || !*above || !*below) {
+      tally.skip("δ_x not certainly in (9ε², 3/10 − 2ε]");
+      continue;
+    }
+    bool truncated = false;
+    std::optional<FlowLine> line = trace_flow_within_limits(q_kernel, q_complex, probe.x, 400, &truncated);
+    if (!line) {
+      tally.skip("flow line not traceable (a site with more than 16 cells at once)");
+      continue;
+    }
+    if (line_doctor()) line_doctor()(*line, probe.x, midpoint(probe.truth.closest));
+    ++lines;
+    if (truncated) ++truncated_lines;
+    if (!line->degeneracies.empty() && degenerate_lines++ == 0) first_degeneracy = line->degeneracies.front();
+    for (std::size_t k = 0; k < line->pieces.size(); ++k) {
+      const FlowPiece& piece = line->pieces[k];
+      ++pieces;
+      auto witness = [&, k](const ExactPoint& y, const GroundTruth* t) {
+        nlohmann::json w{{"site", probe.site.value()}, {"x", point_json(probe.x)}, {"delta_x", interval_json(probe.delta)},
+                         {"piece", k}, {"pieces", line->pieces.size()}, {"y", point_json(y)}};
+        if (t) w["s_over_f"] = interval_json(relative_distance(*t));
+        return w;
+      };
+      if (piece.end.empty()) {
+        tally.record_decided(false, 1e300, [&] { return witness(piece.start, nullptr); });
+        break;
+      }
+      for (const Rational& fr : fractions) {
+        ExactPoint y(piece.start.size());
+        for (std::size_t a = 0; a < y.size(); ++a) y[a] = piece.start[a] + fr * (piece.end[a] - piece.start[a]);
+        const GroundTruth t = sample.truth_at(y);
+        if (t.closest_status != GroundTruth::Closest::Unique) {
+          tally.skip("flow point on the medial axis");
+          continue;
+        }
+        tally.record(relative_distance(t) / probe.delta, Ival(1), [&, y] { return witness(y, &t); });
+      }
+    }
+  }
+  v.measured["sphere_points"] = sim.points.size() - sim.original;
+  v.measured["lines"] = lines;
+  v.measured["pieces"] = pieces;
+  v.measured["lines_truncated_at_the_tracer_limit"] = truncated_lines;
+  // Expected: Q1 is not in general position at the sites of P1 (every cell of a site's star has
+  // equal power there), where the lines end; the tracer completes A_Q(x) exactly (algorithms/flow.h).
+  v.measured["lines_with_degeneracies"] = degenerate_lines;
+  v.measured["first_degeneracy"] = first_degeneracy;
+  finish_verdict(v, tally, sample);
+  return v;
+}
+
+Check corollary_6_6() {
+  Check c;
+  c.id = "cor-6.6";
+  c.reference = "Corollary 6.6";
+  c.lines = "7434-7467";
+  c.statement = "ε ≤ 1/10, 9ε² < δ ≤ 3/10 − 2ε ⇒ no flow line of φ_Q1 leaves Σ_δ (Σ_δ is flow-tight)";
+  c.measures = "exact flow lines of h_Q1 (Q1 from P ∪ sphere) from x ∈ ∂Σ_{δ_x}, δ_x certified in range; "
+               "s(y)/(δ_x f(ŷ)) ≤ 1 at 6 exact points of every piece";
+  c.run = [c](SampleContext& s) { return run_corollary_6_6(c, s); };
+  return c;
+}
+
+}  // namespace flowcert::checks

@@ -91,6 +91,11 @@ std::optional<FlowLine> trace_flow_within_limits(const Kernel& kernel, const Del
   return trace_flow(kernel, complex, x, ok);
 }
 
+std::optional<bool> in_outer_reduced_shape(const GroundTruth& t, const Ival& lambda) {
+  if (t.side != CGAL::ON_POSITIVE_SIDE) return false;
+  return compare(relative_distance(t), Bound::AtLeast, lambda);
+}
+
 Simplex cell_simplex(const DelaunayComplex& complex, std::uint32_t cell) {
   std::vector<SiteId> s;
   for (int j = 0; j <= complex.dimension(); ++j) s.emplace_back(complex.finite_cells()[cell][static_cast<std::size_t>(j)]);

@@ -56,6 +56,8 @@ Check lemma_6_7();
 Check lemma_6_14();
 Check proposition_6_1();
 Check corollary_6_6();
+Check lemma_6_8();
+Check lemma_6_10();
 
 /// Tests: lem-6.3 uses doctor(c, x, x̂) as the circumcentre (a constructed counterexample; x̂ is
 /// the midpoint of the closest point's enclosure).
@@ -69,6 +71,16 @@ void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor)
 
 /// Tests: cor-6.6 passes each traced flow line through doctor(line, x, x̂) (a counterexample).
 void tamper_corollary_6_6_line(std::function<void(FlowLine& line, const ExactPoint& x, const ExactPoint& xhat)> doctor);
+
+/// Tests: lem-6.8 uses doctor(c, x, x̂) as the circumcentre of x's cell (a counterexample).
+void tamper_lemma_6_8_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor);
+/// Tests: lem-6.10 passes the membership of the cells in D (indexed by WrapFlow id; entries of
+/// dimension n only) through doctor (a constructed counterexample).
+void tamper_lemma_6_10_cells(std::function<void(const WrapFlow& flow, std::vector<std::optional<bool>>& in_d)> doctor);
+
+/// y ∈ S*_λ = S* ∖ Σ_λ (outside S ∪ Σ with s(y) ≥ λ f(ŷ); Lemma 6.8's reduced outer shape), decided
+/// on the enclosures: nullopt when s(y)/f(ŷ) straddles λ.
+std::optional<bool> in_outer_reduced_shape(const GroundTruth& t, const Ival& lambda);
 
 /// A rational point x near the normal line of Σ at a sample point p: x = p + k·f(p)·n_p with n_p
 /// rounded to doubles, so x lies on ∂Σ_{δ_x} for δ_x = s(x)/f(x̂), certified (Lemmas 6.3, 6.4).

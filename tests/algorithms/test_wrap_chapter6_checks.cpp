@@ -149,3 +149,74 @@ TEST_CASE("cor-6.6: flow lines of h_Q1 from ∂Σ_δ stay in Σ_δ; violated whe
   tamper_corollary_6_6_line({});
   REQUIRE(doctored.status == Status::Violated);
 }
+
+namespace {
+const std::shared_ptr<const Surface>& torus() {
+  static const std::shared_ptr<const Surface> t = surfaces::make_surface("torus:R=2,r=0.7");
+  return t;
+}
+SampleContext& coarse_torus() {
+  static auto sample = SampleContext::sample_surface(torus(), 0.2, 0, options());
+  return *sample;
+}
+// The coarse torus presented with f inflated tenfold: certified ε < 0.03, so the hypotheses of the
+// R³ statements are met formally (a constructed input, as in test_wrap_surfaces.cpp).
+SampleContext& inflated_torus() {
+  static auto sample = SampleContext::from_points("torus eps 0.2, f x10", coarse_torus().points(),
+                                                  std::make_shared<flowcert::test::InflatedFeature>(torus(), 10),
+                                                  options());
+  return *sample;
+}
+}  // namespace
+
+TEST_CASE("lem-6.8: cells holding points of conv P ∩ S*_δ have circumcentres in S*_{1/2}; violated when doctored",
+          "[wrap]") {
+  // The torus (its hole is outside S, inside conv P) at ε = 0.2: beyond the ε ≤ 1/10 of the lemmas
+  // the proof uses, so hypothesis-unmet, but measured: no instance fails. (The ellipse is convex:
+  // vacuous there.)
+  SampleContext& sample = coarse_torus();
+  const Verdict v = run("lem-6.8", sample);
+  REQUIRE(v.status == Status::HypothesisUnmet);
+  REQUIRE(v.measured["instances"].get<std::size_t>() > 10);
+  REQUIRE(v.measured["instances_violated"].get<std::size_t>() == 0);
+  REQUIRE(v.measured["lambda_eps"]["instances_violated"].get<std::size_t>() == 0);
+  REQUIRE(run("lem-6.8", *ellipse(0.05)).measured["instances"].get<std::size_t>() == 0);
+  // Doctored: the circumcentre mirrored through x̂, inside S; on the inflated torus (hypotheses met).
+  tamper_lemma_6_8_centre([](const ExactPoint&, const ExactPoint& x, const ExactPoint& xhat) {
+    ExactPoint r(x.size());
+    for (std::size_t a = 0; a < x.size(); ++a) r[a] = 2 * xhat[a] - x[a];
+    return r;
+  });
+  const Verdict doctored = run("lem-6.8", inflated_torus());
+  tamper_lemma_6_8_centre({});
+  REQUIRE(doctored.hypotheses_met());
+  REQUIRE(doctored.status == Status::Violated);
+}
+
+TEST_CASE("lem-6.10: no flow line from Del P ∖ D enters the interior of |D|; violated when doctored", "[wrap]") {
+  const Verdict below = run("lem-6.10", coarse_torus());
+  REQUIRE(below.status == Status::HypothesisUnmet);
+  for (const char* lambda : {"eps", "1/4"}) {
+    REQUIRE(below.measured["per_lambda"][lambda]["interior_simplices"].get<std::size_t>() > 1000);
+    REQUIRE(below.measured["per_lambda"][lambda]["interior_simplices_entered"].get<std::size_t>() == 0);
+  }
+  // Doctored D: every cell but the one σ' a flow line crosses from into its neighbour σ through
+  // the equivocal triangle τ (σ' ≺ τ ≺ σ = τ*): σ is interior to |D| and reached from σ' ∉ D.
+  tamper_lemma_6_10_cells([](const WrapFlow& flow, std::vector<std::optional<bool>>& in_d) {
+    const int n = flow.dimension();
+    for (std::uint32_t t = flow.first(n - 1); t < flow.first(n); ++t) {
+      const WrapSimplexId tau(t);
+      if (flow.tangential(tau) || flow.simplex(flow.driver_face(tau)).dimension() != n) continue;
+      for (std::uint32_t c = flow.first(n); c < flow.size(); ++c) {
+        const WrapSimplexId other(c);
+        if (other == flow.driver_face(tau) || !flow.precedes(other, tau)) continue;
+        for (std::uint32_t k = flow.first(n); k < flow.size(); ++k) in_d[k] = k != c;
+        return;
+      }
+    }
+  });
+  const Verdict doctored = run("lem-6.10", inflated_torus());
+  tamper_lemma_6_10_cells({});
+  REQUIRE(doctored.hypotheses_met());
+  REQUIRE(doctored.status == Status::Violated);
+}

@@ -1,0 +1,99 @@
+// Lemma 6.8 (thesis.txt lines 7556-7577): "Let λ < 1/2 and let D be the subcomplex of Del P1
+// consisting of all n-simplices whose circumcenters are contained in S*_λ, along with all proper
+// faces of such simplices. Then |D| covers conv P1 ∩ S*_δ for δ > 9ε²."
+//
+// S*_λ = S* ∖ Σ_λ (outside S ∪ Σ, s ≥ λf). The statement is for every λ < 1/2, so a point x is
+// covered for all of them iff a cell holding x has its circumcentre c outside S with
+// s(c)/f(ĉ) ≥ 1/2. Measured on the sample itself (P1 = P; the statement states no ε bound, the
+// proof uses Lemmas 6.4 and 6.7, whose ε ≤ 1/10 is taken as a hypothesis): the rational points
+// x = p + k·f(p)·n_p (outward, k ∈ {12ε², 1/20, 1/10, 1/5, 2/5}) at up to 120 random sample points
+// p, instances when x is certainly outside S with δ_x = s(x)/f(x̂) > 9ε² and x lies in a Delaunay
+// cell (exact signs; searched in p's 2-ring; x in none — outside conv P — is skipped) with x in its
+// interior (x on a face could be covered by a neighbour). Holds iff c is outside S with
+// s(c)/f(ĉ) ≥ 1/2, certified; `lambda_eps` records the weaker λ = ε of Lemma 6.9. On a convex
+// surface the outside of S misses conv P: the check is vacuous there (the torus has its hole).
+// `tamper_lemma_6_8_centre` lets tests replace c (a constructed counterexample).
+#include "proofs/checks/wrap_common.h"
+
+namespace flowcert::checks {
+
+namespace {
+std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)>& centre_doctor() {
+  static std::function<ExactPoint(const ExactPoint&, const ExactPoint&, const ExactPoint&)> d;
+  return d;
+}
+}  // namespace
+
+void tamper_lemma_6_8_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor) {
+  centre_doctor() = std::move(doctor);
+}
+
+static Verdict run_lemma_6_8(const Check& check, SampleContext& sample) {
+  Verdict v = start_verdict(check, sample);
+  if (missing_surface(v, sample)) return v;
+  v.hypotheses.push_back(sample.epsilon_at_most(Rational(1, 10), "1/10 (Lemmas 6.4, 6.7, which the proof uses)"));
+  v.hypotheses.push_back(sample.samples_on_surface());
+  v.hypotheses.push_back(sample.general_position());
+  v.quantity = "min s(c)/f(ĉ) (c outside S) over circumcentres of cells holding x ∈ conv P ∩ S*_δ, δ > 9ε²";
+  v.bound = 0.5;
+  InstanceTally tally(Bound::AtLeast), weak(Bound::AtLeast);
+  const Kernel& kernel = sample.kernel();
+  const Rational e = sample.epsilon_rational();
+  const double eps2 = e.get_d() * e.get_d();
+  const Ival nine_eps2 = Ival(9) * Ival(e) * Ival(e);
+  for (const NormalProbe& probe :
+       normal_probes(sample, sample.options().seed * 5003 + 19, 120, {12 * eps2, 0.05, 0.1, 0.2, 0.4}, true)) {
+    if (!probe.skip.empty()) {
+      tally.skip(probe.skip);
+      continue;
+    }
+    const auto far = compare(probe.delta, Bound::Above, nine_eps2);
+    if (probe.truth.side != CGAL::ON_POSITIVE_SIDE || !far || !*far) {
+      tally.skip("x not certainly in S*_δ for a δ > 9ε²");
+      continue;
+    }
+    if (!probe.cell) {
+      tally.skip("x in no cell of the 2-ring of p (e.g. outside conv P)");
+      continue;
+    }
+    if (kernel.barycentric_signs(*probe.cell, probe.x).any_zero()) {
+      tally.skip("x on a face of its cell");
+      continue;
+    }
+    const ExactPoint& x = probe.x;
+    ExactPoint c = kernel.weighted_circumcenter(*probe.cell);
+    if (centre_doctor()) c = centre_doctor()(c, x, midpoint(probe.truth.closest));
+    const GroundTruth tc = sample.truth_at(c);
+    auto witness = [&, c] {
+      return nlohmann::json{{"site", probe.site.value()}, {"x", point_json(x)}, {"delta_x", interval_json(probe.delta)},
+                            {"tau", site_list(*probe.cell)}, {"circumcentre", point_json(c)},
+                            {"side_c", tc.side == CGAL::ON_POSITIVE_SIDE ? "outside" : "inside or on Σ"},
+                            {"s_over_f_c", interval_json(relative_distance(tc))}};
+    };
+    if (tc.side != CGAL::ON_POSITIVE_SIDE) {
+      tally.record_decided(false, -1, witness);
+      weak.record_decided(false, -1, witness);
+      continue;
+    }
+    tally.record(relative_distance(tc), Ival(Rational(1, 2)), witness);
+    weak.record(relative_distance(tc), Ival(e), witness);
+  }
+  finish_verdict(v, tally, sample);
+  weak.finish_secondary(v, "lambda_eps", "s(c)/f(ĉ) ≥ ε (c ∈ S*_ε, the D of Lemma 6.9)");
+  return v;
+}
+
+Check lemma_6_8() {
+  Check c;
+  c.id = "lem-6.8";
+  c.reference = "Lemma 6.8";
+  c.lines = "7556-7577";
+  c.statement = "λ < 1/2, D = the cells of Del P1 with circumcentre in S*_λ and their faces ⇒ |D| ⊇ conv P1 ∩ S*_δ for "
+                "δ > 9ε²";
+  c.measures = "x = p + kf(p)n_p outside S with δ_x > 9ε², in a Delaunay cell (exact); its circumcentre must be outside S "
+               "with s(c)/f(ĉ) ≥ 1/2 (every λ < 1/2), certified; λ = ε as a secondary family";
+  c.run = [c](SampleContext& s) { return run_lemma_6_8(c, s); };
+  return c;
+}
+
+}  // namespace flowcert::checks

@@ -50,6 +50,7 @@ add_library(flowcert_checks
   cor_6_6_tubular_flow_tight.cpp
   lem_6_7_dual_near_surface.cpp
   lem_6_8_outer_cover.cpp
+  lem_6_9_boundary_triangles.cpp
   lem_6_10_no_entry_into_d.cpp
   thm_6_11_wrap_geometry.cpp
   lem_6_14_wrap_flow_tight.cpp

@@ -39,7 +39,9 @@ static Verdict run_lemma_6_10(const Check& check, SampleContext& sample) {
   v.quantity = "interior simplices of |D| reached by ≺ from simplices not in D (must be 0)";
   v.bound = 0;
   InstanceTally tally(Bound::AtMost);
-  if (!v.hypotheses_met() && sample.points().size() > 50000) {  // costly, and the verdict is decided
+  // Below the hypotheses only small samples are measured (tests, the quick suite's coarse torus):
+  // the work is costly and the verdict is decided.
+  if (!v.hypotheses_met() && sample.points().size() > 5000) {
     finish_verdict(v, tally, sample);
     return v;
   }

@@ -29,7 +29,9 @@ static Verdict run_lemma_6_14(const Check& check, SampleContext& sample) {
   v.quantity = "precedences τ ≺ σ leaving I for O, plus outer medial-axis critical simplices in the closure of I (must be 0)";
   v.bound = 0;
   InstanceTally tally(Bound::AtMost);
-  if (!v.hypotheses_met() && sample.points().size() > 50000) {  // costly, and the verdict is decided
+  // Below the hypotheses only small samples are measured (tests, the quick suite's coarse torus):
+  // the work is costly and the verdict is decided.
+  if (!v.hypotheses_met() && sample.points().size() > 5000) {
     finish_verdict(v, tally, sample);
     return v;
   }

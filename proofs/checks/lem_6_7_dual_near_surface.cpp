@@ -63,16 +63,6 @@ static Verdict run_lemma_6_7(const Check& check, SampleContext& sample) {
       it = centre_truth.emplace(ci, sample.truth_at(kernel.weighted_circumcenter(cell_simplex(complex, ci)))).first;
     return it->second;
   };
-  // The cell across facet `facet` of cell `ci`, if finite.
-  auto neighbour = [&](std::uint32_t ci, const Simplex& facet) -> std::optional<std::uint32_t> {
-    for (std::uint32_t cj : complex.star(facet[0])) {
-      if (cj == ci) continue;
-      const Simplex s = cell_simplex(complex, cj);
-      if (std::all_of(facet.begin(), facet.end(), [&](SiteId q) { return s.contains(q); })) return cj;
-    }
-    return std::nullopt;
-  };
-
   std::size_t instances_a = 0, instances_b = 0, probes = 0;
   std::set<Simplex> measured;
   auto measure = [&](const Simplex& tau_in, const std::string& premise, const Ival& lambda) {
@@ -110,11 +100,8 @@ static Verdict run_lemma_6_7(const Check& check, SampleContext& sample) {
       }
     }
     for (int k = 0; k <= n; ++k) {
-      std::vector<SiteId> f;
-      for (int j = 0; j <= n; ++j)
-        if (j != k) f.push_back(cell[j]);
-      const Simplex facet(f);
-      const auto cj = neighbour(ci, facet);
+      const Simplex facet = facet_opposite(cell, k);
+      const auto cj = neighbour_cell(complex, ci, facet);
       bool crosses = false;
       if (cj) {
         const GroundTruth& to = truth_of_centre(*cj);

@@ -14,7 +14,7 @@ const std::vector<Check>& registry() {
       lemma_3_17(),     lemma_3_20(),      lemma_3_21(),
       theorem_4_23(),   lemma_5_1(),       lemma_5_2(),       theorem_5_3(),     theorem_5_4(),
       proposition_6_1(), proposition_6_2(), lemma_6_3(),        lemma_6_4(),       corollary_6_6(),
-      lemma_6_7(),       lemma_6_8(),       lemma_6_10(),
+      lemma_6_7(),       lemma_6_8(),       lemma_6_9(),       lemma_6_10(),
       theorem_6_11(),    lemma_6_14(),      theorem_6_15()};
   return checks;
 }

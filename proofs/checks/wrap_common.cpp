@@ -1,5 +1,6 @@
 #include "proofs/checks/wrap_common.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -94,6 +95,22 @@ std::optional<FlowLine> trace_flow_within_limits(const Kernel& kernel, const Del
 std::optional<bool> in_outer_reduced_shape(const GroundTruth& t, const Ival& lambda) {
   if (t.side != CGAL::ON_POSITIVE_SIDE) return false;
   return compare(relative_distance(t), Bound::AtLeast, lambda);
+}
+
+std::optional<std::uint32_t> neighbour_cell(const DelaunayComplex& complex, std::uint32_t cell, const Simplex& facet) {
+  for (std::uint32_t other : complex.star(facet[0])) {
+    if (other == cell) continue;
+    const Simplex s = cell_simplex(complex, other);
+    if (std::all_of(facet.begin(), facet.end(), [&](SiteId q) { return s.contains(q); })) return other;
+  }
+  return std::nullopt;
+}
+
+Simplex facet_opposite(const Simplex& cell, int k) {
+  std::vector<SiteId> f;
+  for (int j = 0; j < cell.size(); ++j)
+    if (j != k) f.push_back(cell[j]);
+  return Simplex(f);
 }
 
 Simplex cell_simplex(const DelaunayComplex& complex, std::uint32_t cell) {

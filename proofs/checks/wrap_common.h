@@ -57,6 +57,7 @@ Check lemma_6_14();
 Check proposition_6_1();
 Check corollary_6_6();
 Check lemma_6_8();
+Check lemma_6_9();
 Check lemma_6_10();
 
 /// Tests: lem-6.3 uses doctor(c, x, x̂) as the circumcentre (a constructed counterexample; x̂ is
@@ -77,6 +78,9 @@ void tamper_lemma_6_8_centre(std::function<ExactPoint(const ExactPoint& c, const
 /// Tests: lem-6.10 passes the membership of the cells in D (indexed by WrapFlow id; entries of
 /// dimension n only) through doctor (a constructed counterexample).
 void tamper_lemma_6_10_cells(std::function<void(const WrapFlow& flow, std::vector<std::optional<bool>>& in_d)> doctor);
+
+/// Tests: lem-6.9 uses doctor(x, g) for each end of the bracket of x (g the centroid of τ).
+void tamper_lemma_6_9_point(std::function<ExactPoint(const ExactPoint& x, const ExactPoint& centroid)> doctor);
 
 /// y ∈ S*_λ = S* ∖ Σ_λ (outside S ∪ Σ with s(y) ≥ λ f(ŷ); Lemma 6.8's reduced outer shape), decided
 /// on the enclosures: nullopt when s(y)/f(ŷ) straddles λ.
@@ -121,6 +125,12 @@ PointSet dual_weighted_sites(const PointSet& sites, const DelaunayComplex& compl
 /// `truncated` says so). nullopt if not even the first piece can be traced.
 std::optional<FlowLine> trace_flow_within_limits(const Kernel& kernel, const DelaunayComplex& complex, const ExactPoint& x,
                                                  std::size_t max_pieces, bool* truncated = nullptr);
+
+/// The finite cell across `facet` from finite cell `cell` (nullopt: `facet` is on the hull).
+std::optional<std::uint32_t> neighbour_cell(const DelaunayComplex& complex, std::uint32_t cell, const Simplex& facet);
+
+/// The facet of `cell` opposite its k-th vertex.
+Simplex facet_opposite(const Simplex& cell, int k);
 
 /// Hypothesis "n = 3" (the Chapter 6 guarantees are proven in R³ only, Sec. 6.4).
 Hypothesis in_space(SampleContext& sample);

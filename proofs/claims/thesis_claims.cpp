@@ -588,6 +588,8 @@ const std::vector<Claim>& thesis_claims() {
   return claims;
 }
 
+Ival lemma_4_9_beta(const Ival& lambda) { return beta(lambda); }
+
 const Claim* find_claim(const std::string& id) {
   for (const Claim& c : thesis_claims())
     if (c.id == id) return &c;

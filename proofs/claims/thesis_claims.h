@@ -12,4 +12,7 @@ const std::vector<Claim>& thesis_claims();
 /// The claim with this id, or nullptr.
 const Claim* find_claim(const std::string& id);
 
+/// β(λ) of Lemma 4.9 (lines 4848-4866) as the claims read it, for the checks (lem-6.9).
+Ival lemma_4_9_beta(const Ival& lambda);
+
 }  // namespace flowcert::claims

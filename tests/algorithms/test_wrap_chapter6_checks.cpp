@@ -220,3 +220,24 @@ TEST_CASE("lem-6.10: no flow line from Del P ∖ D enters the interior of |D|; v
   REQUIRE(doctored.hypotheses_met());
   REQUIRE(doctored.status == Status::Violated);
 }
+
+TEST_CASE("lem-6.9: triangles of ∂|D| are flat, x − y within the angle bound, v_i beyond x; violated when doctored",
+          "[wrap]") {
+  const Verdict below = run("lem-6.9", coarse_torus());
+  REQUIRE(below.status == Status::HypothesisUnmet);
+  REQUIRE(below.measured["boundary_triangles_measured"].get<std::size_t>() > 100);
+  REQUIRE(below.measured["instances_violated"].get<std::size_t>() == 0);
+  REQUIRE(below.measured["flat"]["instances_violated"].get<std::size_t>() == 0);
+  REQUIRE(below.measured["v_i_beyond_x"]["instances_violated"].get<std::size_t>() == 0);
+  // Doctored: x reflected through the centroid g of τ, to the other side of its plane.
+  tamper_lemma_6_9_point([](const ExactPoint& x, const ExactPoint& g) {
+    ExactPoint r(x.size());
+    for (std::size_t a = 0; a < x.size(); ++a) r[a] = 2 * g[a] - x[a];
+    return r;
+  });
+  const Verdict doctored = run("lem-6.9", inflated_torus());
+  tamper_lemma_6_9_point({});
+  REQUIRE(doctored.hypotheses_met());
+  REQUIRE(doctored.status == Status::Violated);
+  REQUIRE(doctored.measured["v_i_beyond_x"]["instances_violated"].get<std::size_t>() > 0);
+}

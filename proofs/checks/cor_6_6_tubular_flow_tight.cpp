@@ -4,9 +4,10 @@
 // Measured with exact flow lines of h_Q1 (trace_flow on the weighted set Q1 = the circumcentres of
 // Del P1 weighted by their squared circumradius, P1 = P ∪ P0 with P0 the sphere of Sec. 6.2,
 // `sphere_extension`). Starting points: the rational points x = p ± k·f(p)·n_p near the normal
-// lines at up to 40 random sample points p, k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with
+// lines at up to 40 random sample points p (4 in space), k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with
 // δ_x = s(x)/f(x̂) certified in (9ε², 3/10 − 2ε] (x ∈ ∂Σ_{δ_x}; other k are skipped). Each line is
-// traced to its critical point (at most 400 pieces), and at exact points y of every piece (fractions
+// traced to its critical point (at most 400 pieces; 60 in space, where exact breakpoints grow to
+// thousands of digits), and at exact points y of every piece (fractions
 // 1/1024, 1/32, 1/4, 1/2, 3/4, 1 of it) s(y)/f(ŷ) ≤ δ_x must hold, certified (Σ_δ taken closed: x
 // itself is on its boundary); a piece to infinity leaves Σ_δ. Probes on the medial axis are skipped.
 // Points between the probes are not covered: this samples the statement, it does not prove it.
@@ -59,7 +60,12 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
                                         Rational(3, 4), Rational(1)};
   std::size_t lines = 0, pieces = 0, truncated_lines = 0, degenerate_lines = 0;
   std::string first_degeneracy;
-  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 8209 + 13, 40, offsets, false)) {
+  // In space the exact breakpoints of h_Q1's flow lines grow to thousands of digits within tens of
+  // pieces (GMP's gcd dominates): the 3D budget is 4 sites and 60 pieces a line.
+  const bool space = sample.points().dimension() == 3;
+  const std::size_t sites = space ? 4 : 40, max_pieces = space ? 60 : 400;
+  v.measured["budget"] = {{"sites", sites}, {"pieces_per_line", max_pieces}};
+  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 8209 + 13, sites, offsets, false)) {
     if (!probe.skip.empty()) {
       tally.skip(probe.skip);
       continue;
@@ -70,7 +76,7 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
       continue;
     }
     bool truncated = false;
-    std::optional<FlowLine> line = trace_flow_within_limits(q_kernel, q_complex, probe.x, 400, &truncated);
+    std::optional<FlowLine> line = trace_flow_within_limits(q_kernel, q_complex, probe.x, max_pieces, &truncated);
     if (!line) {
       tally.skip("flow line not traceable (a site with more than 16 cells at once)");
       continue;

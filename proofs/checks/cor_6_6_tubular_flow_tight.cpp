@@ -4,10 +4,10 @@
 // Measured with exact flow lines of h_Q1 (trace_flow on the weighted set Q1 = the circumcentres of
 // Del P1 weighted by their squared circumradius, P1 = P ∪ P0 with P0 the sphere of Sec. 6.2,
 // `sphere_extension`). Starting points: the rational points x = p ± k·f(p)·n_p near the normal
-// lines at up to 40 random sample points p (4 in space), k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with
+// lines at up to 40 random sample points p (4 in space, where P1 may have at most 1500 sites: the
+// exact regular triangulation of the degenerate Q1 is the cost), k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with
 // δ_x = s(x)/f(x̂) certified in (9ε², 3/10 − 2ε] (x ∈ ∂Σ_{δ_x}; other k are skipped). Each line is
-// traced to its critical point (at most 400 pieces; 60 in space, where exact breakpoints grow to
-// thousands of digits), and at exact points y of every piece (fractions
+// traced to its critical point (at most 400 pieces; 60 in space), and at exact points y of every piece (fractions
 // 1/1024, 1/32, 1/4, 1/2, 3/4, 1 of it) s(y)/f(ŷ) ≤ δ_x must hold, certified (Σ_δ taken closed: x
 // itself is on its boundary); a piece to infinity leaves Σ_δ. Probes on the medial axis are skipped.
 // Points between the probes are not covered: this samples the statement, it does not prove it.
@@ -45,6 +45,18 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
     return v;
   }
   const InfinitySimulation sim = sphere_extension(sample);
+  // The 3D budget: Q1 is degenerate at every site of P1 (the cells of its star have equal power
+  // there), so nearly every power test of its regular triangulation is exactly zero and evaluated
+  // in mpq: about 10⁴ Q1 points (P1 of 6500 sites, the ellipsoid at ε ≤ 0.085) take over 10 CPU
+  // minutes. In space P1 may have at most 1500 sites.
+  const bool space = sample.points().dimension() == 3;
+  v.hypotheses.push_back({"3D budget: P1 = P ∪ P0 of at most 1500 sites (the exact regular triangulation of Q1)",
+                          space ? "|P1| ≤ 1500" : "planar (no budget)",
+                          "|P1| = " + std::to_string(sim.points.size()), !space || sim.points.size() <= 1500});
+  if (!v.hypotheses_met()) {
+    finish_verdict(v, tally, sample);
+    return v;
+  }
   const DelaunayComplex complex1(sim.points);
   const PointSet q1 = dual_weighted_sites(sim.points, complex1);
   const DelaunayComplex q_complex(q1);
@@ -58,11 +70,9 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
   }
   const std::vector<Rational> fractions{Rational(1, 1024), Rational(1, 32), Rational(1, 4), Rational(1, 2),
                                         Rational(3, 4), Rational(1)};
-  std::size_t lines = 0, pieces = 0, truncated_lines = 0, degenerate_lines = 0;
+  std::size_t lines = 0, pieces = 0, truncated_lines = 0, degenerate_lines = 0, unfinished = 0;
   std::string first_degeneracy;
-  // In space the exact breakpoints of h_Q1's flow lines grow to thousands of digits within tens of
-  // pieces (GMP's gcd dominates): the 3D budget is 4 sites and 60 pieces a line.
-  const bool space = sample.points().dimension() == 3;
+  // In space, few lines (the budget above is for the triangulation; the lines are cheap by comparison).
   const std::size_t sites = space ? 4 : 40, max_pieces = space ? 60 : 400;
   v.measured["budget"] = {{"sites", sites}, {"pieces_per_line", max_pieces}};
   for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 8209 + 13, sites, offsets, false)) {
@@ -84,6 +94,7 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
     if (line_doctor()) line_doctor()(*line, probe.x, midpoint(probe.truth.closest));
     ++lines;
     if (truncated) ++truncated_lines;
+    if (line->end == FlowEnd::PieceLimit) ++unfinished;
     if (!line->degeneracies.empty() && degenerate_lines++ == 0) first_degeneracy = line->degeneracies.front();
     for (std::size_t k = 0; k < line->pieces.size(); ++k) {
       const FlowPiece& piece = line->pieces[k];
@@ -114,6 +125,7 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
   v.measured["lines"] = lines;
   v.measured["pieces"] = pieces;
   v.measured["lines_truncated_at_the_tracer_limit"] = truncated_lines;
+  v.measured["lines_stopped_before_a_critical_point"] = unfinished;
   // Expected: Q1 is not in general position at the sites of P1 (every cell of a site's star has
   // equal power there), where the lines end; the tracer completes A_Q(x) exactly (algorithms/flow.h).
   v.measured["lines_with_degeneracies"] = degenerate_lines;

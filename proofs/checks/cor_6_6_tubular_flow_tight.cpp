@@ -76,15 +76,7 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
   const std::size_t sites = space ? 4 : 40, max_pieces = space ? 60 : 400;
   v.measured["budget"] = {{"sites", sites}, {"pieces_per_line", max_pieces}};
   for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 8209 + 13, sites, offsets, false)) {
-    if (!probe.skip.empty()) {
-      tally.skip(probe.skip);
-      continue;
-    }
-    const auto above = compare(probe.delta, Bound::Above, nine_eps2), below = compare(probe.delta, Bound::AtMost, top);
-    if (!above || !below || !*above || !*below) {
-      tally.skip("δ_x not certainly in (9ε², 3/10 − 2ε]");
-      continue;
-    }
+    if (!probe_applies(probe, tally, nine_eps2, top, true, "(9ε², 3/10 − 2ε]", false, "")) continue;
     bool truncated = false;
     std::optional<FlowLine> line = trace_flow_within_limits(q_kernel, q_complex, probe.x, max_pieces, &truncated);
     if (!line) {

@@ -32,22 +32,18 @@ void tamper_lemma_6_10_cells(std::function<void(const WrapFlow& flow, std::vecto
 static Verdict run_lemma_6_10(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
   if (missing_surface(v, sample)) return v;
-  v.hypotheses.push_back(in_space(sample));
-  v.hypotheses.push_back(sample.epsilon_at_most(Rational(3, 100), "0.03"));
-  v.hypotheses.push_back(sample.samples_on_surface());
-  v.hypotheses.push_back(sample.general_position());
+  push_wrap_hypotheses(v, sample, Rational(3, 100), "0.03");
   v.quantity = "interior simplices of |D| reached by ≺ from simplices not in D (must be 0)";
   v.bound = 0;
   InstanceTally tally(Bound::AtMost);
   // Below the hypotheses only small samples are measured (tests, the quick suite's coarse torus):
   // the work is costly and the verdict is decided.
-  if (!v.hypotheses_met() && sample.points().size() > 5000) {
+  if (beyond_measuring_budget(v, sample, 5000)) {
     finish_verdict(v, tally, sample);
     return v;
   }
   const WrapFlow flow(sample.kernel(), sample.complex());
-  v.hypotheses.push_back({"general position of the flow of h_Q (Sec. 6.1)", "no tie reported by WrapFlow",
-                          std::to_string(flow.degeneracies().size()) + " ties", flow.general_position()});
+  push_flow_hypotheses(v, flow);
   const int n = flow.dimension();
   const Kernel& kernel = sample.kernel();
   // Ground truth of every circumcentre, once.

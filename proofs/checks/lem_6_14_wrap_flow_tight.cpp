@@ -22,24 +22,18 @@ namespace flowcert::checks {
 static Verdict run_lemma_6_14(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
   if (missing_surface(v, sample)) return v;
-  v.hypotheses.push_back(in_space(sample));
-  v.hypotheses.push_back(sample.epsilon_at_most(Rational(3, 100), "0.03"));
-  v.hypotheses.push_back(sample.samples_on_surface());
-  v.hypotheses.push_back(sample.general_position());
+  push_wrap_hypotheses(v, sample, Rational(3, 100), "0.03");
   v.quantity = "precedences τ ≺ σ leaving I for O, plus outer medial-axis critical simplices in the closure of I (must be 0)";
   v.bound = 0;
   InstanceTally tally(Bound::AtMost);
   // Below the hypotheses only small samples are measured (tests, the quick suite's coarse torus):
   // the work is costly and the verdict is decided.
-  if (!v.hypotheses_met() && sample.points().size() > 5000) {
+  if (beyond_measuring_budget(v, sample, 5000)) {
     finish_verdict(v, tally, sample);
     return v;
   }
   WrapRun run = run_modified_wrap(sample);
-  v.hypotheses.push_back({"general position of the flow of h_Q (Sec. 6.1)", "no tie reported by WrapFlow",
-                          std::to_string(run.flow->degeneracies().size()) + " ties", run.flow->general_position()});
-  v.hypotheses.push_back({"Separate decided every critical point (ground-truth classes)", "0 undecided",
-                          std::to_string(run.undecided) + " undecided", run.undecided == 0});
+  push_flow_hypotheses(v, *run.flow, &run.undecided);
   const WrapFlow& flow = *run.flow;
   const std::vector<bool>& removed = run.result.removed;
   // (1) flow-tightness of I.

@@ -17,16 +17,7 @@
 
 namespace flowcert::checks {
 
-namespace {
-std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)>& centre_doctor() {
-  static std::function<ExactPoint(const ExactPoint&, const ExactPoint&, const ExactPoint&)> d;
-  return d;
-}
-}  // namespace
 
-void tamper_lemma_6_3_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor) {
-  centre_doctor() = std::move(doctor);
-}
 
 static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
@@ -37,7 +28,6 @@ static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
   v.quantity = "min cos α − (1 − δ − 6ε) over x ∈ ∂Σ_δ (0 < δ < 1) whose cell's circumcentre c is on x's side";
   v.bound = 0;
   InstanceTally tally(Bound::AtLeast);
-  const Kernel& kernel = sample.kernel();
   const Rational e = sample.epsilon_rational();
   const double eps2 = e.get_d() * e.get_d();
   std::vector<double> offsets;
@@ -47,23 +37,12 @@ static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
   }
   std::size_t other_side = 0;
   for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 7103 + 11, 200, offsets, true)) {
-    if (!probe.skip.empty()) {
-      tally.skip(probe.skip);
+    if (!probe_applies(probe, tally, Ival(0), Ival(1), false, "(0, 1)", true,
+                       "x in no cell of the 2-ring of p (e.g. outside conv P)"))
       continue;
-    }
-    const auto above = compare(probe.delta, Bound::Above, Ival(0)), below = compare(probe.delta, Bound::Below, Ival(1));
-    if (!above || !below || !*above || !*below) {
-      tally.skip("δ_x not certainly in (0, 1)");
-      continue;
-    }
-    if (!probe.cell) {
-      tally.skip("x in no cell of the 2-ring of p (e.g. outside conv P)");
-      continue;
-    }
     const ExactPoint& x = probe.x;
     const GroundTruth& tx = probe.truth;
-    ExactPoint c = kernel.weighted_circumcenter(*probe.cell);
-    if (centre_doctor()) c = centre_doctor()(c, x, midpoint(tx.closest));
+    const ExactPoint c = probe_circumcentre(sample, probe, "lem-6.3");
     const GroundTruth tc = sample.truth_at(c);
     if (tc.side != tx.side) {
       ++other_side;

@@ -15,16 +15,7 @@
 
 namespace flowcert::checks {
 
-namespace {
-std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)>& centre_doctor() {
-  static std::function<ExactPoint(const ExactPoint&, const ExactPoint&, const ExactPoint&)> d;
-  return d;
-}
-}  // namespace
 
-void tamper_lemma_6_4_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor) {
-  centre_doctor() = std::move(doctor);
-}
 
 static Verdict run_lemma_6_4(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
@@ -36,29 +27,16 @@ static Verdict run_lemma_6_4(const Check& check, SampleContext& sample) {
   v.quantity = "probes x on ∂Σ_δ (9ε² < δ < 1) whose Delaunay cell's circumcentre is on the other side of Σ (must be 0)";
   v.bound = 0;
   InstanceTally tally(Bound::AtMost);
-  const Kernel& kernel = sample.kernel();
   const Rational e = sample.epsilon_rational();
   const Ival nine_eps2 = Ival(9) * Ival(e) * Ival(e);
   const double eps2 = e.get_d() * e.get_d();
   for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 6151 + 5, 200,
                                                 {12 * eps2, -12 * eps2, 20 * eps2, -20 * eps2}, false)) {
-    if (!probe.skip.empty()) {
-      tally.skip(probe.skip);
+    if (!probe_applies(probe, tally, nine_eps2, Ival(1), false, "(9ε², 1)", true, "x in no cell of the star of p"))
       continue;
-    }
-    const auto above = compare(probe.delta, Bound::Above, nine_eps2), below = compare(probe.delta, Bound::Below, Ival(1));
-    if (!above || !below || !*above || !*below) {
-      tally.skip("δ_x not certainly in (9ε², 1)");
-      continue;
-    }
-    if (!probe.cell) {
-      tally.skip("x in no cell of the star of p");
-      continue;
-    }
     const ExactPoint& x = probe.x;
     const GroundTruth& tx = probe.truth;
-    ExactPoint c = kernel.weighted_circumcenter(*probe.cell);
-    if (centre_doctor()) c = centre_doctor()(c, x, midpoint(tx.closest));
+    const ExactPoint c = probe_circumcentre(sample, probe, "lem-6.4");
     const GroundTruth tc = sample.truth_at(c);
     const bool same = tc.side == tx.side;
     tally.record_decided(same, same ? 0 : 1, [&, c] {

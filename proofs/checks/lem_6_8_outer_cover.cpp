@@ -17,16 +17,7 @@
 
 namespace flowcert::checks {
 
-namespace {
-std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)>& centre_doctor() {
-  static std::function<ExactPoint(const ExactPoint&, const ExactPoint&, const ExactPoint&)> d;
-  return d;
-}
-}  // namespace
 
-void tamper_lemma_6_8_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor) {
-  centre_doctor() = std::move(doctor);
-}
 
 static Verdict run_lemma_6_8(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
@@ -61,8 +52,7 @@ static Verdict run_lemma_6_8(const Check& check, SampleContext& sample) {
       continue;
     }
     const ExactPoint& x = probe.x;
-    ExactPoint c = kernel.weighted_circumcenter(*probe.cell);
-    if (centre_doctor()) c = centre_doctor()(c, x, midpoint(probe.truth.closest));
+    const ExactPoint c = probe_circumcentre(sample, probe, "lem-6.8");
     const GroundTruth tc = sample.truth_at(c);
     auto witness = [&, c] {
       return nlohmann::json{{"site", probe.site.value()}, {"x", point_json(x)}, {"delta_x", interval_json(probe.delta)},

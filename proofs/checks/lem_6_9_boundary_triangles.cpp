@@ -50,10 +50,7 @@ void tamper_lemma_6_9_point(std::function<ExactPoint(const ExactPoint& x, const 
 static Verdict run_lemma_6_9(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
   if (missing_surface(v, sample)) return v;
-  v.hypotheses.push_back(in_space(sample));
-  v.hypotheses.push_back(sample.epsilon_at_most(Rational(3, 100), "0.03"));
-  v.hypotheses.push_back(sample.samples_on_surface());
-  v.hypotheses.push_back(sample.general_position());
+  push_wrap_hypotheses(v, sample, Rational(3, 100), "0.03");
   v.quantity = "max ∠(x − y, n⁺_τ) (degrees) over vertices y of triangles τ on ∂|D|, against the bound";
   InstanceTally angle(Bound::AtMost), flat(Bound::AtMost), side(Bound::Above);
   // Below the hypotheses only small samples are measured (tests, the quick suite): costly, decided.

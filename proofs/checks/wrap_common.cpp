@@ -44,6 +44,63 @@ WrapRun run_modified_wrap(SampleContext& sample) {
   return run;
 }
 
+void push_wrap_hypotheses(Verdict& v, SampleContext& sample, const Rational& eps, const std::string& eps_text,
+                          bool strict) {
+  v.hypotheses.push_back(in_space(sample));
+  v.hypotheses.push_back(sample.epsilon_at_most(eps, eps_text, strict));
+  v.hypotheses.push_back(sample.samples_on_surface());
+  v.hypotheses.push_back(sample.general_position());
+}
+
+void push_flow_hypotheses(Verdict& v, const WrapFlow& flow, const std::size_t* undecided) {
+  v.hypotheses.push_back({"general position of the flow of h_Q (Sec. 6.1)", "no tie reported by WrapFlow",
+                          std::to_string(flow.degeneracies().size()) + " ties", flow.general_position()});
+  if (undecided)
+    v.hypotheses.push_back({"Separate decided every critical point (ground-truth classes)", "0 undecided",
+                            std::to_string(*undecided) + " undecided", *undecided == 0});
+}
+
+bool beyond_measuring_budget(const Verdict& v, const SampleContext& sample, std::size_t max_points) {
+  return !v.hypotheses_met() && sample.points().size() > max_points;
+}
+
+namespace {
+std::map<std::string, CentreDoctor>& centre_doctors() {
+  static std::map<std::string, CentreDoctor> d;
+  return d;
+}
+}  // namespace
+
+void tamper_centre(const std::string& id, CentreDoctor doctor) {
+  if (doctor) centre_doctors()[id] = std::move(doctor);
+  else centre_doctors().erase(id);
+}
+
+ExactPoint probe_circumcentre(SampleContext& sample, const NormalProbe& probe, const std::string& id) {
+  const ExactPoint c = sample.kernel().weighted_circumcenter(*probe.cell);
+  const auto it = centre_doctors().find(id);
+  return it == centre_doctors().end() ? c : it->second(c, probe.x, midpoint(probe.truth.closest));
+}
+
+bool probe_applies(const NormalProbe& probe, InstanceTally& tally, const Ival& low, const Ival& high, bool high_closed,
+                   const std::string& range_text, bool need_cell, const std::string& no_cell_text) {
+  if (!probe.skip.empty()) {
+    tally.skip(probe.skip);
+    return false;
+  }
+  const auto above = compare(probe.delta, Bound::Above, low),
+             below = compare(probe.delta, high_closed ? Bound::AtMost : Bound::Below, high);
+  if (!above || !below || !*above || !*below) {
+    tally.skip("δ_x not certainly in " + range_text);
+    return false;
+  }
+  if (need_cell && !probe.cell) {
+    tally.skip(no_cell_text);
+    return false;
+  }
+  return true;
+}
+
 Hypothesis in_space(SampleContext& sample) {
   const int n = sample.points().dimension();
   return {"Σ ⊂ R³ (Sec. 6.4: the guarantees are proven in three dimensions)", "n = 3", "n = " + std::to_string(n),

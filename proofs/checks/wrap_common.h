@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <map>
+#include <utility>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,9 +44,6 @@ std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const Wr
 /// counterexample). Empty function = no tampering.
 void tamper_prop_6_2_ball(std::function<Simplex(const Simplex&)> doctor);
 
-/// Tests: lem-6.4 uses doctor(c, x, x̂) as the circumcentre (a constructed counterexample; x̂ is
-/// the midpoint of the closest point's enclosure).
-void tamper_lemma_6_4_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor);
 
 /// The Chapter 6 checks beyond Chapter 3 (declared here, not in check.h, to keep the shared
 /// header stable; registry.cpp includes this file).
@@ -60,9 +58,6 @@ Check lemma_6_8();
 Check lemma_6_9();
 Check lemma_6_10();
 
-/// Tests: lem-6.3 uses doctor(c, x, x̂) as the circumcentre (a constructed counterexample; x̂ is
-/// the midpoint of the closest point's enclosure).
-void tamper_lemma_6_3_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor);
 
 /// Tests: lem-6.7 measures doctor(τ) in place of each instance τ (a constructed counterexample).
 void tamper_lemma_6_7_simplex(std::function<Simplex(const Simplex&)> doctor);
@@ -73,8 +68,6 @@ void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor)
 /// Tests: cor-6.6 passes each traced flow line through doctor(line, x, x̂) (a counterexample).
 void tamper_corollary_6_6_line(std::function<void(FlowLine& line, const ExactPoint& x, const ExactPoint& xhat)> doctor);
 
-/// Tests: lem-6.8 uses doctor(c, x, x̂) as the circumcentre of x's cell (a counterexample).
-void tamper_lemma_6_8_centre(std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)> doctor);
 /// Tests: lem-6.10 passes the membership of the cells in D (indexed by WrapFlow id; entries of
 /// dimension n only) through doctor (a constructed counterexample).
 void tamper_lemma_6_10_cells(std::function<void(const WrapFlow& flow, std::vector<std::optional<bool>>& in_d)> doctor);
@@ -85,6 +78,15 @@ void tamper_lemma_6_9_point(std::function<ExactPoint(const ExactPoint& x, const 
 /// y ∈ S*_λ = S* ∖ Σ_λ (outside S ∪ Σ with s(y) ≥ λ f(ŷ); Lemma 6.8's reduced outer shape), decided
 /// on the enclosures: nullopt when s(y)/f(ŷ) straddles λ.
 std::optional<bool> in_outer_reduced_shape(const GroundTruth& t, const Ival& lambda);
+
+/// A doctored circumcentre (tests): doctor(c, x, x̂) replaces the circumcentre c of x's cell, x̂ the
+/// midpoint of the closest point's enclosure (a constructed counterexample).
+using CentreDoctor = std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)>;
+/// Installs `doctor` for the check `id` (lem-6.3, lem-6.4, lem-6.8); an empty function removes it.
+void tamper_centre(const std::string& id, CentreDoctor doctor);
+inline void tamper_lemma_6_3_centre(CentreDoctor d) { tamper_centre("lem-6.3", std::move(d)); }
+inline void tamper_lemma_6_4_centre(CentreDoctor d) { tamper_centre("lem-6.4", std::move(d)); }
+inline void tamper_lemma_6_8_centre(CentreDoctor d) { tamper_centre("lem-6.8", std::move(d)); }
 
 /// A rational point x near the normal line of Σ at a sample point p: x = p + k·f(p)·n_p with n_p
 /// rounded to doubles, so x lies on ∂Σ_{δ_x} for δ_x = s(x)/f(x̂), certified (Lemmas 6.3, 6.4).
@@ -101,6 +103,13 @@ struct NormalProbe {
 /// the stars of its vertices; `xhat` gets the midpoint of x̂'s enclosure if non-null.
 std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed, std::size_t sites,
                                        const std::vector<double>& offsets, bool ring);
+/// The exact circumcentre of probe.cell, passed through the doctor installed for check `id`.
+ExactPoint probe_circumcentre(SampleContext& sample, const NormalProbe& probe, const std::string& id);
+/// The filters the normal-probe checks share: a probe with `skip` set, with δ_x not certainly in
+/// (low, high) (high included if `high_closed`), or (if `need_cell`) without a cell is counted under
+/// its reason in `tally` and false returned.
+bool probe_applies(const NormalProbe& probe, InstanceTally& tally, const Ival& low, const Ival& high, bool high_closed,
+                   const std::string& range_text, bool need_cell, const std::string& no_cell_text);
 /// The midpoint of an enclosure, as a rational (tests' doctors only: it decides nothing).
 ExactPoint midpoint(const std::vector<Ival>& x);
 
@@ -131,6 +140,16 @@ std::optional<std::uint32_t> neighbour_cell(const DelaunayComplex& complex, std:
 
 /// The facet of `cell` opposite its k-th vertex.
 Simplex facet_opposite(const Simplex& cell, int k);
+
+/// The hypotheses of the R³ Wrap statements (Sec. 6.4-6.5): n = 3, ε ≤ eps (ε < eps if strict),
+/// P ⊂ Σ, general position of h_P.
+void push_wrap_hypotheses(Verdict& verdict, SampleContext& sample, const Rational& eps, const std::string& eps_text,
+                          bool strict = false);
+/// The flow of h_Q in general position, and (if `undecided`) every critical class decided.
+void push_flow_hypotheses(Verdict& verdict, const WrapFlow& flow, const std::size_t* undecided = nullptr);
+/// A costly check below its hypotheses measures samples of at most `max_points` sites only (the
+/// verdict is decided already): true when it should stop here.
+bool beyond_measuring_budget(const Verdict& verdict, const SampleContext& sample, std::size_t max_points);
 
 /// Hypothesis "n = 3" (the Chapter 6 guarantees are proven in R³ only, Sec. 6.4).
 Hypothesis in_space(SampleContext& sample);

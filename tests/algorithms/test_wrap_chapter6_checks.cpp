@@ -4,6 +4,7 @@
 #include "proofs/checks/wrap_common.h"
 #include "proofs/surfaces/samplers.h"
 #include "support/doctored_surface.h"
+#include "support/wrap_checks.h"
 
 #include <catch2/catch.hpp>
 
@@ -15,23 +16,9 @@ using namespace flowcert::checks;
 
 namespace {
 
-SampleOptions options() {
-  SampleOptions o;
-  o.probes = 0;
-  o.boundary_probes = 0;
-  o.traced_lines = 0;
-  o.seed = 3;
-  return o;
-}
+SampleOptions options() { return flowcert::test::wrap_options(); }
 
-Verdict run(const std::string& id, SampleContext& sample) {
-  const Check* c = find_check(id);
-  REQUIRE(c != nullptr);
-  Verdict v = c->run(sample);
-  std::cout << "[wrap] " << id << " on " << sample.label() << ": " << to_string(v.status) << " (" << v.detail << ")"
-            << (v.worst ? " worst " + std::to_string(*v.worst) : "") << "\n";
-  return v;
-}
+Verdict run(const std::string& id, SampleContext& sample) { return flowcert::test::run_wrap_check(id, sample); }
 
 std::unique_ptr<SampleContext> ellipse(double eps) {
   return SampleContext::sample_surface(surfaces::make_surface("ellipse:a=2,b=1"), eps, 0, options());

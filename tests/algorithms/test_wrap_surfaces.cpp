@@ -5,6 +5,7 @@
 #include "proofs/checks/wrap_common.h"
 #include "proofs/surfaces/samplers.h"
 #include "support/doctored_surface.h"
+#include "support/wrap_checks.h"
 
 #include <catch2/catch.hpp>
 
@@ -15,14 +16,7 @@ using namespace flowcert::checks;
 
 namespace {
 
-SampleOptions options() {
-  SampleOptions o;
-  o.probes = 0;
-  o.boundary_probes = 0;
-  o.traced_lines = 0;
-  o.seed = 3;
-  return o;
-}
+SampleOptions options() { return flowcert::test::wrap_options(); }
 
 std::vector<int> betti4(const topology::TopologySummary& t, int prime) {
   std::vector<int> b = t.betti_over(prime);
@@ -35,13 +29,7 @@ std::vector<int> solid_betti(const Surface& s) {
   return {b[0], b[1], b[2], 0};
 }
 
-Verdict run(const std::string& id, SampleContext& sample) {
-  const Check* c = find_check(id);
-  REQUIRE(c != nullptr);
-  Verdict v = c->run(sample);
-  std::cout << "[wrap] " << id << " on " << sample.label() << ": " << to_string(v.status) << " (" << v.detail << ")\n";
-  return v;
-}
+Verdict run(const std::string& id, SampleContext& sample) { return flowcert::test::run_wrap_check(id, sample); }
 
 }  // namespace
 

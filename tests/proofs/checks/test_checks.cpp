@@ -141,7 +141,8 @@ TEST_CASE("every check holds on a certified ellipse sample, except the refuted s
   for (const Check& c : registry()) {
     const Verdict v = c.run(*s);
     INFO(c.id << ": " << to_string(v.status) << " - " << v.detail);
-    if (c.id == "thm-6.11" || c.id == "thm-6.15" || c.id == "lem-2.18") {  // R³ only (test_wrap_surfaces.cpp, test_stable_3_checks.cpp)
+    if (c.id == "thm-6.11" || c.id == "thm-6.15" || c.id == "lem-2.18" || c.id == "lem-6.9" || c.id == "lem-6.10" ||
+        c.id == "lem-6.14") {  // R³ only (test_wrap_surfaces.cpp, test_wrap_chapter6_checks.cpp, test_stable_3_checks.cpp)
       REQUIRE(v.status == Status::HypothesisUnmet);
       continue;
     }

@@ -8,8 +8,11 @@
 // k ∈ {ε²/2, 3ε², 12ε², 1/20, 1/5} (n_p rounded to doubles) lie on ∂Σ_{δ_x}, δ_x = s(x)/f(x̂)
 // certified; instances need 0 < δ_x < 1 certainly. τ is a Delaunay cell holding x (exact
 // barycentric signs; searched in p's star and the stars of its vertices, x in none is skipped),
-// c its exact circumcentre; instances whose c is not certainly on x's side are skipped (the
-// statement's premise). The instance holds iff cos α ≥ 1 − δ_x − 6ε, cos α = ⟨c − x, x − x̂⟩/
+// c its exact circumcentre; x outside conv P (no such cell of Del P) is located the same way in
+// Del P1, P1 = P ∪ P0 the sphere of Sec. 6.2 (`ExtendedComplex`; the statement's own Del P1), and
+// measured as the secondary family `in_del_p1` (P0's ε-sampling of the sphere is not certified, so
+// it is kept apart from the certified primary family); instances whose c is not certainly on x's
+// side are skipped (the statement's premise). The instance holds iff cos α ≥ 1 − δ_x − 6ε, cos α = ⟨c − x, x − x̂⟩/
 // (‖c − x‖‖x − x̂‖) an MPFI enclosure over the enclosure of x̂. The proof's minimisation is
 // refuted (docs/errata.md, lem-6.3-min): this check measures the statement itself.
 // `tamper_lemma_6_3_centre` lets tests replace c (a constructed counterexample).
@@ -27,7 +30,8 @@ static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(sample.general_position());
   v.quantity = "min cos α − (1 − δ − 6ε) over x ∈ ∂Σ_δ (0 < δ < 1) whose cell's circumcentre c is on x's side";
   v.bound = 0;
-  InstanceTally tally(Bound::AtLeast);
+  InstanceTally tally(Bound::AtLeast), extension(Bound::AtLeast);
+  const ExtendedComplex p1(sample);
   const Rational e = sample.epsilon_rational();
   const double eps2 = e.get_d() * e.get_d();
   std::vector<double> offsets;
@@ -36,24 +40,25 @@ static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
     offsets.push_back(-k);
   }
   std::size_t other_side = 0;
-  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 7103 + 11, 200, offsets, true)) {
+  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 7103 + 11, 200, offsets, true, &p1)) {
     if (!probe_applies(probe, tally, Ival(0), Ival(1), false, "(0, 1)", true,
-                       "x in no cell of the 2-ring of p (e.g. outside conv P)"))
+                       "x in no cell of the 2-ring of p, in Del P or Del P1"))
       continue;
+    InstanceTally& family = probe.in_extension ? extension : tally;
     const ExactPoint& x = probe.x;
     const GroundTruth& tx = probe.truth;
-    const ExactPoint c = probe_circumcentre(sample, probe, "lem-6.3");
+    const ExactPoint c = probe_circumcentre(sample, probe, "lem-6.3", &p1);
     const GroundTruth tc = sample.truth_at(c);
     if (tc.side != tx.side) {
       ++other_side;
-      tally.skip("c not on x's side of Σ (premise)");
+      family.skip("c not on x's side of Σ (premise)");
       continue;
     }
     const std::vector<Ival> xi = to_ival(x);
     const std::vector<Ival> u = difference(to_ival(c), xi), w = difference(xi, tx.closest);
     const Ival cos_alpha = dot(u, w) / (sqrt(squared_norm(u)) * sqrt(squared_norm(w)));
     const Ival bound = Ival(1) - probe.delta - Ival(6) * Ival(e);
-    tally.record(cos_alpha - bound, Ival(0), [&, c] {
+    family.record(cos_alpha - bound, Ival(0), [&, c] {
       return nlohmann::json{{"site", probe.site.value()}, {"x", point_json(x)}, {"delta_x", interval_json(probe.delta)},
                             {"tau", site_list(*probe.cell)}, {"circumcentre", point_json(c)},
                             {"cos_alpha", interval_json(cos_alpha)}, {"bound", interval_json(bound)}};
@@ -61,6 +66,8 @@ static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
   }
   v.measured["circumcentre_on_the_other_side"] = other_side;
   finish_verdict(v, tally, sample);
+  extension.finish_secondary(v, "in_del_p1", "cos α − (1 − δ − 6ε) ≥ 0 for x outside conv P, in a cell of Del P1 (P0 the "
+                                             "Sec. 6.2 sphere, its ε-sampling not certified)");
   return v;
 }
 

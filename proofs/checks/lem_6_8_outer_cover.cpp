@@ -8,10 +8,12 @@
 // proof uses Lemmas 6.4 and 6.7, whose ε ≤ 1/10 is taken as a hypothesis): the rational points
 // x = p + k·f(p)·n_p (outward, k ∈ {12ε², 1/20, 1/10, 1/5, 2/5}) at up to 120 random sample points
 // p, instances when x is certainly outside S with δ_x = s(x)/f(x̂) > 9ε² and x lies in a Delaunay
-// cell (exact signs; searched in p's 2-ring; x in none — outside conv P — is skipped) with x in its
-// interior (x on a face could be covered by a neighbour). Holds iff c is outside S with
+// cell (exact signs; searched in p's 2-ring) with x in its interior (x on a face could be covered
+// by a neighbour). x outside conv P is located in Del P1 (P1 = P ∪ the sphere of Sec. 6.2, the
+// statement's conv P1) and measured as the secondary family `in_del_p1` (P0's ε-sampling is not
+// certified). Holds iff c is outside S with
 // s(c)/f(ĉ) ≥ 1/2, certified; `lambda_eps` records the weaker λ = ε of Lemma 6.9. On a convex
-// surface the outside of S misses conv P: the check is vacuous there (the torus has its hole).
+// surface the outside of S misses conv P: only `in_del_p1` has instances there.
 // `tamper_lemma_6_8_centre` lets tests replace c (a constructed counterexample).
 #include "proofs/checks/wrap_common.h"
 
@@ -27,13 +29,13 @@ static Verdict run_lemma_6_8(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(sample.general_position());
   v.quantity = "min s(c)/f(ĉ) (c outside S) over circumcentres of cells holding x ∈ conv P ∩ S*_δ, δ > 9ε²";
   v.bound = 0.5;
-  InstanceTally tally(Bound::AtLeast), weak(Bound::AtLeast);
-  const Kernel& kernel = sample.kernel();
+  InstanceTally tally(Bound::AtLeast), weak(Bound::AtLeast), extension(Bound::AtLeast);
+  const ExtendedComplex p1(sample);
   const Rational e = sample.epsilon_rational();
   const double eps2 = e.get_d() * e.get_d();
   const Ival nine_eps2 = Ival(9) * Ival(e) * Ival(e);
   for (const NormalProbe& probe :
-       normal_probes(sample, sample.options().seed * 5003 + 19, 120, {12 * eps2, 0.05, 0.1, 0.2, 0.4}, true)) {
+       normal_probes(sample, sample.options().seed * 5003 + 19, 120, {12 * eps2, 0.05, 0.1, 0.2, 0.4}, true, &p1)) {
     if (!probe.skip.empty()) {
       tally.skip(probe.skip);
       continue;
@@ -44,15 +46,17 @@ static Verdict run_lemma_6_8(const Check& check, SampleContext& sample) {
       continue;
     }
     if (!probe.cell) {
-      tally.skip("x in no cell of the 2-ring of p (e.g. outside conv P)");
+      tally.skip("x in no cell of the 2-ring of p, in Del P or Del P1");
       continue;
     }
+    const Kernel& kernel = probe.in_extension ? p1.kernel : sample.kernel();
     if (kernel.barycentric_signs(*probe.cell, probe.x).any_zero()) {
       tally.skip("x on a face of its cell");
       continue;
     }
     const ExactPoint& x = probe.x;
-    const ExactPoint c = probe_circumcentre(sample, probe, "lem-6.8");
+    const ExactPoint c = probe_circumcentre(sample, probe, "lem-6.8", &p1);
+    InstanceTally& family = probe.in_extension ? extension : tally;
     const GroundTruth tc = sample.truth_at(c);
     auto witness = [&, c] {
       return nlohmann::json{{"site", probe.site.value()}, {"x", point_json(x)}, {"delta_x", interval_json(probe.delta)},
@@ -61,15 +65,17 @@ static Verdict run_lemma_6_8(const Check& check, SampleContext& sample) {
                             {"s_over_f_c", interval_json(relative_distance(tc))}};
     };
     if (tc.side != CGAL::ON_POSITIVE_SIDE) {
-      tally.record_decided(false, -1, witness);
-      weak.record_decided(false, -1, witness);
+      family.record_decided(false, -1, witness);
+      if (!probe.in_extension) weak.record_decided(false, -1, witness);
       continue;
     }
-    tally.record(relative_distance(tc), Ival(Rational(1, 2)), witness);
-    weak.record(relative_distance(tc), Ival(e), witness);
+    family.record(relative_distance(tc), Ival(Rational(1, 2)), witness);
+    if (!probe.in_extension) weak.record(relative_distance(tc), Ival(e), witness);
   }
   finish_verdict(v, tally, sample);
   weak.finish_secondary(v, "lambda_eps", "s(c)/f(ĉ) ≥ ε (c ∈ S*_ε, the D of Lemma 6.9)");
+  extension.finish_secondary(v, "in_del_p1", "s(c)/f(ĉ) ≥ 1/2 for x outside conv P, in a cell of Del P1 (P0 the Sec. 6.2 "
+                                             "sphere, its ε-sampling not certified)");
   return v;
 }
 

@@ -76,8 +76,10 @@ void tamper_centre(const std::string& id, CentreDoctor doctor) {
   else centre_doctors().erase(id);
 }
 
-ExactPoint probe_circumcentre(SampleContext& sample, const NormalProbe& probe, const std::string& id) {
-  const ExactPoint c = sample.kernel().weighted_circumcenter(*probe.cell);
+ExactPoint probe_circumcentre(SampleContext& sample, const NormalProbe& probe, const std::string& id,
+                              const ExtendedComplex* extended) {
+  const Kernel& kernel = probe.in_extension ? extended->kernel : sample.kernel();
+  const ExactPoint c = kernel.weighted_circumcenter(*probe.cell);
   const auto it = centre_doctors().find(id);
   return it == centre_doctors().end() ? c : it->second(c, probe.x, midpoint(probe.truth.closest));
 }
@@ -197,8 +199,11 @@ ExactPoint point_in_simplex(const PointSet& points, const Simplex& sigma, Sample
   return y;
 }
 
+ExtendedComplex::ExtendedComplex(SampleContext& sample)
+    : sim(sphere_extension(sample)), kernel(sim.points), complex(sim.points) {}
+
 std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed, std::size_t sites,
-                                       const std::vector<double>& offsets, bool ring) {
+                                       const std::vector<double>& offsets, bool ring, const ExtendedComplex* extended) {
   const PointSet& points = sample.points();
   const int n = points.dimension();
   const Kernel& kernel = sample.kernel();
@@ -206,10 +211,23 @@ std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed
   SampleRandom random(seed);
   std::vector<NormalProbe> out;
   sites = std::min<std::size_t>(points.size(), sites);
-  auto holding = [&](std::uint32_t ci, const ExactPoint& x) -> std::optional<Simplex> {
+  auto holding = [](const Kernel& kernel, const DelaunayComplex& complex, std::uint32_t ci,
+                    const ExactPoint& x) -> std::optional<Simplex> {
     const Simplex s = cell_simplex(complex, ci);
     if (kernel.barycentric_signs(s, x).any_negative()) return std::nullopt;
     return s;
+  };
+  // The cell of `complex` holding x among p's star (and, if `ring`, the stars of its vertices).
+  auto locate = [&](const Kernel& kernel, const DelaunayComplex& complex, SiteId p,
+                    const ExactPoint& x) -> std::optional<Simplex> {
+    for (std::uint32_t ci : complex.star(p))
+      if (auto c = holding(kernel, complex, ci, x)) return c;
+    if (!ring) return std::nullopt;
+    for (std::uint32_t ci : complex.star(p))
+      for (int j = 0; j <= n; ++j)
+        for (std::uint32_t cj : complex.star(SiteId(complex.finite_cells()[ci][static_cast<std::size_t>(j)])))
+          if (auto c = holding(kernel, complex, cj, x)) return c;
+    return std::nullopt;
   };
   for (std::size_t k = 0; k < sites; ++k) {
     const SiteId p(static_cast<std::uint32_t>(random.next() % points.size()));
@@ -232,15 +250,10 @@ std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed
         continue;
       }
       probe.delta = relative_distance(probe.truth);
-      for (std::uint32_t ci : complex.star(p))
-        if ((probe.cell = holding(ci, probe.x))) break;
-      if (!probe.cell && ring) {
-        for (std::uint32_t ci : complex.star(p)) {
-          for (int j = 0; j <= n && !probe.cell; ++j)
-            for (std::uint32_t cj : complex.star(SiteId(complex.finite_cells()[ci][static_cast<std::size_t>(j)])))
-              if ((probe.cell = holding(cj, probe.x))) break;
-          if (probe.cell) break;
-        }
+      probe.cell = locate(kernel, complex, p, probe.x);
+      if (!probe.cell && extended) {
+        probe.cell = locate(extended->kernel, extended->complex, p, probe.x);
+        probe.in_extension = probe.cell.has_value();
       }
       out.push_back(std::move(probe));
     }

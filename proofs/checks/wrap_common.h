@@ -96,15 +96,27 @@ struct NormalProbe {
   GroundTruth truth;            ///< of x
   Ival delta;                   ///< δ_x (meaningful when `skip` is empty)
   std::optional<Simplex> cell;  ///< a Delaunay n-simplex holding x (exact signs), if one was found
+  bool in_extension = false;    ///< `cell` is a cell of Del P1 (x outside the cells of Del P searched)
   std::string skip;             ///< non-empty: why x is no instance ("x on Σ or on the medial axis")
 };
+/// Del P1 for P1 = sphere_extension(sample) (Sec. 6.2) with its kernel; P's site ids are P1's.
+struct ExtendedComplex {
+  explicit ExtendedComplex(SampleContext& sample);
+  InfinitySimulation sim;
+  Kernel kernel;
+  DelaunayComplex complex;
+};
+
 /// Up to `sites` random sample points p (seeded), each with the offsets k ∈ `offsets` (signed, in
 /// units of f(p)). The cell holding x is searched among the cells of p's star, then (`ring`) of
-/// the stars of its vertices; `xhat` gets the midpoint of x̂'s enclosure if non-null.
+/// the stars of its vertices; when none holds x and `extended` is given, the same search runs in
+/// Del P1 (`in_extension`).
 std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed, std::size_t sites,
-                                       const std::vector<double>& offsets, bool ring);
+                                       const std::vector<double>& offsets, bool ring,
+                                       const ExtendedComplex* extended = nullptr);
 /// The exact circumcentre of probe.cell, passed through the doctor installed for check `id`.
-ExactPoint probe_circumcentre(SampleContext& sample, const NormalProbe& probe, const std::string& id);
+ExactPoint probe_circumcentre(SampleContext& sample, const NormalProbe& probe, const std::string& id,
+                              const ExtendedComplex* extended = nullptr);
 /// The filters the normal-probe checks share: a probe with `skip` set, with δ_x not certainly in
 /// (low, high) (high included if `high_closed`), or (if `need_cell`) without a cell is counted under
 /// its reason in `tally` and false returned.

@@ -49,6 +49,8 @@ TEST_CASE("lem-6.3: cos ∠(c − x, x − x̂) ≥ 1 − δ − 6ε at ∂Σ_δ
   const Verdict v = run("lem-6.3", *sample);
   REQUIRE(v.hypotheses_met());
   REQUIRE(v.measured["instances"].get<std::size_t>() > 100);
+  // Probes outside conv P (a convex curve) are instances of Del P1, with the sphere of Sec. 6.2.
+  REQUIRE(v.measured["in_del_p1"]["instances"].get<std::size_t>() > 100);
   std::cout << "[wrap] lem-6.3 undoctored: " << to_string(v.status) << "\n";
   REQUIRE((v.status == Status::Holds || v.status == Status::Violated));  // violated: a finding (docs/errata.md)
   // The "circumcentre" moved to x + ρ(u + 3w), u = (x − x̂)/|x − x̂|, w ⊥ u: same side, cos α = 1/√10.
@@ -167,7 +169,12 @@ TEST_CASE("lem-6.8: cells holding points of conv P ∩ S*_δ have circumcentres 
   REQUIRE(v.measured["instances"].get<std::size_t>() > 10);
   REQUIRE(v.measured["instances_violated"].get<std::size_t>() == 0);
   REQUIRE(v.measured["lambda_eps"]["instances_violated"].get<std::size_t>() == 0);
-  REQUIRE(run("lem-6.8", *ellipse(0.05)).measured["instances"].get<std::size_t>() == 0);
+  // The ellipse is convex: no instance in conv P, but the outside is covered in Del P1 (the sphere).
+  const Verdict convex = run("lem-6.8", *ellipse(0.05));
+  REQUIRE(convex.status == Status::Holds);
+  REQUIRE(convex.measured["instances"].get<std::size_t>() == 0);
+  REQUIRE(convex.measured["in_del_p1"]["instances"].get<std::size_t>() > 100);
+  REQUIRE(convex.measured["in_del_p1"]["instances_violated"].get<std::size_t>() == 0);
   // Doctored: the circumcentre mirrored through x̂, inside S; on the inflated torus (hypotheses met).
   tamper_lemma_6_8_centre([](const ExactPoint&, const ExactPoint& x, const ExactPoint& xhat) {
     ExactPoint r(x.size());

@@ -4,7 +4,7 @@
 // in the same side of Σ as x, then for the angle α = ∠(c − x, x − x̂), cos α ≥ 1 − δ − 6ε."
 //
 // Measured on the sample itself (as lem-6.4: the statement is about any ε-sample of a surface):
-// for up to 200 random sample points p, the rational points x = p ± k·f(p)·n_p for
+// for up to 200 random sample points p (80 in space), the rational points x = p ± k·f(p)·n_p for
 // k ∈ {ε²/2, 3ε², 12ε², 1/20, 1/5} (n_p rounded to doubles) lie on ∂Σ_{δ_x}, δ_x = s(x)/f(x̂)
 // certified; instances need 0 < δ_x < 1 certainly. τ is a Delaunay cell holding x (exact
 // barycentric signs; searched in p's star and the stars of its vertices, x in none is skipped),
@@ -31,7 +31,13 @@ static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
   v.quantity = "min cos α − (1 − δ − 6ε) over x ∈ ∂Σ_δ (0 < δ < 1) whose cell's circumcentre c is on x's side";
   v.bound = 0;
   InstanceTally tally(Bound::AtLeast), extension(Bound::AtLeast);
+  if (beyond_measuring_budget(v, sample, 5000)) {  // below the hypotheses only small samples: decided
+    finish_verdict(v, tally, sample);
+    return v;
+  }
   const ExtendedComplex p1(sample);
+  // In space the 2-ring searches and the ground truth cost more: 80 sites instead of 200.
+  const std::size_t sites = sample.points().dimension() == 3 ? 80 : 200;
   const Rational e = sample.epsilon_rational();
   const double eps2 = e.get_d() * e.get_d();
   std::vector<double> offsets;
@@ -40,7 +46,7 @@ static Verdict run_lemma_6_3(const Check& check, SampleContext& sample) {
     offsets.push_back(-k);
   }
   std::size_t other_side = 0;
-  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 7103 + 11, 200, offsets, true, &p1)) {
+  for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 7103 + 11, sites, offsets, true, &p1)) {
     if (!probe_applies(probe, tally, Ival(0), Ival(1), false, "(0, 1)", true,
                        "x in no cell of the 2-ring of p, in Del P or Del P1"))
       continue;

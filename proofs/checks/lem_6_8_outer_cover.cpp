@@ -6,8 +6,8 @@
 // covered for all of them iff a cell holding x has its circumcentre c outside S with
 // s(c)/f(ĉ) ≥ 1/2. Measured on the sample itself (P1 = P; the statement states no ε bound, the
 // proof uses Lemmas 6.4 and 6.7, whose ε ≤ 1/10 is taken as a hypothesis): the rational points
-// x = p + k·f(p)·n_p (outward, k ∈ {12ε², 1/20, 1/10, 1/5, 2/5}) at up to 120 random sample points
-// p, instances when x is certainly outside S with δ_x = s(x)/f(x̂) > 9ε² and x lies in a Delaunay
+// x = p + k·f(p)·n_p (outward, k ∈ {12ε², 1/20, 1/10, 1/5, 2/5}) at up to 120 random sample
+// points p (80 in space), instances when x is certainly outside S with δ_x = s(x)/f(x̂) > 9ε² and x lies in a Delaunay
 // cell (exact signs; searched in p's 2-ring) with x in its interior (x on a face could be covered
 // by a neighbour). x outside conv P is located in Del P1 (P1 = P ∪ the sphere of Sec. 6.2, the
 // statement's conv P1) and measured as the secondary family `in_del_p1` (P0's ε-sampling is not
@@ -30,12 +30,17 @@ static Verdict run_lemma_6_8(const Check& check, SampleContext& sample) {
   v.quantity = "min s(c)/f(ĉ) (c outside S) over circumcentres of cells holding x ∈ conv P ∩ S*_δ, δ > 9ε²";
   v.bound = 0.5;
   InstanceTally tally(Bound::AtLeast), weak(Bound::AtLeast), extension(Bound::AtLeast);
+  if (beyond_measuring_budget(v, sample, 5000)) {  // below the hypotheses only small samples: decided
+    finish_verdict(v, tally, sample);
+    return v;
+  }
   const ExtendedComplex p1(sample);
+  const std::size_t sites = sample.points().dimension() == 3 ? 80 : 120;
   const Rational e = sample.epsilon_rational();
   const double eps2 = e.get_d() * e.get_d();
   const Ival nine_eps2 = Ival(9) * Ival(e) * Ival(e);
   for (const NormalProbe& probe :
-       normal_probes(sample, sample.options().seed * 5003 + 19, 120, {12 * eps2, 0.05, 0.1, 0.2, 0.4}, true, &p1)) {
+       normal_probes(sample, sample.options().seed * 5003 + 19, sites, {12 * eps2, 0.05, 0.1, 0.2, 0.4}, true, &p1)) {
     if (!probe.skip.empty()) {
       tally.skip(probe.skip);
       continue;

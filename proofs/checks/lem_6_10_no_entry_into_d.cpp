@@ -1,4 +1,4 @@
-// Lemma 6.10 (thesis.txt lines 7825-7923): "Let P1 be an ε-sample of a surface Σ1 in R³ for
+// Lemma 6.10 (thesis.txt lines 7825-7964): "Let P1 be an ε-sample of a surface Σ1 in R³ for
 // ε ≤ 0.03. Let D be as defined in Lemma 6.8. Then no flow line of φ_Q1 starting from a simplex in
 // Del P1 ∖ D enters the interior of |D|."
 //
@@ -117,7 +117,7 @@ Check lemma_6_10() {
   Check c;
   c.id = "lem-6.10";
   c.reference = "Lemma 6.10";
-  c.lines = "7825-7923";
+  c.lines = "7825-7964";
   c.statement = "Σ1 ⊂ R³, ε ≤ 0.03, D as in Lemma 6.8 ⇒ no flow line of φ_Q1 from a simplex of Del P1 ∖ D enters the "
                 "interior of |D|";
   c.measures = "D for λ = ε and λ = 1/4 from certified circumcentre positions; exact ≺-reachability from the simplices "

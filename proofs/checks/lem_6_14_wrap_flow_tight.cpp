@@ -1,4 +1,4 @@
-// Lemma 6.14 (thesis.txt lines 8037-8059): "Let E be as in Lemma 6.13 [the union of the unstable
+// Lemma 6.14 (thesis.txt lines 8037-8063): "Let E be as in Lemma 6.13 [the union of the unstable
 // manifolds of all surface and inner medial axis critical points of h_Q]. If ε ≤ 0.03, then the
 // output I of the algorithm Wrap is homotopy equivalent to E."
 //
@@ -9,7 +9,7 @@
 //   (1) "I is flow-tight for φ_Q1" (line 8040): no flow line leaves rel int τ for rel int σ with
 //       τ ∈ I and σ ∈ O, i.e. no pair τ ≺ σ (WrapFlow's exact precedence) with τ kept, σ removed;
 //   (2) "the points in I ∖ E are at a positive distance from every outer medial axis critical
-//       point" (lines 8055-8058): the critical point c ∈ rel int σ of an outer medial-axis critical
+//       point" (lines 8059-8061): the critical point c ∈ rel int σ of an outer medial-axis critical
 //       simplex σ is in no simplex of the closure of I, i.e. σ is removed and no kept simplex has σ
 //       as a face (|I| is closed, so c ∉ |I| gives the positive distance, and v_Q(c) = 0).
 // The third, E ⊆ I, holds by the construction of O (simplices ≺-reachable from Δ ∖ Δ* are kept)
@@ -83,7 +83,7 @@ Check lemma_6_14() {
   Check c;
   c.id = "lem-6.14";
   c.reference = "Lemma 6.14";
-  c.lines = "8037-8059";
+  c.lines = "8037-8063";
   c.statement = "ε ≤ 0.03 ⇒ modified Wrap's I ≃ E; measured: the proof's claims that I is flow-tight and that outer "
                 "medial-axis critical points are at positive distance from I";
   c.measures = "exact precedence pairs τ ≺ σ with τ ∈ I, σ ∈ O (must be 0); outer medial-axis critical simplices "

@@ -1,4 +1,4 @@
-// Lemma 6.3 (thesis.txt lines 7252-7329): "Consider an ε-sample of the surface Σ1 with ε ≤ 1/10.
+// Lemma 6.3 (thesis.txt lines 7252-7328): "Consider an ε-sample of the surface Σ1 with ε ≤ 1/10.
 // For a 0 < δ < 1, let x be a point on the boundary of Σδ, i.e. ‖x − x̂‖/f(x̂) = δ with x̂ ∈ Σ. Let
 // τ be a Delaunay n-simplex in Del P1 that contains x and let c be the circumcenter of τ. If c is
 // in the same side of Σ as x, then for the angle α = ∠(c − x, x − x̂), cos α ≥ 1 − δ − 6ε."
@@ -81,7 +81,7 @@ Check lemma_6_3() {
   Check c;
   c.id = "lem-6.3";
   c.reference = "Lemma 6.3";
-  c.lines = "7252-7329";
+  c.lines = "7252-7328";
   c.statement = "ε ≤ 1/10, x ∈ ∂Σ_δ (0 < δ < 1), τ ∋ x a Delaunay n-simplex with circumcentre c on x's side of Σ ⇒ "
                 "cos ∠(c − x, x − x̂) ≥ 1 − δ − 6ε";
   c.measures = "x = p ± kf(p)n_p (k = ε²/2, 3ε², 12ε², 1/20, 1/5), δ_x certified in (0, 1); the Delaunay cell holding x "

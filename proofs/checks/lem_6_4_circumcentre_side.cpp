@@ -1,4 +1,4 @@
-// Lemma 6.4 (thesis.txt lines 7330-7363): "Let P1 be an ε-sample of the surface Σ1 with ε < 1/3.
+// Lemma 6.4 (thesis.txt lines 7330-7369): "Let P1 be an ε-sample of the surface Σ1 with ε < 1/3.
 // Let x be a point on the boundary of Σ_δ for δ > 9ε². Finally, let τ be a Delaunay n-simplex in
 // Del P1 containing x and let B = B(c, R) be the ball enclosed by the circumsphere of τ. Then c and
 // x are on the same side of Σ."
@@ -55,7 +55,7 @@ Check lemma_6_4() {
   Check c;
   c.id = "lem-6.4";
   c.reference = "Lemma 6.4";
-  c.lines = "7330-7363";
+  c.lines = "7330-7369";
   c.statement = "ε < 1/3, x ∈ ∂Σ_δ with δ > 9ε², τ a Delaunay n-simplex containing x, c its circumcentre ⇒ c and x "
                 "on the same side of Σ";
   c.measures = "points x = p ± kε²f(p)n_p (k = 12, 20) with δ_x certified in (9ε², 1); the Delaunay cell of p's star "

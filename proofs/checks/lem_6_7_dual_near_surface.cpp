@@ -1,4 +1,4 @@
-// Lemma 6.7 (thesis.txt lines 7479-7536): "Let P1 be an ε-sample of the surface Σ1 for ε ≤ 1/10.
+// Lemma 6.7 (thesis.txt lines 7479-7554): "Let P1 be an ε-sample of the surface Σ1 for ε ≤ 1/10.
 // For a simplex τ in Del P1, if the face of Vor P1 dual to τ intersects Σλ for λ ≤ 1/2, then the
 // simplex τ is contained entirely in Σδ for δ ≥ 5/2 ε²."
 //
@@ -128,7 +128,7 @@ Check lemma_6_7() {
   Check c;
   c.id = "lem-6.7";
   c.reference = "Lemma 6.7";
-  c.lines = "7479-7536";
+  c.lines = "7479-7554";
   c.statement = "ε ≤ 1/10, τ ∈ Del P1 whose dual Voronoi face meets Σ_λ, λ ≤ 1/2 ⇒ τ ⊂ Σ_δ for δ ≥ (5/2)ε²";
   c.measures = "cells with circumcentre certified in Σ_{1/2} and facets whose dual edge crosses Σ (up to 1500 random "
                "cells); s(u)/((5/2)ε²f(û)) ≤ 1 at the barycentre, 3 random points and the edge midpoints of τ";

@@ -1,4 +1,4 @@
-// Lemma 6.8 (thesis.txt lines 7556-7577): "Let λ < 1/2 and let D be the subcomplex of Del P1
+// Lemma 6.8 (thesis.txt lines 7556-7574): "Let λ < 1/2 and let D be the subcomplex of Del P1
 // consisting of all n-simplices whose circumcenters are contained in S*_λ, along with all proper
 // faces of such simplices. Then |D| covers conv P1 ∩ S*_δ for δ > 9ε²."
 //
@@ -88,7 +88,7 @@ Check lemma_6_8() {
   Check c;
   c.id = "lem-6.8";
   c.reference = "Lemma 6.8";
-  c.lines = "7556-7577";
+  c.lines = "7556-7574";
   c.statement = "λ < 1/2, D = the cells of Del P1 with circumcentre in S*_λ and their faces ⇒ |D| ⊇ conv P1 ∩ S*_δ for "
                 "δ > 9ε²";
   c.measures = "x = p + kf(p)n_p outside S with δ_x > 9ε², in a Delaunay cell (exact); its circumcentre must be outside S "

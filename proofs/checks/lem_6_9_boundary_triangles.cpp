@@ -1,4 +1,4 @@
-// Lemma 6.9 (thesis.txt lines 7604-7760): "Let ε ≤ 0.03 and δ = ε. Let D be as defined in Lemma
+// Lemma 6.9 (thesis.txt lines 7604-7823): "Let ε ≤ 0.03 and δ = ε. Let D be as defined in Lemma
 // 6.8 for λ = δ = ε. Let τ be a Delaunay triangle on the boundary of |D| and let v_i be the vertex
 // of the Voronoi edge dual to τ that is contained in S*_δ. Furthermore, let x be any intersection
 // point of e and the outer boundary of Σ_δ. Then (1) τ is flat, (2) for every point y ∈ τ, the
@@ -198,7 +198,7 @@ Check lemma_6_9() {
   Check c;
   c.id = "lem-6.9";
   c.reference = "Lemma 6.9";
-  c.lines = "7604-7760";
+  c.lines = "7604-7823";
   c.statement = "ε ≤ 0.03, δ = λ = ε, τ a triangle on ∂|D|, e its dual edge, x ∈ e ∩ outer ∂Σ_δ ⇒ (1) τ is flat, (2) "
                 "∠(x − y, n⁺_τ) ≤ r/(1−3r) + β(ℓ/(1−r)) + arcsin(r/ℓ) for y ∈ τ, (3) v_i is beyond x on x's side of τ";
   c.measures = "D from certified circumcentre positions; up to 400 triangles of ∂|D|; x bracketed on e by exact "

@@ -1,4 +1,4 @@
-// Proposition 6.1 (thesis.txt lines 7170-7180): "The surface critical points of h_Q1 contained in
+// Proposition 6.1 (thesis.txt lines 7170-7179): "The surface critical points of h_Q1 contained in
 // Σ_ε² are exactly the same as the (surface) critical points of h_Q contained in Σ_ε²."
 //
 // Q1, Q are the weighted Voronoi vertices of P1 = P ∪ P0 and of P; their critical points are those
@@ -88,7 +88,7 @@ Check proposition_6_1() {
   Check c;
   c.id = "prop-6.1";
   c.reference = "Proposition 6.1";
-  c.lines = "7170-7180";
+  c.lines = "7170-7179";
   c.statement = "the (surface) critical points of h_Q1 in Σ_ε² are exactly those of h_Q in Σ_ε² (Q1 from P1 = P ∪ P0, "
                 "P0 on the sphere of Sec. 6.2)";
   c.measures = "exact critical simplices of h_P and h_P1 (P0 = simulate_infinity's sphere); each critical point of only one "

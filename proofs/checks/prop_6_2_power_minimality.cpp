@@ -1,4 +1,4 @@
-// Proposition 6.2 (thesis.txt lines 7189-7196): "Let P be a set of points in Rⁿ and let x be a
+// Proposition 6.2 (thesis.txt lines 7216-7250): "Let P be a set of points in Rⁿ and let x be a
 // point in a Delaunay n-simplex τ ∈ Del P. Let B be the ball circumscribing τ and let B′ be an
 // arbitrary empty ball. Then π_B(x) ≤ π_B′(x)."
 //
@@ -114,7 +114,7 @@ Check proposition_6_2() {
   Check c;
   c.id = "prop-6.2";
   c.reference = "Proposition 6.2";
-  c.lines = "7189-7196";
+  c.lines = "7216-7250";
   c.statement = "x in a Delaunay n-simplex τ with circumball B, B′ any empty ball ⇒ π_B(x) ≤ π_B′(x)";
   c.measures = "exact signs at random points of 40 random Delaunay cells against verified-empty balls (circumballs of "
                "nearby cells, diametral balls of τ's edges)";

@@ -1,4 +1,4 @@
-// Theorem 6.11 (thesis.txt lines 7926-7929): "For ε ≤ 0.03, the output I of the Wrap algorithm is
+// Theorem 6.11 (thesis.txt lines 7969-7982): "For ε ≤ 0.03, the output I of the Wrap algorithm is
 // contained in S ∪ Σ_{9ε²} and includes S_{9ε²} = S ∖ Σ_{9ε²}."
 //
 // Measured on the modified Wrap (as for thm-6.15): probe points y (the barycentre and one random
@@ -83,7 +83,7 @@ Check theorem_6_11() {
   Check c;
   c.id = "thm-6.11";
   c.reference = "Theorem 6.11";
-  c.lines = "7926-7929";
+  c.lines = "7969-7982";
   c.statement = "ε ≤ 0.03 ⇒ the output I of (modified) Wrap satisfies |I| ⊂ S ∪ Σ_{9ε²} and |I| ⊃ S ∖ Σ_{9ε²}";
   c.measures = "probes (barycentre + a random point) of up to 3000 Delaunay simplices: kept ones outside S and removed "
                "ones inside S have s(y)/(9ε² f(ŷ)) ≤ 1";

@@ -1,4 +1,4 @@
-// Theorem 6.15 (thesis.txt lines 8062-8066): "Let P be an ε-sample of a surface Σ embedded in R³
+// Theorem 6.15 (thesis.txt lines 8067-8069): "Let P be an ε-sample of a surface Σ embedded in R³
 // with ε < 0.03. Then the output I of the Wrap algorithm is homotopy equivalent to the bounded
 // shape S enclosed by Σ."
 //
@@ -54,7 +54,7 @@ Check theorem_6_15() {
   Check c;
   c.id = "thm-6.15";
   c.reference = "Theorem 6.15";
-  c.lines = "8062-8066";
+  c.lines = "8067-8069";
   c.statement = "P an ε-sample of Σ ⊂ R³, ε < 0.03 ⇒ the output I of (modified) Wrap is homotopy equivalent to S";
   c.measures = "modified Wrap with Δ* = ground-truth outer medial-axis critical simplices + ω; Betti numbers of I "
                "(Z/2, Z/3) = those of S";

@@ -6,6 +6,7 @@
 #include "algorithms/random_samples.h"
 #include "algorithms/topology/topology_summary.h"
 #include "algorithms/wrap.h"
+#include "proofs/checks/wrap_common.h"
 #include "support/point_sets.h"
 
 #include <catch2/catch.hpp>
@@ -32,18 +33,11 @@ WrapSimplexId id_of(const WrapFlow& flow, const Simplex& s) {
   return *id;
 }
 
-// Q: the circumcentres of the Delaunay cells of P, weighted by their squared circumradius.
+// Q: the circumcentres of the Delaunay cells of P, weighted by their squared circumradius (the
+// checks' dual_weighted_sites), with the cells in the same order.
 PointSet dual_weighted_sites(const PointSet& sites, const DelaunayComplex& complex, std::vector<Simplex>& cells) {
-  const Kernel kernel(sites);
-  PointSet q(sites.dimension(), true, ArithmeticMode::ExactRational);
-  for (const DelaunayComplex::Cell& c : complex.finite_cells()) {
-    std::vector<SiteId> v;
-    for (int k = 0; k <= sites.dimension(); ++k) v.emplace_back(c[static_cast<std::size_t>(k)]);
-    const Simplex cell(v);
-    q.add_exact(kernel.weighted_circumcenter(cell), kernel.circumcenter_power(cell));
-    cells.push_back(cell);
-  }
-  return q;
+  for (std::uint32_t ci = 0; ci < complex.finite_cells().size(); ++ci) cells.push_back(checks::cell_simplex(complex, ci));
+  return checks::dual_weighted_sites(sites, complex);
 }
 
 // The Delaunay simplex of P dual to the Voronoi face of Q with sites A (cells of Del P): the
@@ -130,24 +124,10 @@ std::size_t cross_check_precedence(const PointSet& sites, std::uint64_t seed, st
       for (int a = 0; a < n; ++a) x[a] += weight[k] / total * sites.exact(cell[k], a);
     // trace_flow computes the driver at a site of P as the closest point of the hull of all the
     // cells around it, which it supports for ≤ 16 sites only: in space, lines ending at a site
-    // with a larger star are traced up to the piece before (the largest piece limit that works).
-    FlowLine traced;
-    try {
-      traced = trace_flow(q_kernel, q_complex, x, 2000);
-    } catch (const std::invalid_argument&) {
-      std::size_t ok = 0, bad = 2000;
-      while (bad - ok > 1) {
-        const std::size_t mid = (ok + bad) / 2;
-        try {
-          trace_flow(q_kernel, q_complex, x, mid);
-          ok = mid;
-        } catch (const std::invalid_argument&) {
-          bad = mid;
-        }
-      }
-      if (ok == 0) continue;
-      traced = trace_flow(q_kernel, q_complex, x, ok);
-    }
+    // with a larger star are traced up to the piece before (trace_flow_within_limits).
+    const std::optional<FlowLine> within = checks::trace_flow_within_limits(q_kernel, q_complex, x, 2000);
+    if (!within) continue;
+    const FlowLine& traced = *within;
     std::vector<Simplex> path;
     auto visit = [&](const Simplex& s) {
       if (path.empty() || !(path.back() == s)) path.push_back(s);

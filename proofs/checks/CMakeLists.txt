@@ -52,9 +52,17 @@ add_library(flowcert_checks
   lem_5_6_driving_angle.cpp
   cor_5_11_flow_medial_distance.cpp
   wrap_common.cpp
+  prop_6_1_surface_critical_points.cpp
   prop_6_2_power_minimality.cpp
+  lem_6_3_circumcentre_angle.cpp
   lem_6_4_circumcentre_side.cpp
+  cor_6_6_tubular_flow_tight.cpp
+  lem_6_7_dual_near_surface.cpp
+  lem_6_8_outer_cover.cpp
+  lem_6_9_boundary_triangles.cpp
+  lem_6_10_no_entry_into_d.cpp
   thm_6_11_wrap_geometry.cpp
+  lem_6_14_wrap_flow_tight.cpp
   thm_6_15_wrap_homotopy.cpp
 )
 target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)

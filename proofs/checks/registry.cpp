@@ -15,7 +15,9 @@ const std::vector<Check>& registry() {
       lemma_4_2(),      lemma_4_3(),       lemma_4_4(),       corollary_4_7(),   lemma_4_8(),
       lemma_4_9(),      lemma_4_10(),      theorem_4_23(),    lemma_5_1(),       lemma_5_2(),
       theorem_5_3(),    theorem_5_4(),     lemma_5_6(),       corollary_5_11(),
-      proposition_6_2(), lemma_6_4(),        theorem_6_11(),    theorem_6_15()};
+      proposition_6_1(), proposition_6_2(), lemma_6_3(),        lemma_6_4(),       corollary_6_6(),
+      lemma_6_7(),       lemma_6_8(),       lemma_6_9(),       lemma_6_10(),
+      theorem_6_11(),    lemma_6_14(),      theorem_6_15()};
   return checks;
 }
 

@@ -1,4 +1,4 @@
-// Theorem 6.11 (thesis.txt lines 7926-7929): "For ε ≤ 0.03, the output I of the Wrap algorithm is
+// Theorem 6.11 (thesis.txt lines 7969-7982): "For ε ≤ 0.03, the output I of the Wrap algorithm is
 // contained in S ∪ Σ_{9ε²} and includes S_{9ε²} = S ∖ Σ_{9ε²}."
 //
 // Measured on the modified Wrap (as for thm-6.15): probe points y (the barycentre and one random
@@ -17,22 +17,16 @@ namespace flowcert::checks {
 static Verdict run_theorem_6_11(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
   if (missing_surface(v, sample)) return v;
-  v.hypotheses.push_back(in_space(sample));
-  v.hypotheses.push_back(sample.epsilon_at_most(Rational(3, 100), "0.03"));
-  v.hypotheses.push_back(sample.samples_on_surface());
-  v.hypotheses.push_back(sample.general_position());
+  push_wrap_hypotheses(v, sample, Rational(3, 100), "0.03");
   v.quantity = "max s(y)/(9ε² f(ŷ)) over probes y of kept simplices outside S and removed simplices inside S";
   v.bound = 1;
   InstanceTally tally(Bound::AtMost);
-  if (!v.hypotheses_met() && sample.points().size() > 50000) {
+  if (beyond_measuring_budget(v, sample, 50000)) {
     finish_verdict(v, tally, sample);
     return v;
   }
   WrapRun run = run_modified_wrap(sample);
-  v.hypotheses.push_back({"general position of the flow of h_Q (Sec. 6.1)", "no tie reported by WrapFlow",
-                          std::to_string(run.flow->degeneracies().size()) + " ties", run.flow->general_position()});
-  v.hypotheses.push_back({"Separate decided every critical point (ground-truth classes)", "0 undecided",
-                          std::to_string(run.undecided) + " undecided", run.undecided == 0});
+  push_flow_hypotheses(v, *run.flow, &run.undecided);
   const WrapFlow& flow = *run.flow;
   const Rational e = sample.epsilon_rational();
   const Ival nine_eps2 = Ival(9) * Ival(e) * Ival(e);
@@ -89,7 +83,7 @@ Check theorem_6_11() {
   Check c;
   c.id = "thm-6.11";
   c.reference = "Theorem 6.11";
-  c.lines = "7926-7929";
+  c.lines = "7969-7982";
   c.statement = "ε ≤ 0.03 ⇒ the output I of (modified) Wrap satisfies |I| ⊂ S ∪ Σ_{9ε²} and |I| ⊃ S ∖ Σ_{9ε²}";
   c.measures = "probes (barycentre + a random point) of up to 3000 Delaunay simplices: kept ones outside S and removed "
                "ones inside S have s(y)/(9ε² f(ŷ)) ≤ 1";

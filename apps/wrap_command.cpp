@@ -2,8 +2,8 @@
 //
 // Wrap (thesis Ch. 6) on unweighted sites in R² or R³: the flow of h_Q on Del P (algorithms/
 // wrap_flow.h), original Wrap (Fig. 6.2) or modified Wrap (Fig. 6.5, the default). Modified Wrap
-// needs Separate's outer medial-axis critical points; here they come from the certified ground
-// truth of --surface SPEC (docs/wrap.md explains why). --simulate-infinity adds a sampled enclosing
+// needs Separate's outer medial-axis critical points: Separate on the sample alone, or with
+// --surface SPEC the certified ground truth (docs/wrap.md). --simulate-infinity adds a sampled enclosing
 // sphere (Sec. 6.2) and reports I ∩ Del P.
 #include "algorithms/topology/topology_summary.h"
 #include "algorithms/wrap.h"
@@ -90,6 +90,12 @@ void write_svg(std::ostream& out, const PointSet& sites, const WrapFlow& flow, c
   out << "</svg>\n";
 }
 
+// The outer medial-axis critical simplices of h_P: the certified ground truth of --surface when
+// given, else Separate on the sample alone (the algorithm of Fig. 6.5).
+std::vector<WrapSimplexId> outer_of(checks::SampleContext& sample, const WrapFlow& flow, std::size_t& undecided) {
+  return sample.surface() ? checks::outer_by_ground_truth(sample, flow, undecided) : checks::outer_by_separate(sample, flow, undecided);
+}
+
 // Separate's outer medial-axis critical simplices of the flow on P1 = P ∪ P0 (simulation): the
 // classes of P's own critical simplices, every critical simplex mixing P and P0 (it lies between
 // Σ and the sphere Σ0: the outer medial axis of Σ ∪ Σ0), none of the sphere's own.
@@ -97,7 +103,7 @@ std::vector<WrapSimplexId> outer_with_sphere(checks::SampleContext& sample, cons
                                              std::size_t& undecided) {
   std::vector<WrapSimplexId> outer;
   const WrapFlow own(sample.kernel(), sample.complex());
-  std::vector<WrapSimplexId> own_outer = checks::outer_by_ground_truth(sample, own, undecided);
+  std::vector<WrapSimplexId> own_outer = outer_of(sample, own, undecided);
   std::vector<Simplex> own_outer_simplices;
   for (WrapSimplexId id : own_outer) own_outer_simplices.push_back(own.simplex(id));
   std::sort(own_outer_simplices.begin(), own_outer_simplices.end());
@@ -117,9 +123,6 @@ int run_wrap(const WrapArguments& args) {
   const bool svg = ends_with(args.out, ".svg"), ply = ends_with(args.out, ".ply"), off = ends_with(args.out, ".off");
   if (!svg && !ply && !off) throw InputError("-o: the output must end in .off, .ply or .svg");
   const auto surface = load_surface(args.surface);
-  if (!args.original && !surface)
-    throw InputError("modified Wrap needs Separate's outer medial-axis critical points: give --surface SPEC (their "
-                     "certified ground truth) or use --original");
   checks::SampleOptions sample_options;
   sample_options.probes = 0;
   sample_options.boundary_probes = 0;
@@ -151,8 +154,10 @@ int run_wrap(const WrapArguments& args) {
   if (args.original) {
     result = wrap_original(flow);
   } else {
-    outer = simulation ? outer_with_sphere(*sample, flow, sites.size(), undecided)
-                       : checks::outer_by_ground_truth(*sample, flow, undecided);
+    outer = simulation ? outer_with_sphere(*sample, flow, sites.size(), undecided) : outer_of(*sample, flow, undecided);
+    if (!sample->surface() && undecided)
+      throw InputError(args.file + ": Separate is inconclusive on " + std::to_string(undecided) +
+                       " critical points (pole angles or Outflow work limits): modified Wrap's outer set is not decided");
     result = wrap_modified(flow, outer);
   }
   const std::size_t keep_below = sites.size();
@@ -182,7 +187,8 @@ int run_wrap(const WrapArguments& args) {
   if (surface) doc["surface"] = surface->spec();
   if (sample->epsilon()) doc["epsilon_upper"] = sample->epsilon()->upper;
   if (!args.original) {
-    doc["classification"] = "certified ground truth of the surface (CriticalClass::OuterMedial)";
+    doc["classification"] = surface ? "certified ground truth of the surface (CriticalClass::OuterMedial)"
+                                    : "Separate on the sample alone (pole classifier + poset; R³: the saddle poset)";
     doc["outer_medial_critical_simplices"] = outer.size();
     doc["undecided_critical_points"] = undecided;
   }
@@ -255,7 +261,7 @@ Command register_wrap(CLI::App& app) {
   sub->add_flag("--original", args->original, "Edelsbrunner's original Wrap (Fig. 6.2); default: modified Wrap (Fig. 6.5)");
   sub->add_flag("--simulate-infinity", args->simulate, "add a sampled enclosing sphere (Sec. 6.2); report I ∩ Del P");
   sub->add_option("--sphere-points", args->sphere_points, "points on the enclosing sphere (default 128 in 2D, 600 in 3D)");
-  sub->add_option("--surface", args->surface, "SPEC of the sampled surface: the ground truth that classifies outer medial-axis critical points (modified Wrap)");
+  sub->add_option("--surface", args->surface, "SPEC of the sampled surface: its certified ground truth classifies the outer medial-axis critical points (modified Wrap; without it Separate does, from the sample alone)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
   sub->add_option("-o,--output", args->out, "OUT.off / OUT.ply (3D: the boundary triangles of I; 2D: its triangles) or OUT.svg (2D, Fig. 6.3 style)")
       ->required();

@@ -1,5 +1,7 @@
 #include "proofs/checks/wrap_common.h"
 
+#include "proofs/checks/separate.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -17,6 +19,21 @@ std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const Wr
     if (classes) (*classes)[to_string(truth[i].kind)] += 1;
     if (truth[i].kind == CriticalClass::Undecided) ++undecided;
     if (truth[i].kind != CriticalClass::OuterMedial) continue;
+    const auto id = flow.find(points[i].simplex);
+    if (!id || flow.type(*id) != WrapFlowType::Centred)
+      throw std::logic_error("wrap: a critical simplex of h_P is not centred for h_Q");
+    outer.push_back(*id);
+  }
+  return outer;
+}
+
+std::vector<WrapSimplexId> outer_by_separate(SampleContext& sample, const WrapFlow& flow, std::size_t& undecided) {
+  const Separation separation = separate(sample);
+  undecided = separation.undecided + separation.incomplete;
+  std::vector<WrapSimplexId> outer;
+  const auto& points = sample.critical_points();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (separation.side[i] != MedialSide::Outer) continue;
     const auto id = flow.find(points[i].simplex);
     if (!id || flow.type(*id) != WrapFlowType::Centred)
       throw std::logic_error("wrap: a critical simplex of h_P is not centred for h_Q");

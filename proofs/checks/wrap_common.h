@@ -39,6 +39,10 @@ void tamper_wrap(std::function<void(WrapRun&)> doctor);
 /// critical point has CriticalClass::OuterMedial. `undecided` counts those left Undecided.
 std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const WrapFlow& flow, std::size_t& undecided,
                                                  std::map<std::string, std::size_t>* classes = nullptr);
+/// The same from Separate on the sample alone (proofs/checks/separate.h: pole classifier + the
+/// poset; in R³ the saddle poset), the modified Wrap of Fig. 6.5 as the thesis runs it.
+/// `undecided` counts the pole labels and incomplete Outflows that left a class undecided.
+std::vector<WrapSimplexId> outer_by_separate(SampleContext& sample, const WrapFlow& flow, std::size_t& undecided);
 
 /// Tests: prop-6.2 takes B as the circumball of doctor(τ) instead of τ's (a constructed
 /// counterexample). Empty function = no tampering.

@@ -39,13 +39,35 @@ TEST_CASE("flowcert wrap: bad input exits 2 and names the file", "[wrap][cli]") 
   REQUIRE(r.status == 2);
   REQUIRE(r.err.find("wrap-nan.xy") != std::string::npos);
   const fs::path ok = write_file("wrap-ok.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n");
-  r = run_flowcert("wrap " + ok.string() + " -o " + out.string());  // modified without --surface
+  r = run_flowcert("wrap " + ok.string() + " -o " + out.string() + ".svg");  // SVG of 3D sites, before any work
   REQUIRE(r.status == 2);
-  REQUIRE(r.err.find("--surface") != std::string::npos);
+  REQUIRE(r.err.find("SVG output is for planar sites") != std::string::npos);
   r = run_flowcert("wrap " + ok.string() + " --original -o " + (scratch_dir() / "x.svg").string());
   REQUIRE(r.status == 2);
   r = run_flowcert("wrap " + (scratch_dir() / "missing.xyz").string() + " --original -o " + out.string());
   REQUIRE(r.status == 2);
   REQUIRE(r.err.find("missing.xyz") != std::string::npos);
   REQUIRE_FALSE(fs::exists(out));
+}
+
+TEST_CASE("flowcert wrap: modified Wrap from Separate alone agrees with the oracle classes on a torus sample",
+          "[wrap][cli][3d]") {
+  // Fig. 6.5 as the thesis runs it: the outer medial-axis critical simplices from Separate (pole
+  // classifier + saddle poset), no --surface; the same run with the certified ground truth keeps
+  // the same simplices, and I has the solid torus's Betti numbers (1 1 0 0, from the surface).
+  const fs::path in = scratch_dir() / "wrap-torus.xyz";
+  if (!fs::exists(in)) REQUIRE(run_flowcert("sample --surface torus:R=2,r=0.7 --eps 0.3 -o " + in.string()).status == 0);
+  const fs::path separate_json = scratch_dir() / "wrap-separate.json", truth_json = scratch_dir() / "wrap-truth.json";
+  Run r = run_flowcert("wrap " + in.string() + " -o " + (scratch_dir() / "ws.off").string() + " --json " + separate_json.string());
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  r = run_flowcert("wrap " + in.string() + " --surface torus:R=2,r=0.7 -o " + (scratch_dir() / "wt.off").string() +
+                   " --json " + truth_json.string());
+  REQUIRE(r.status == 0);
+  const auto by_separate = nlohmann::json::parse(slurp(separate_json)), by_truth = nlohmann::json::parse(slurp(truth_json));
+  CHECK(by_separate["classification"].get<std::string>().rfind("Separate", 0) == 0);
+  CHECK(by_truth["classification"].get<std::string>().rfind("certified ground truth", 0) == 0);
+  CHECK(by_separate["outer_medial_critical_simplices"] == by_truth["outer_medial_critical_simplices"]);
+  CHECK(by_separate["kept_per_dimension"] == by_truth["kept_per_dimension"]);
+  CHECK(by_separate["betti"]["Z/2"] == nlohmann::json::array({1, 1, 0, 0}));
 }

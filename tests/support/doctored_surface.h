@@ -66,8 +66,13 @@ class DoctoredSurface : public surfaces::Surface {
 class InflatedFeature : public DoctoredSurface {
  public:
   InflatedFeature(std::shared_ptr<const surfaces::Surface> real, int scale)
-      : DoctoredSurface(real, Doctoring{Rational(scale)}), real_(std::move(real)), scale_(scale) {}
+      : DoctoredSurface(real, scaled(scale)), real_(std::move(real)), scale_(scale) {}
   std::string spec() const override { return "inflated-f(" + real_->spec() + ")"; }
+  static Doctoring scaled(int scale) {
+    Doctoring d;
+    d.feature_scale = scale;
+    return d;
+  }
   surfaces::Ival feature_size_over(const surfaces::ParamBox& b) const override {
     return real_->feature_size_over(b) * surfaces::Ival(scale_);
   }

@@ -8,6 +8,7 @@
 // triangulated); core: planar (3D unstable manifolds are not in yet), 3D input exits 2.
 #include "algorithms/medial_core.h"
 #include "algorithms/reconstruct.h"
+#include "algorithms/saddle_poset_3.h"
 #include "algorithms/topology/surface_topology.h"
 #include "algorithms/topology/topology_summary.h"
 #include "apps/commands.h"
@@ -44,6 +45,23 @@ std::unique_ptr<checks::SampleContext> load_sample(const ReconstructArguments& a
   read.exact_input = args.exact_input;
   auto sample = load_sample_points(args.file, load_surface(args.surface), options, read);
   return sample;
+}
+
+/// The sample's general-position events (Assumptions 1.3, 2.2: non-simplicial Delaunay cells,
+/// critical points on the boundary of their faces), with the offending sites: the algorithms
+/// still run through them, but their answer then carries no guarantee, and the output says so.
+json general_position_json(checks::SampleContext& sample) {
+  const CriticalAnalysis& analysis = sample.analysis();
+  json events = json::array();
+  for (const Degeneracy& d : analysis.degeneracies) events.push_back(describe_degeneracy(d));
+  return {{"holds", analysis.general_position()}, {"events", events}};
+}
+
+void print_general_position(checks::SampleContext& sample) {
+  const CriticalAnalysis& analysis = sample.analysis();
+  if (analysis.general_position()) return;
+  std::cout << "  general position (Assumptions 1.3, 2.2): NO — " << analysis.degeneracies.size()
+            << " events, e.g. " << describe_degeneracy(analysis.degeneracies.front()) << " (all in --json)\n";
 }
 
 bool is_svg(const std::string& path) { return path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0; }
@@ -146,12 +164,14 @@ int run_reconstruct(const ReconstructArguments& args) {
     }
     doc["inconsistencies"] = r.inconsistencies;
     doc["degeneracies"] = fc.degeneracies;
+    doc["general_position"] = general_position_json(*sample);
     write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.json_out != "-" && args.out != "-" && args.volume != "-") {
     std::cout << "flowcert reconstruct: " << args.file << ": " << sample->points().size() << " points, "
               << fc.cells.size() - 1 << " critical points, " << inner << " inner medial axis (Separate: "
               << separation.components << " non-surface components)\n";
+    print_general_position(*sample);
     if (dimension == 2) {
       std::cout << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
                 << surface.euler_characteristic << ", Betti " << betti_text(surface)
@@ -227,6 +247,7 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample) 
     doc["clipped_by_box"] = core.clipped;
     doc["notes"] = core.notes;
     doc["degeneracies"] = fc.degeneracies;
+    doc["general_position"] = general_position_json(sample);
     write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.json_out != "-" && args.out != "-")
@@ -234,6 +255,7 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample) 
               << " inner 2-saddles, " << core.saddles_1 << " inner 1-saddles; the core has " << core.complex.count(0)
               << " vertices, " << core.complex.count(1) << " edges, " << core.complex.count(2) << " triangles, χ = "
               << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
+  if (args.json_out != "-" && args.out != "-") print_general_position(sample);
   return 0;
 }
 
@@ -263,6 +285,7 @@ int run_core(const ReconstructArguments& args) {
     if (extension && extension->ratio) doc["extension"]["ratio"] = to_exact_string(*extension->ratio);
     doc["truncated_rays"] = core.truncated_rays;
     doc["degeneracies"] = core.degeneracies;
+    doc["general_position"] = general_position_json(*sample);
     write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.json_out != "-" && args.out != "-")
@@ -270,6 +293,7 @@ int run_core(const ReconstructArguments& args) {
               << " unstable flow lines of inner saddles" << (extension ? ", " + std::to_string(core.extension_edges.size()) + " Voronoi edges in W" : "")
               << "; the core has " << core.complex.count(0) << " vertices, " << core.complex.count(1)
               << " edges, χ = " << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
+  if (args.json_out != "-" && args.out != "-") print_general_position(*sample);
   return 0;
 }
 

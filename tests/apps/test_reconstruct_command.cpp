@@ -71,6 +71,14 @@ TEST_CASE("reconstruct / core in R³: a torus sample gives a closed orientable g
   CHECK(doc["surface"]["genus"] == 1);
   CHECK(doc["inconsistencies"].empty());
   CHECK(slurp(mesh).rfind("OFF\n", 0) == 0);
+  CHECK(doc["general_position"]["holds"] == true);
+  // five cospherical sites (a cube's corners and the opposite one): reported, not tie-broken
+  const fs::path cospherical = write_file("reconstruct-cospherical.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n");
+  const Run degenerate = run_flowcert("reconstruct " + cospherical.string() + " --json -");
+  REQUIRE(degenerate.status == 0);
+  const auto d = nlohmann::json::parse(degenerate.out);
+  CHECK(d["general_position"]["holds"] == false);
+  CHECK(d["general_position"]["events"][0].get<std::string>().find("Assumption 1.3") != std::string::npos);
   const Run core = run_flowcert("core " + file.string() + " --json -");
   INFO(core.err);
   REQUIRE(core.status == 0);

@@ -431,6 +431,15 @@ std::vector<FilteredPlane3> containment_planes(const StablePiece3& piece) {
   return planes;
 }
 
+bool piece_contains_point(const StablePiece3& piece, const std::vector<FilteredPlane3>& planes, const Point& x);
+
+/// x ∈ piece, on the planes index_pieces stored (recomputed for a piece edited since, or never
+/// indexed; segments and points need none).
+bool piece_contains_point(const StablePiece3& piece, const Point& x) {
+  if (piece.dimension <= 1 || !piece.containment.empty()) return piece_contains_point(piece, piece.containment, x);
+  return piece_contains_point(piece, containment_planes(piece), x);
+}
+
 bool piece_contains_point(const StablePiece3& piece, const std::vector<FilteredPlane3>& planes, const Point& x) {
   if (piece.dimension == 3) {
     return std::all_of(planes.begin(), planes.end(), [&](const FilteredPlane3& h) { return h.side(x) != CGAL::POSITIVE; });
@@ -508,15 +517,13 @@ ExactPoint piece_centroid(const StablePiece3& piece) {
 }
 
 bool piece_contains(const StablePiece3& piece, const ExactPoint& x) {
-  const bool indexed = piece.dimension <= 1 || !piece.containment.empty();
-  return piece_contains_point(piece, indexed ? piece.containment : containment_planes(piece), Point(x));
+  return piece_contains_point(piece, Point(x));
 }
 
 bool stable_manifold_contains(const StableManifold3& manifold, const ExactPoint& x) {
   const Point fx(x);
   for (const StablePiece3& piece : manifold.pieces) {
-    const bool indexed = piece.dimension <= 1 || !piece.containment.empty();
-    if (piece_contains_point(piece, indexed ? piece.containment : containment_planes(piece), fx)) return true;
+    if (piece_contains_point(piece, fx)) return true;
   }
   return false;
 }
@@ -526,9 +533,7 @@ bool stable_manifold_contains(const StableManifold3& manifold, const ExactPoint&
   for (SiteId s : closest) {
     auto it = std::lower_bound(manifold.by_cell.begin(), manifold.by_cell.end(), std::make_pair(s, std::uint32_t(0)));
     for (; it != manifold.by_cell.end() && it->first == s; ++it) {
-      const StablePiece3& piece = manifold.pieces[it->second];
-      const bool indexed = piece.dimension <= 1 || !piece.containment.empty();
-      if (piece_contains_point(piece, indexed ? piece.containment : containment_planes(piece), fx)) return true;
+      if (piece_contains_point(manifold.pieces[it->second], fx)) return true;
     }
   }
   return false;

@@ -18,8 +18,9 @@ inline Hypothesis flow_complex_implemented(SampleContext& sample) {
 }
 
 /// Sites in R³ up to which the checks build the whole 3D stable flow complex: Inflow in R³ is
-/// exact but slow on surface samples (chained rational vertices; docs/flow.md: 100 torus points
-/// take ~5 s), so a larger 3D sample gets `hypothesis-unmet` naming this budget, not a guess.
+/// exact but its cost grows as ≈ N^1.65 on surface samples (a maximum's stable manifold spans
+/// more cones as the sample gets denser; docs/flow.md: 3000 torus points take 223 s), so a larger
+/// 3D sample gets `hypothesis-unmet` naming this budget, not a guess.
 constexpr std::size_t kSpatialFlowComplexBudget = 400;
 
 /// The stable flow complex (Prop. 2.20) is built for planar unweighted sites and for sites in R³

@@ -8,6 +8,17 @@
 
 namespace flowcert::checks {
 
+namespace {
+/// The simplex of h_Q's flow for the critical point `critical` of h_P (Sec. 6.1: the critical
+/// simplices of h_Q are those of h_P, all centred).
+WrapSimplexId centred_simplex(const WrapFlow& flow, const CriticalPoint& critical) {
+  const auto id = flow.find(critical.simplex);
+  if (!id || flow.type(*id) != WrapFlowType::Centred)
+    throw std::logic_error("wrap: a critical simplex of h_P is not centred for h_Q");
+  return *id;
+}
+}  // namespace
+
 std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const WrapFlow& flow, std::size_t& undecided,
                                                  std::map<std::string, std::size_t>* classes) {
   if (!sample.surface()) throw std::invalid_argument("outer_by_ground_truth: needs a surface");
@@ -18,11 +29,7 @@ std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const Wr
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (classes) (*classes)[to_string(truth[i].kind)] += 1;
     if (truth[i].kind == CriticalClass::Undecided) ++undecided;
-    if (truth[i].kind != CriticalClass::OuterMedial) continue;
-    const auto id = flow.find(points[i].simplex);
-    if (!id || flow.type(*id) != WrapFlowType::Centred)
-      throw std::logic_error("wrap: a critical simplex of h_P is not centred for h_Q");
-    outer.push_back(*id);
+    if (truth[i].kind == CriticalClass::OuterMedial) outer.push_back(centred_simplex(flow, points[i]));
   }
   return outer;
 }
@@ -33,11 +40,7 @@ std::vector<WrapSimplexId> outer_by_separate(SampleContext& sample, const WrapFl
   std::vector<WrapSimplexId> outer;
   const auto& points = sample.critical_points();
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (separation.side[i] != MedialSide::Outer) continue;
-    const auto id = flow.find(points[i].simplex);
-    if (!id || flow.type(*id) != WrapFlowType::Centred)
-      throw std::logic_error("wrap: a critical simplex of h_P is not centred for h_Q");
-    outer.push_back(*id);
+    if (separation.side[i] == MedialSide::Outer) outer.push_back(centred_simplex(flow, points[i]));
   }
   return outer;
 }

@@ -10,6 +10,7 @@ add_library(flowcert_algorithms
   stable_manifold_2.cpp
   flow_complex_2.cpp
   stable_manifold_3.cpp
+  stable_manifold_stream_3.cpp
   flow_complex_3.cpp
   saddle_poset_3.cpp
   unstable_manifold_3.cpp
@@ -20,7 +21,7 @@ add_library(flowcert_algorithms
   wrap_flow.cpp
   wrap.cpp
 )
-target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel)
+target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel Threads::Threads)
 
 # Topology of outputs (Euler characteristic, homology, surface tests): its own target so later
 # algorithms (Reconstruct, Wrap) and the apps can use it.

@@ -74,83 +74,92 @@ FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex& 
 
 FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex&, const std::vector<Simplex>& critical,
                                    const StableManifold3Source& manifold) {
-  FlowComplex3 out;
-  out.dimension = 3;
-  out.cells = flow_cells_3(kernel, critical);
-  const std::size_t finite = out.cells.size() - 1;
-  std::map<Simplex, std::size_t> id;
-  for (std::size_t i = 0; i < finite; ++i) id.emplace(out.cells[i].simplex, i);
-  std::vector<std::size_t> by_x(finite);
-  for (std::size_t i = 0; i < finite; ++i) by_x[i] = i;
-  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return out.cells[a].location[0] < out.cells[b].location[0]; });
-  std::set<Incidence> incidences, drivers;
-  std::map<std::size_t, std::set<int>> covered;  // 2-saddle → sides of aff t covered by finite maxima
-  for (std::size_t j = 0; j < finite; ++j) {
-    const FlowCell& coface = out.cells[j];
-    if (coface.index == 0) continue;
-    const StableManifold3& sm = manifold(coface.simplex);
-    for (const Degeneracy& d : sm.degeneracies) note(out.degeneracies, describe_degeneracy(d));
-    for (const std::string& v : sm.patch_violations) note(out.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
-    for (const Simplex& d : sm.boundary_drivers) {
-      const auto it = id.find(d);
-      if (it != id.end()) drivers.insert({id_of(it->second), id_of(j)});
-      else note(out.degeneracies, "Inflow met a critical driver not in the list of critical points");
-    }
-    Box box;
-    for (const StablePiece3& piece : sm.pieces)
-      for (const ExactPoint& p : piece_vertices(piece)) box.add(p);
-    if (box.empty) continue;
-    auto first = std::lower_bound(by_x.begin(), by_x.end(), box.lo[0],
-                                  [&](std::size_t i, const Rational& x) { return out.cells[i].location[0] < x; });
-    for (auto it = first; it != by_x.end() && out.cells[*it].location[0] <= box.hi[0]; ++it) {
-      const std::size_t i = *it;
-      const ExactPoint& x = out.cells[i].location;
-      if (i == j || !box.contains(x)) continue;
-      if (!stable_manifold_contains(sm, x, out.cells[i].simplex.vertices())) continue;
-      incidences.insert({id_of(i), id_of(j)});
-      if (out.cells[i].index != 2 || coface.index != 3) continue;
-      // the sides of aff t the pieces through z(t) reach (their vertices' strict sides)
-      const Simplex& t = out.cells[i].simplex;
-      const ExactPoint p = kernel.sites().exact_point(t[0]), q = kernel.sites().exact_point(t[1]),
-                       r = kernel.sites().exact_point(t[2]);
-      const ExactPoint u{q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-      const ExactPoint n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-      for (const StablePiece3& piece : sm.pieces) {
-        if (!piece_contains(piece, x)) continue;
-        for (const ExactPoint& v : piece_vertices(piece)) {
-          const int side = sgn(n[0] * (v[0] - p[0]) + n[1] * (v[1] - p[1]) + n[2] * (v[2] - p[2]));
-          if (side != 0) covered[i].insert(side);
-        }
+  StableComplexBuilder3 builder(kernel, critical);
+  for (std::size_t j = 0; j < critical.size(); ++j)
+    if (critical[j].dimension() > 0) builder.add(j, manifold(critical[j]));
+  return builder.finish();
+}
+
+StableComplexBuilder3::StableComplexBuilder3(const Kernel& kernel, const std::vector<Simplex>& critical)
+    : kernel_(kernel) {
+  out_.dimension = 3;
+  out_.cells = flow_cells_3(kernel, critical);
+  const std::size_t finite = out_.cells.size() - 1;
+  for (std::size_t i = 0; i < finite; ++i) id_.emplace(out_.cells[i].simplex, i);
+  by_x_.resize(finite);
+  for (std::size_t i = 0; i < finite; ++i) by_x_[i] = i;
+  std::sort(by_x_.begin(), by_x_.end(), [&](std::size_t a, std::size_t b) { return out_.cells[a].location[0] < out_.cells[b].location[0]; });
+}
+
+void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm) {
+  if (j + 1 >= out_.cells.size()) throw std::invalid_argument("StableComplexBuilder3::add: no such critical point");
+  const FlowCell& coface = out_.cells[j];
+  if (coface.index == 0) return;
+  for (const Degeneracy& d : sm.degeneracies) note(out_.degeneracies, describe_degeneracy(d));
+  for (const std::string& v : sm.patch_violations) note(out_.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
+  for (const Simplex& d : sm.boundary_drivers) {
+    const auto it = id_.find(d);
+    if (it != id_.end()) drivers_.insert({id_of(it->second), id_of(j)});
+    else note(out_.degeneracies, "Inflow met a critical driver not in the list of critical points");
+  }
+  Box box;
+  for (const StablePiece3& piece : sm.pieces)
+    for (const ExactPoint& p : piece_vertices(piece)) box.add(p);
+  if (box.empty) return;
+  auto first = std::lower_bound(by_x_.begin(), by_x_.end(), box.lo[0],
+                                [&](std::size_t i, const Rational& x) { return out_.cells[i].location[0] < x; });
+  for (auto it = first; it != by_x_.end() && out_.cells[*it].location[0] <= box.hi[0]; ++it) {
+    const std::size_t i = *it;
+    const ExactPoint& x = out_.cells[i].location;
+    if (i == j || !box.contains(x)) continue;
+    if (!stable_manifold_contains(sm, x, out_.cells[i].simplex.vertices())) continue;
+    incidences_.insert({id_of(i), id_of(j)});
+    if (out_.cells[i].index != 2 || coface.index != 3) continue;
+    // the sides of aff t the pieces through z(t) reach (their vertices' strict sides)
+    const Simplex& t = out_.cells[i].simplex;
+    const ExactPoint p = kernel_.sites().exact_point(t[0]), q = kernel_.sites().exact_point(t[1]),
+                     r = kernel_.sites().exact_point(t[2]);
+    const ExactPoint u{q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const ExactPoint n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    for (const StablePiece3& piece : sm.pieces) {
+      if (!piece_contains(piece, x)) continue;
+      for (const ExactPoint& v : piece_vertices(piece)) {
+        const int side = sgn(n[0] * (v[0] - p[0]) + n[1] * (v[1] - p[1]) + n[2] * (v[2] - p[2]));
+        if (side != 0) covered_[i].insert(side);
       }
     }
   }
+}
+
+FlowComplex3 StableComplexBuilder3::finish() {
   // The maximum at infinity: 2-saddles with an uncovered side, then what lies below them.
-  const CriticalId inf = out.infinity();
+  const std::size_t finite = out_.cells.size() - 1;
+  const CriticalId inf = out_.infinity();
   std::vector<std::vector<std::size_t>> cofaces(finite);
-  for (const Incidence& inc : incidences) cofaces[inc.face.value()].push_back(inc.coface.value());
+  for (const Incidence& inc : incidences_) cofaces[inc.face.value()].push_back(inc.coface.value());
   std::vector<bool> below(finite, false);
   for (int index = 2; index >= 0; --index)
     for (std::size_t i = 0; i < finite; ++i) {
-      if (out.cells[i].index != index) continue;
+      if (out_.cells[i].index != index) continue;
       bool b = false;
       if (index == 2) {
-        const auto it = covered.find(i);
-        b = it == covered.end() || it->second.size() < 2;
+        const auto it = covered_.find(i);
+        b = it == covered_.end() || it->second.size() < 2;
       } else {
         bool any_above = false;
         for (std::size_t c : cofaces[i]) {
-          if (out.cells[c].index == 3) continue;
+          if (out_.cells[c].index == 3) continue;
           any_above = true;
           if (below[c]) b = true;
         }
-        if (!any_above) b = std::none_of(cofaces[i].begin(), cofaces[i].end(), [&](std::size_t c) { return out.cells[c].index == 3; });
+        if (!any_above) b = std::none_of(cofaces[i].begin(), cofaces[i].end(), [&](std::size_t c) { return out_.cells[c].index == 3; });
       }
       below[i] = b;
-      if (b) incidences.insert({id_of(i), inf});
+      if (b) incidences_.insert({id_of(i), inf});
     }
-  out.incidences.assign(incidences.begin(), incidences.end());
-  out.driver_incidences.assign(drivers.begin(), drivers.end());
-  return out;
+  out_.incidences.assign(incidences_.begin(), incidences_.end());
+  out_.driver_incidences.assign(drivers_.begin(), drivers_.end());
+  return std::move(out_);
 }
 
 std::vector<Incidence> traced_saddle_ends_3(const Kernel& kernel, const DelaunayComplex& complex,

@@ -28,6 +28,8 @@
 #include "kernel/power_kernel.h"
 
 #include <functional>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,29 @@ FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex& 
                                    const std::vector<Simplex>& critical, const StableManifold3Source& manifold);
 FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex& complex,
                                    const std::vector<Simplex>& critical);
+
+/// The same complex from the manifolds handed over one at a time, in any order (each critical
+/// point of index ≥ 1 once, by its position in `critical`): it keeps the incidences and the sides
+/// of aff t the finite maxima cover, never a manifold, so a sample whose stable manifolds do not
+/// fit in memory together can stream them (algorithms/stable_manifold_stream_3.h).
+class StableComplexBuilder3 {
+ public:
+  StableComplexBuilder3(const Kernel& kernel, const std::vector<Simplex>& critical);
+  /// The cells: `critical` in order, then the maximum at infinity.
+  const std::vector<FlowCell>& cells() const { return out_.cells; }
+  /// Sm(critical[position]).
+  void add(std::size_t position, const StableManifold3& manifold);
+  /// The complex, ∞'s incidences included (call once, after every add).
+  FlowComplex3 finish();
+
+ private:
+  const Kernel& kernel_;
+  FlowComplex3 out_;
+  std::map<Simplex, std::size_t> id_;
+  std::vector<std::size_t> by_x_;  ///< finite cells by the x-coordinate of their location
+  std::set<Incidence> incidences_, drivers_;
+  std::map<std::size_t, std::set<int>> covered_;  ///< 2-saddle → sides of aff t covered by finite maxima
+};
 
 /// For each 2-saddle among `cells` (as flow_cells_3 returns them), the ends of the two flow
 /// lines leaving it along its Voronoi edge, traced exactly: incidences (saddle, end), ∞

@@ -38,6 +38,8 @@ struct CheckArguments {
   std::uint64_t seeds = 1;
   double delta_ratio = 0;
   std::size_t probes = 0;
+  std::size_t inflow_budget = 0;
+  unsigned threads = 0;
 };
 
 int run_check(const CheckArguments& args) {
@@ -62,6 +64,8 @@ int run_check(const CheckArguments& args) {
     suite.options.probes = 1500;
   }
   if (args.probes > 0) suite.options.probes = args.probes;
+  if (args.inflow_budget > 0) suite.options.inflow_budget = args.inflow_budget;
+  suite.options.threads = args.threads;
   ProgressLine progress(args.quiet);
   std::vector<Verdict> verdicts;
   const auto start = std::chrono::steady_clock::now();
@@ -240,6 +244,10 @@ Command register_check(CLI::App& app) {
   sub->add_flag("--weighted", args->weighted, "with --points: the last column is the weight");
   sub->add_flag("--exact-input", args->exact_input, "with --points: read coordinates as exact rationals");
   sub->add_option("--probes", args->probes, "random probe points per sample");
+  sub->add_option("--inflow-budget", args->inflow_budget,
+                  "R³ sites up to which prop-2.14/prop-2.20 compute every stable manifold (default 400; cost ≈ N^1.65)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--threads", args->threads, "workers of the streamed Inflow sweep (default: all cores)");
   sub->add_option("--json", args->json, "write {\"verdicts\": [...]} to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_check(*args); };

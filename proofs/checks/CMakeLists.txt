@@ -11,6 +11,7 @@ add_library(flowcert_checks
   lem_2_8_speed_bound.cpp
   cor_2_10_energy.cpp
   thm_2_11_continuity.cpp
+  inflow_sweep.cpp
   prop_2_14_inflow.cpp
   lem_2_15_boundary_index.cpp
   lem_2_18_boundary_flow.cpp

@@ -6,68 +6,59 @@
 // or unweighted sites in R³ (algorithms/stable_manifold_3.h) by checking Inflow's output against
 // the exact flow tracer, both ways: (a) the centroid of every piece Inflow returns for a critical
 // point c (maxima in the plane; every index ≥ 1 in R³) flows to c; (b) every random probe whose
-// traced flow line ends at a critical point c lies in Inflow's cl Sm(c) (all probes; in R³ the
-// manifold of each c reached is computed on demand and tested in the cells of A(x)).
+// traced flow line ends at a critical point c lies in Inflow's cl Sm(c) (all probes; in R³ every
+// manifold is visited once by the Inflow sweep, proofs/checks/inflow_sweep.h, streamed on worker
+// threads past the in-memory budget, and x is tested in the cells of A(x)).
 #include "algorithms/stable_manifold_2.h"
 #include "proofs/checks/chapter2_common.h"
 #include "proofs/checks/flow_complex_common.h"
+#include "proofs/checks/inflow_sweep.h"
+
+#include <algorithm>
 
 #include <map>
 #include <set>
 
 namespace flowcert::checks {
 
-/// R³: (a) piece centroids (≤ 60 each) of up to 6 manifolds per index flow to c; (b) all probes,
-/// Inflow computed on demand for up to 20 distinct critical points reached (others skipped, counted).
+/// R³, from the Inflow sweep (every manifold once, inflow_sweep.h): (a) the centroids of up to 60
+/// pieces of the first 6 manifolds of each index flow to c; (b) every probe whose flow line ends
+/// at a finite critical point c of index ≥ 1 lies in Inflow's cl Sm(c).
 static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside, InstanceTally& outside) {
-  const Kernel& k = sample.kernel();
-  const DelaunayComplex& del = sample.complex();
-  std::map<int, std::size_t> computed;
-  std::size_t pieces = 0;
-  for (const CriticalPoint& c : sample.critical_points()) {
-    if (c.index == 0 || computed[c.index] >= 6) continue;
-    ++computed[c.index];
-    const StableManifold3& sm = sample.stable_manifold_3(c.simplex);
-    if (!sm.degeneracies.empty()) {
-      inside.skip("Assumption 2.2/2.17/1.3 event in Inflow");
-      continue;
-    }
-    std::size_t used = 0;
-    for (const StablePiece3& piece : sm.pieces) {
-      if (++used > 60) break;
-      const ExactPoint centroid = piece_centroid(piece);
-      const FlowLine line = trace_flow(k, del, centroid);
-      const bool reaches = line.end == FlowEnd::CriticalPoint && line.critical == c.simplex;
-      ++pieces;
-      inside.record_decided(reaches, reaches ? 0 : 1, [&] {
-        return nlohmann::json{{"critical", site_list(c.simplex)}, {"index", c.index}, {"centroid", point_json(centroid)},
-                              {"ends_at", line.end == FlowEnd::CriticalPoint ? site_list(line.critical) : nlohmann::json("not a critical point")}};
-      });
-    }
+  const InflowSweep3& sweep = sample.inflow_sweep_3();
+  const FlowComplex& fc = sweep.complex;
+  for (std::size_t skipped = 0; skipped < sweep.degenerate_centroid_manifolds.size(); ++skipped)
+    inside.skip("Assumption 2.2/2.17/1.3 event in Inflow");
+  FlowEndCache ends(sample.kernel(), sample.complex());
+  for (const SweepCentroid& piece : sweep.centroids) {
+    const FlowCell& c = fc.cells[piece.cell];
+    const FlowLineEnd line = ends.end_of(piece.centroid);
+    const bool reaches = line.end == FlowEnd::CriticalPoint && line.critical == c.simplex;
+    inside.record_decided(reaches, reaches ? 0 : 1, [&] {
+      return nlohmann::json{{"critical", site_list(c.simplex)}, {"index", c.index}, {"centroid", point_json(piece.centroid)},
+                            {"ends_at", line.end == FlowEnd::CriticalPoint ? site_list(line.critical) : nlohmann::json("not a critical point")}};
+    });
   }
   const auto& probes = sample.probes();
   std::size_t reached = 0;
-  std::set<Simplex> reached_set;
   for (std::size_t i = 0; i < probes.size(); ++i) {
-    const FlowLine line = trace_flow(k, del, probes[i].x);
-    if (line.end != FlowEnd::CriticalPoint || line.critical.dimension() == 0) continue;
-    if (!reached_set.count(line.critical)) {
-      if (reached_set.size() >= 20) {
-        outside.skip("the probe's critical point is beyond the 20 manifolds computed");
-        continue;
-      }
-      reached_set.insert(line.critical);
-    }
-    const StableManifold3& sm = sample.stable_manifold_3(line.critical);
+    const std::optional<std::size_t> cell = sweep.probe_cell[i];
+    if (!cell || fc.cells[*cell].at_infinity || fc.cells[*cell].index == 0) continue;
     ++reached;
-    const bool contained = stable_manifold_contains(sm, probes[i].x, probes[i].gradient.closest_sites);
+    const std::vector<std::size_t>& held = sweep.holders[i];
+    const bool contained = std::find(held.begin(), held.end(), *cell) != held.end();
     outside.record_decided(contained, contained ? 0 : 1, [&] {
-      return nlohmann::json{{"probe", i}, {"x", point_json(probes[i].x)}, {"flows_to", site_list(line.critical)}};
+      return nlohmann::json{{"probe", i}, {"x", point_json(probes[i].x)}, {"flows_to", site_list(fc.cells[*cell].simplex)}};
     });
   }
-  v.measured["pieces_traced"] = pieces;
+  v.measured["pieces_traced"] = sweep.centroids.size();
   v.measured["probes_traced"] = probes.size();
   v.measured["probes_reaching_finite_critical_points"] = reached;
+  v.measured["stable_manifolds_computed"] = sweep.manifolds;
+  v.measured["stable_manifold_pieces"] = sweep.pieces;
+  v.measured["inflow_streamed"] = sweep.streamed;
+  if (sweep.streamed) v.measured["inflow_threads"] = sweep.threads;
+  v.measured["inflow_sweep_seconds"] = sweep.seconds;
   v.bound = 0;
   finish_verdict(v, inside, sample);
   outside.finish_secondary(v, "probes_flowing_in", "probes flowing to c but outside Inflow's cl Sm(c) (must be 0)");
@@ -76,9 +67,10 @@ static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside
 static Verdict run_proposition_2_14(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
   const bool planar = sample.points().dimension() == 2 && !sample.points().weighted();
-  const bool spatial = sample.points().dimension() == 3 && sample.points().size() <= kSpatialFlowComplexBudget;
+  const bool spatial = inflow_sweep_available(sample);
   v.hypotheses.push_back({"Inflow implemented for Q",
-                          "unweighted points in R², any points in R³ up to " + std::to_string(kSpatialFlowComplexBudget) +
+                          "unweighted points in R², any points in R³ up to --inflow-budget " +
+                              std::to_string(sample.options().inflow_budget) +
                               " sites (3D Inflow's cost, docs/flow.md; weighted planar: issue [flow])",
                           std::to_string(sample.points().dimension()) + "D" +
                               (sample.points().weighted() ? ", weighted" : ", unweighted") + ", " +

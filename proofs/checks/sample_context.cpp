@@ -272,11 +272,13 @@ void SampleContext::tamper_critical_points(std::vector<CriticalPoint> tampered) 
   critical_ = std::move(tampered);
   truth_.reset();
   flow_complex_.reset();
+  inflow_sweep_3_.reset();
 }
 
 void SampleContext::tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored) {
   doctored_gradient_ = std::move(doctored);
   probes_.reset();
+  inflow_sweep_3_.reset();
   boundary_probes_.reset();
 }
 
@@ -288,6 +290,7 @@ void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifo
 void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold3 doctored) {
   stable_manifolds_3_[critical] = std::move(doctored);
   flow_complex_.reset();
+  inflow_sweep_3_.reset();
 }
 
 const StableManifold3& SampleContext::stable_manifold_3(const Simplex& critical) {

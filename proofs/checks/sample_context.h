@@ -96,7 +96,14 @@ struct SampleOptions {
   std::size_t boundary_probes = 400;   ///< points near ∂S_δ, δ ∈ [ε², 10ε²]
   std::size_t traced_lines = 60;       ///< flow lines traced from boundary probes
   std::uint64_t seed = 1;
+  /// Sites in R³ up to which prop-2.14 and prop-2.20 visit every stable manifold (streamed past
+  /// the in-memory budget of flow_complex_common.h; --inflow-budget). Cost ≈ N^1.65, docs/flow.md.
+  std::size_t inflow_budget = 400;
+  unsigned threads = 0;        ///< workers of the streamed Inflow sweep (0: the hardware's count)
+  bool stream_inflow = false;  ///< stream even within the in-memory budget (tests compare both)
 };
+
+struct InflowSweep3;
 
 class SampleContext {
  public:
@@ -140,6 +147,9 @@ class SampleContext {
   /// The stable flow complex with its incidence poset, from stable_manifold() (planar
   /// unweighted) or stable_manifold_3() (3D), cached, rebuilt after tampering.
   const FlowComplex& flow_complex();
+  /// Every 3D stable manifold visited once (proofs/checks/inflow_sweep.h), cached; dropped after
+  /// tampering. Defined in inflow_sweep.cpp.
+  const InflowSweep3& inflow_sweep_3();
   /// Um(c) of unweighted sites (cached): in R³ by Outflow (algorithms/unstable_manifold_3.h), in
   /// the plane the traced manifolds of flow_complex_2.h embedded at z = 0.
   const UnstableManifold3& unstable_manifold(const Simplex& critical);
@@ -193,6 +203,7 @@ class SampleContext {
   std::map<Simplex, StableManifold2> stable_manifolds_;
   std::map<Simplex, StableManifold3> stable_manifolds_3_;
   std::optional<FlowComplex> flow_complex_;
+  std::shared_ptr<const InflowSweep3> inflow_sweep_3_;  ///< shared_ptr: InflowSweep3 is incomplete here
   std::unique_ptr<VoronoiGeometry3> voronoi3_;
   std::map<Simplex, UnstableManifold3> unstable_manifolds_3_;
 };

@@ -1,9 +1,11 @@
 // The stable-manifold checks on 3D samples (Prop. 2.14, Prop. 2.20, Lemma 2.15, Lemma 2.18): they
 // hold on random and weighted points and on a torus surface sample, and say `violated` when
-// Inflow's 3D output is tampered with (SampleContext::tamper_stable_manifold).
+// Inflow's 3D output is tampered with (SampleContext::tamper_stable_manifold). The streamed Inflow
+// sweep (worker threads, manifolds dropped after their visit) gives the in-memory sweep's result.
 #include "algorithms/random_samples.h"
 #include "proofs/checks/check.h"
 #include "proofs/checks/flow_complex_common.h"
+#include "proofs/checks/inflow_sweep.h"
 #include "proofs/surfaces/samplers.h"
 
 #include <catch2/catch.hpp>
@@ -97,5 +99,67 @@ TEST_CASE("stable-manifold checks say violated on tampered 3D manifolds", "[chec
     index_pieces(sm);
     s->tamper_stable_manifold(maxima[0], sm);
     CHECK(status_of("lem-2.18", *s) == Status::Violated);
+  }
+}
+
+TEST_CASE("the streamed Inflow sweep gives the in-memory sweep's result", "[checks][stable3][stream]") {
+  for (double weight : {0.0, 0.04}) {
+    std::printf("streamed sweep weight %g\n", weight);
+    SampleOptions o = options();
+    o.probes = 400;  // most probes of the padded box flow to ∞; enough must land in finite closures
+    auto in_memory = SampleContext::from_points("cube", random_cube_points(22, 3, 21, weight), nullptr, o);
+    o.stream_inflow = true;
+    o.threads = 2;
+    auto streamed = SampleContext::from_points("cube", random_cube_points(22, 3, 21, weight), nullptr, o);
+    const InflowSweep3& a = in_memory->inflow_sweep_3();
+    const InflowSweep3& b = streamed->inflow_sweep_3();
+    CHECK_FALSE(a.streamed);
+    CHECK(b.streamed);
+    CHECK(b.threads == 2);
+    CHECK(a.manifolds == b.manifolds);
+    CHECK(a.pieces == b.pieces);
+    CHECK(a.complex.incidences.size() > 50);
+    CHECK(a.complex.incidences == b.complex.incidences);  // ∞'s included
+    CHECK(a.probe_cell == b.probe_cell);
+    CHECK(a.holders == b.holders);
+    REQUIRE(a.centroids.size() == b.centroids.size());
+    CHECK(!a.centroids.empty());
+    for (std::size_t i = 0; i < a.centroids.size(); ++i) {
+      CHECK(a.centroids[i].cell == b.centroids[i].cell);
+      CHECK(a.centroids[i].centroid == b.centroids[i].centroid);
+    }
+    std::size_t held = 0;
+    for (const auto& h : b.holders) held += !h.empty();
+    CHECK(held > 10);
+    for (const char* id : {"prop-2.14", "prop-2.20"}) CHECK(status_of(id, *streamed) == Status::Holds);
+  }
+}
+
+TEST_CASE("streamed sweep: prop-2.14 and prop-2.20 say violated when A(x) names the wrong cell", "[checks][stable3][stream][violated]") {
+  SampleOptions o = options();
+  o.stream_inflow = true;
+  o.threads = 2;
+  auto s = SampleContext::from_points("cube", random_cube_points(30, 3, 21), nullptr, o);
+  const Kernel& kernel = s->kernel();
+  const std::uint32_t n = static_cast<std::uint32_t>(s->points().size());
+  // a doctored generalized gradient: A(x) is the next site, whose cell does not hold x, so no
+  // closure is found holding a probe that flows to a finite maximum
+  s->tamper_gradient([&kernel, n](const ExactPoint& x) {
+    GeneralizedGradient g = kernel.generalized_gradient(x);
+    g.closest_sites = {SiteId((g.closest_sites.front().value() + 1) % n)};
+    return g;
+  });
+  CHECK(status_of("prop-2.14", *s) == Status::Violated);
+  CHECK(status_of("prop-2.20", *s) == Status::Violated);
+}
+
+TEST_CASE("prop-2.14 and prop-2.20 name --inflow-budget past it", "[checks][stable3][stream]") {
+  auto s = SampleContext::from_points("cube", random_cube_points(450, 3, 5), nullptr, options());
+  for (const char* id : {"prop-2.14", "prop-2.20"}) {
+    const Verdict v = run_check(id, *s);
+    CHECK(v.status == Status::HypothesisUnmet);
+    bool named = false;
+    for (const Hypothesis& h : v.hypotheses) named = named || (!h.met && h.required.find("--inflow-budget 400") != std::string::npos);
+    CHECK(named);
   }
 }

@@ -171,3 +171,52 @@ TEST_CASE("Inflow and the flow tracer agree in 3D for weighted sites", "[algorit
     cross_check(random_cube_points(25, 3, seed, 0.05), seed, 80);
   }
 }
+
+TEST_CASE("Assumption 2.17: a 2-saddle's stable manifold through a Voronoi vertex is reported with its sites",
+          "[algorithms][stable3][degenerate][lem-2.15]") {
+  // A, B, C in the plane z = 0 (acute: z(ABC) is a 2-saddle) and a pair D, D′ mirrored in that
+  // plane. By the symmetry the plane is invariant under the flow, and in it D and D′ act as one
+  // site of weight −h² (h = 1/2). The in-plane bisector of AB leaves z(ABC) = (0, 11/60, 0)
+  // downwards and meets V(ABDD′) — a Voronoi vertex in the plane, at (0, 11/160, 0), where
+  // 1 + y² = (y + 4/5)² + 1/4 — before it reaches the midpoint of AB: all of that piece of the
+  // bisector flows into z(ABC), so Sm(z(ABC)) ∋ V(ABDD′), a face of dimension 0 = n − k − 1.
+  const PointSet sites = exact_points(3, {{-1, 0, 0}, {1, 0, 0}, {0, Rational(6, 5), 0},
+                                          {0, Rational(-4, 5), Rational(1, 2)}, {0, Rational(-4, 5), Rational(-1, 2)}});
+  const Kernel kernel(sites);
+  const DelaunayComplex complex(sites);
+  const CriticalAnalysis critical = find_critical_points(sites);
+  REQUIRE(critical.general_position());  // the critical points themselves are generic
+  const Simplex abc{SiteId(0), SiteId(1), SiteId(2)};
+  REQUIRE(std::find(critical.critical.begin(), critical.critical.end(), abc) != critical.critical.end());
+  const StableManifold3 sm = stable_manifold_3(kernel, complex, abc);
+  REQUIRE(sm.degeneracies.size() == 1);
+  CHECK(sm.degeneracies[0].assumption == "2.17");
+  CHECK(sm.degeneracies[0].simplex == std::vector<SiteId>{SiteId(0), SiteId(1), SiteId(3), SiteId(4)});
+  CHECK_FALSE(sm.general_position());
+  // the vertex lies in cl Sm, and Inflow ran through the event (Prop. 2.14 needs no 2.17): every
+  // piece's centroid flows to z(ABC), and every point of the plane that flows to z(ABC) — also
+  // past the vertex, on the facet V(DD′), whose flow runs up x = 0 through the vertex — is in cl Sm
+  CHECK(stable_manifold_contains(sm, ExactPoint{0, Rational(11, 160), 0}));
+  std::size_t flowing_in = 0, beyond_vertex = 0;
+  for (int i = -12; i <= 12; ++i)
+    for (int j = -10; j <= 14; ++j) {
+      const ExactPoint x{Rational(i, 10) + Rational(1, 97), Rational(j, 10) + Rational(1, 89), 0};
+      const FlowLine line = trace_flow(kernel, complex, x);
+      if (line.end != FlowEnd::CriticalPoint || !(line.critical == abc)) continue;
+      ++flowing_in;
+      beyond_vertex += x[1] < Rational(11, 160) && kernel.generalized_gradient(x).closest_sites.size() == 2 &&
+                       kernel.generalized_gradient(x).closest_sites[0] == SiteId(3);
+      INFO("x = (" << x[0] << ", " << x[1] << ", 0)");
+      CHECK(stable_manifold_contains(sm, x));
+    }
+  CHECK(flowing_in > 20);
+  CHECK(beyond_vertex > 0);
+  for (const StablePiece3& piece : sm.pieces) {
+    const FlowLine line = trace_flow(kernel, complex, piece_centroid(piece));
+    REQUIRE(line.end == FlowEnd::CriticalPoint);
+    REQUIRE(line.critical == abc);
+  }
+  // the other 2-saddles' manifolds meet no vertex
+  for (const Simplex& s : critical.critical)
+    if (s.dimension() == 2 && !(s == abc)) CHECK(stable_manifold_3(kernel, complex, s).general_position());
+}

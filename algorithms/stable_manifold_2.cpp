@@ -2,6 +2,7 @@
 
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace flowcert {
 
@@ -15,6 +16,36 @@ Rational dot(const ExactPoint& o, const ExactPoint& a, const ExactPoint& b) {
 }
 ExactPoint midpoint(const ExactPoint& a, const ExactPoint& b) {
   return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
+}
+
+/// π_p(x) − π_s(x) = 2⟨x, s − p⟩ − (‖s‖² − ‖p‖² − w_s + w_p): x ∈ V(p) needs ≤ 0 for every s.
+Rational power_difference(const PointSet& sites, SiteId p, SiteId s, const ExactPoint& x) {
+  const ExactPoint a = sites.exact_point(p), b = sites.exact_point(s);
+  return 2 * ((b[0] - a[0]) * x[0] + (b[1] - a[1]) * x[1]) -
+         (b[0] * b[0] + b[1] * b[1] - a[0] * a[0] - a[1] * a[1] - sites.exact_weight(s) + sites.exact_weight(p));
+}
+
+/// A convex polygon clipped to the power cell V(p) (halfplanes π_p ≤ π_s over the link of p),
+/// Sutherland-Hodgman on exact rationals; an empty result when it misses the cell.
+std::vector<ExactPoint> clip_to_cell(const PointSet& sites, const DelaunayComplex& complex, SiteId p,
+                                     std::vector<ExactPoint> polygon) {
+  const std::optional<std::vector<SiteId>> link = complex.link({p});
+  if (!link) return {};
+  for (SiteId s : *link) {
+    std::vector<ExactPoint> kept;
+    for (std::size_t i = 0; i < polygon.size() && !polygon.empty(); ++i) {
+      const ExactPoint& a = polygon[i];
+      const ExactPoint& b = polygon[(i + 1) % polygon.size()];
+      const Rational fa = power_difference(sites, p, s, a), fb = power_difference(sites, p, s, b);
+      if (fa <= 0) kept.push_back(a);
+      if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) {
+        const Rational t = fa / (fa - fb);
+        kept.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+      }
+    }
+    polygon = std::move(kept);
+  }
+  return polygon;
 }
 
 struct Walker {
@@ -33,7 +64,17 @@ struct Walker {
       for (int i = 0; i < 3; ++i)
         if (i != skip) l.push_back(t[i]);
       const ExactPoint p = sites.exact_point(l[0]), q = sites.exact_point(l[1]);
-      const ExactPoint m = midpoint(p, q);  // driver of the Voronoi edge e = V(l)
+      // z(l), where the power bisector of l (the line of e = V(l)) crosses the line pq: the midpoint
+      // when unweighted. It is the driver of e only if it lies in the segment pq; otherwise the
+      // driver is the nearer end of pq, off e's line, the flow on e is transversal (it leaves e
+      // into a cell) and nothing flows into c along e.
+      const ExactPoint m = sites.weighted() ? kernel.weighted_circumcenter(Simplex{l[0], l[1]}) : midpoint(p, q);
+      if (sites.weighted()) {
+        const Rational along = dot(p, m, q);  // ⟨m − p, q − p⟩ ∈ [0, ‖q − p‖²] iff m ∈ pq
+        if (along < 0 || along > dot(p, q, q)) continue;
+        if (along == 0 || along == dot(p, q, q))
+          out.degeneracies.push_back("Assumption 2.2: the driver of a Voronoi edge is an end of its Delaunay edge");
+      }
       // The other end of e: the circumcenter of the triangle across l, if any.
       const std::optional<std::vector<SiteId>> link = complex.link(l);
       std::optional<Simplex> across;
@@ -60,31 +101,89 @@ struct Walker {
         }
         const Rational reach = dot(c, m, m), length = dot(c, c2, c2);  // compare |m − c|² with |c′ − c|²
         if (reach < length) {
-          add_triangles(p, q, m, c);  // z(l) ∈ rel int e: l is Gabriel, stop at the saddle
+          add_triangles(l[0], l[1], p, q, m, c);  // z(l) ∈ rel int e: l is Gabriel, stop at the saddle
         } else if (reach > length) {
-          add_triangles(p, q, c2, c);  // all of e flows into c; continue at c′
+          add_triangles(l[0], l[1], p, q, c2, c);  // all of e flows into c; continue at c′
           inflow_vertex(*across);
         } else {
           // z(l) = c′: the saddle of l lies on the boundary of V(l) (Assumption 2.2). e still
           // flows into c, and the walk stops at z(l), where v = 0.
           out.degeneracies.push_back("Assumption 2.2: the saddle of a Delaunay edge is a Voronoi vertex");
-          add_triangles(p, q, m, c);
+          add_triangles(l[0], l[1], p, q, m, c);
         }
       } else {
         // Hull edge: e is the ray from c away from the triangle (beyond l). z(l) is on it iff
         // c lies on t[skip]'s side of l, i.e. the triangle does not have l as its obtuse side.
         const ExactPoint o = sites.exact_point(t[skip]);
         const Rational side_c = cross(p, q, c), side_o = cross(p, q, o);
-        if (side_c * side_o > 0) add_triangles(p, q, m, c);
+        if (side_c * side_o > 0) add_triangles(l[0], l[1], p, q, m, c);
         else if (side_c == 0) out.degeneracies.push_back("Assumption 2.2: a circumcenter on a hull edge");
       }
     }
   }
 
-  void add_triangles(const ExactPoint& p, const ExactPoint& q, const ExactPoint& end, const ExactPoint& c) {
-    out.triangles.push_back({p, end, c});
-    out.triangles.push_back({q, end, c});
+  /// The pieces (p, end, c) ∩ V(p) and (q, end, c) ∩ V(q) of l = pq: the points of the cells whose
+  /// radial flow (away from the site, Prop. 2.1) crosses the segment [end, c] of e. Unweighted, a
+  /// site lies in its cell and the triangles are whole; weighted, a site outside its power cell
+  /// gives the triangle clipped to the cell, and more flows in across transversal edges
+  /// (inflow_cell).
+  void add_triangles(SiteId p_id, SiteId q_id, const ExactPoint& p, const ExactPoint& q, const ExactPoint& end,
+                     const ExactPoint& c) {
+    if (!kernel.sites().weighted()) {
+      out.triangles.push_back({p, end, c});
+      out.triangles.push_back({q, end, c});
+      return;
+    }
+    inflow_cell(p_id, clip_to_cell(kernel.sites(), complex, p_id, {p, end, c}));
+    inflow_cell(q_id, clip_to_cell(kernel.sites(), complex, q_id, {q, end, c}));
   }
+
+  /// Weighted: K ⊂ V(p), a convex polygon of Sm (fanned into the output), and what flows into K
+  /// across the cell's boundary. A side [a, b] of K on the edge V(ps) of the cell lets the flow of
+  /// V(s) in iff V(ps) is transversal into V(p): its driver is the end p of ps (z(ps) lies on the
+  /// line ps beyond p), so points of V(ps) move by x − p into V(p); then the points of V(s)
+  /// flowing radially from s into [a, b], conv(s, a, b) ∩ V(s), join Sm — recursively. The flow
+  /// is a semiflow along which h increases, so the recursion ends; a budget guards it.
+  void inflow_cell(SiteId p, const std::vector<ExactPoint>& piece) {
+    if (piece.size() < 3) return;
+    if (++cell_pieces > 1000000) throw std::runtime_error("stable_manifold_2: more than 10^6 weighted inflow pieces");
+    for (std::size_t i = 1; i + 1 < piece.size(); ++i)
+      if (cross(piece[0], piece[i], piece[i + 1]) != 0) out.triangles.push_back({piece[0], piece[i], piece[i + 1]});
+    const PointSet& sites = kernel.sites();
+    const std::optional<std::vector<SiteId>> link = complex.link({p});
+    if (!link) return;
+    const ExactPoint site = sites.exact_point(p);
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      const ExactPoint& a = piece[i];
+      const ExactPoint& b = piece[(i + 1) % piece.size()];
+      for (SiteId s : *link) {
+        if (power_difference(sites, p, s, a) != 0 || power_difference(sites, p, s, b) != 0) continue;
+        const ExactPoint z = kernel.weighted_circumcenter(Simplex{p, s});
+        const ExactPoint other = sites.exact_point(s);
+        const Rational along = dot(site, z, other);  // ⟨z − p, s − p⟩ < 0: z beyond p, the driver is p
+        if (along == 0) out.degeneracies.push_back("Assumption 2.2: the driver of a Voronoi edge is an end of its Delaunay edge");
+        if (along >= 0) continue;
+        inflow_cell(s, clip_to_cell(sites, complex, s, {other, a, b}));
+      }
+      // A vertex of K that is a Voronoi vertex w = V(pst) whose driver is the site p: the flow
+      // leaves w into V(p) along the ray from p, into K, so what flows into w joins Sm — the walk
+      // from w (tangential edges toward w and their pieces).
+      std::vector<SiteId> tight;
+      for (SiteId t : *link)
+        if (power_difference(sites, p, t, a) == 0) tight.push_back(t);
+      if (tight.size() < 2) continue;
+      if (tight.size() > 2) {
+        out.degeneracies.push_back("Assumption 1.3: four or more sites tight at a power vertex");
+        continue;
+      }
+      const Simplex t{p, tight[0], tight[1]};
+      if (!complex.link(t.vertices())) continue;
+      const Driver d = kernel.driver(t);
+      if (d.face.dimension() == 0 && d.face[0] == p) inflow_vertex(t);
+    }
+  }
+
+  std::size_t cell_pieces = 0;
 };
 
 bool in_triangle(const std::array<ExactPoint, 3>& t, const ExactPoint& x) {
@@ -101,8 +200,7 @@ bool on_segment(const std::array<ExactPoint, 2>& s, const ExactPoint& x) {
 
 StableManifold2 stable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& critical) {
   const PointSet& sites = kernel.sites();
-  if (sites.dimension() != 2 || sites.weighted())
-    throw std::invalid_argument("stable_manifold_2: unweighted planar sites only");
+  if (sites.dimension() != 2) throw std::invalid_argument("stable_manifold_2: planar sites only");
   StableManifold2 out;
   out.critical = critical;
   for (SiteId v : critical)
@@ -114,7 +212,19 @@ StableManifold2 stable_manifold_2(const Kernel& kernel, const DelaunayComplex& c
   if (critical.dimension() >= 1) {
     const std::optional<std::vector<SiteId>> link = complex.link(critical.vertices());
     if (!link) throw std::invalid_argument("stable_manifold_2: not a simplex of the Delaunay triangulation");
-    if (critical.dimension() == 1) {
+    if (critical.dimension() == 1 && sites.weighted()) {
+      // z(l) ∈ rel int l and z(l) ∈ V(l): no link site in conflict with l's orthogonal circle
+      const ExactPoint p = sites.exact_point(critical[0]), q = sites.exact_point(critical[1]);
+      const ExactPoint z = kernel.weighted_circumcenter(critical);
+      const Rational along = dot(p, z, q), length = dot(p, q, q);
+      if (along < 0 || along > length) throw std::invalid_argument("stable_manifold_2: z(l) lies outside the edge (no critical point)");
+      if (along == 0 || along == length) out.degeneracies.push_back("Assumption 2.2: the saddle is an end of its edge");
+      for (SiteId x : *link) {
+        const CGAL::Bounded_side side = kernel.side_of_orthogonal_sphere(critical, x);
+        if (side == CGAL::ON_BOUNDED_SIDE) throw std::invalid_argument("stable_manifold_2: z(l) ∉ V(l) (no critical point)");
+        if (side == CGAL::ON_BOUNDARY) out.degeneracies.push_back("Assumption 2.2: a site on the orthogonal circle of the saddle's edge");
+      }
+    } else if (critical.dimension() == 1) {
       for (SiteId x : *link) {
         const CGAL::Sign angle = kernel.angle_sign(critical[0], x, critical[1]);
         if (angle == CGAL::NEGATIVE)
@@ -129,9 +239,34 @@ StableManifold2 stable_manifold_2(const Kernel& kernel, const DelaunayComplex& c
       if (signs.any_zero()) out.degeneracies.push_back("Assumption 2.2: the maximum lies on an edge of its triangle");
     }
   }
+  if (critical.dimension() == 0 && sites.weighted()) {
+    const ExactPoint p = sites.exact_point(critical[0]);
+    const std::optional<std::vector<SiteId>> link = complex.link(critical.vertices());
+    if (!link) throw std::invalid_argument("stable_manifold_2: a hidden site (no power cell)");
+    for (SiteId s : *link) {
+      const Rational d = power_difference(sites, critical[0], s, p);
+      if (d > 0) throw std::invalid_argument("stable_manifold_2: the site lies outside its power cell (no minimum)");
+      if (d == 0) out.degeneracies.push_back("Assumption 2.2: a site on the boundary of its power cell");
+    }
+  }
   switch (critical.dimension()) {
     case 0: out.points.push_back(sites.exact_point(critical[0])); break;
-    case 1: out.segments.push_back({sites.exact_point(critical[0]), sites.exact_point(critical[1])}); break;
+    case 1:
+      if (!sites.weighted()) {
+        out.segments.push_back({sites.exact_point(critical[0]), sites.exact_point(critical[1])});
+      } else {
+        // the points of pq in V(p) ∪ V(q): from z(l) radially back toward each site, while in its cell
+        const ExactPoint z = kernel.weighted_circumcenter(critical);
+        std::array<ExactPoint, 2> ends;
+        for (int side = 0; side < 2; ++side) {
+          const std::vector<ExactPoint> part = clip_to_cell(sites, complex, critical[side], {sites.exact_point(critical[side]), z});
+          ends[side] = z;
+          for (const ExactPoint& x : part)
+            if (dot(z, x, x) > dot(z, ends[side], ends[side])) ends[side] = x;
+        }
+        out.segments.push_back(ends);
+      }
+      break;
     case 2: {
       Walker walker{kernel, complex, out, {}};
       walker.inflow_vertex(critical);

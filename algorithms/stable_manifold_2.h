@@ -1,5 +1,5 @@
-// Stable manifolds of h_P in the plane by algorithm Inflow (thesis Fig. 2.2, Prop. 2.14),
-// unweighted sites, as exact polytopes.
+// Stable manifolds of h_Q in the plane by algorithm Inflow (thesis Fig. 2.2, Prop. 2.14),
+// weighted or unweighted sites, as exact polytopes.
 //
 // In R² the recursion of Inflow is a walk over Voronoi vertices. At a Voronoi vertex c = V(t)
 // reached by the inflow, each Voronoi edge e = V(l) at c (l an edge of t) has the driver z(l),
@@ -10,6 +10,12 @@
 // through e. Cells contribute the segments from their sites, which these triangles contain.
 // So Sm(maximum) is a union of triangles; Sm(saddle of l) is the Delaunay edge l; Sm(site) is
 // the site.
+// Weighted sites (power diagram, Vor Q dual to the regular triangulation): z(l) is where the power
+// bisector of l crosses the line of l; it is the driver of e only when it lies in the segment l —
+// otherwise the driver is the nearer end of l, off e's line, the flow on e is transversal and
+// nothing flows into c along e. A site may lie outside its power cell: the triangles (p, ·, c)
+// are clipped to V(p) (the radial flow from p crosses [·, c] exactly from the points of V(p) in
+// the triangle), and Sm(saddle of l) is the part of l in V(p) ∪ V(q).
 #pragma once
 
 #include "algorithms/delaunay_complex.h"
@@ -30,8 +36,8 @@ struct StableManifold2 {
 };
 
 /// Sm(c) for the critical simplex `critical` (a site, a Gabriel edge, or a triangle containing
-/// its circumcenter) of unweighted planar sites. Throws std::invalid_argument otherwise (a
-/// simplex of no critical point, or not of the triangulation). A critical point on a relative
+/// its circumcenter; weighted: z(σ) ∈ rel int σ ∩ V(σ)) of planar sites. Throws
+/// std::invalid_argument otherwise (a simplex of no critical point, or not of the triangulation). A critical point on a relative
 /// boundary (Assumption 2.2) or at a Voronoi vertex of four or more cocircular sites (Assumption
 /// 1.3) is walked through and reported in `degeneracies`.
 StableManifold2 stable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& critical);

@@ -1,5 +1,5 @@
 // flowcert stable FILE [--critical ID | --index K] [--weighted] -o OUT.(svg|json|ply|off)
-// Planar unweighted sites (SVG, JSON, PLY/OFF at z = 0) and 3D sites, weighted or not (JSON, PLY/OFF).
+// Planar sites (SVG, JSON, PLY/OFF at z = 0) and 3D sites (JSON, PLY/OFF), weighted or not.
 #include "algorithms/critical_points.h"
 #include "algorithms/stable_manifold_2.h"
 #include "algorithms/stable_manifold_3.h"
@@ -280,7 +280,6 @@ int run_stable(const StableArguments& args) {
   const PointReadResult input = read_points(args.file, options);
   const PointSet& sites = input.sites;
   if (sites.dimension() == 3) return run_stable_3(args, sites);
-  if (sites.weighted()) throw InputError(args.file + ": weighted planar sites: stable manifolds are not implemented for them yet");
   if (affine_rank(sites) < 2) throw InputError(args.file + ": the points do not span the plane");
   if (!ends_with(args.out, ".svg") && !ends_with(args.out, ".json") && !ends_with(args.out, ".ply") &&
       !ends_with(args.out, ".off") && args.out != "-")
@@ -336,11 +335,11 @@ int run_stable(const StableArguments& args) {
 
 Command register_stable(CLI::App& app) {
   auto args = std::make_shared<StableArguments>();
-  CLI::App* sub = app.add_subcommand("stable", "Stable manifolds by Inflow (planar unweighted sites; 3D sites, weighted or not), exact");
+  CLI::App* sub = app.add_subcommand("stable", "Stable manifolds by Inflow (planar and 3D sites, weighted or not), exact");
   sub->add_option("FILE", args->file, "planar or 3D sites (the format of flowcert critical)")->required();
   auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
   sub->add_option("--index", args->index, "all critical points of this index (default: the maxima, 2 in the plane, 3 in R^3)")->excludes(id);
-  sub->add_flag("--weighted", args->weighted, "last column is the weight (3D only)");
+  sub->add_flag("--weighted", args->weighted, "last column is the weight (power distance ‖x − p‖² − w)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
   sub->add_option("-o,--output", args->out, "OUT.svg (picture), OUT.json (exact coordinates), OUT.ply / OUT.off (mesh for viewers; z = 0 in the plane); '-' = JSON on stdout")
       ->required();

@@ -2,7 +2,7 @@
 // in Rⁿ. For any critical point c of h_Q, the algorithm Inflow, when run with parameters
 // P = {c} and V = V_Q(c), returns the closure of Sm(c)."
 //
-// Measured for unweighted sites in the plane (algorithms/stable_manifold_2.h) and for weighted
+// Measured for weighted or unweighted sites in the plane (algorithms/stable_manifold_2.h) and for weighted
 // or unweighted sites in R³ (algorithms/stable_manifold_3.h) by checking Inflow's output against
 // the exact flow tracer, both ways: (a) the centroid of every piece Inflow returns for a critical
 // point c (maxima in the plane; every index ≥ 1 in R³) flows to c; (b) every random probe whose
@@ -66,12 +66,11 @@ static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside
 
 static Verdict run_proposition_2_14(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
-  const bool planar = sample.points().dimension() == 2 && !sample.points().weighted();
+  const bool planar = sample.points().dimension() == 2;
   const bool spatial = inflow_sweep_available(sample);
   v.hypotheses.push_back({"Inflow implemented for Q",
-                          "unweighted points in R², any points in R³ up to --inflow-budget " +
-                              std::to_string(sample.options().inflow_budget) +
-                              " sites (3D Inflow's cost, docs/flow.md; weighted planar: issue [flow])",
+                          "any points in R², any points in R³ up to --inflow-budget " +
+                              std::to_string(sample.options().inflow_budget) + " sites (3D Inflow's cost, docs/flow.md)",
                           std::to_string(sample.points().dimension()) + "D" +
                               (sample.points().weighted() ? ", weighted" : ", unweighted") + ", " +
                               std::to_string(sample.points().size()) + " sites",
@@ -134,7 +133,7 @@ Check proposition_2_14() {
   c.reference = "Proposition 2.14";
   c.lines = "2887-2889";
   c.statement = "Inflow({c}, V_Q(c)) returns cl Sm(c) for every critical point c";
-  c.measures = "planar unweighted maxima, 3D (weighted or not) all indices: Inflow's pieces flow to c; probes flowing to c lie in them";
+  c.measures = "planar maxima and 3D all indices (weighted or not): Inflow's pieces flow to c; probes flowing to c lie in them";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_proposition_2_14(c, s); };
   return c;

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 using namespace flowcert;
 using flowcert::testing::exact_points;
 
@@ -85,4 +87,89 @@ TEST_CASE("Inflow and the flow tracer agree, and stable manifolds tile the plane
       }
     }
   }
+}
+
+TEST_CASE("weighted planar Inflow: the tracer agrees, the maxima tile the plane, sites outside their power cells",
+          "[algorithms][stable][weighted][prop-2.14][prop-2.20]") {
+  std::size_t outside_cells = 0, clipped_saddles = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    const double max_weight = seed <= 4 ? 0.02 : 0.06;  // hidden sites, sites off their cells
+    INFO("seed " << seed << ", weights below " << max_weight);
+    const PointSet sites = random_cube_points(120, 2, seed, max_weight);
+    REQUIRE(sites.weighted());
+    const DelaunayComplex complex(sites);
+    const Kernel kernel(sites);
+    const CriticalAnalysis critical = find_critical_points(sites);
+    REQUIRE(critical.general_position());
+    std::vector<StableManifold2> maxima;
+    for (const Simplex& s : critical.critical) {
+      const StableManifold2 sm = stable_manifold_2(kernel, complex, s);
+      REQUIRE(sm.degeneracies.empty());
+      if (s.dimension() == 2) {
+        REQUIRE(!sm.triangles.empty());
+        // (a) every triangle's centroid flows to c
+        for (const auto& t : sm.triangles) {
+          const ExactPoint g{(t[0][0] + t[1][0] + t[2][0]) / 3, (t[0][1] + t[1][1] + t[2][1]) / 3};
+          const FlowLine line = trace_flow(kernel, complex, g);
+          REQUIRE(line.end == FlowEnd::CriticalPoint);
+          REQUIRE(line.critical == s);
+        }
+        maxima.push_back(sm);
+      } else if (s.dimension() == 1) {
+        // the segment's quarter points flow to the saddle; a segment shorter than the edge is a clipped one
+        REQUIRE(sm.segments.size() == 1);
+        const auto& seg = sm.segments[0];
+        clipped_saddles += !(seg[0] == sites.exact_point(s[0]) && seg[1] == sites.exact_point(s[1]));
+        for (const Rational& t : {Rational(1, 4), Rational(3, 4)}) {
+          const ExactPoint x{seg[0][0] + t * (seg[1][0] - seg[0][0]), seg[0][1] + t * (seg[1][1] - seg[0][1])};
+          const FlowLine line = trace_flow(kernel, complex, x);
+          REQUIRE(line.end == FlowEnd::CriticalPoint);
+          REQUIRE(line.critical == s);
+        }
+      }
+    }
+    // sites outside their own power cell (their triangles are clipped)
+    for (std::uint32_t i = 0; i < sites.size(); ++i) {
+      const std::optional<std::vector<SiteId>> link = complex.link({SiteId(i)});
+      if (!link) continue;
+      const ExactPoint p = sites.exact_point(SiteId(i));
+      for (SiteId s : *link)
+        if (kernel.power(SiteId(i), p) > kernel.power(s, p)) {
+          ++outside_cells;
+          break;
+        }
+    }
+    // (b) and the tiling: a probe flowing to a maximum lies in exactly its closure; none for ∞
+    SampleRandom random(seed + 1000);
+    for (int probe = 0; probe < 400; ++probe) {
+      const ExactPoint x{Rational(random.uniform(-1.1, 1.1)), Rational(random.uniform(-1.1, 1.1))};
+      const FlowLine line = trace_flow(kernel, complex, x);
+      std::size_t holding = 0;
+      const StableManifold2* holder = nullptr;
+      for (const StableManifold2& sm : maxima)
+        if (stable_manifold_contains(sm, x)) {
+          ++holding;
+          holder = &sm;
+        }
+      std::ostringstream path;
+      for (const FlowPiece& piece : line.pieces) {
+        path << "[face";
+        for (SiteId f : piece.voronoi_face) path << " " << f.value();
+        path << " driver " << piece.driver_face.size() << ":";
+        for (SiteId f : piece.driver_face) path << " " << f.value();
+        path << " start " << piece.start[0].get_d() << "," << piece.start[1].get_d() << "] ";
+      }
+      INFO("probe " << x[0].get_d() << "," << x[1].get_d() << " path " << path.str());
+      if (line.end == FlowEnd::Infinity) {
+        REQUIRE(holding == 0);
+      } else {
+        REQUIRE(line.end == FlowEnd::CriticalPoint);
+        REQUIRE(line.critical.dimension() == 2);
+        REQUIRE(holding == 1);
+        REQUIRE(holder->critical == line.critical);
+      }
+    }
+  }
+  CHECK(outside_cells > 0);   // the weighted cases were exercised
+  CHECK(clipped_saddles > 0);
 }

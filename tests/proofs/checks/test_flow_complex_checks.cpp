@@ -97,13 +97,24 @@ TEST_CASE("Lemma 2.21 says violated when a maximum's triangles at one saddle are
   CHECK(status_of("prop-2.20", *s) == Status::Holds);  // the doctored poset still respects the index
 }
 
-TEST_CASE("flow-complex checks: hypothesis unmet in 3D (Lemma 2.21) and for weighted planar sites", "[checks][poset]") {
+TEST_CASE("flow-complex checks: hypothesis unmet for weighted planar sites (prop-2.20, lem-2.21); prop-2.14 measured on them", "[checks][poset]") {
   auto cube = SampleContext::from_points("random cube", random_cube_points(40, 3, 1), nullptr, options());
   CHECK(status_of("prop-2.20", *cube) == Status::Holds);  // the 3D stable flow complex is built
   CHECK(status_of("lem-2.21", *cube) == Status::Holds);   // 3D: Outflow against radial witnesses
   auto weighted = SampleContext::from_points("weighted square", random_cube_points(40, 2, 1, 0.01), nullptr, options());
   CHECK(status_of("prop-2.20", *weighted) == Status::HypothesisUnmet);
   CHECK(status_of("lem-2.21", *weighted) == Status::HypothesisUnmet);
+  // weighted planar Inflow (algorithms/stable_manifold_2.h): prop-2.14 holds, and says violated
+  // when a maximum's manifold is swapped for another's
+  CHECK(status_of("prop-2.14", *weighted) == Status::Holds);
+  std::vector<Simplex> maxima;
+  for (const CriticalPoint& c : weighted->critical_points())
+    if (c.index == 2) maxima.push_back(c.simplex);
+  REQUIRE(maxima.size() >= 2);
+  StableManifold2 other = weighted->stable_manifold(maxima[1]);
+  other.critical = maxima[0];
+  weighted->tamper_stable_manifold(maxima[0], other);
+  CHECK(status_of("prop-2.14", *weighted) == Status::Violated);
 }
 
 TEST_CASE("Sec. 3.4: the poset separates inner from outer medial axis critical points on an ellipse sample",

@@ -9,6 +9,7 @@ add_library(flowcert_proofs
   surfaces/ellipsoid.cpp
   surfaces/segment_offset.cpp
   surfaces/torus_in_sphere.cpp
+  surfaces/rational_fibres.cpp
   surfaces/epsilon_certificate.cpp
   surfaces/samplers.cpp
 )

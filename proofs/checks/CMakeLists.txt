@@ -45,6 +45,9 @@ add_library(flowcert_checks
   lem_4_8_segment_normal.cpp
   lem_4_9_triangle_normal.cpp
   lem_4_10_patch_normal.cpp
+  reconstruction_guarantees.cpp
+  thm_4_1_reconstruct.cpp
+  thm_4_19_homeomorphism.cpp
   thm_4_23_homotopy.cpp
   lem_5_1_core_in_reduced_shape.cpp
   lem_5_2_speed_bound.cpp

@@ -62,7 +62,8 @@ std::array<Rational, 2> rational_unit_circle_point(double angle) {
   // angle = q·π/2 + α with |α| ≤ π/4; t ≈ tan(α/2) rounded to a multiple of 2⁻¹⁶ (|t| < 0.42)
   const double quarter = std::nearbyint(angle / (kPi / 2));
   const double alpha = angle - quarter * (kPi / 2);
-  const Rational t(static_cast<long>(std::nearbyint(std::tan(alpha / 2) * 65536)), 65536);
+  Rational t(static_cast<long>(std::nearbyint(std::tan(alpha / 2) * 65536)), 65536);
+  t.canonicalize();  // mpq_class(n, d) does not reduce, and GMP's arithmetic needs reduced operands
   const Rational d = 1 + t * t;
   Rational c = (1 - t * t) / d, s = 2 * t / d;
   const long q = ((static_cast<long>(quarter) % 4) + 4) % 4;

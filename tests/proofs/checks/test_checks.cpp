@@ -110,7 +110,7 @@ TEST_CASE("the registry lists every check once, with thesis ids", "[checks]") {
   }
   for (const char* id : {"prop-2.1", "thm-2.3", "lem-2.6", "lem-2.7", "lem-2.8", "cor-2.10", "thm-2.11", "prop-2.14",
                          "lem-3.1", "lem-3.2-1", "thm-3.3", "cor-3.4", "lem-3.5", "cor-3.6", "lem-3.7", "lem-3.8",
-                         "cor-3.9", "lem-3.10", "cor-3.11", "thm-3.12", "lem-3.16", "lem-3.17"})
+                         "cor-3.9", "lem-3.10", "cor-3.11", "thm-3.12", "lem-3.16", "lem-3.17", "thm-4.1", "thm-4.19"})
     REQUIRE(ids.count(id) == 1);
   REQUIRE(find_check("thm-9.9") == nullptr);
 }
@@ -144,6 +144,7 @@ TEST_CASE("every check holds on a certified ellipse sample, except the refuted s
     if (c.id == "thm-6.11" || c.id == "thm-6.15" || c.id == "lem-2.18" || c.id == "lem-6.9" || c.id == "lem-6.10" ||
         c.id == "lem-6.14" ||  // R³ only (test_wrap_surfaces.cpp, test_wrap_chapter6_checks.cpp, test_stable_3_checks.cpp,
         c.id == "lem-4.9" || c.id == "lem-4.10" ||  // test_chapter45_checks.cpp)
+        c.id == "thm-4.1" || c.id == "thm-4.19" ||  // R³, and ε < 0.01 (test_reconstruction_checks.cpp)
         c.id == "lem-4.3" || c.id == "lem-4.4") {  // ε ≤ 0.05 (test_chapter45_checks.cpp)
       REQUIRE(v.status == Status::HypothesisUnmet);
       continue;

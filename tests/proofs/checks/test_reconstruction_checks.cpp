@@ -7,6 +7,7 @@
 #include "proofs/checks/chapter45_common.h"
 #include "proofs/checks/check.h"
 #include "proofs/checks/reconstruction_guarantees.h"
+#include "proofs/surfaces/ellipsoid.h"
 #include "proofs/surfaces/rational_fibres.h"
 
 #include <catch2/catch.hpp>
@@ -75,7 +76,7 @@ SampleOptions options() {
 
 }  // namespace
 
-TEST_CASE("exact normal fibres lie on Σ and point along ∇F", "[thm-4.19][surfaces]") {
+TEST_CASE("exact normal fibres lie on Σ and point along ∇F", "[checks][thm-4.19][surfaces]") {
   for (double angle : {0.1, 1.0, 2.0, 3.1, 4.0, 5.5, -0.7}) {
     const auto [c, s] = surfaces::rational_unit_circle_point(angle);
     REQUIRE(c * c + s * s == 1);
@@ -99,20 +100,27 @@ TEST_CASE("exact normal fibres lie on Σ and point along ∇F", "[thm-4.19][surf
     const auto e = surfaces::make_surface(spec);
     const auto list = surfaces::rational_normal_fibres(*e, 200);
     REQUIRE(list.size() == 200);
+    const auto& axes = dynamic_cast<const surfaces::Ellipsoid&>(*e).semi_axes();
     for (const surfaces::ExactFibre& f : list) {
       REQUIRE(e->implicit(f.y) == 0);
-      REQUIRE(e->side(f.y) == CGAL::ON_ORIENTED_BOUNDARY);
+      for (int i = 0; i < 3; ++i) REQUIRE(f.normal[i] == f.y[i] / (axes[i] * axes[i]));  // ∇F/2
     }
   }
   const auto two = surfaces::make_surface("torus-in-sphere:R=2,r=0.7,Rs=8");
   const auto list = surfaces::rational_normal_fibres(*two, 200);
   REQUIRE(list.size() == 200);
   for (const surfaces::ExactFibre& f : list) REQUIRE(two->implicit(f.y) == 0);
+  for (std::size_t k = 100; k < list.size(); ++k) {  // the sphere's half: n ∥ y
+    const ExactPoint &y = list[k].y, &n = list[k].normal;
+    REQUIRE(y[0] * n[1] - y[1] * n[0] == 0);
+    REQUIRE(y[1] * n[2] - y[2] * n[1] == 0);
+    REQUIRE(y[2] * n[0] - y[0] * n[2] == 0);
+  }
   CHECK(surfaces::rational_normal_fibres(*surfaces::make_surface("capsule:a=1,r=0.5"), 100).empty());
   CHECK(surfaces::rational_normal_fibres(*surfaces::make_surface("ellipse:a=2,b=1"), 100).empty());
 }
 
-TEST_CASE("Thms 4.1, 4.19 hold on an octahedron inscribed in the unit sphere", "[thm-4.19]") {
+TEST_CASE("Thms 4.1, 4.19 hold on an octahedron inscribed in the unit sphere", "[checks][thm-4.19]") {
   const auto sphere = surfaces::make_surface("sphere:r=1");
   const SimplicialComplex octa = complex_of(octahedron(1));
   const Rational eps(1, 2);  // 3ε² = 3/4 > 1 − 1/√3, the faces' depth
@@ -132,7 +140,7 @@ TEST_CASE("Thms 4.1, 4.19 hold on an octahedron inscribed in the unit sphere", "
   CHECK(recon.measured["part2_normals"]["max_angle_degrees"].get<double>() > 54);  // arccos(1/√3) ≈ 54.7°
 }
 
-TEST_CASE("Thm 4.19 says violated for a doubled sheet and a missing triangle", "[thm-4.19][violated]") {
+TEST_CASE("Thm 4.19 says violated for a doubled sheet and a missing triangle", "[checks][thm-4.19][violated]") {
   const auto sphere = surfaces::make_surface("sphere:r=1");
   const Rational eps(1, 2);
   std::vector<Triangle> doubled = octahedron(1);
@@ -159,7 +167,7 @@ TEST_CASE("Thm 4.19 says violated for a doubled sheet and a missing triangle", "
   CHECK(h.measured["zeta_fibres"]["crossing_counts"]["0"].get<int>() > 0);  // ζ not onto
 }
 
-TEST_CASE("Thm 4.1 (1) says violated when a vertex is moved off Σ_{3ε²}", "[thm-4.19][violated]") {
+TEST_CASE("Thm 4.1 (1) says violated when a vertex is moved off Σ_{3ε²}", "[checks][thm-4.19][violated]") {
   const auto sphere = surfaces::make_surface("sphere:r=1");
   std::vector<Triangle> moved = octahedron(1);
   for (Triangle& t : moved)
@@ -171,7 +179,7 @@ TEST_CASE("Thm 4.1 (1) says violated when a vertex is moved off Σ_{3ε²}", "[t
   CHECK(v.measured["part3_topology"]["instances_violated"] == 0);  // still a sphere
 }
 
-TEST_CASE("thm-4.1, thm-4.19 on a torus sample: conclusions measured and hold, hypotheses unmet", "[thm-4.19][3d]") {
+TEST_CASE("thm-4.1, thm-4.19 on a torus sample: conclusions measured and hold, hypotheses unmet", "[checks][thm-4.19][3d]") {
   auto s = SampleContext::sample_surface(surfaces::make_surface("torus:R=2,r=0.7"), 0.3, 0, options());
   for (const char* id : {"thm-4.19", "thm-4.1"}) {
     const Check* c = find_check(id);

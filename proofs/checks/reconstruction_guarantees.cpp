@@ -213,7 +213,7 @@ bool judge_closest_point_fibres(const SimplicialComplex& surface, const surfaces
         continue;
       }
     }
-    tally.record_decided(hits == 1, static_cast<double>(hits), witness);
+    tally.record_decided(hits == 1, hits > 1 ? static_cast<double>(hits - 1) : 1.0 - static_cast<double>(hits), witness);
   }
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& [hits, n] : histogram) counts[std::to_string(hits)] = n;
@@ -298,7 +298,7 @@ Verdict judge_theorem_4_19(Verdict v, const ReconstructionEvidence& e, const Fin
   v.bound = 0;
   or_default(finish)(v, topology);
   if (fibred) {
-    fibres.finish_secondary(v, "zeta_fibres", "crossings of Σ̃ with exact normal segments y ± λn, |λn| < f(y) (must be 1)");
+    fibres.finish_secondary(v, "zeta_fibres", "|crossings − 1| of Σ̃ with exact normal segments y ± λn, ‖λn‖ < f(y) (must be 0)");
     for (const auto& [key, value] : zeta.items()) v.measured["zeta_fibres"][key] = value;
   } else {
     v.measured["zeta_fibres"] = zeta;
@@ -319,7 +319,7 @@ Verdict judge_theorem_4_1(Verdict v, const ReconstructionEvidence& e, const Fini
   topology.finish_secondary(v, "part3_topology", "failed conditions of Σ̃ ≅ Σ: closed orientable 2-manifold, Betti numbers, genus (must be 0)");
   for (const auto& [key, value] : top.items()) v.measured["part3_topology"][key] = value;
   if (fibred) {
-    fibres.finish_secondary(v, "part3_zeta_fibres", "crossings of Σ̃ with exact normal segments y ± λn, |λn| < f(y) (must be 1)");
+    fibres.finish_secondary(v, "part3_zeta_fibres", "|crossings − 1| of Σ̃ with exact normal segments y ± λn, ‖λn‖ < f(y) (must be 0)");
     for (const auto& [key, value] : zeta.items()) v.measured["part3_zeta_fibres"][key] = value;
   } else {
     v.measured["part3_zeta_fibres"] = zeta;

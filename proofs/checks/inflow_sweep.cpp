@@ -113,9 +113,8 @@ InflowSweep3 sweep(SampleContext& sample) {
 
 }  // namespace
 
-const InflowSweep3& SampleContext::inflow_sweep_3() {
-  if (!inflow_sweep_3_) inflow_sweep_3_ = std::make_shared<const InflowSweep3>(sweep(*this));
-  return *inflow_sweep_3_;
+const InflowSweep3& inflow_sweep_3(SampleContext& sample) {
+  return sample.shared_result<InflowSweep3>("inflow sweep 3D", [&] { return sweep(sample); });
 }
 
 }  // namespace flowcert::checks

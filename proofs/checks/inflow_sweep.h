@@ -43,6 +43,9 @@ struct InflowSweep3 {
   double seconds = 0;  ///< wall time of the sweep
 };
 
+/// The sample's sweep, computed once (SampleContext::shared_result; dropped after tampering).
+const InflowSweep3& inflow_sweep_3(SampleContext& sample);
+
 /// Whether the sweep can run on the sample: sites in R³, at most options().inflow_budget of them.
 bool inflow_sweep_available(SampleContext& sample);
 /// The hypothesis naming that budget (how to raise it: --inflow-budget).

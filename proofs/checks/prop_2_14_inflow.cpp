@@ -25,7 +25,7 @@ namespace flowcert::checks {
 /// pieces of the first 6 manifolds of each index flow to c; (b) every probe whose flow line ends
 /// at a finite critical point c of index ≥ 1 lies in Inflow's cl Sm(c).
 static void run_spatial(Verdict& v, SampleContext& sample, InstanceTally& inside, InstanceTally& outside) {
-  const InflowSweep3& sweep = sample.inflow_sweep_3();
+  const InflowSweep3& sweep = inflow_sweep_3(sample);
   const FlowComplex& fc = sweep.complex;
   for (std::size_t skipped = 0; skipped < sweep.degenerate_centroid_manifolds.size(); ++skipped)
     inside.skip("Assumption 2.2/2.17/1.3 event in Inflow");

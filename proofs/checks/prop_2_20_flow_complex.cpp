@@ -119,7 +119,7 @@ static Verdict run_proposition_2_20(const Check& check, SampleContext& sample) {
     finish_verdict(v, tally, sample);
     return v;
   }
-  const InflowSweep3* sweep = spatial ? &sample.inflow_sweep_3() : nullptr;
+  const InflowSweep3* sweep = spatial ? &inflow_sweep_3(sample) : nullptr;
   const FlowComplex& fc = spatial ? sweep->complex : sample_flow_complex(sample);
   for (const Incidence& i : fc.incidences) {
     const int lo = fc.cells[i.face.value()].index, hi = fc.cells[i.coface.value()].index;

@@ -332,34 +332,42 @@ Verdict judge_theorem_4_1(Verdict v, const ReconstructionEvidence& e, const Fini
 
 // ---- on a sample -------------------------------------------------------------------------------
 
-SampleSigmaTilde sample_sigma_tilde_3(SampleContext& sample) {
-  SampleSigmaTilde out;
-  const std::optional<std::vector<bool>> inner = inner_by_truth(sample);
-  if (!inner) {
-    out.why_not = "a critical point's class is undecided: Σ̃ not determined";
+const SaddlePoset3& sample_saddle_poset_3(SampleContext& sample) {
+  return sample.shared_result<SaddlePoset3>("saddle poset 3D (non-surface 1-saddles by truth)", [&] {
+    const auto& truth = sample.critical_truth();
+    std::vector<Simplex> critical;
+    std::vector<bool> cofaces;  // the non-surface 1-saddles' cofaces decide inner versus outer
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      critical.push_back(sample.critical_points()[i].simplex);
+      cofaces.push_back(truth[i].kind != CriticalClass::Surface);
+    }
+    return saddle_poset_3(sample.kernel(), sample.complex(), critical, cofaces,
+                          [&](const Simplex& c) -> const UnstableManifold3& { return sample.unstable_manifold(c); });
+  });
+}
+
+const SampleSigmaTilde& sample_sigma_tilde_3(SampleContext& sample) {
+  return sample.shared_result<SampleSigmaTilde>("sigma tilde 3D (inner by truth)", [&] {
+    SampleSigmaTilde out;
+    const std::optional<std::vector<bool>> inner = inner_by_truth(sample);
+    if (!inner) {
+      out.why_not = "a critical point's class is undecided: Σ̃ not determined";
+      return out;
+    }
+    for (std::size_t i = 0; i + 1 < inner->size(); ++i) out.inner_critical_points += (*inner)[i];
+    const SaddlePoset3& poset = sample_saddle_poset_3(sample);
+    if (!poset.incomplete.empty()) {
+      out.why_not = "Outflow stopped at its work limit on " + std::to_string(poset.incomplete.size()) +
+                    " medial 1-saddles: Σ̃ not determined";
+      return out;
+    }
+    Reconstruction r = reconstruct_3(poset.complex, *inner,
+                                     [&](const Simplex& s) -> const StableManifold3& { return sample.stable_manifold_3(s); },
+                                     false);  // the saddle poset: no cells below the 2-saddles
+    out.inconsistencies = std::move(r.inconsistencies);
+    out.surface = std::move(r.surface);
     return out;
-  }
-  const auto& truth = sample.critical_truth();
-  std::vector<Simplex> critical;
-  std::vector<bool> cofaces;  // the non-surface 1-saddles' cofaces decide inner versus outer
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    critical.push_back(sample.critical_points()[i].simplex);
-    cofaces.push_back(truth[i].kind != CriticalClass::Surface);
-    out.inner_critical_points += (*inner)[i];
-  }
-  SaddlePoset3 poset = saddle_poset_3(sample.kernel(), sample.complex(), critical, cofaces,
-                                      [&](const Simplex& c) -> const UnstableManifold3& { return sample.unstable_manifold(c); });
-  if (!poset.incomplete.empty()) {
-    out.why_not = "Outflow stopped at its work limit on " + std::to_string(poset.incomplete.size()) +
-                  " medial 1-saddles: Σ̃ not determined";
-    return out;
-  }
-  Reconstruction r = reconstruct_3(poset.complex, *inner,
-                                   [&](const Simplex& s) -> const StableManifold3& { return sample.stable_manifold_3(s); },
-                                   false);  // the saddle poset: no cells below the 2-saddles
-  out.inconsistencies = std::move(r.inconsistencies);
-  out.surface = std::move(r.surface);
-  return out;
+  });
 }
 
 void theorem_4_1_hypotheses(Verdict& v, SampleContext& sample) {
@@ -395,7 +403,7 @@ Verdict run_reconstruction_check(const Check& check, SampleContext& sample,
     if (!sample.surface()) v.detail = "needs a surface";
     return v;
   }
-  const SampleSigmaTilde tilde = sample_sigma_tilde_3(sample);
+  const SampleSigmaTilde& tilde = sample_sigma_tilde_3(sample);
   if (!tilde.surface) {
     finish(v, InstanceTally(Bound::AtMost));
     if (v.status == Status::Holds) v.status = Status::Inconclusive;

@@ -31,6 +31,7 @@
 //    reported (lem-4.10 decides the thesis's explicit bound on patch triangles).
 #pragma once
 
+#include "algorithms/saddle_poset_3.h"
 #include "algorithms/topology/topology_summary.h"
 #include "proofs/checks/check.h"
 #include "proofs/surfaces/surface.h"
@@ -101,7 +102,11 @@ struct SampleSigmaTilde {
   std::size_t inner_critical_points = 0;
   std::vector<std::string> inconsistencies;
 };
-SampleSigmaTilde sample_sigma_tilde_3(SampleContext& sample);
+/// Computed once per sample (SampleContext::shared_result), shared by thm-4.1 and thm-4.19.
+const SampleSigmaTilde& sample_sigma_tilde_3(SampleContext& sample);
+/// The sample's saddle poset (algorithms/saddle_poset_3.h) with the cofaces of every non-surface
+/// 1-saddle (ground-truth classes), computed once; Σ̃ and thm-4.23 in R³ read it.
+const SaddlePoset3& sample_saddle_poset_3(SampleContext& sample);
 
 /// The hypotheses of Thm 4.1 (and so of Thm 4.19), measured on the sample: Σ known, P unweighted
 /// in R³, ε < 0.01 and δ/ε ≥ 1/3 (the "in particular" of line 4566; ε = certified epsilon_upper,

@@ -272,25 +272,26 @@ void SampleContext::tamper_critical_points(std::vector<CriticalPoint> tampered) 
   critical_ = std::move(tampered);
   truth_.reset();
   flow_complex_.reset();
-  inflow_sweep_3_.reset();
+  shared_results_.clear();
 }
 
 void SampleContext::tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored) {
   doctored_gradient_ = std::move(doctored);
   probes_.reset();
-  inflow_sweep_3_.reset();
+  shared_results_.clear();
   boundary_probes_.reset();
 }
 
 void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold2 doctored) {
   stable_manifolds_[critical] = std::move(doctored);
   flow_complex_.reset();
+  shared_results_.clear();
 }
 
 void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold3 doctored) {
   stable_manifolds_3_[critical] = std::move(doctored);
   flow_complex_.reset();
-  inflow_sweep_3_.reset();
+  shared_results_.clear();
 }
 
 const StableManifold3& SampleContext::stable_manifold_3(const Simplex& critical) {
@@ -302,6 +303,7 @@ const StableManifold3& SampleContext::stable_manifold_3(const Simplex& critical)
 
 void SampleContext::tamper_unstable_manifold(const Simplex& critical, UnstableManifold3 doctored) {
   unstable_manifolds_3_[critical] = std::move(doctored);
+  shared_results_.clear();
 }
 
 const UnstableManifold3& SampleContext::unstable_manifold(const Simplex& critical) {

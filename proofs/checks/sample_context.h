@@ -103,7 +103,6 @@ struct SampleOptions {
   bool stream_inflow = false;  ///< stream even within the in-memory budget (tests compare both)
 };
 
-struct InflowSweep3;
 
 class SampleContext {
  public:
@@ -147,9 +146,14 @@ class SampleContext {
   /// The stable flow complex with its incidence poset, from stable_manifold() (planar
   /// unweighted) or stable_manifold_3() (3D), cached, rebuilt after tampering.
   const FlowComplex& flow_complex();
-  /// Every 3D stable manifold visited once (proofs/checks/inflow_sweep.h), cached; dropped after
-  /// tampering. Defined in inflow_sweep.cpp.
-  const InflowSweep3& inflow_sweep_3();
+  /// A result derived from the sample that several checks share (the Inflow sweep, a saddle
+  /// poset, Σ̃, ...): computed once by `make` under `key`, dropped after any tampering.
+  template <class T>
+  const T& shared_result(const std::string& key, const std::function<T()>& make) {
+    auto it = shared_results_.find(key);
+    if (it == shared_results_.end()) it = shared_results_.emplace(key, std::make_shared<const T>(make())).first;
+    return *static_cast<const T*>(it->second.get());
+  }
   /// Um(c) of unweighted sites (cached): in R³ by Outflow (algorithms/unstable_manifold_3.h), in
   /// the plane the traced manifolds of flow_complex_2.h embedded at z = 0.
   const UnstableManifold3& unstable_manifold(const Simplex& critical);
@@ -203,7 +207,7 @@ class SampleContext {
   std::map<Simplex, StableManifold2> stable_manifolds_;
   std::map<Simplex, StableManifold3> stable_manifolds_3_;
   std::optional<FlowComplex> flow_complex_;
-  std::shared_ptr<const InflowSweep3> inflow_sweep_3_;  ///< shared_ptr: InflowSweep3 is incomplete here
+  std::map<std::string, std::shared_ptr<const void>> shared_results_;  ///< see shared_result
   std::unique_ptr<VoronoiGeometry3> voronoi3_;
   std::map<Simplex, UnstableManifold3> unstable_manifolds_3_;
 };

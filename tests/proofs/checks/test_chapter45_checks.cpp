@@ -123,7 +123,7 @@ TEST_CASE("Lemma 5.2 holds on probes once no inner medial axis critical point is
   CHECK(v.measured["probes_in_cl_S_2eps2"].get<int>() > 0);
 }
 
-TEST_CASE("Thm 5.3 in R³: the core of a torus sample has the solid torus's Betti numbers; violated for a claimed ball",
+TEST_CASE("Thms 5.3 and 4.23 in R³: the core and S̃ of a torus sample have the solid torus's Betti numbers; violated for a claimed ball",
           "[checks][chapter45][3d]") {
   // certified ε ≈ 0.14 ≤ 0.14: the hypothesis holds; S is a solid torus (Betti 1 1 0)
   auto s = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.15);
@@ -131,12 +131,30 @@ TEST_CASE("Thm 5.3 in R³: the core of a torus sample has the solid torus's Bett
   INFO(v.detail);
   REQUIRE(v.status == Status::Holds);
   CHECK(v.measured["core"]["Z/2"] == nlohmann::json::array({1, 1}));
+  const Verdict tilde = run("thm-4.23", *s);
+  INFO(tilde.detail);
+  CHECK(tilde.status == Status::Holds);
+  CHECK(tilde.measured["S_tilde"]["Z/2"] == nlohmann::json::array({1, 1}));
+  CHECK(tilde.measured["S_eps2_in_S_tilde"]["instances"].get<int>() >= 10);  // probes deep in S flow to inner points
+  CHECK(tilde.measured["probes_in_S_tilde"].get<int>() >= 10);
   test::Doctoring d;
   d.inner_shape_betti = surfaces::Betti{1, 0, 0};
   auto ball = sample_of(std::make_shared<test::DoctoredSurface>(surfaces::make_surface("torus:R=2,r=0.7"), d), 0.15);
-  const Verdict doctored = run("thm-5.3", *ball);
-  CHECK(doctored.status == Status::Violated);
-  CHECK(doctored.witness["betti_of_S"] == nlohmann::json::array({1, 0, 0}));
+  for (const char* id : {"thm-5.3", "thm-4.23"}) {
+    const Verdict doctored = run(id, *ball);
+    CHECK(doctored.status == Status::Violated);
+    CHECK(doctored.witness["betti_of_S"] == nlohmann::json::array({1, 0, 0}));
+  }
+  // without its inner maxima S̃ is the inner saddles' sheets: the probes deep in S flow elsewhere
+  std::vector<CriticalPoint> kept;
+  const auto truth = s->critical_truth();
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    if (!(s->critical_points()[i].index == 3 && truth[i].kind == CriticalClass::InnerMedial)) kept.push_back(s->critical_points()[i]);
+  REQUIRE(kept.size() < truth.size());
+  s->tamper_critical_points(kept);
+  const Verdict dropped = run("thm-4.23", *s);
+  CHECK(dropped.status == Status::Violated);
+  CHECK(dropped.measured["S_eps2_in_S_tilde"]["instances_violated"].get<int>() > 0);
 }
 
 TEST_CASE("Chapter 4/5 checks say hypothesis-unmet on a sparse and on a 3D sample", "[checks][chapter45]") {

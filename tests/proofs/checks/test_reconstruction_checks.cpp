@@ -203,7 +203,7 @@ TEST_CASE("thm-4.1, thm-4.19 on a torus sample: conclusions measured and hold, h
     }
   }
   // the same Σ̃ judged against a sphere: wrong topology, and far from Σ
-  const SampleSigmaTilde tilde = sample_sigma_tilde_3(*s);
+  const SampleSigmaTilde& tilde = sample_sigma_tilde_3(*s);
   REQUIRE(tilde.surface);
   const auto sphere = surfaces::make_surface("sphere:r=2");
   ReconstructionEvidence e;

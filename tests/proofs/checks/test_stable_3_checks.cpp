@@ -111,8 +111,8 @@ TEST_CASE("the streamed Inflow sweep gives the in-memory sweep's result", "[chec
     o.stream_inflow = true;
     o.threads = 2;
     auto streamed = SampleContext::from_points("cube", random_cube_points(22, 3, 21, weight), nullptr, o);
-    const InflowSweep3& a = in_memory->inflow_sweep_3();
-    const InflowSweep3& b = streamed->inflow_sweep_3();
+    const InflowSweep3& a = inflow_sweep_3(*in_memory);
+    const InflowSweep3& b = inflow_sweep_3(*streamed);
     CHECK_FALSE(a.streamed);
     CHECK(b.streamed);
     CHECK(b.threads == 2);

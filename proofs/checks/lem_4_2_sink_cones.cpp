@@ -126,13 +126,15 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
       // B±_p = B(p ± (f/2)n, f/2): a box around its double centre, padded far beyond the doubles'
       // error and the enclosures' radii, holds every point of the ball (the rest is outside)
       std::vector<double> centre;
-      double pad = 0;
+      double pad = 0, magnitude = 0;
       for (int k = 0; k < n; ++k) {
         centre.push_back(filter.apex[k] + 0.5 * filter.fm * filter.nm[k]);
         pad = std::max(pad, surfaces::upper_double(normal[k]) - surfaces::lower_double(normal[k]));
+        magnitude = std::max(magnitude, std::fabs(centre.back()));
       }
+      // the centre's rounding error scales with the coordinates, not with f: pad by 2⁻⁴⁰ of them too
       const double radius = surfaces::upper_double(f) * (0.5 * (1 + 1e-6) + pad) +
-                            (surfaces::upper_double(f) - surfaces::lower_double(f)) + 1e-9;
+                            (surfaces::upper_double(f) - surfaces::lower_double(f)) + magnitude * 0x1.0p-40 + 1e-9;
       const std::vector<std::size_t> near = critical_grid.near(centre, radius);
       queried += near.size();
       for (std::size_t ci : near) {

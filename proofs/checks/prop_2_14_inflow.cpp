@@ -17,7 +17,6 @@
 #include <algorithm>
 
 #include <map>
-#include <set>
 
 namespace flowcert::checks {
 

@@ -8,8 +8,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <sstream>
-
 using namespace flowcert;
 using flowcert::testing::exact_points;
 
@@ -53,6 +51,37 @@ TEST_CASE("stable manifold of a maximum whose saddle sits at a Voronoi vertex (A
   REQUIRE_FALSE(sm.degeneracies.empty());
 }
 
+namespace {
+
+/// Prop. 2.14 (b) and the tiling: each of 400 random probes in [−1.1, 1.1]² lies in exactly the
+/// closure of the maximum its exact flow line reaches, in none when it flows to ∞.
+void require_probes_tile(const Kernel& kernel, const DelaunayComplex& complex, const std::vector<StableManifold2>& maxima,
+                         std::uint64_t seed) {
+  SampleRandom random(seed + 1000);
+  for (int probe = 0; probe < 400; ++probe) {
+    const ExactPoint x{Rational(random.uniform(-1.1, 1.1)), Rational(random.uniform(-1.1, 1.1))};
+    const FlowLine line = trace_flow(kernel, complex, x);
+    std::size_t holding = 0;
+    const StableManifold2* holder = nullptr;
+    for (const StableManifold2& sm : maxima)
+      if (stable_manifold_contains(sm, x)) {
+        ++holding;
+        holder = &sm;
+      }
+    INFO("probe (" << x[0].get_d() << ", " << x[1].get_d() << "), " << line.pieces.size() << " flow pieces");
+    if (line.end == FlowEnd::Infinity) {
+      REQUIRE(holding == 0);  // in the stable manifold of the maximum at infinity
+    } else {
+      REQUIRE(line.end == FlowEnd::CriticalPoint);
+      REQUIRE(line.critical.dimension() == 2);  // random probes miss the lower-dimensional Sm
+      REQUIRE(holding == 1);
+      REQUIRE(holder->critical == line.critical);
+    }
+  }
+}
+
+}  // namespace
+
 TEST_CASE("Inflow and the flow tracer agree, and stable manifolds tile the plane (2D)",
           "[algorithms][stable][prop-2.14][prop-2.20]") {
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
@@ -66,26 +95,7 @@ TEST_CASE("Inflow and the flow tracer agree, and stable manifolds tile the plane
     for (const Simplex& s : critical.critical)
       if (s.dimension() == 2) maxima.push_back(stable_manifold_2(kernel, complex, s));
     REQUIRE(maxima.size() == critical.critical_counts[2]);
-    SampleRandom random(seed + 1000);
-    for (int probe = 0; probe < 400; ++probe) {
-      const ExactPoint x{Rational(random.uniform(-1.1, 1.1)), Rational(random.uniform(-1.1, 1.1))};
-      const FlowLine line = trace_flow(kernel, complex, x);
-      std::size_t holding = 0;
-      const StableManifold2* holder = nullptr;
-      for (const StableManifold2& sm : maxima)
-        if (stable_manifold_contains(sm, x)) {
-          ++holding;
-          holder = &sm;
-        }
-      if (line.end == FlowEnd::Infinity) {
-        REQUIRE(holding == 0);  // in the stable manifold of the maximum at infinity
-      } else {
-        REQUIRE(line.end == FlowEnd::CriticalPoint);
-        REQUIRE(line.critical.dimension() == 2);  // random probes miss the lower-dimensional Sm
-        REQUIRE(holding == 1);
-        REQUIRE(holder->critical == line.critical);
-      }
-    }
+    require_probes_tile(kernel, complex, maxima, seed);
   }
 }
 
@@ -140,35 +150,7 @@ TEST_CASE("weighted planar Inflow: the tracer agrees, the maxima tile the plane,
         }
     }
     // (b) and the tiling: a probe flowing to a maximum lies in exactly its closure; none for ∞
-    SampleRandom random(seed + 1000);
-    for (int probe = 0; probe < 400; ++probe) {
-      const ExactPoint x{Rational(random.uniform(-1.1, 1.1)), Rational(random.uniform(-1.1, 1.1))};
-      const FlowLine line = trace_flow(kernel, complex, x);
-      std::size_t holding = 0;
-      const StableManifold2* holder = nullptr;
-      for (const StableManifold2& sm : maxima)
-        if (stable_manifold_contains(sm, x)) {
-          ++holding;
-          holder = &sm;
-        }
-      std::ostringstream path;
-      for (const FlowPiece& piece : line.pieces) {
-        path << "[face";
-        for (SiteId f : piece.voronoi_face) path << " " << f.value();
-        path << " driver " << piece.driver_face.size() << ":";
-        for (SiteId f : piece.driver_face) path << " " << f.value();
-        path << " start " << piece.start[0].get_d() << "," << piece.start[1].get_d() << "] ";
-      }
-      INFO("probe " << x[0].get_d() << "," << x[1].get_d() << " path " << path.str());
-      if (line.end == FlowEnd::Infinity) {
-        REQUIRE(holding == 0);
-      } else {
-        REQUIRE(line.end == FlowEnd::CriticalPoint);
-        REQUIRE(line.critical.dimension() == 2);
-        REQUIRE(holding == 1);
-        REQUIRE(holder->critical == line.critical);
-      }
-    }
+    require_probes_tile(kernel, complex, maxima, seed);
   }
   CHECK(outside_cells > 0);   // the weighted cases were exercised
   CHECK(clipped_saddles > 0);

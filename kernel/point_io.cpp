@@ -89,6 +89,7 @@ PointReadResult parse_points(const std::string& text, const std::string& name,
   std::string format = "xyz";
   long off_vertices_left = -1;  // OFF: vertices still to read; -1 = not OFF / header pending
   bool off_header_pending = false;
+  int ignored_columns = 0;  // the normals of an "x y z nx ny nz" file
   const NumberParser parser{name, options.mode};
 
   while (std::getline(in, raw)) {
@@ -125,6 +126,14 @@ PointReadResult parse_points(const std::string& text, const std::string& name,
       continue;
     }
     if (format == "off" && off_vertices_left == 0) break;  // faces follow; ignored
+    if (rows.empty() && format == "xyz" && !options.weighted && fields.size() == 6 &&
+        (dimension == 0 || dimension == 3)) {
+      // x y z nx ny nz: a point set with normals (.pwn, CGAL's xyz with normals). The normals
+      // are checked to be numbers and otherwise ignored: the flow needs the points only.
+      format = "xyz+normals";
+      dimension = 3;
+      ignored_columns = 3;
+    }
     if (dimension == 0) {
       dimension = static_cast<int>(fields.size()) - extra;
       if (dimension != 2 && dimension != 3)
@@ -134,7 +143,10 @@ PointReadResult parse_points(const std::string& text, const std::string& name,
                  (options.weighted ? " (coordinates + weight)" : ""));
     }
     const std::size_t expected = static_cast<std::size_t>(dimension + (format == "off" ? 0 : extra));
-    if (fields.size() != expected && !(format == "off" && fields.size() > expected))
+    if (ignored_columns > 0 && fields.size() != expected + static_cast<std::size_t>(ignored_columns))
+      fail(name, line_number,
+           "expected 6 columns (point and normal, as on the first line), found " + std::to_string(fields.size()));
+    if (ignored_columns == 0 && fields.size() != expected && !(format == "off" && fields.size() > expected))
       fail(name, line_number,
            "expected " + std::to_string(expected) + " columns, found " +
                std::to_string(fields.size()) + " (mixed-width lines?)");
@@ -146,6 +158,11 @@ PointReadResult parse_points(const std::string& text, const std::string& name,
       parser.parse(fields[i], line_number, exact, approx);
       row.exact.push_back(exact);
       row.approx.push_back(approx);
+    }
+    for (std::size_t i = expected; i < expected + static_cast<std::size_t>(ignored_columns); ++i) {
+      Rational unused;
+      double unused_double = 0;
+      parser.parse(fields[i], line_number, unused, unused_double);
     }
     rows.push_back(std::move(row));
     if (format == "off") --off_vertices_left;

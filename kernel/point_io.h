@@ -1,5 +1,6 @@
 // Reading point sets: one point per line (whitespace or comma separated, weight as an extra
-// last column when weighted, `#` comments), or OFF files (their vertices).
+// last column when weighted, `#` comments; "x y z nx ny nz" lines are points with normals, the
+// normals ignored), or OFF files (their vertices).
 #pragma once
 
 #include "kernel/point_set.h"
@@ -27,7 +28,7 @@ struct PointReadResult {
   PointSet sites;
   std::vector<std::size_t> source_line;  ///< 1-based input line of each site
   std::size_t duplicates_merged = 0;
-  std::string format;  ///< "xyz" or "off"
+  std::string format;  ///< "xyz", "xyz+normals" (x y z nx ny nz; normals ignored) or "off"
 };
 
 /// The whole content of `path`; throws InputError if it cannot be opened or read.

@@ -57,3 +57,22 @@ TEST_CASE("affine rank", "[kernel][io]") {
   REQUIRE(affine_rank(parse_points("0 0\n1 1\n2 3\n", "c", PointReadOptions{}).sites) == 2);
   REQUIRE(affine_rank(parse_points("0 0 0\n1 0 0\n0 1 0\n1 1 0\n", "c", PointReadOptions{}).sites) == 2);
 }
+
+TEST_CASE("point files with normals: x y z nx ny nz, the normals ignored", "[kernel][io]") {
+  const PointReadResult pwn = parse_points("0 0 0 0 0 1\n1 0 0 1 0 0\n0 1 0.5 0 1 0\n", "n.pwn", PointReadOptions{});
+  REQUIRE(pwn.format == "xyz+normals");
+  REQUIRE(pwn.sites.size() == 3);
+  REQUIRE(pwn.sites.dimension() == 3);
+  REQUIRE(pwn.sites.exact(SiteId(2), 2) == Rational(1, 2));
+  // Every line must carry six numbers once the first did, and the normals must be numbers.
+  REQUIRE_THROWS_AS(parse_points("0 0 0 0 0 1\n1 0 0\n", "n", PointReadOptions{}), InputError);
+  REQUIRE_THROWS_AS(parse_points("0 0 0 0 0 1\n1 0 0 nan 0 0\n", "n", PointReadOptions{}), InputError);
+  // Six columns are a weighted 3D point plus two extras, not normals, when --weighted is given.
+  PointReadOptions weighted;
+  weighted.weighted = true;
+  REQUIRE_THROWS_AS(parse_points("0 0 0 0 0 1\n", "n", weighted), InputError);
+  // --dim 2 with six columns stays an error.
+  PointReadOptions planar;
+  planar.dimension = 2;
+  REQUIRE_THROWS_AS(parse_points("0 0 0 0 0 1\n", "n", planar), InputError);
+}

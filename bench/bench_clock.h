@@ -5,6 +5,12 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include <cerrno>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+
 namespace flowcert::bench {
 
 inline double peak_memory_mib() {
@@ -17,6 +23,19 @@ inline double cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// A count from the command line ("20000", "1e6"): a whole number in [minimum, 10⁹], or the usage
+/// line on stderr and exit status 2.
+inline std::size_t count_argument(const char* text, const char* usage, double minimum = 1) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno != 0 || !(value >= minimum) || value > 1e9 || value != std::floor(value)) {
+    std::fprintf(stderr, "'%s' is not a count\nusage: %s\n", text, usage);
+    std::exit(2);
+  }
+  return static_cast<std::size_t>(value);
 }
 
 }  // namespace flowcert::bench

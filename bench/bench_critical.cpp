@@ -63,7 +63,7 @@ void run(const std::string& name, const PointSet& sites) {
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::strtoull(argv[i], nullptr, 10));
+  for (int i = 1; i < argc; ++i) sizes.push_back(flowcert::bench::count_argument(argv[i], "bench_critical [N ...]"));
   if (sizes.empty()) sizes = {100000, 1000000};
   for (std::size_t n : sizes) {
     run("torus", random_torus_points(n, 2.0, 0.7, 7));

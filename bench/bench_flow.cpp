@@ -80,9 +80,10 @@ void trace_many(const char* name, const Kernel& kernel, const DelaunayComplex& c
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::size_t n2 = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 100000;
-  const std::size_t n3 = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 20000;
-  const std::size_t traces = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1000;
+  const char* usage = "bench_flow [N_PLANE [N_SPACE [TRACES]]]";
+  const std::size_t n2 = argc > 1 ? flowcert::bench::count_argument(argv[1], usage) : 100000;
+  const std::size_t n3 = argc > 2 ? flowcert::bench::count_argument(argv[2], usage) : 20000;
+  const std::size_t traces = argc > 3 ? flowcert::bench::count_argument(argv[3], usage) : 1000;
 
   {  // the plane
     const PointSet sites = random_cube_points(n2, 2, 7);

@@ -91,9 +91,10 @@ int bench_torus(std::size_t n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const char* usage = "bench_reconstruct [N]  |  bench_reconstruct --torus [N]";
   if (argc > 1 && std::string(argv[1]) == "--torus")
-    return bench_torus(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 100000);
-  const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 20000;
+    return bench_torus(argc > 2 ? flowcert::bench::count_argument(argv[2], usage) : 100000);
+  const std::size_t n = argc > 1 ? flowcert::bench::count_argument(argv[1], usage) : 20000;
   SampleRandom random(2026);
   PointSet sites(2, false, ArithmeticMode::DoubleInput);
   for (std::size_t i = 0; i < n; ++i) {

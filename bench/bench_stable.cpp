@@ -25,7 +25,7 @@ using flowcert::bench::cpu_seconds;
 using flowcert::bench::peak_memory_mib;
 
 int main(int argc, char** argv) {
-  const std::size_t n = argc > 1 ? static_cast<std::size_t>(std::atol(argv[1])) : 100000;
+  const std::size_t n = argc > 1 ? flowcert::bench::count_argument(argv[1], "bench_stable [N]") : 100000;
   const auto torus = surfaces::make_surface("torus:R=2,r=0.7");
   const std::vector<surfaces::SamplePoint> sample = surfaces::sample_uniform(*torus, n, 1);
   PointSet sites(3, false, ArithmeticMode::DoubleInput);

@@ -21,8 +21,9 @@ using flowcert::bench::cpu_seconds;
 using flowcert::bench::peak_memory_mib;
 
 int main(int argc, char** argv) {
-  const std::size_t n = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 20000;
-  const std::size_t cap = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 0;
+  const char* usage = "bench_unstable [N [CAP]]";
+  const std::size_t n = argc > 1 ? flowcert::bench::count_argument(argv[1], usage) : 20000;
+  const std::size_t cap = argc > 2 ? flowcert::bench::count_argument(argv[2], usage, 0) : 0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // line-buffered: partial results survive a timeout
   const PointSet sites = random_torus_points(n, 2.0, 0.7, 9);
   double baseline = 0;

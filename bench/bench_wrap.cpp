@@ -54,7 +54,7 @@ double alpha_shape_seconds(const std::vector<K::Point_3>& points, std::size_t& c
 
 int main(int argc, char** argv) {
   std::vector<std::size_t> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(static_cast<std::size_t>(std::atof(argv[i])));
+  for (int i = 1; i < argc; ++i) sizes.push_back(flowcert::bench::count_argument(argv[i], "bench_wrap [N ...]"));
   if (sizes.empty()) sizes.push_back(100000);
   for (std::size_t n : sizes) {
     const PointSet sites = random_torus_points(n, 2, 0.7, 1);

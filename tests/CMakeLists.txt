@@ -57,3 +57,6 @@ catch_discover_tests(flowcert_tests)
 # Hidden [chromium] test: a headless Chromium renders the HTML report; skipped without chromium.
 add_test(NAME report_chromium_render COMMAND flowcert_tests "[chromium]")
 set_tests_properties(report_chromium_render PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: chromium")
+# A test name with ';' is split by catch_discover_tests and silently never run: fail instead.
+add_test(NAME test_names_are_ctest_safe
+         COMMAND ${CMAKE_COMMAND} -DTESTS=$<TARGET_FILE:flowcert_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)

@@ -93,7 +93,7 @@ TEST_CASE("3D stable flow complex on random points: index order, drivers, and âˆ
   }
 }
 
-TEST_CASE("streamed stable manifolds: Inflow's own, on any number of workers; the poset does not depend on the order",
+TEST_CASE("streamed stable manifolds: Inflow's own, on any number of workers â€” the poset does not depend on the order",
           "[algorithms][stable3][stream][prop-2.20]") {
   const PointSet sites = random_cube_points(25, 3, 5, 0.03);
   const Kernel kernel(sites);

@@ -26,7 +26,7 @@ std::unique_ptr<SampleContext> ellipse(double eps) {
 
 }  // namespace
 
-TEST_CASE("prop-6.1: surface critical points of h_Q and h_Q1 agree; violated when doctored", "[wrap]") {
+TEST_CASE("prop-6.1: surface critical points of h_Q and h_Q1 agree — violated when doctored", "[wrap]") {
   auto sample = ellipse(0.05);
   const Verdict v = run("prop-6.1", *sample);
   REQUIRE(v.hypotheses_met());
@@ -44,7 +44,7 @@ TEST_CASE("prop-6.1: surface critical points of h_Q and h_Q1 agree; violated whe
   REQUIRE(doctored.witness["critical_of"] == "h_Q only");
 }
 
-TEST_CASE("lem-6.3: cos ∠(c − x, x − x̂) ≥ 1 − δ − 6ε at ∂Σ_δ; violated when doctored", "[wrap]") {
+TEST_CASE("lem-6.3: cos ∠(c − x, x − x̂) ≥ 1 − δ − 6ε at ∂Σ_δ — violated when doctored", "[wrap]") {
   auto sample = ellipse(0.05);
   const Verdict v = run("lem-6.3", *sample);
   REQUIRE(v.hypotheses_met());
@@ -67,7 +67,7 @@ TEST_CASE("lem-6.3: cos ∠(c − x, x − x̂) ≥ 1 − δ − 6ε at ∂Σ_δ
   REQUIRE(doctored.status == Status::Violated);
 }
 
-TEST_CASE("lem-6.7: simplices whose dual meets Σ_{1/2} lie in Σ_{5ε²/2}; violated when doctored", "[wrap]") {
+TEST_CASE("lem-6.7: simplices whose dual meets Σ_{1/2} lie in Σ_{5ε²/2} — violated when doctored", "[wrap]") {
   auto sample = ellipse(0.05);
   const Verdict v = run("lem-6.7", *sample);
   REQUIRE(v.hypotheses_met());
@@ -85,7 +85,7 @@ TEST_CASE("lem-6.7: simplices whose dual meets Σ_{1/2} lie in Σ_{5ε²/2}; vio
   REQUIRE(doctored.status == Status::Violated);
 }
 
-TEST_CASE("lem-6.14: I is flow-tight and misses the outer critical points; violated when doctored", "[wrap]") {
+TEST_CASE("lem-6.14: I is flow-tight and misses the outer critical points — violated when doctored", "[wrap]") {
   // Within the hypotheses formally (torus at ε = 0.2 with f inflated tenfold: certified ε < 0.03),
   // as the doctored thm-6.15 test; and below them on the real torus sample.
   const std::shared_ptr<const Surface> real = surfaces::make_surface("torus:R=2,r=0.7");
@@ -120,7 +120,7 @@ TEST_CASE("lem-6.14: I is flow-tight and misses the outer critical points; viola
   REQUIRE(doctored.status == Status::Violated);
 }
 
-TEST_CASE("cor-6.6: flow lines of h_Q1 from ∂Σ_δ stay in Σ_δ; violated when doctored", "[wrap]") {
+TEST_CASE("cor-6.6: flow lines of h_Q1 from ∂Σ_δ stay in Σ_δ — violated when doctored", "[wrap]") {
   auto sample = ellipse(0.05);
   const Verdict v = run("cor-6.6", *sample);
   REQUIRE(v.hypotheses_met());
@@ -158,7 +158,7 @@ SampleContext& inflated_torus() {
 }
 }  // namespace
 
-TEST_CASE("lem-6.8: cells holding points of conv P ∩ S*_δ have circumcentres in S*_{1/2}; violated when doctored",
+TEST_CASE("lem-6.8: cells holding points of conv P ∩ S*_δ have circumcentres in S*_{1/2} — violated when doctored",
           "[wrap]") {
   // The torus (its hole is outside S, inside conv P) at ε = 0.2: beyond the ε ≤ 1/10 of the lemmas
   // the proof uses, so hypothesis-unmet, but measured: no instance fails. (The ellipse is convex:
@@ -187,7 +187,7 @@ TEST_CASE("lem-6.8: cells holding points of conv P ∩ S*_δ have circumcentres 
   REQUIRE(doctored.status == Status::Violated);
 }
 
-TEST_CASE("lem-6.10: no flow line from Del P ∖ D enters the interior of |D|; violated when doctored", "[wrap]") {
+TEST_CASE("lem-6.10: no flow line from Del P ∖ D enters the interior of |D| — violated when doctored", "[wrap]") {
   const Verdict below = run("lem-6.10", coarse_torus());
   REQUIRE(below.status == Status::HypothesisUnmet);
   for (const char* lambda : {"eps", "1/4"}) {
@@ -215,7 +215,7 @@ TEST_CASE("lem-6.10: no flow line from Del P ∖ D enters the interior of |D|; v
   REQUIRE(doctored.status == Status::Violated);
 }
 
-TEST_CASE("lem-6.9: triangles of ∂|D| are flat, x − y within the angle bound, v_i beyond x; violated when doctored",
+TEST_CASE("lem-6.9: triangles of ∂|D| are flat, x − y within the angle bound, v_i beyond x — violated when doctored",
           "[wrap]") {
   const Verdict below = run("lem-6.9", coarse_torus());
   REQUIRE(below.status == Status::HypothesisUnmet);

@@ -98,7 +98,7 @@ TEST_CASE("thm-6.15 and thm-6.11 say violated on a doctored Wrap output", "[wrap
   }
 }
 
-TEST_CASE("prop-6.2: the Delaunay ball minimises the power among empty balls; violated when doctored", "[wrap]") {
+TEST_CASE("prop-6.2: the Delaunay ball minimises the power among empty balls — violated when doctored", "[wrap]") {
   for (int dim : {2, 3}) {
     auto sample = SampleContext::from_points("cube", random_cube_points(dim == 2 ? 300 : 150, dim, 9), nullptr, options());
     const Verdict holds = run("prop-6.2", *sample);
@@ -120,7 +120,7 @@ TEST_CASE("prop-6.2: the Delaunay ball minimises the power among empty balls; vi
   }
 }
 
-TEST_CASE("lem-6.4: circumcentres of cells at ∂Σ_δ lie on x's side; violated when doctored", "[wrap]") {
+TEST_CASE("lem-6.4: circumcentres of cells at ∂Σ_δ lie on x's side — violated when doctored", "[wrap]") {
   auto sample = SampleContext::sample_surface(surfaces::make_surface("ellipse:a=2,b=1"), 0.05, 0, options());
   const Verdict v = run("lem-6.4", *sample);
   REQUIRE(v.hypotheses_met());

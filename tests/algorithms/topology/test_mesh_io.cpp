@@ -44,7 +44,7 @@ void require_rejected(const std::string& text, MeshFormat format, const std::str
 
 }  // namespace
 
-TEST_CASE("OFF: quads are fan-triangulated; the cube is a sphere", "[topology][mesh_io]") {
+TEST_CASE("OFF: quads are fan-triangulated — the cube is a sphere", "[topology][mesh_io]") {
   const MeshReadResult mesh = parse_mesh(kCubeOff, "cube.off", MeshFormat::Off);
   REQUIRE(mesh.file_vertices == 8);
   REQUIRE(mesh.file_faces == 6);
@@ -57,7 +57,7 @@ TEST_CASE("OFF: quads are fan-triangulated; the cube is a sphere", "[topology][m
   REQUIRE(mesh.complex.position(VertexId(6)) == flowcert::ExactPoint{1, 1, 1});
 }
 
-TEST_CASE("OFF: coordinates are read exactly; equal rationals are one vertex", "[topology][mesh_io]") {
+TEST_CASE("OFF: coordinates are read exactly — equal rationals are one vertex", "[topology][mesh_io]") {
   // 0.1 and 1/10 are the same rational: merged. 0.1000000000000000055511151231257827 (the double
   // nearest to 0.1, written exactly) is a different rational: not merged.
   const std::string off = "OFF\n5 2 0\n0.1 0 0\n1 0 0\n0 1 0\n1/10 0 0\n0.1000000000000000055511151231257827 0 0\n"

@@ -62,7 +62,7 @@ class FarMedialAxis : public test::DoctoredSurface {
 
 }  // namespace
 
-TEST_CASE("Chapter 4/5 checks hold on certified ellipse samples; Lemma 5.2 as stated does not", "[checks][chapter45]") {
+TEST_CASE("Chapter 4/5 checks hold on certified ellipse samples — Lemma 5.2 as stated does not", "[checks][chapter45]") {
   for (double eps : {0.1, 0.06}) {
     auto s = sample_of(surfaces::make_surface("ellipse:a=2,b=1"), eps);
     for (const char* id : {"thm-4.23", "lem-5.1", "thm-5.3", "thm-5.4"}) CHECK(run(id, *s).status == Status::Holds);
@@ -123,7 +123,7 @@ TEST_CASE("Lemma 5.2 holds on probes once no inner medial axis critical point is
   CHECK(v.measured["probes_in_cl_S_2eps2"].get<int>() > 0);
 }
 
-TEST_CASE("Thms 5.3 and 4.23 in R³: the core and S̃ of a torus sample have the solid torus's Betti numbers; violated for a claimed ball",
+TEST_CASE("Thms 5.3 and 4.23 in R³: the core and S̃ of a torus sample have the solid torus's Betti numbers — violated for a claimed ball",
           "[checks][chapter45][3d]") {
   // certified ε ≈ 0.14 ≤ 0.14: the hypothesis holds; S is a solid torus (Betti 1 1 0)
   auto s = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.15);

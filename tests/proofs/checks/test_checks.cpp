@@ -270,7 +270,7 @@ TEST_CASE("a sample too sparse for a hypothesis gives hypothesis-unmet, not viol
   REQUIRE(status_of("thm-3.3", *s) == Status::Holds);
 }
 
-TEST_CASE("points off the surface fail the P ⊂ Σ hypothesis; no surface, no ground truth", "[checks][hypotheses]") {
+TEST_CASE("points off the surface fail the P ⊂ Σ hypothesis — no surface, no ground truth", "[checks][hypotheses]") {
   auto real = sample_of(ellipse(), 0.1);
   PointSet noisy(2, false, ArithmeticMode::DoubleInput);
   for (std::uint32_t i = 0; i < real->points().size(); ++i) {
@@ -365,7 +365,7 @@ TEST_CASE("Proposition 2.14 says violated when Inflow's output is swapped betwee
   REQUIRE(status_of("prop-2.14", *s) == Status::Violated);
 }
 
-TEST_CASE("Chapter 2 checks hold on weighted random sites; Chapter 3 ones need unweighted samples", "[checks][chapter2][weighted]") {
+TEST_CASE("Chapter 2 checks hold on weighted random sites — Chapter 3 ones need unweighted samples", "[checks][chapter2][weighted]") {
   for (int n : {2, 3}) {
     const std::uint64_t seed = 11 + n;
     INFO("dimension " << n << ", seed " << seed);
@@ -373,7 +373,7 @@ TEST_CASE("Chapter 2 checks hold on weighted random sites; Chapter 3 ones need u
     REQUIRE(s->points().weighted());
     for (const char* id : {"prop-2.1", "thm-2.3", "lem-2.6", "lem-2.7", "lem-2.8", "cor-2.10"})
       CHECK(status_of(id, *s) == Status::Holds);
-    CHECK(status_of("prop-2.14", *s) == (n == 3 ? Status::Holds : Status::HypothesisUnmet));  // Inflow: planar unweighted, any 3D
+    CHECK(status_of("prop-2.14", *s) == Status::Holds);  // Inflow: weighted or not, planar and 3D
     CHECK(status_of("lem-3.7", *s) == Status::HypothesisUnmet);    // Chapter 3: unweighted P
   }
 }

@@ -97,7 +97,7 @@ TEST_CASE("Lemma 2.21 says violated when a maximum's triangles at one saddle are
   CHECK(status_of("prop-2.20", *s) == Status::Holds);  // the doctored poset still respects the index
 }
 
-TEST_CASE("flow-complex checks: hypothesis unmet for weighted planar sites (prop-2.20, lem-2.21); prop-2.14 measured on them", "[checks][poset]") {
+TEST_CASE("flow-complex checks: hypothesis unmet for weighted planar sites (prop-2.20, lem-2.21) — prop-2.14 measured on them", "[checks][poset]") {
   auto cube = SampleContext::from_points("random cube", random_cube_points(40, 3, 1), nullptr, options());
   CHECK(status_of("prop-2.20", *cube) == Status::Holds);  // the 3D stable flow complex is built
   CHECK(status_of("lem-2.21", *cube) == Status::Holds);   // 3D: Outflow against radial witnesses

@@ -41,6 +41,9 @@ add_library(flowcert_checks
   lem_4_2_sink_cones.cpp
   lem_4_3_normal_ray.cpp
   lem_4_4_cone_distance.cpp
+  cone_envelope.cpp
+  lem_4_5_cone_envelopes.cpp
+  thm_4_6_cone_neighbourhood.cpp
   cor_4_7_sample_distance.cpp
   lem_4_8_segment_normal.cpp
   lem_4_9_triangle_normal.cpp

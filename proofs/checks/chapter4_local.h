@@ -86,6 +86,39 @@ inline std::vector<std::vector<Ival>> tangent_directions(const std::vector<Ival>
   return out;
 }
 
+/// Certified points of Σ on a parameter grid of about `count` points (patch boxes, row-major):
+/// enclosures X(u) at rational parameters u (the cell centres of an even grid over each box).
+inline std::vector<std::vector<Ival>> surface_grid(const Surface& surface, std::size_t count) {
+  std::vector<std::vector<Ival>> out;
+  const auto boxes = surface.parameter_domain();
+  const std::size_t per_box = std::max<std::size_t>(1, count / boxes.size());
+  const bool curve = surface.parameter_dimension() == 1;
+  const std::size_t nu = curve ? per_box : static_cast<std::size_t>(std::sqrt(2.0 * per_box));
+  const std::size_t nv = curve ? 1 : std::max<std::size_t>(1, per_box / nu);
+  for (const surfaces::ParamBox& b : boxes)
+    for (std::size_t i = 0; i < nu; ++i)
+      for (std::size_t j = 0; j < nv; ++j) {
+        std::vector<Ival> u{Ival(Rational(b.lo[0] + (i + 0.5) / nu * (b.hi[0] - b.lo[0])))};
+        if (!curve) u.push_back(Ival(Rational(b.lo[1] + (j + 0.5) / nv * (b.hi[1] - b.lo[1]))));
+        out.push_back(surface.point(b.patch, u));
+      }
+  return out;
+}
+
+/// The line y(λ) = p + w + λm against the infinite double cone {⟨z − p, a⟩² = cos²θ‖z − p‖²}
+/// (apex p, unit axis a, w = y(0) − p): y(λ) is on it iff Aλ² + Bλ + C = 0 with
+///   A = ⟨m, a⟩² − cos²θ‖m‖², B = 2⟨w, a⟩⟨m, a⟩ − 2cos²θ⟨w, m⟩, C = ⟨w, a⟩² − cos²θ‖w‖².
+/// (Substitute z − p = w + λm into ⟨z − p, a⟩² − cos²θ‖z − p‖².) m is a unit vector in every
+/// caller, so ‖m‖² is written as 1.
+struct LineConeQuadratic {
+  Ival A, B, C;
+};
+inline LineConeQuadratic line_cone_quadratic(const std::vector<Ival>& w, const std::vector<Ival>& m,
+                                             const std::vector<Ival>& axis, const Ival& cos2) {
+  const Ival mn = dot(m, axis), wn = dot(w, axis);
+  return {sqr(mn) - cos2, Ival(2) * wn * mn - Ival(2) * cos2 * dot(w, m), sqr(wn) - cos2 * squared_norm(w)};
+}
+
 /// A uniform grid over double approximations of points, for box queries. `near` returns every
 /// point whose double lies in the box centre ± radius (per axis), a superset of the points of the
 /// ball B(centre, radius) when the caller pads radius beyond the doubles' rounding error.

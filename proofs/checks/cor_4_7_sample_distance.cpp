@@ -9,10 +9,13 @@
 // own ξ_x = s(x)/f(x̂) (the bound increases with ξ, so this is the strongest instance), when
 // ξ_x < (1 − ε)/2 certainly; p ∈ A_P(x) exact, ‖x − p‖ from the exact squared distance.
 // Particular part, only when ε ≤ 0.05: every surface critical point (ground truth, Cor. 3.4's
-// class) and p ∈ A_P(c) against 1.12εf(p) (measured.surface_critical_points). The cone
-// neighbourhood Σ^O_M is not built (it needs the envelope of all cones), so the 1.23ε claim is not
-// measured. ε = the certified ε of P.
-#include "proofs/checks/chapter4_local.h"
+// class) and p ∈ A_P(c) against 1.12εf(p) (measured.surface_critical_points), and the 1.23ε
+// bound on the cone neighbourhood Σ^O_M (measured.cone_neighbourhood; cone_envelope.h): on the
+// certified normal fibres of lem-4.5, rational probes x ≈ y ± t·λ*(y)·n(y), t ∈ {1/2, 15/16}, both
+// sides, located certainly strictly inside Σ^O_M (x's own ground truth and first hit: −λ*_M(x̂) <
+// s(x) < λ*_O(x̂)); for every p ∈ A_P(x) (exact nearest sites) ‖x − p‖/(1.23εf(p)) ≤ 1 (exact
+// squared distance). Probes not certainly inside are skipped and counted. ε = the certified ε of P.
+#include "proofs/checks/cone_envelope.h"
 
 namespace flowcert::checks {
 
@@ -79,7 +82,40 @@ static Verdict run_corollary_4_7(const Check& check, SampleContext& sample) {
   } else {
     v.measured["surface_critical_points"] = "not applicable: the particular bounds need ε ≤ 0.05";
   }
-  v.measured["cone_neighbourhood"] = "not measured: Σ^O_M (the 1.23ε bound) needs the envelope of all cones";
+  if (eps_q <= q(1, 20)) {
+    InstanceTally neighbourhood(Bound::AtMost);
+    const ConeEnvelope& envelope = sample_cone_envelope(sample);
+    const Ival bound_factor = Ival(q(123, 100)) * eps;
+    for (const EnvelopeFibre& e : sample_envelope_fibres(sample).fibres)
+      for (int side : {+1, -1}) {
+        const FirstHit& h = side > 0 ? e.outer : e.inner;
+        if (h.kind != FirstHit::Kind::Hit) {
+          neighbourhood.skip("no certain first hit on the fibre");
+          continue;
+        }
+        for (const Rational& t : {q(1, 2), q(15, 16)}) {
+          const ExactPoint x = surfaces::midpoint(along(e.fibre.y, Ival(side) * Ival(t) * h.lambda, e.fibre.normal));
+          const EnvelopePosition at = envelope.locate(x);
+          if (at.kind != EnvelopePosition::Kind::Within) {
+            neighbourhood.skip("probe not certainly inside Σ^O_M");
+            continue;
+          }
+          for (SiteId p : sample.gradient(x).closest_sites) {
+            const Ival distance = sqrt(Ival(squared_length(minus(x, sample.points().exact_point(p)))));
+            const Ival bound = bound_factor * sample.site_truth(p).truth.feature_size;
+            neighbourhood.record(distance / bound, Ival(1), [&] {
+              return nlohmann::json{{"x", point_json(x)},         {"t", to_exact_string(t)},
+                                    {"side", side},               {"s", interval_json(at.truth.distance)},
+                                    {"lambda_star", interval_json(h.lambda)}, {"p", site_witness(sample, p)},
+                                    {"distance", interval_json(distance)},    {"bound_1_23_eps_f", interval_json(bound)}};
+            });
+          }
+        }
+      }
+    neighbourhood.finish_secondary(v, "cone_neighbourhood", "max ‖x − p‖/(1.23εf(p)) over probes x inside Σ^O_M, p ∈ A_P(x)");
+  } else {
+    v.measured["cone_neighbourhood"] = "not applicable: the particular bounds need ε ≤ 0.05";
+  }
   return v;
 }
 
@@ -89,8 +125,8 @@ Check corollary_4_7() {
   c.reference = "Corollary 4.7";
   c.lines = "4787-4797";
   c.statement = "ε < 1/2, x ∈ Σ_ξ, 0 ≤ ξ < (1 − ε)/2, p ∈ A_P(x) ⇒ ‖x − p‖ ≤ (ε + ξ)/(1 − ε − 2ξ) f(p); "
-                "ε ≤ 0.05, c a surface critical point ⇒ ‖c − p‖ ≤ 1.12εf(p)";
-  c.measures = "probes, probes near ∂S_δ and critical points with their own ξ = s/f(x̂); the 1.12ε bound at surface critical points when ε ≤ 0.05";
+                "ε ≤ 0.05, x ∈ Σ^O_M ⇒ ‖x − p‖ ≤ 1.23εf(p); ε ≤ 0.05, c a surface critical point ⇒ ‖c − p‖ ≤ 1.12εf(p)";
+  c.measures = "probes, probes near ∂S_δ and critical points with their own ξ = s/f(x̂); the 1.12ε bound at surface critical points and the 1.23ε bound at probes inside Σ^O_M (certified fibres) when ε ≤ 0.05";
   c.run = [c](SampleContext& s) { return run_corollary_4_7(c, s); };
   return c;
 }

@@ -17,24 +17,6 @@ namespace flowcert::checks {
 
 namespace {
 
-/// Certified points of Σ on a parameter grid of about `count` points (patch boxes, row-major).
-std::vector<std::vector<Ival>> surface_grid(const Surface& surface, std::size_t count) {
-  std::vector<std::vector<Ival>> out;
-  const auto boxes = surface.parameter_domain();
-  const std::size_t per_box = std::max<std::size_t>(1, count / boxes.size());
-  const bool curve = surface.parameter_dimension() == 1;
-  const std::size_t nu = curve ? per_box : static_cast<std::size_t>(std::sqrt(2.0 * per_box));
-  const std::size_t nv = curve ? 1 : std::max<std::size_t>(1, per_box / nu);
-  for (const surfaces::ParamBox& b : boxes)
-    for (std::size_t i = 0; i < nu; ++i)
-      for (std::size_t j = 0; j < nv; ++j) {
-        std::vector<Ival> u{Ival(Rational(b.lo[0] + (i + 0.5) / nu * (b.hi[0] - b.lo[0])))};
-        if (!curve) u.push_back(Ival(Rational(b.lo[1] + (j + 0.5) / nv * (b.hi[1] - b.lo[1]))));
-        out.push_back(surface.point(b.patch, u));
-      }
-  return out;
-}
-
 /// The certainly nearest site to x (nullopt: a tie the enclosures do not break). Sites farther
 /// than the double minimum by a margin far above the doubles' rounding error are dropped first.
 std::optional<SiteId> nearest_site(SampleContext& sample, const std::vector<Ival>& x) {
@@ -84,8 +66,8 @@ static Verdict run_lemma_4_3(const Check& check, SampleContext& sample) {
     const std::vector<Ival> normal_x = surface_normal(surface, x);
     for (int sign : {+1, -1}) {
       const auto m = signed_normal(normal_x, sign), axis = signed_normal(t.normal, sign);
-      const Ival mn = dot(m, axis), wn = dot(w, axis);
-      const Ival A = sqr(mn) - c2, B = Ival(2) * wn * mn - Ival(2) * c2 * dot(w, m), C = sqr(wn) - c2 * squared_norm(w);
+      const LineConeQuadratic quadratic = line_cone_quadratic(w, m, axis, c2);
+      const Ival &A = quadratic.A, &B = quadratic.B, &C = quadratic.C;
       if (compare(A, Bound::Above, Ival(0)) != std::optional<bool>(true) ||
           compare(C, Bound::Below, Ival(0)) != std::optional<bool>(true)) {
         tally.skip("A > 0, C < 0 not certain");

@@ -1,4 +1,5 @@
 #include "proofs/checks/check.h"
+#include "proofs/checks/cone_envelope.h"
 #include "proofs/checks/reconstruction_guarantees.h"
 #include "proofs/checks/wrap_common.h"
 
@@ -13,7 +14,7 @@ const std::vector<Check>& registry() {
       corollary_3_4(), lemma_3_5(),       corollary_3_6(),   lemma_3_7(),       lemma_3_8(),
       corollary_3_9(), lemma_3_10(),      corollary_3_11(),  theorem_3_12(),    lemma_3_16(),
       lemma_3_17(),     lemma_3_20(),      lemma_3_21(),
-      theorem_4_1(),    lemma_4_2(),       lemma_4_3(),       lemma_4_4(),       corollary_4_7(),   lemma_4_8(),
+      theorem_4_1(),    lemma_4_2(),       lemma_4_3(),       lemma_4_4(),       lemma_4_5(),       theorem_4_6(),     corollary_4_7(),   lemma_4_8(),
       lemma_4_9(),      lemma_4_10(),      theorem_4_19(),    theorem_4_23(),    lemma_5_1(),       lemma_5_2(),
       theorem_5_3(),    theorem_5_4(),     lemma_5_6(),       corollary_5_11(),
       proposition_6_1(), proposition_6_2(), lemma_6_3(),        lemma_6_4(),       corollary_6_6(),

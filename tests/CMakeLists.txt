@@ -40,6 +40,7 @@ add_executable(flowcert_tests
   proofs/checks/test_checks.cpp
   proofs/checks/test_flow_complex_checks.cpp
   proofs/checks/test_chapter45_checks.cpp
+  proofs/checks/test_cone_envelope_checks.cpp
   proofs/checks/test_reconstruction_checks.cpp
   proofs/checks/test_stable_3_checks.cpp
   proofs/checks/test_unstable_checks.cpp

@@ -45,6 +45,8 @@ ConeEnvelope::ConeEnvelope(SampleContext& sample) : sample_(&sample), eps_(sampl
     const Ival reach = t.truth.feature_size * cos_theta;
     cones_.push_back({to_ival(points.exact_point(SiteId(i))), t.normal, sqr(reach)});
     reach_max_ = std::max(reach_max_, surfaces::upper_double(reach));
+    const Rational depth = (reach + t.truth.distance).upper();
+    if (depth > depth_bound_) depth_bound_ = depth;
     std::vector<double> x(n);
     for (int k = 0; k < n; ++k) x[k] = points.approx(SiteId(i), k), magnitude = std::max(magnitude, std::fabs(x[k]));
     doubles.push_back(std::move(x));
@@ -172,6 +174,13 @@ EnvelopePosition ConeEnvelope::locate(const ExactPoint& x) const {
     return out;
   }
   out.side = g.side == CGAL::ON_POSITIVE_SIDE ? +1 : -1;
+  if (compare(g.distance, Bound::Above, Ival(depth_bound_)) == std::optional<bool>(true)) {
+    // deeper than every point of ∇ ∪ ∆: beyond the envelope on x's side, whatever x̂'s fibre
+    out.kind = out.side > 0 ? EnvelopePosition::Kind::BeyondOuter : EnvelopePosition::Kind::BeyondInner;
+    out.ratio = g.distance / Ival(depth_bound_);
+    out.why = "s(x) beyond every cone point's distance from Σ";
+    return out;
+  }
   out.hit = first_hit(fibre_of(g), out.side, g.distance.upper());
   switch (out.hit.kind) {
     case FirstHit::Kind::Undecided:

@@ -88,7 +88,10 @@ class ConeEnvelope {
 
   /// Locates a rational point: Within Σ^O_M (strictly between the envelopes or on Σ), beyond
   /// Σ_O (unbounded component), beyond Σ_M (bounded component), or undecided (on an envelope up
-  /// to the enclosures, an undecided first hit, no envelope point within the reach).
+  /// to the enclosures, an undecided first hit, no envelope point within the reach). A point
+  /// farther from Σ than every cone point — s(x) > max_p (f(p) cos θ + s(p)), s 1-Lipschitz — is
+  /// beyond without a fibre computation (deep points have poorly conditioned x̂, e.g. near the
+  /// sphere's centre, and would need every cone as a candidate); the ratio is then s(x)/that bound.
   EnvelopePosition locate(const ExactPoint& x) const;
 
   const Rational& eps() const { return eps_; }
@@ -105,6 +108,7 @@ class ConeEnvelope {
   std::vector<Cone> cones_;
   PointGrid grid_{std::vector<std::vector<double>>{}};
   double reach_max_ = 0, pad_ = 0;
+  Rational depth_bound_ = 0;  ///< max over p of f(p) cos θ + s(p): every point of ∇ ∪ ∆ is within it of Σ
 };
 
 /// The envelope's hits on a certified fibre set of Σ (surface_grid), computed once per sample

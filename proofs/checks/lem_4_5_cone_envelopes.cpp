@@ -31,7 +31,9 @@
 // sentence says "the bounded component has to be flow-tight". By Lemma 4.2 the flow on O_p points
 // into conv O_p, i.e. away from Σ into the outer medial ball, so flow crosses Σ_O outward: the
 // unbounded component is flow-tight, the bounded one is not (a flow line from Σ leaves through
-// Σ_O). The statement is encoded as printed (docs/errata.md, lem-4.5-proof-component).
+// Σ_O). The statement is encoded as printed (docs/errata.md, lem-4.5-proof-component);
+// measured.proof_component traces lines from points between Σ and Σ_O next to surface saddles
+// and counts those that leave the bounded component (reported only).
 #include "proofs/checks/cone_envelope.h"
 
 namespace flowcert::checks {
@@ -71,6 +73,45 @@ std::vector<std::pair<ExactPoint, std::string>> examined_points(const FlowPiece&
   out.emplace_back(std::move(m), "midpoint");
   out.emplace_back(piece.end, "end");
   return out;
+}
+
+/// The proof's last sentence (bounded component of R³∖Σ_O flow-tight), measured, reported only:
+/// next to up to 10 surface critical points c of index n − 1 (the unstable direction is along the
+/// normal), the rational x ≈ ĉ + ½λ*_O(ĉ)n(ĉ) (certified outside S and strictly inside Σ^O_M, so in
+/// the bounded component) is traced; a line reaching a point certainly beyond Σ_O leaves it.
+nlohmann::json bounded_component_escapes(SampleContext& sample, const ConeEnvelope& envelope) {
+  const auto& critical = sample.critical_points();
+  const auto& truth = sample.critical_truth();
+  const int n = sample.points().dimension();
+  std::size_t traced = 0, escaped = 0;
+  nlohmann::json first;
+  for (std::size_t i = 0; i < critical.size() && traced < 10; ++i) {
+    if (truth[i].kind != CriticalClass::Surface || critical[i].index != n - 1) continue;
+    const GroundTruth g = sample.truth_at(critical[i].location);
+    const Fibre fibre = envelope.fibre_of(g);
+    const FirstHit outer = envelope.first_hit(fibre, +1);
+    if (outer.kind != FirstHit::Kind::Hit) continue;
+    const ExactPoint x = surfaces::midpoint(along(fibre.y, outer.lambda / Ival(2), fibre.normal));
+    const EnvelopePosition at = envelope.locate(x);
+    if (at.kind != EnvelopePosition::Kind::Within || at.side <= 0) continue;
+    ++traced;
+    const FlowLine line = trace_flow(sample.kernel(), sample.complex(), x, 400);
+    bool left = false;
+    for (std::size_t k = 0; k < line.pieces.size() && !left; ++k)
+      for (const auto& [z, where] : examined_points(line.pieces[k]))
+        if (envelope.locate(z).kind == EnvelopePosition::Kind::BeyondOuter) {
+          left = true;
+          if (first.is_null())
+            first = {{"critical_point", i}, {"x", point_json(x)}, {"piece", k}, {"at", where}, {"z", point_json(z)}};
+          break;
+        }
+    escaped += left;
+  }
+  return {{"claim", "proof, line 4757: the bounded component of R³∖Σ_O is flow-tight (the statement says unbounded)"},
+          {"lines_from_bounded_component", traced},
+          {"lines_leaving_it", escaped},
+          {"first_leaving", first},
+          {"note", "reported only: a line leaving refutes the proof's sentence, not the statement (docs/errata.md, lem-4.5-proof-component)"}};
 }
 
 }  // namespace
@@ -164,6 +205,7 @@ static Verdict run_lemma_4_5(const Check& check, SampleContext& sample) {
                            side > 0 ? "flow-line points from beyond Σ_O that are back in the bounded component (0 = stays)"
                                     : "flow-line points from beyond Σ_M that are back in the unbounded component (0 = stays)");
   }
+  v.measured["proof_component"] = bounded_component_escapes(sample, envelope);
   v.measured["traced_lines"] = traced;
   v.measured["pieces"] = pieces;
   if (undecided > 0 && v.status == Status::Holds) {

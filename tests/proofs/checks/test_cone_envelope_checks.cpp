@@ -59,6 +59,9 @@ TEST_CASE("Lemma 4.5, Thm 4.6 and Cor. 4.7's cone part hold on the ellipse at ε
   CHECK(lem.measured["flow_tight_outer"]["instances"].get<int>() > 0);
   CHECK(lem.measured["flow_tight_inner"]["instances"].get<int>() > 0);
   CHECK(lem.measured["lemma_4_4_route"]["instances_violated"].get<int>() == 0);
+  // the proof's "bounded component" (docs/errata.md): lines from between Σ and Σ_O leave it
+  CHECK(lem.measured["proof_component"]["lines_from_bounded_component"].get<int>() > 0);
+  CHECK(lem.measured["proof_component"]["lines_leaving_it"].get<int>() > 0);
   const Verdict thm = run("thm-4.6", s);
   CHECK(thm.status == Status::Holds);
   CHECK(thm.measured["instances"].get<int>() > 0);
@@ -170,4 +173,19 @@ TEST_CASE("Lemma 4.5 and Thm 4.6 say violated when f is claimed ten times smalle
   const Verdict thm = run("thm-4.6", *s);
   CHECK(thm.status == Status::Violated);
   CHECK(thm.measured["neighbourhood_in_tubular"]["instances_violated"].get<int>() > 0);
+}
+
+TEST_CASE("Lemma 4.5 and Cor. 4.7's cone part hold on a sphere sample at ε ≤ 0.05 (R³)", "[checks][cones][3d]") {
+  SampleOptions o = options();
+  o.traced_lines = 4;
+  auto s = SampleContext::sample_surface(surfaces::make_surface("sphere:r=1"), 0.05, 0, o);
+  REQUIRE(s->epsilon_rational() <= Rational(1, 20));
+  const Verdict lem = run("lem-4.5", *s);
+  CHECK(lem.status == Status::Holds);
+  CHECK(lem.measured["fibres"].get<int>() > 1000);
+  CHECK(lem.measured["flow_tight_outer"]["instances"].get<int>() > 0);
+  CHECK(lem.measured["flow_tight_inner"]["instances"].get<int>() > 0);
+  const Verdict cor = run("cor-4.7", *s);
+  CHECK(cor.measured["cone_neighbourhood"]["instances"].get<int>() > 0);
+  CHECK(cor.measured["cone_neighbourhood"]["instances_violated"].get<int>() == 0);
 }

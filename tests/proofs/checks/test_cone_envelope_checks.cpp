@@ -175,6 +175,21 @@ TEST_CASE("Lemma 4.5 and Thm 4.6 say violated when f is claimed ten times smalle
   CHECK(thm.measured["neighbourhood_in_tubular"]["instances_violated"].get<int>() > 0);
 }
 
+TEST_CASE("Cor. 4.7's cone part says violated when A_P(x) names a far sample point", "[checks][cones][violated]") {
+  // (f claimed smaller does not break it: Σ^O_M shrinks with the cones.) A doctored field whose
+  // closest sites are replaced by the sites N/2 further on in the sample's order
+  auto s = sample_of(ellipse(), 0.05);
+  const std::uint32_t n = s->points().size();
+  s->tamper_gradient([&s, n](const ExactPoint& x) {
+    GeneralizedGradient g = s->kernel().generalized_gradient(x);
+    for (SiteId& p : g.closest_sites) p = SiteId((p.value() + n / 2) % n);
+    return g;
+  });
+  const Verdict cor = run("cor-4.7", *s);
+  CHECK(cor.status == Status::Violated);
+  CHECK(cor.measured["cone_neighbourhood"]["instances_violated"].get<int>() > 0);
+}
+
 TEST_CASE("Lemma 4.5 and Cor. 4.7's cone part hold on a sphere sample at ε ≤ 0.05 (R³)", "[checks][cones][3d]") {
   SampleOptions o = options();
   o.traced_lines = 4;

@@ -186,13 +186,8 @@ EnvelopePosition ConeEnvelope::locate(const ExactPoint& x) const {
     case FirstHit::Kind::Undecided:
       out.why = "first hit undecided: " + out.hit.why;
       return out;
-    case FirstHit::Kind::None:
-      if (out.hit.searched < g.distance.upper()) {
-        out.why = "no envelope point within the reach f(x̂) on x̂'s fibre";
-        return out;
-      }
-      out.kind = EnvelopePosition::Kind::Within;  // λ* > searched ≥ s(x)
-      out.ratio = g.distance / Ival(out.hit.searched);
+    case FirstHit::Kind::None:  // first_hit searched the whole reach: the fibre has no envelope point
+      out.why = "no envelope point within the reach f(x̂) on x̂'s fibre";
       return out;
     case FirstHit::Kind::Hit:
       break;

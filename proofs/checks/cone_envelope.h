@@ -65,7 +65,7 @@ struct EnvelopePosition {
   GroundTruth truth;
   int side = 0;  ///< +1 outside S, −1 inside, 0 on Σ
   FirstHit hit;  ///< the envelope on x's side over x̂ (unset on Σ)
-  Ival ratio;    ///< s(x)/λ*(x̂) (0 on Σ); with no hit in (0, L], L ≥ s(x): the bound s(x)/L
+  Ival ratio;    ///< s(x)/λ*(x̂) (0 on Σ; beyond every cone point: s(x) over that distance)
   std::string why;
 };
 

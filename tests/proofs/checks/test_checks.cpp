@@ -145,7 +145,8 @@ TEST_CASE("every check holds on a certified ellipse sample, except the refuted s
         c.id == "lem-6.14" ||  // R³ only (test_wrap_surfaces.cpp, test_wrap_chapter6_checks.cpp, test_stable_3_checks.cpp,
         c.id == "lem-4.9" || c.id == "lem-4.10" ||  // test_chapter45_checks.cpp)
         c.id == "thm-4.1" || c.id == "thm-4.19" ||  // R³, and ε < 0.01 (test_reconstruction_checks.cpp)
-        c.id == "lem-4.3" || c.id == "lem-4.4") {  // ε ≤ 0.05 (test_chapter45_checks.cpp)
+        c.id == "lem-4.3" || c.id == "lem-4.4" ||   // ε ≤ 0.05 (test_chapter45_checks.cpp,
+        c.id == "lem-4.5" || c.id == "thm-4.6") {  // test_cone_envelope_checks.cpp)
       REQUIRE(v.status == Status::HypothesisUnmet);
       continue;
     }

@@ -8,6 +8,7 @@
 #include "proofs/checks/chapter45_common.h"
 #include "proofs/checks/check.h"
 #include "proofs/checks/cone_envelope.h"
+#include "proofs/surfaces/rational_fibres.h"
 #include "support/doctored_surface.h"
 
 #include <catch2/catch.hpp>
@@ -203,4 +204,53 @@ TEST_CASE("Lemma 4.5 and Cor. 4.7's cone part hold on a sphere sample at ε ≤ 
   const Verdict cor = run("cor-4.7", *s);
   CHECK(cor.measured["cone_neighbourhood"]["instances"].get<int>() > 0);
   CHECK(cor.measured["cone_neighbourhood"]["instances_violated"].get<int>() == 0);
+}
+
+TEST_CASE("On an exact circle sample the first hit agrees with the wedges solved as 2×2 linear systems", "[checks][cones]") {
+  // 200 exact rational points of the unit circle, evenly spread (P ⊂ Σ exactly, f ≡ 1, n_p = p). In the plane a
+  // cone is a wedge: the two segments p + t(cos θ·a ± sin θ·a⊥), 0 ≤ t ≤ cos θ, a = ±n_p. The fibre
+  // y + λm (m = ±y) meets one where λm − t d = p − y: Cramer's rule, independent of the quadratic
+  // the routine solves. Both enclose the same first hit, so the enclosures must overlap.
+  PointSet circle(2, false, ArithmeticMode::ExactRational);
+  for (int k = 0; k < 200; ++k) {  // rational points within 2⁻¹⁶ of the angles 2πk/200 + 0.013
+    const auto p = surfaces::rational_unit_circle_point(0.013 + k * 0.031415926535897934);
+    circle.add_exact({p[0], p[1]}, Rational(0));
+  }
+  auto s = SampleContext::from_points("exact circle", circle, surfaces::make_surface("circle:r=1"), options());
+  REQUIRE(s->epsilon_rational() <= Rational(1, 20));
+  const ConeEnvelope envelope(*s);
+  const Ival theta = cone_angle(s->epsilon_rational()), c = cos(theta), sn = sin(theta);
+  std::size_t compared = 0;
+  for (int k = 0; k < 60; ++k) {
+    const auto u = surfaces::rational_unit_circle_point(0.1 + k * 0.1047);
+    const std::vector<Ival> y{Ival(u[0]), Ival(u[1])};
+    const Fibre fibre = envelope.fibre_at(y);
+    for (int side : {+1, -1}) {
+      const FirstHit hit = envelope.first_hit(fibre, side);
+      REQUIRE(hit.kind == FirstHit::Kind::Hit);
+      std::optional<Rational> lo, hi;
+      const std::vector<Ival> m{Ival(side) * y[0], Ival(side) * y[1]};
+      for (std::uint32_t i = 0; i < s->points().size(); ++i) {
+        const ExactPoint& p = s->points().exact_point(SiteId(i));
+        const std::vector<Ival> a{Ival(side) * Ival(p[0]), Ival(side) * Ival(p[1])};
+        for (int turn : {+1, -1}) {
+          const std::vector<Ival> d{c * a[0] - Ival(turn) * sn * a[1], c * a[1] + Ival(turn) * sn * a[0]};
+          const Ival r0 = Ival(p[0]) - y[0], r1 = Ival(p[1]) - y[1];
+          const Ival det = m[0] * (Ival(0) - d[1]) + d[0] * m[1];
+          if (det.contains(Rational(0))) continue;  // parallel (far sites only)
+          const Ival lambda = (r0 * (Ival(0) - d[1]) + d[0] * r1) / det, t = (m[0] * r1 - m[1] * r0) / det;
+          if (compare(lambda, Bound::Above, Ival(0)) != std::optional<bool>(true) ||
+              compare(t, Bound::AtLeast, Ival(0)) != std::optional<bool>(true) ||
+              compare(t, Bound::AtMost, c) != std::optional<bool>(true))
+            continue;  // behind y, or off the segment (the near sites are all decided)
+          if (!lo || lambda.lower() < *lo) lo = lambda.lower();
+          if (!hi || lambda.upper() < *hi) hi = lambda.upper();
+        }
+      }
+      REQUIRE(lo);
+      CHECK(!(hit.lambda.upper() < *lo || *hi < hit.lambda.lower()));
+      ++compared;
+    }
+  }
+  CHECK(compared == 120);
 }

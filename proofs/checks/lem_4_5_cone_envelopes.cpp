@@ -124,10 +124,11 @@ static Verdict run_lemma_4_5(const Check& check, SampleContext& sample) {
   const ConeEnvelope& envelope = sample_cone_envelope(sample);
   const Ival three_eps2 = Ival(3) * Ival(envelope.eps()) * Ival(envelope.eps());
   InstanceTally onto(Bound::Below), route(Bound::AtMost);
-  std::size_t undecided = 0;
+  std::size_t undecided = 0, unordered = 0;
   for (const EnvelopeFibre& e : fibres.fibres)
     for (int side : {+1, -1}) {
       const FirstHit& h = side > 0 ? e.outer : e.inner;
+      unordered += h.kind == FirstHit::Kind::Hit && !h.site;
       const Witness w = [&] { return fibre_witness(e, side); };
       if (h.kind == FirstHit::Kind::None) {
         onto.record_decided(false, 1, w);  // no point of the envelope over y: π₊ not onto
@@ -146,6 +147,9 @@ static Verdict run_lemma_4_5(const Check& check, SampleContext& sample) {
   v.measured["fibres"] = fibres.fibres.size();
   v.measured["fibre_seconds"] = fibres.seconds;
   v.measured["injective"] = "by the definition of Σ_O, Σ_M: one first point per fibre";
+  // two cones' hits whose enclosures overlap: λ* is still enclosed (the minimum of enclosures),
+  // only the cone that realises it is not named
+  v.measured["hits_with_unordered_cones"] = unordered;
   {  // reported only: the route's status does not touch the verdict (a failure is Lemma 4.4's / Thm 4.6's)
     const Status main = v.status;
     const std::string detail = v.detail;

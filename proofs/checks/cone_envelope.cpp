@@ -1,4 +1,4 @@
-// The cone envelopes of Sec. 4.1.1 (thesis.txt lines 4706-4766): see cone_envelope.h.
+// The cone envelopes of Sec. 4.1.1 (thesis.txt lines 4568-4766): see cone_envelope.h.
 #include "proofs/checks/cone_envelope.h"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
-// The cone envelopes of Sec. 4.1.1 (thesis.txt lines 4706-4766), shared by lem-4.5, thm-4.6 and
+// The cone envelopes of Sec. 4.1.1 (thesis.txt lines 4568-4766), shared by lem-4.5, thm-4.6 and
 // cor-4.7: ∇ = ⋃ O_p, ∆ = ⋃ M_p (O_p = cone(p, n⁺_p, θ, f(p) cos θ), M_p with n⁻_p, θ = π/2 − 1.1ε,
 // line 4630), the outer envelope Σ_O = {x ∈ ∇ : the segment x x̂ has no point of ∇ in its relative
 // interior}, Σ_M likewise with ∆, and the cone neighbourhood Σ^O_M, the closed volume between them
-// (line 4760).
+// (lines 4758-4760).
 //
 // Fibre description. Each cone lies in the medial ball tangent to Σ at p on its side (Lemma 4.2's
 // proof: O_p is tangent to B(c, f(p) sin θ) and ‖x − p‖ ≤ f(p) cos θ puts it in B(c, f(p))), so ∇

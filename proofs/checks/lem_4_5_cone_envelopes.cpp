@@ -1,7 +1,7 @@
 // Lemma 4.5 (thesis.txt lines 4740-4744): "The surface Σ is homeomorphic to both Σ_M and Σ_O. Both
 // cone envelopes divide R³ into a bounded and an unbounded component. The bounded component of the
 // inner cone envelope and the unbounded component of the outer cone envelope are flow-tight under
-// the flow φ_P." (Σ_O, Σ_M: lines 4732-4738; cones O_p, M_p with θ = π/2 − 1.1ε, line 4630.)
+// the flow φ_P." (Σ_O, Σ_M: lines 4724-4739; cones O_p, M_p with θ = π/2 − 1.1ε, line 4630.)
 //
 // Hypotheses: the statement has none of its own; its proof rests on Lemma 4.3 (onto) and Lemma 4.4
 // (Σ_O ∩ M = ∅), both stated for ε ≤ 0.05 — so ε ≤ 0.05 (certified ε of P) and P ⊂ Σ.
@@ -107,7 +107,7 @@ nlohmann::json bounded_component_escapes(SampleContext& sample, const ConeEnvelo
         }
     escaped += left;
   }
-  return {{"claim", "proof, line 4757: the bounded component of R³∖Σ_O is flow-tight (the statement says unbounded)"},
+  return {{"claim", "proof, lines 4755-4756: the bounded component of R³∖Σ_O is flow-tight (the statement says unbounded)"},
           {"lines_from_bounded_component", traced},
           {"lines_leaving_it", escaped},
           {"first_leaving", first},

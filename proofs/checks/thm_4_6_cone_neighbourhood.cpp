@@ -1,6 +1,6 @@
 // Theorem 4.6 (thesis.txt lines 4764-4766): "The output of the algorithm Reconstruct lies in Σ^O_M
 // and the latter itself is contained in Σ_{3ε²}." (Σ^O_M: the closed volume between the cone
-// envelopes Σ_M and Σ_O, line 4760; the envelopes: lines 4732-4738.)
+// envelopes Σ_M and Σ_O, lines 4758-4760; the envelopes: lines 4724-4739.)
 //
 // Hypotheses: the theorem states none; its proof rests on Lemmas 4.2, 4.4 and 4.5, Lemma 4.4 stated
 // for ε ≤ 0.05 — so ε ≤ 0.05 (certified ε of P), P ⊂ Σ (start_cone_verdict), general position,

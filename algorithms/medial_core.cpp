@@ -1,6 +1,8 @@
 #include "algorithms/medial_core.h"
 
+#include "algorithms/medial_core_3.h"
 #include "algorithms/unstable_flow_complex.h"
+#include "algorithms/unstable_geometry_3.h"
 
 #include <algorithm>
 #include <map>
@@ -167,8 +169,9 @@ MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, c
   return core;
 }
 
-MedialCore3 medial_core_3(const std::vector<UnstableManifold3>& inner) {
-  MedialCore3 core;
+namespace {
+
+void count_inner(MedialCore3& core, const std::vector<UnstableManifold3>& inner) {
   for (const UnstableManifold3& um : inner) {
     const int index = um.critical.dimension();
     if (index == 0) throw std::invalid_argument("medial_core_3: a site is no medial axis critical point");
@@ -177,12 +180,99 @@ MedialCore3 medial_core_3(const std::vector<UnstableManifold3>& inner) {
     core.saddles_1 += index == 1;
     core.incomplete += um.piece_limit;
   }
+}
+
+}  // namespace
+
+MedialCore3 medial_core_3(const std::vector<UnstableManifold3>& inner) {
+  MedialCore3 core;
+  count_inner(core, inner);
   if (inner.empty()) return core;
   UnstableUnion u = union_of_unstable_manifolds(inner);
   core.complex = std::move(u.complex);
   core.clipped = u.clipped;
   core.notes = std::move(u.notes);
   return core;
+}
+
+
+ExtendedCore3 medial_core_3(VoronoiGeometry3& geometry, const std::vector<UnstableManifold3>& inner,
+                            const std::vector<Simplex>& critical, const CoreExtension& extension,
+                            const UnstableOptions& options) {
+  const Kernel& kernel = geometry.kernel();
+  unstable_detail::require_unweighted_3(kernel, "medial_core_3");
+  ExtendedCore3 out;
+  count_inner(out.core, inner);
+  std::vector<UnstableManifold3> manifolds = inner;
+  std::set<Simplex> inner_set;
+  for (const UnstableManifold3& um : inner) inner_set.insert(um.critical);
+  // W's points: their exact flow lines, gathered in one flow-line-only piece (index 2: lines only).
+  if (!extension.points.empty()) {
+    UnstableManifold3 lines;
+    lines.index = 2;
+    lines.location = extension.points.front();
+    for (const ExactPoint& x : extension.points) {
+      if (x.size() != 3) throw std::invalid_argument("medial_core_3: W's points must lie in R^3");
+      UnstableBranch b;
+      b.line = trace_flow(kernel, geometry.complex(), x);
+      for (const std::string& d : b.line.degeneracies) note(out.degeneracies, "a flow line of W: " + d);
+      b.points.push_back(x);
+      for (const FlowPiece& piece : b.line.pieces) {
+        if (!piece.end.empty()) b.points.push_back(piece.end);
+        else b.ray = unstable_detail::sub(piece.start, piece.driver);
+      }
+      out.lines_unbounded += b.line.end == FlowEnd::Infinity;
+      if (b.line.end == FlowEnd::PieceLimit) {
+        ++out.lines_at_piece_limit;
+        note(out.degeneracies, "a flow line of W reached the tracer's piece limit (kept as traced)");
+      }
+      lines.flow_lines.push_back(std::move(b));
+    }
+    out.points = extension.points.size();
+    manifolds.push_back(std::move(lines));
+  }
+  if (extension.ratio || extension.angle_cosine) {
+    std::set<Simplex> edges;
+    for (const DelaunayComplex::Cell& t : geometry.complex().finite_cells())
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b) edges.insert(Simplex{SiteId(t[a]), SiteId(t[b])});
+    for (const Simplex& pq : edges) {
+      const VoronoiGeometry3::Facet& f = geometry.facet(pq);
+      if (f.polygon.unbounded()) continue;  // never selected
+      ++out.facets_bounded;
+      std::vector<ExactPoint> vertices;
+      for (const HomPoint& v : f.polygon.vertices) vertices.push_back(v.x);
+      const ExactPoint p = kernel.sites().exact_point(pq[0]), q = kernel.sites().exact_point(pq[1]);
+      const Filter decision = filter_edge(p, q, vertices, extension);
+      if (decision == Filter::Undecided) ++out.undecided_filters;
+      if (decision != Filter::Selected) continue;
+      UnstableManifold3 closure = facet_flow_closure_3(geometry, pq, critical, options);
+      for (const Degeneracy& d : closure.events)
+        note(out.degeneracies, "Assumption " + d.assumption + " at " + unstable_detail::sites_text(Simplex(d.simplex)) + ": " + d.detail);
+      if (closure.piece_limit) {
+        ++out.incomplete_facets;
+        continue;
+      }
+      // W ⊂ S_{2ε²} flows into C_P (Thm 5.4's proof): a closure reaching an outer critical point
+      // or ∞ leaves the reduced shape, so its facet is no part of such a W.
+      bool inside = !closure.contains_infinity;
+      for (const Simplex& c : closure.contains) inside &= inner_set.count(c) > 0;
+      if (!inside) {
+        ++out.outside_filters;
+        continue;
+      }
+      ++out.facets_selected;
+      out.selected.push_back(pq);
+      manifolds.push_back(std::move(closure));
+    }
+  }
+  if (!manifolds.empty()) {
+    UnstableUnion u = union_of_unstable_manifolds(manifolds);
+    out.core.complex = std::move(u.complex);
+    out.core.clipped = u.clipped;
+    out.core.notes = std::move(u.notes);
+  }
+  return out;
 }
 
 }  // namespace flowcert

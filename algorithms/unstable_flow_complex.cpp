@@ -3,6 +3,7 @@
 #include "algorithms/unstable_geometry_3.h"
 
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -65,6 +66,25 @@ Labelled boxed(const std::vector<HomPoint>& v, const Rational& box, bool& clippe
   return poly;
 }
 
+/// y in the relative interior of the convex polygon v (exact: in its plane, strictly inside every side).
+bool strictly_inside(const std::vector<P3>& v, const P3& y) {
+  if (v.size() < 3) return false;
+  P3 normal{0, 0, 0};
+  for (std::size_t i = 2; is_zero(normal) && i < v.size(); ++i) normal = cross(sub(v[1], v[0]), sub(v[i], v[0]));
+  if (is_zero(normal) || dot(normal, sub(y, v[0])) != 0) return false;
+  int side = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const P3 dir = sub(v[(i + 1) % v.size()], v[i]);
+    if (is_zero(dir)) continue;
+    const CGAL::Sign s = sign_of(line_function(normal, v[i], dir)(HomPoint{y, true}));
+    if (s == CGAL::ZERO) return false;
+    const int k = s > 0 ? 1 : -1;
+    if (side != 0 && k != side) return false;
+    side = k;
+  }
+  return side != 0;
+}
+
 }  // namespace
 
 UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& manifolds) {
@@ -122,6 +142,39 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
         else add_segment({piece.start, true}, {sub(piece.start, piece.driver), false}, &piece.voronoi_face);
       }
       if (b.points.size() == 1 && b.line.pieces.empty()) points.push_back(b.points[0]);
+    }
+  }
+
+  // A point of the union strictly inside a polygon must become a vertex of the complex (else a
+  // segment ending there, or the point itself, would miss the triangles around it): a flow line
+  // ending at a 1-saddle (in the relative interior of its facet), or a point given on its own
+  // (a W point at a critical point). The polygons of its facet are cut by a line through it (the
+  // union is unchanged; the pool then subdivides the cut sides at the point). A line landing on
+  // a facet from a 3-cell continues in the facet, so that piece's own line already cuts there.
+  {
+    std::vector<std::pair<P3, std::optional<Simplex>>> anchors;
+    for (const UnstableManifold3& um : manifolds)
+      for (const UnstableBranch& b : um.flow_lines) {
+        if (b.points.size() == 1 && b.line.pieces.empty()) anchors.emplace_back(b.points[0], std::nullopt);
+        else if (b.line.end == FlowEnd::CriticalPoint && b.line.critical.size() == 2 && !b.points.empty())
+          anchors.emplace_back(b.points.back(), b.line.critical);
+      }
+    std::set<std::pair<Simplex, P3>> cut;
+    auto anchor_in = [&](const Simplex& facet, const P3& y) {
+      const auto found = polygons.find(facet);
+      if (found == polygons.end()) return;
+      for (const auto& [poly, m] : found->second) {
+        if (!strictly_inside(poly, y)) continue;
+        if (cut.insert({facet, y}).second) facet_lines[facet].emplace_back(y, sub(poly[0], y));
+        return;
+      }
+    };
+    for (const auto& [y, facet] : anchors) {
+      if (facet) {
+        anchor_in(*facet, y);
+      } else {
+        for (const auto& entry : polygons) anchor_in(entry.first, y);
+      }
     }
   }
 

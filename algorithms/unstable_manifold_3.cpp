@@ -1,5 +1,6 @@
 #include "algorithms/unstable_manifold_3.h"
 
+#include "algorithms/facet_flow_closure_3.h"
 #include "algorithms/flow_from_site.h"
 #include "algorithms/unstable_geometry_3.h"
 
@@ -580,6 +581,27 @@ std::vector<ExactPoint> unstable_manifold_directions_at(const UnstableManifold3&
   return out;
 }
 
+namespace {
+
+/// The closed facet V(edge) as a piece (swept from the midpoint m of `edge`, its driver on the
+/// relative interior: the flow there is radial from m, Lemma 2.6) and Outflow seeded with each of
+/// its bounded sides: φ(V(edge)) = V(edge) ∪ Outflow(∂V(edge)). For a Gabriel edge this is
+/// Um(m) (Prop. 2.19); for any other facet it is the flow closure of Sec. 5.2.2 (thesis lines
+/// 6254-6258: "computing the flow closures of a whole face at a time").
+void seed_facet(VoronoiGeometry3& geometry, UnstableManifold3& um, Outflow& outflow, const Simplex& edge) {
+  const VoronoiGeometry3::Facet& f = geometry.facet(edge);
+  for (const Degeneracy& d : f.events) add_event(um.events, d.assumption, Simplex(d.simplex), d.detail);
+  um.polygons.push_back(f.polygon);
+  um.polygon_step.push_back(-1);
+  um.polygon_driver.push_back(midpoint(geometry.kernel().sites().exact_point(edge[0]), geometry.kernel().sites().exact_point(edge[1])));
+  const std::size_t k = f.polygon.vertices.size();
+  for (std::size_t i = 0; i < k; ++i)
+    if (!f.side_at_infinity[i])
+      outflow.push(Simplex{edge[0], edge[1], f.side_site[i]}, f.polygon.vertices[i], f.polygon.vertices[(i + 1) % k]);
+}
+
+}  // namespace
+
 UnstableManifold3 unstable_manifold_3(VoronoiGeometry3& geometry, const Simplex& critical,
                                       const std::vector<Simplex>& critical_set, const UnstableOptions& options) {
   const Kernel& kernel = geometry.kernel();
@@ -609,17 +631,9 @@ UnstableManifold3 unstable_manifold_3(VoronoiGeometry3& geometry, const Simplex&
       }
     }
   } else if (um.index == 1) {
-    const VoronoiGeometry3::Facet& f = geometry.facet(critical);
-    for (const Degeneracy& d : f.events) add_event(um.events, d.assumption, Simplex(d.simplex), d.detail);
-    if (!polygon_contains(f.polygon.vertices, um.location))
+    if (!polygon_contains(geometry.facet(critical).polygon.vertices, um.location))
       throw std::invalid_argument("unstable_manifold_3: " + sites_text(critical) + " is no Gabriel edge (no saddle)");
-    um.polygons.push_back(f.polygon);
-    um.polygon_step.push_back(-1);
-    um.polygon_driver.push_back(um.location);
-    const std::size_t k = f.polygon.vertices.size();
-    for (std::size_t i = 0; i < k; ++i)
-      if (!f.side_at_infinity[i])
-        outflow.push(Simplex{critical[0], critical[1], f.side_site[i]}, f.polygon.vertices[i], f.polygon.vertices[(i + 1) % k]);
+    seed_facet(geometry, um, outflow, critical);
   } else if (um.index == 2) {
     const auto [e0, e1] = geometry.edge(critical);
     if (!segment_contains(e0, e1, um.location))
@@ -640,6 +654,28 @@ UnstableManifold3 unstable_manifold_3(VoronoiGeometry3& geometry, const Simplex&
   }
   outflow.run();
   collect_contents(geometry, um, critical_set);
+  return um;
+}
+
+UnstableManifold3 facet_flow_closure_3(VoronoiGeometry3& geometry, const Simplex& edge, const std::vector<Simplex>& critical_set,
+                                       const UnstableOptions& options) {
+  const Kernel& kernel = geometry.kernel();
+  require_unweighted_3(kernel, "facet_flow_closure_3");
+  if (edge.size() != 2) throw std::invalid_argument("facet_flow_closure_3: " + sites_text(edge) + " is not an edge");
+  const VoronoiGeometry3::Facet& f = geometry.facet(edge);  // throws for a non-Delaunay edge
+  if (f.polygon.unbounded())
+    throw std::invalid_argument("facet_flow_closure_3: the Voronoi facet of " + sites_text(edge) + " is unbounded");
+  UnstableManifold3 um;
+  um.critical = edge;
+  um.index = 1;  // its pieces are polygons, segments and lines, as for a 1-saddle
+  um.location = interior_point(f.polygon.vertices);
+  Outflow outflow(geometry, um, options);
+  seed_facet(geometry, um, outflow, edge);
+  outflow.run();
+  collect_contents(geometry, um, critical_set);
+  // collect_contents counts um.critical in: only a Gabriel edge's saddle (critical) is one.
+  if (std::find(critical_set.begin(), critical_set.end(), edge) == critical_set.end())
+    um.contains.erase(std::remove(um.contains.begin(), um.contains.end(), edge), um.contains.end());
   return um;
 }
 

@@ -3,10 +3,11 @@
 //     points, Separate run on the sample alone (pole classifier + poset, proofs/checks/separate.h)
 // flowcert core FILE [--extend ratio=R,angle=DEG] [-o OUT] [--json FILE] [--surface SPEC]
 //     the medial-axis core C_P = ⋃ Um(c) over the same points (Ch. 5), optionally extended by the
-//     flow closure of Dey–Zhao-filtered Voronoi edges (Thm 5.4, Sec. 5.4)
+//     flow closure of Dey–Zhao-filtered Voronoi edges (R²) or facets (R³) (Thm 5.4, Sec. 5.4)
 // reconstruct: unweighted samples in R² and R³ (in R³ Σ̃ only: the maxima's cones are not
-// triangulated); core: planar (3D unstable manifolds are not in yet), 3D input exits 2.
+// triangulated); core: R² and R³ (R³: the refined union of Outflow's unstable manifolds).
 #include "algorithms/medial_core.h"
+#include "algorithms/medial_core_3.h"
 #include "algorithms/reconstruct.h"
 #include "algorithms/saddle_poset_3.h"
 #include "algorithms/topology/surface_topology.h"
@@ -221,16 +222,26 @@ CoreExtension parse_extension(const std::string& text) {
 }
 
 /// The core in R³: Separate (saddle poset), then the union of the inner unstable manifolds.
-int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample) {
+/// With --extend: the flow closures of the selected bounded Voronoi facets are added
+/// (algorithms/medial_core_3.h).
+int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, const std::optional<CoreExtension>& extension) {
   if (is_svg(args.out))
     throw InputError(args.out + ": SVG output is for planar complexes; write .off, .ply or .json");
   const checks::Separation separation = separate_or_stop(sample, args.file);
   const FlowComplex& fc = separation.poset;
   std::vector<UnstableManifold3> inner;
+  std::vector<Simplex> critical;
   const std::vector<bool> selected = separation.inner();
-  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i)
+  for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) {
+    critical.push_back(fc.cells[i].simplex);
     if (selected[i]) inner.push_back(sample.unstable_manifold(fc.cells[i].simplex));
-  const MedialCore3 core = medial_core_3(inner);
+  }
+  std::optional<ExtendedCore3> extended;
+  if (extension) {
+    VoronoiGeometry3 geometry(sample.kernel(), sample.complex());
+    extended = medial_core_3(geometry, inner, critical, *extension);
+  }
+  const MedialCore3 core = extended ? std::move(extended->core) : medial_core_3(inner);
   if (core.incomplete)
     throw InputError(args.file + ": the core is incomplete: Outflow stopped at its work limit on " +
                      std::to_string(core.incomplete) + " inner critical points");
@@ -246,13 +257,21 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample) 
     doc["inner_1_saddles"] = core.saddles_1;
     doc["clipped_by_box"] = core.clipped;
     doc["notes"] = core.notes;
+    if (extended) {
+      doc["extension"] = {{"facets_bounded", extended->facets_bounded}, {"facets", extended->facets_selected},
+                          {"undecided_filters", extended->undecided_filters}, {"outside_inner_flow", extended->outside_filters},
+                          {"incomplete_facets", extended->incomplete_facets}, {"degeneracies", extended->degeneracies}};
+      if (extension->ratio) doc["extension"]["ratio"] = to_exact_string(*extension->ratio);
+    }
     doc["degeneracies"] = fc.degeneracies;
     doc["general_position"] = general_position_json(sample);
     write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.json_out != "-" && args.out != "-")
     std::cout << "flowcert core: " << args.file << ": " << core.maxima << " inner maxima, " << core.saddles_2
-              << " inner 2-saddles, " << core.saddles_1 << " inner 1-saddles; the core has " << core.complex.count(0)
+              << " inner 2-saddles, " << core.saddles_1 << " inner 1-saddles"
+              << (extended ? ", " + std::to_string(extended->facets_selected) + " Voronoi facets in W" : "")
+              << "; the core has " << core.complex.count(0)
               << " vertices, " << core.complex.count(1) << " edges, " << core.complex.count(2) << " triangles, χ = "
               << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
   if (args.json_out != "-" && args.out != "-") print_general_position(sample);
@@ -264,10 +283,7 @@ int run_core(const ReconstructArguments& args) {
   std::optional<CoreExtension> extension;
   if (!args.extend.empty()) extension = parse_extension(args.extend);
   auto sample = load_sample(args);
-  if (sample->points().dimension() == 3) {
-    if (extension) throw InputError("--extend: the extended core is planar so far (R³: the core alone)");
-    return run_core_3(args, *sample);
-  }
+  if (sample->points().dimension() == 3) return run_core_3(args, *sample, extension);
   const checks::Separation separation = separate_or_stop(*sample, args.file);
   const FlowComplex2& fc = sample->flow_complex();
   const MedialCore core = medial_core_2(sample->kernel(), sample->complex(), fc, separation.inner(), extension);
@@ -319,7 +335,7 @@ Command register_core(CLI::App& app) {
   auto args = std::make_shared<ReconstructArguments>();
   CLI::App* sub = app.add_subcommand("core", "The medial-axis core (thesis Ch. 5): the union of inner unstable manifolds");
   add_common(sub, *args);
-  sub->add_option("--extend", args->extend, "ratio=R,angle=DEGREES: add the flow closure of the Voronoi edges meeting either condition (Dey–Zhao style, Thm 5.4)");
+  sub->add_option("--extend", args->extend, "ratio=R,angle=DEGREES: add the flow closure of the Voronoi edges (R²) or facets (R³) meeting either condition (Dey–Zhao style, Thm 5.4)");
   sub->add_option("-o,--output", args->out, "the core as OUT.svg / .off / .ply / .json (exact)");
   return [args] { return run_core(*args); };
 }

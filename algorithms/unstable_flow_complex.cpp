@@ -34,7 +34,11 @@ class Pool {
     auto first = std::lower_bound(sorted_.begin(), sorted_.end(), lo, [](const P3& p, const Rational& x) { return p[0] < x; });
     const P3 dir = sub(b, a);
     std::vector<std::pair<Rational, P3>> hits;
+    const Rational lo1 = std::min(a[1], b[1]), hi1 = std::max(a[1], b[1]);
+    const Rational lo2 = std::min(a[2], b[2]), hi2 = std::max(a[2], b[2]);
     for (auto it = first; it != sorted_.end() && (*it)[0] <= hi; ++it) {
+      // a point of the segment lies in its bounding box (exact comparisons, cheaper than the cross product)
+      if ((*it)[1] < lo1 || (*it)[1] > hi1 || (*it)[2] < lo2 || (*it)[2] > hi2) continue;
       const P3 rel = sub(*it, a);
       if (!is_zero(cross(rel, dir))) continue;
       const Rational t = dot(rel, dir) / dot(dir, dir);

@@ -6,8 +6,9 @@
 // finite set of exact points, so φ_P(W) is the union of their exact flow lines: Betti numbers of
 // C_P ∪ φ_P(W) over Z/2 and Z/3 against those of S. In R³ C_P is the refined union of Outflow's
 // unstable manifolds (as for thm-5.3) and W's lines are added to it (algorithms/medial_core_3.h);
-// a large W is capped to an evenly spread subset of kMaxTraced3 points (any subset of S_{2ε²}
-// is a W of the theorem), reported in `measured`.
+// a large W is capped (any subset of S_{2ε²} is a W of the theorem): the Voronoi vertices of at
+// most kMaxExamined3 evenly spread Delaunay cells are examined, and at most kMaxTraced3 of those
+// certified, evenly spread, are traced; the counts are in `measured`.
 #include "algorithms/medial_core_3.h"
 #include "proofs/checks/chapter45_common.h"
 
@@ -19,14 +20,21 @@ namespace {
 
 /// W's points traced in R³ at most (the quick suite's torus at ε ≈ 0.11 has thousands).
 constexpr std::size_t kMaxTraced3 = 400;
+/// Delaunay cells whose Voronoi vertices are examined for W at most.
+constexpr std::size_t kMaxExamined3 = 4000;
 
 Verdict run_theorem_5_4_3(Verdict v, SampleContext& sample) {
   const std::vector<bool> inner = *inner_by_truth(sample);
   const Ival two_eps2 = rational_ival(2 * sample.epsilon_rational() * sample.epsilon_rational());
+  // The Voronoi vertices of an evenly spread subset of at most kMaxExamined3 Delaunay cells
+  // (certifying all of them would dominate the check's time: ~90k on the quick suite's torus).
+  const std::vector<DelaunayComplex::Cell>& cells = sample.complex().finite_cells();
+  const std::size_t examined = std::min(cells.size(), kMaxExamined3);
   std::vector<ExactPoint> certified;
   std::set<ExactPoint> seen;
   std::size_t candidates = 0;
-  for (const DelaunayComplex::Cell& t : sample.complex().finite_cells()) {
+  for (std::size_t i = 0; i < examined; ++i) {
+    const DelaunayComplex::Cell& t = cells[i * cells.size() / examined];
     const ExactPoint c = sample.kernel().weighted_circumcenter(Simplex{SiteId(t[0]), SiteId(t[1]), SiteId(t[2]), SiteId(t[3])});
     if (!seen.insert(c).second) continue;
     ++candidates;
@@ -65,7 +73,8 @@ Verdict run_theorem_5_4_3(Verdict v, SampleContext& sample) {
   v.measured["W_points"] = w.points.size();
   v.measured["W_capped_at"] = kMaxTraced3;
   v.measured["W_lines_to_infinity"] = extended.lines_unbounded;
-  v.measured["voronoi_vertices"] = candidates;
+  v.measured["delaunay_cells"] = cells.size();
+  v.measured["voronoi_vertices_examined"] = candidates;
   v.measured["inner_maxima"] = extended.core.maxima;
   v.measured["inner_2_saddles"] = extended.core.saddles_2;
   v.measured["inner_1_saddles"] = extended.core.saddles_1;

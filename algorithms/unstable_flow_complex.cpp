@@ -3,7 +3,6 @@
 #include "algorithms/unstable_geometry_3.h"
 
 #include <map>
-#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -12,12 +11,6 @@ namespace flowcert {
 using namespace unstable_detail;
 
 namespace {
-
-/// A 1D piece of the union: a segment of a Voronoi edge or a flow-line segment.
-struct Segment1 {
-  HomPoint a, b;
-  std::uint32_t manifold;
-};
 
 /// The exact points of the union's vertex pool, sorted by x (doubles only to narrow the search;
 /// every decision is an exact test on the candidates).
@@ -116,9 +109,11 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
   out.box = Rational(ceiling) + 1;
 
   // 2D pieces by facet, boxed; in-facet lines; 1D pieces.
-  std::map<Simplex, std::vector<std::pair<std::vector<P3>, std::uint32_t>>> polygons;
-  std::vector<Segment1> segments;
-  std::map<Simplex, std::vector<std::pair<P3, P3>>> facet_lines;  // (origin, direction) in the facet
+  // Equal pieces of several manifolds (overlapping flow closures repeat the same polygons, lines
+  // and segments) are kept once, with the set of manifolds holding them.
+  std::map<Simplex, std::map<std::vector<P3>, std::set<std::uint32_t>>> polygons;
+  std::map<std::pair<P3, P3>, std::set<std::uint32_t>> segments;  // finite ends, the smaller first
+  std::map<Simplex, std::set<std::pair<P3, P3>>> facet_lines;  // (origin, direction) in the facet
   std::vector<P3> points;
   for (std::uint32_t m = 0; m < manifolds.size(); ++m) {
     const UnstableManifold3& um = manifolds[m];
@@ -128,14 +123,14 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
       std::vector<P3> v;
       for (const HomPoint& q : poly.v) v.push_back(q.x);
       if (v.size() < 3) continue;
-      polygons[p.face].emplace_back(v, m);
-      for (std::size_t i = 0; i < v.size(); ++i) facet_lines[p.face].emplace_back(v[i], sub(v[(i + 1) % v.size()], v[i]));
+      polygons[p.face][v].insert(m);
+      for (std::size_t i = 0; i < v.size(); ++i) facet_lines[p.face].emplace(v[i], sub(v[(i + 1) % v.size()], v[i]));
     }
     auto add_segment = [&](const HomPoint& a, const HomPoint& b, const std::vector<SiteId>* face) {
       Labelled s = boxed({a, b}, out.box, out.clipped);
       if (s.v.size() < 2 || s.v[0] == s.v[1]) return;
-      segments.push_back({s.v[0], s.v[1], m});
-      if (face && face->size() == 2) facet_lines[Simplex(*face)].emplace_back(s.v[0].x, sub(s.v[1].x, s.v[0].x));
+      segments[s.v[0].x < s.v[1].x ? std::make_pair(s.v[0].x, s.v[1].x) : std::make_pair(s.v[1].x, s.v[0].x)].insert(m);
+      if (face && face->size() == 2) facet_lines[Simplex(*face)].emplace(s.v[0].x, sub(s.v[1].x, s.v[0].x));
     };
     for (const UnstableSegment& s : um.segments) add_segment(s.a, s.b, nullptr);
     for (const UnstableBranch& b : um.flow_lines) {
@@ -150,36 +145,27 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
   }
 
   // A point of the union strictly inside a polygon must become a vertex of the complex (else a
-  // segment ending there, or the point itself, would miss the triangles around it): a flow line
-  // ending at a 1-saddle (in the relative interior of its facet), or a point given on its own
-  // (a W point at a critical point). The polygons of its facet are cut by a line through it (the
-  // union is unchanged; the pool then subdivides the cut sides at the point). A line landing on
-  // a facet from a 3-cell continues in the facet, so that piece's own line already cuts there.
+  // segment ending there, or the point itself, would miss the triangles around it). Flow lines
+  // end at critical points; only a 1-saddle z(pq) lies in the relative interior of a facet,
+  // V(pq) (maxima are Voronoi vertices, 2-saddles lie on Voronoi edges): a line ending there,
+  // or one of no piece starting there (a W point at the saddle). The polygons of V(pq) holding it
+  // strictly inside are cut by a line through it (the union is unchanged; the pool then
+  // subdivides the cut sides at the point). A line landing on a facet from a 3-cell continues in
+  // the facet, so that piece's own line already cuts there.
   {
-    std::vector<std::pair<P3, std::optional<Simplex>>> anchors;
+    std::set<std::pair<Simplex, P3>> cut;
     for (const UnstableManifold3& um : manifolds)
       for (const UnstableBranch& b : um.flow_lines) {
-        if (b.points.size() == 1 && b.line.pieces.empty()) anchors.emplace_back(b.points[0], std::nullopt);
-        else if (b.line.end == FlowEnd::CriticalPoint && b.line.critical.size() == 2 && !b.points.empty())
-          anchors.emplace_back(b.points.back(), b.line.critical);
+        if (b.points.empty() || b.line.end != FlowEnd::CriticalPoint || b.line.critical.size() != 2) continue;
+        const P3& y = b.points.back();
+        const auto found = polygons.find(b.line.critical);
+        if (found == polygons.end()) continue;
+        for (const auto& entry : found->second) {
+          if (!strictly_inside(entry.first, y)) continue;
+          if (cut.insert({b.line.critical, y}).second) facet_lines[b.line.critical].emplace(y, sub(entry.first[0], y));
+          break;
+        }
       }
-    std::set<std::pair<Simplex, P3>> cut;
-    auto anchor_in = [&](const Simplex& facet, const P3& y) {
-      const auto found = polygons.find(facet);
-      if (found == polygons.end()) return;
-      for (const auto& [poly, m] : found->second) {
-        if (!strictly_inside(poly, y)) continue;
-        if (cut.insert({facet, y}).second) facet_lines[facet].emplace_back(y, sub(poly[0], y));
-        return;
-      }
-    };
-    for (const auto& [y, facet] : anchors) {
-      if (facet) {
-        anchor_in(*facet, y);
-      } else {
-        for (const auto& entry : polygons) anchor_in(entry.first, y);
-      }
-    }
   }
 
   // The refinement in each facet: every piece split by every line of the facet; equal cells once.
@@ -192,12 +178,12 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
     const auto& lines = facet_lines[facet];
     P3 normal;
     {
-      const std::vector<P3>& v = list.front().first;
+      const std::vector<P3>& v = list.begin()->first;
       normal = cross(sub(v[1], v[0]), sub(v[2], v[0]));
       for (std::size_t i = 3; is_zero(normal) && i < v.size(); ++i) normal = cross(sub(v[1], v[0]), sub(v[i], v[0]));
     }
     std::map<std::set<P3>, std::size_t> seen;
-    for (const auto& [poly, m] : list) {
+    for (const auto& [poly, ms] : list) {
       std::vector<Labelled> parts(1);
       for (const P3& q : poly) parts[0].v.push_back({q, true});
       parts[0].label.assign(poly.size(), kCut);
@@ -233,7 +219,7 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
           for (const HomPoint& q : part.v) c.v.push_back(q.x);
           cells.push_back(std::move(c));
         }
-        cells[it->second].manifolds.insert(m);
+        cells[it->second].manifolds.insert(ms.begin(), ms.end());
       }
     }
   }
@@ -243,9 +229,9 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
   Pool pool;
   for (const Cell& c : cells)
     for (const P3& q : c.v) pool.add(q);
-  for (const Segment1& s : segments) {
-    pool.add(s.a.x);
-    pool.add(s.b.x);
+  for (const auto& [s, ms] : segments) {
+    pool.add(s.first);
+    pool.add(s.second);
   }
   for (const P3& p : points) pool.add(p);
   pool.freeze();
@@ -274,13 +260,13 @@ UnstableUnion union_of_unstable_manifolds(const std::vector<UnstableManifold3>& 
   const std::size_t triangles_end = out.simplices.size();
   // 1D pieces, subdivided at the pool points on them (merged with the cells' sides where they meet).
   std::map<std::pair<P3, P3>, std::set<std::uint32_t>> edges;
-  for (const Segment1& s : segments) {
-    std::vector<P3> chain{s.a.x};
-    for (P3& q : pool.inside(s.a.x, s.b.x)) chain.push_back(std::move(q));
-    chain.push_back(s.b.x);
+  for (const auto& [s, ms] : segments) {
+    std::vector<P3> chain{s.first};
+    for (P3& q : pool.inside(s.first, s.second)) chain.push_back(std::move(q));
+    chain.push_back(s.second);
     for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
       auto key = chain[i] < chain[i + 1] ? std::make_pair(chain[i], chain[i + 1]) : std::make_pair(chain[i + 1], chain[i]);
-      edges[key].insert(s.manifold);
+      edges[key].insert(ms.begin(), ms.end());
     }
   }
   for (const auto& [e, ms] : edges) {

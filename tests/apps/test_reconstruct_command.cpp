@@ -87,9 +87,20 @@ TEST_CASE("reconstruct / core in R³: a torus sample gives a closed orientable g
   betti.resize(3, 0);  // a 1-complex lists two numbers; inner 1-saddles add triangles
   CHECK(betti == std::vector<int>{1, 1, 0});
   CHECK(c["inner_maxima"].get<int>() > 0);
-  const Run extended = run_flowcert("core " + file.string() + " --extend angle=120");
-  CHECK(extended.status == 2);
-  CHECK(extended.err.find("planar so far") != std::string::npos);
+  // --extend in R³: ratio ≥ 2 selects no facet (‖p − q‖ ≤ 2‖v − p‖ at every Voronoi vertex v of
+  // V(pq)), so the extended core is the core
+  const Run extended = run_flowcert("core " + file.string() + " --extend ratio=2 --json -");
+  INFO(extended.err);
+  REQUIRE(extended.status == 0);
+  const auto x = nlohmann::json::parse(extended.out);
+  CHECK(x["betti"] == c["betti"]);
+  CHECK(x["euler_characteristic"] == c["euler_characteristic"]);
+  CHECK(x["extension"]["facets"] == 0);
+  CHECK(x["extension"]["facets_bounded"].get<int>() > 0);
+  CHECK(x["extension"]["ratio"] == "2");
+  const Run bad = run_flowcert("core " + file.string() + " --extend ratio=0");
+  CHECK(bad.status == 2);
+  CHECK(bad.err.find("ratio must be positive") != std::string::npos);
 }
 
 TEST_CASE("reconstruct / core: bad input exits 2 with one clear message and writes nothing", "[apps][cli][reconstruct]") {

@@ -157,6 +157,51 @@ TEST_CASE("Thms 5.3 and 4.23 in R³: the core and S̃ of a torus sample have the
   CHECK(dropped.measured["S_eps2_in_S_tilde"]["instances_violated"].get<int>() > 0);
 }
 
+TEST_CASE("Thm 5.4 in R³: C_P ∪ φ_P(W) of a torus sample has the solid torus's Betti numbers; violated with a spurious loop in an inner Um",
+          "[checks][chapter45][3d]") {
+  // certified ε ≈ 0.14 ≤ 0.14; S is a solid torus (Betti 1 1 0, the surface's numbers)
+  auto s = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.15);
+  const Verdict core = run("thm-5.3", *s);
+  const Verdict v = run("thm-5.4", *s);
+  INFO(v.detail);
+  REQUIRE(v.status == Status::Holds);
+  CHECK(v.measured["extended_core"]["Z/2"] == nlohmann::json::array({1, 1}));
+  CHECK(v.measured["W_points"].get<int>() > 0);
+  CHECK(v.measured["W_points"].get<int>() <= v.measured["W_capped_at"].get<int>());
+  CHECK(v.measured["W_certified"].get<int>() >= v.measured["W_points"].get<int>());
+  // W's lines add vertices to C_P (they start off the core)
+  CHECK(v.measured["extended_core"]["f_vector"][0].get<int>() > core.measured["core"]["f_vector"][0].get<int>());
+  // A doctored Outflow result: an inner maximum c whose Um also holds a small triangle loop
+  // through c (three straight "flow" pieces c → c + (1/10)e₁ → c + (1/10)e₂ → c). The union
+  // gains exactly that cycle — W's lines are trees hanging off C_P and cannot fill it — so
+  // β₁ = 2 ≠ 1.
+  const auto truth = s->critical_truth();
+  std::optional<Simplex> maximum;
+  for (std::size_t i = 0; i < truth.size() && !maximum; ++i)
+    if (s->critical_points()[i].index == 3 && truth[i].kind == CriticalClass::InnerMedial) maximum = s->critical_points()[i].simplex;
+  REQUIRE(maximum);
+  UnstableManifold3 loop = s->unstable_manifold(*maximum);
+  const ExactPoint c = loop.location;
+  ExactPoint a = c, b = c;
+  a[0] += Rational(1, 10);
+  b[1] += Rational(1, 10);
+  UnstableBranch branch;
+  branch.points = {c, a, b, c};
+  for (std::size_t i = 0; i + 1 < branch.points.size(); ++i) {
+    FlowPiece piece;
+    piece.start = branch.points[i];
+    piece.end = branch.points[i + 1];
+    branch.line.pieces.push_back(piece);
+  }
+  branch.line.end = FlowEnd::CriticalPoint;
+  branch.line.critical = *maximum;
+  loop.flow_lines.push_back(branch);
+  s->tamper_unstable_manifold(*maximum, loop);
+  const Verdict doctored = run("thm-5.4", *s);
+  CHECK(doctored.status == Status::Violated);
+  CHECK(doctored.measured["extended_core"]["Z/2"] == nlohmann::json::array({1, 2}));
+}
+
 TEST_CASE("Chapter 4/5 checks say hypothesis-unmet on a sparse and on a 3D sample", "[checks][chapter45]") {
   auto sparse = sample_of(surfaces::make_surface("ellipse:a=2,b=1"), 0.3);
   auto torus = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.3);

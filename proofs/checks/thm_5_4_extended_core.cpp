@@ -6,35 +6,40 @@
 // finite set of exact points, so φ_P(W) is the union of their exact flow lines: Betti numbers of
 // C_P ∪ φ_P(W) over Z/2 and Z/3 against those of S. In R³ C_P is the refined union of Outflow's
 // unstable manifolds (as for thm-5.3) and W's lines are added to it (algorithms/medial_core_3.h);
-// a large W is capped (any subset of S_{2ε²} is a W of the theorem): the Voronoi vertices of at
-// most kMaxExamined3 evenly spread Delaunay cells are examined, and at most kMaxTraced3 of those
-// certified, evenly spread, are traced; the counts are in `measured`.
+// a large W is capped (any subset of S_{2ε²} is a W of the theorem): Delaunay cells are visited
+// in an evenly spreading order and their Voronoi vertices certified until kMaxTraced3 are in
+// S_{2ε²} (or kMaxExamined3 cells were visited); the counts are in `measured`.
 #include "algorithms/medial_core_3.h"
 #include "proofs/checks/chapter45_common.h"
 
+#include <numeric>
 #include <set>
 
 namespace flowcert::checks {
 
 namespace {
 
-/// W's points traced in R³ at most (the quick suite's torus at ε ≈ 0.11 has thousands).
-constexpr std::size_t kMaxTraced3 = 400;
-/// Delaunay cells whose Voronoi vertices are examined for W at most.
+/// W's points traced in R³ at most (the quick suite's torus at ε ≈ 0.11 has ~60k candidates).
+constexpr std::size_t kMaxTraced3 = 200;
+/// Delaunay cells whose Voronoi vertices are examined for W at most (ground truth costs ~30 ms a
+/// point on the ellipsoid: certifying them all would dominate the check).
 constexpr std::size_t kMaxExamined3 = 4000;
 
 Verdict run_theorem_5_4_3(Verdict v, SampleContext& sample) {
   const std::vector<bool> inner = *inner_by_truth(sample);
   const Ival two_eps2 = rational_ival(2 * sample.epsilon_rational() * sample.epsilon_rational());
-  // The Voronoi vertices of an evenly spread subset of at most kMaxExamined3 Delaunay cells
-  // (certifying all of them would dominate the check's time: ~90k on the quick suite's torus).
+  // The Delaunay cells are visited in the order i·step mod n, step ≈ n/φ coprime to n (golden-ratio
+  // stride: every prefix is spread evenly over the cells, which CGAL lists roughly by location), and
+  // their Voronoi vertices certified until kMaxTraced3 lie in S_{2ε²} or kMaxExamined3 cells were seen.
   const std::vector<DelaunayComplex::Cell>& cells = sample.complex().finite_cells();
-  const std::size_t examined = std::min(cells.size(), kMaxExamined3);
+  const std::size_t n = cells.size();
+  std::size_t step = std::max<std::size_t>(1, static_cast<std::size_t>(static_cast<double>(n) * 0.6180339887));
+  while (std::gcd(step, n) != 1) ++step;
   std::vector<ExactPoint> certified;
   std::set<ExactPoint> seen;
-  std::size_t candidates = 0;
-  for (std::size_t i = 0; i < examined; ++i) {
-    const DelaunayComplex::Cell& t = cells[i * cells.size() / examined];
+  std::size_t candidates = 0, visited = 0;
+  for (std::size_t i = 0; i < n && visited < kMaxExamined3 && certified.size() < kMaxTraced3; ++i, ++visited) {
+    const DelaunayComplex::Cell& t = cells[(i * step) % n];
     const ExactPoint c = sample.kernel().weighted_circumcenter(Simplex{SiteId(t[0]), SiteId(t[1]), SiteId(t[2]), SiteId(t[3])});
     if (!seen.insert(c).second) continue;
     ++candidates;
@@ -44,11 +49,7 @@ Verdict run_theorem_5_4_3(Verdict v, SampleContext& sample) {
       certified.push_back(c);
   }
   CoreExtension w;
-  if (certified.size() <= kMaxTraced3) {
-    w.points = certified;
-  } else {
-    for (std::size_t i = 0; i < kMaxTraced3; ++i) w.points.push_back(certified[i * certified.size() / kMaxTraced3]);
-  }
+  w.points = certified;
   std::vector<UnstableManifold3> manifolds;
   std::vector<Simplex> critical;
   for (std::size_t i = 0; i < sample.critical_points().size(); ++i) {
@@ -69,9 +70,9 @@ Verdict run_theorem_5_4_3(Verdict v, SampleContext& sample) {
   }
   v.measured["extended_core"] = betti_measured(t);
   v.measured["betti_of_S"] = sample.surface()->betti_inner_shape();
-  v.measured["W_certified"] = certified.size();
   v.measured["W_points"] = w.points.size();
   v.measured["W_capped_at"] = kMaxTraced3;
+  v.measured["delaunay_cells_visited"] = visited;
   v.measured["W_lines_to_infinity"] = extended.lines_unbounded;
   v.measured["delaunay_cells"] = cells.size();
   v.measured["voronoi_vertices_examined"] = candidates;
@@ -123,7 +124,7 @@ Check theorem_5_4() {
   c.reference = "Theorem 5.4";
   c.lines = "6241-6243";
   c.statement = "under Thm 5.3's assumptions, W ⊂ S_{2ε²} ⇒ C_P ∪ φ_P(W) ≃ S";
-  c.measures = "unweighted, R² and R³: W = Voronoi vertices certified in S_{2ε²} (R³: at most 400, evenly spread); Betti numbers (Z/2, Z/3) of the exact union vs S";
+  c.measures = "unweighted, R² and R³: W = Voronoi vertices certified in S_{2ε²} (R³: the first 200 in an evenly spreading order); Betti numbers (Z/2, Z/3) of the exact union vs S";
   c.run = [c](SampleContext& s) { return run_theorem_5_4(c, s); };
   return c;
 }

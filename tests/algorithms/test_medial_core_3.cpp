@@ -96,6 +96,9 @@ TEST_CASE("extended core in R³: a W point's line entering a 1-saddle's surface 
     if (w.front() != to_facet) REQUIRE(vertex_of_a_triangle(x.core.complex, m));  // the line's end, or W's point
     if (w.front() == to_facet || w.size() == 3) REQUIRE(vertex_of_a_triangle(x.core.complex, y));  // where it lands
   }
+  // Overlapping pieces are identified: Um(m) given twice is the same complex as once (X ∪ X = X).
+  const ExtendedCore3 twice = medial_core_3(geometry, {um, um}, b.analysis.critical, CoreExtension{});
+  REQUIRE(twice.core.complex.f_vector() == alone.core.complex.f_vector());
   // Without the 1-saddle's surface the line from (1, 0, 0) is a segment on its own: β = (1, 0, 0)
   // too, and a W point far from it adds a component.
   CoreExtension two;

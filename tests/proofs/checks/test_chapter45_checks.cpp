@@ -168,7 +168,7 @@ TEST_CASE("Thm 5.4 in R³: C_P ∪ φ_P(W) of a torus sample has the solid torus
   CHECK(v.measured["extended_core"]["Z/2"] == nlohmann::json::array({1, 1}));
   CHECK(v.measured["W_points"].get<int>() > 0);
   CHECK(v.measured["W_points"].get<int>() <= v.measured["W_capped_at"].get<int>());
-  CHECK(v.measured["W_certified"].get<int>() >= v.measured["W_points"].get<int>());
+  CHECK(v.measured["voronoi_vertices_examined"].get<int>() >= v.measured["W_points"].get<int>());
   // W's lines add vertices to C_P (they start off the core)
   CHECK(v.measured["extended_core"]["f_vector"][0].get<int>() > core.measured["core"]["f_vector"][0].get<int>());
   // A doctored Outflow result: an inner maximum c whose Um also holds a small triangle loop

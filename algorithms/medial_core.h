@@ -1,6 +1,7 @@
 // The medial-axis core (thesis Ch. 5, line 6084): C_P = ⋃ Um(c) over the inner medial axis
 // critical points c, and its extension C_P ∪ φ_P(W) by the flow closure of a set W of Voronoi
-// faces (Thm 5.4; W filtered by Dey–Zhao-style conditions, Sec. 5.4). Planar unweighted sites.
+// faces (Thm 5.4; W filtered by Dey–Zhao-style conditions, Sec. 5.4). medial_core_2: planar
+// unweighted sites; medial_core_3: the core in R³ (its extension: algorithms/medial_core_3.h).
 //
 // In the plane Um(maximum) = {c} and Um(saddle z(l)) is the two exact flow lines leaving z(l)
 // along V(l) (algorithms/flow_complex_2.h). The flow on a Voronoi edge V(l) is tangential and
@@ -54,7 +55,8 @@ MedialCore medial_core_2(const Kernel& kernel, const DelaunayComplex& complex, c
 /// The core in R³ (unweighted): C_P = ⋃ Um(c) over the inner critical points' unstable manifolds
 /// `inner` (Outflow's, algorithms/unstable_manifold_3.h: a maximum's is the point, a 2-saddle's
 /// its two exact flow lines, a 1-saddle's a polygonal surface), as the refined simplicial complex
-/// of algorithms/unstable_flow_complex.h. No extension (W) in R³ yet.
+/// of algorithms/unstable_flow_complex.h. The extension in R³ (W as points and/or filtered
+/// Voronoi facets): algorithms/medial_core_3.h.
 struct MedialCore3 {
   topology::SimplicialComplex complex;
   std::size_t maxima = 0, saddles_2 = 0, saddles_1 = 0;

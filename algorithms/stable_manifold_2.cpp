@@ -1,5 +1,7 @@
 #include "algorithms/stable_manifold_2.h"
 
+#include "algorithms/power_cells_2.h"
+
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -8,44 +10,13 @@ namespace flowcert {
 
 namespace {
 
-Rational cross(const ExactPoint& o, const ExactPoint& a, const ExactPoint& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-Rational dot(const ExactPoint& o, const ExactPoint& a, const ExactPoint& b) {
-  return (a[0] - o[0]) * (b[0] - o[0]) + (a[1] - o[1]) * (b[1] - o[1]);
-}
+using planar::clip_to_cell;
+using planar::cross;
+using planar::dot;
+using planar::power_difference;
+
 ExactPoint midpoint(const ExactPoint& a, const ExactPoint& b) {
   return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
-}
-
-/// π_p(x) − π_s(x) = 2⟨x, s − p⟩ − (‖s‖² − ‖p‖² − w_s + w_p): x ∈ V(p) needs ≤ 0 for every s.
-Rational power_difference(const PointSet& sites, SiteId p, SiteId s, const ExactPoint& x) {
-  const ExactPoint a = sites.exact_point(p), b = sites.exact_point(s);
-  return 2 * ((b[0] - a[0]) * x[0] + (b[1] - a[1]) * x[1]) -
-         (b[0] * b[0] + b[1] * b[1] - a[0] * a[0] - a[1] * a[1] - sites.exact_weight(s) + sites.exact_weight(p));
-}
-
-/// A convex polygon clipped to the power cell V(p) (halfplanes π_p ≤ π_s over the link of p),
-/// Sutherland-Hodgman on exact rationals; an empty result when it misses the cell.
-std::vector<ExactPoint> clip_to_cell(const PointSet& sites, const DelaunayComplex& complex, SiteId p,
-                                     std::vector<ExactPoint> polygon) {
-  const std::optional<std::vector<SiteId>> link = complex.link({p});
-  if (!link) return {};
-  for (SiteId s : *link) {
-    std::vector<ExactPoint> kept;
-    for (std::size_t i = 0; i < polygon.size() && !polygon.empty(); ++i) {
-      const ExactPoint& a = polygon[i];
-      const ExactPoint& b = polygon[(i + 1) % polygon.size()];
-      const Rational fa = power_difference(sites, p, s, a), fb = power_difference(sites, p, s, b);
-      if (fa <= 0) kept.push_back(a);
-      if ((fa < 0 && fb > 0) || (fa > 0 && fb < 0)) {
-        const Rational t = fa / (fa - fb);
-        kept.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
-      }
-    }
-    polygon = std::move(kept);
-  }
-  return polygon;
 }
 
 struct Walker {
@@ -255,16 +226,41 @@ StableManifold2 stable_manifold_2(const Kernel& kernel, const DelaunayComplex& c
       if (!sites.weighted()) {
         out.segments.push_back({sites.exact_point(critical[0]), sites.exact_point(critical[1])});
       } else {
-        // the points of pq in V(p) ∪ V(q): from z(l) radially back toward each site, while in its cell
+        // Backward from z(l) toward each site a of l: the points of az in V(a) flow radially to
+        // z(l). If a lies outside V(a), the segment leaves the cell at y on an edge V(as); when
+        // that edge is transversal into V(a) (z(as) beyond a: the driver is a), the points of V(s)
+        // flowing radially from s into y join, and the walk goes on from y toward s. So Sm(l) is
+        // a polyline on each side.
         const ExactPoint z = kernel.weighted_circumcenter(critical);
-        std::array<ExactPoint, 2> ends;
         for (int side = 0; side < 2; ++side) {
-          const std::vector<ExactPoint> part = clip_to_cell(sites, complex, critical[side], {sites.exact_point(critical[side]), z});
-          ends[side] = z;
-          for (const ExactPoint& x : part)
-            if (dot(z, x, x) > dot(z, ends[side], ends[side])) ends[side] = x;
+          SiteId a = critical[side];
+          ExactPoint from = z;
+          for (int step = 0;; ++step) {
+            if (step > 100000) throw std::runtime_error("stable_manifold_2: a saddle's backward walk does not end");
+            const ExactPoint site = sites.exact_point(a);
+            const std::vector<ExactPoint> part = clip_to_cell(sites, complex, a, {site, from});
+            ExactPoint y = from;
+            for (const ExactPoint& x : part)
+              if (dot(from, x, x) > dot(from, y, y)) y = x;
+            if (!(y == from)) out.segments.push_back({from, y});
+            if (y == site || y == from) break;
+            std::vector<SiteId> tight;
+            const std::optional<std::vector<SiteId>> around = complex.link({a});
+            if (around)
+              for (SiteId t : *around)
+                if (power_difference(sites, a, t, y) == 0) tight.push_back(t);
+            if (tight.size() != 1) {
+              out.degeneracies.push_back("Assumption 2.17: a saddle's stable manifold meets a Voronoi vertex");
+              break;
+            }
+            const SiteId next = tight[0];
+            const Rational along = dot(site, kernel.weighted_circumcenter(Simplex{a, next}), sites.exact_point(next));
+            if (along == 0) out.degeneracies.push_back("Assumption 2.2: the driver of a Voronoi edge is an end of its Delaunay edge");
+            if (along >= 0) break;  // nothing flows into y from V(next)
+            a = next;
+            from = y;
+          }
         }
-        out.segments.push_back(ends);
       }
       break;
     case 2: {

@@ -15,7 +15,10 @@
 // otherwise the driver is the nearer end of l, off e's line, the flow on e is transversal and
 // nothing flows into c along e. A site may lie outside its power cell: the triangles (p, ·, c)
 // are clipped to V(p) (the radial flow from p crosses [·, c] exactly from the points of V(p) in
-// the triangle), and Sm(saddle of l) is the part of l in V(p) ∪ V(q).
+// the triangle), and Sm(saddle of l) is a polyline on each side: the part of l in V(p) ∪ V(q)
+// and, where l leaves V(p) across an edge V(ps) transversal into V(p), the radial segment from s
+// into that point, recursively (the transversal-edge cases were found by comparing with Outflow,
+// algorithms/unstable_manifold_2.h, through Lemma 2.21).
 #pragma once
 
 #include "algorithms/delaunay_complex.h"

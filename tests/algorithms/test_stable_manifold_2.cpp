@@ -126,16 +126,18 @@ TEST_CASE("weighted planar Inflow: the tracer agrees, the maxima tile the plane,
         }
         maxima.push_back(sm);
       } else if (s.dimension() == 1) {
-        // the segment's quarter points flow to the saddle; a segment shorter than the edge is a clipped one
-        REQUIRE(sm.segments.size() == 1);
-        const auto& seg = sm.segments[0];
-        clipped_saddles += !(seg[0] == sites.exact_point(s[0]) && seg[1] == sites.exact_point(s[1]));
-        for (const Rational& t : {Rational(1, 4), Rational(3, 4)}) {
-          const ExactPoint x{seg[0][0] + t * (seg[1][0] - seg[0][0]), seg[0][1] + t * (seg[1][1] - seg[0][1])};
-          const FlowLine line = trace_flow(kernel, complex, x);
-          REQUIRE(line.end == FlowEnd::CriticalPoint);
-          REQUIRE(line.critical == s);
-        }
+        // the segments' quarter points flow to the saddle; segments other than the two halves
+        // of the edge are clipped or bent ones
+        REQUIRE(sm.segments.size() >= 2);
+        clipped_saddles += sm.segments.size() > 2 || !(sm.segments[0][1] == sites.exact_point(s[0]) &&
+                                                       sm.segments[1][1] == sites.exact_point(s[1]));
+        for (const auto& seg : sm.segments)
+          for (const Rational& t : {Rational(1, 4), Rational(3, 4)}) {
+            const ExactPoint x{seg[0][0] + t * (seg[1][0] - seg[0][0]), seg[0][1] + t * (seg[1][1] - seg[0][1])};
+            const FlowLine line = trace_flow(kernel, complex, x);
+            REQUIRE(line.end == FlowEnd::CriticalPoint);
+            REQUIRE(line.critical == s);
+          }
       }
     }
     // sites outside their own power cell (their triangles are clipped)

@@ -8,6 +8,7 @@ add_library(flowcert_algorithms
   delaunay_complex_build.cpp
   flow.cpp
   stable_manifold_2.cpp
+  unstable_manifold_2.cpp
   flow_complex_2.cpp
   stable_manifold_3.cpp
   stable_manifold_stream_3.cpp

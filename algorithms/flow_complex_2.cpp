@@ -1,5 +1,7 @@
 #include "algorithms/flow_complex_2.h"
 
+#include "algorithms/unstable_manifold_2.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -19,6 +21,10 @@ bool in_closed_triangle(const std::array<ExactPoint, 3>& t, const ExactPoint& x)
   const CGAL::Sign a = sign_of(cross(t[0], t[1], x)), b = sign_of(cross(t[1], t[2], x)), c = sign_of(cross(t[2], t[0], x));
   const bool negative = a < 0 || b < 0 || c < 0, positive = a > 0 || b > 0 || c > 0;
   return !(negative && positive);
+}
+
+void require_planar(const Kernel& kernel, const char* what) {
+  if (kernel.sites().dimension() != 2) throw std::invalid_argument(std::string(what) + ": planar sites only");
 }
 
 void require_planar_unweighted(const Kernel& kernel, const char* what) {
@@ -48,7 +54,7 @@ struct Box {
 }  // namespace
 
 std::vector<FlowCell> flow_cells_2(const Kernel& kernel, const std::vector<Simplex>& critical) {
-  require_planar_unweighted(kernel, "flow_cells_2");
+  require_planar(kernel, "flow_cells_2");
   std::vector<FlowCell> cells;
   for (const Simplex& s : critical) {
     FlowCell c;
@@ -123,9 +129,10 @@ FlowComplex2 stable_flow_complex_2(const Kernel& kernel, const DelaunayComplex&,
     const auto it = covered.find(i);
     if (it != covered.end() && it->second.size() == 2) continue;
     incidences.insert({id_of(i), out.infinity()});
+    // the ends of Sm(z(l)): l's sites unweighted; weighted, the minima its polyline reaches
+    const StableManifold2& saddle = manifold(out.cells[i].simplex);
     for (std::size_t k = 0; k < finite; ++k)
-      if (out.cells[k].index == 0 && (out.cells[k].simplex[0] == out.cells[i].simplex[0] ||
-                                      out.cells[k].simplex[0] == out.cells[i].simplex[1]))
+      if (out.cells[k].index == 0 && stable_manifold_contains(saddle, out.cells[k].location))
         incidences.insert({id_of(k), out.infinity()});
   }
   out.incidences.assign(incidences.begin(), incidences.end());
@@ -232,8 +239,24 @@ SiteUnstableManifold2 site_unstable_manifold_2(const Kernel& kernel, const Delau
 
 std::vector<Incidence> traced_incidences_2(const Kernel& kernel, const DelaunayComplex& complex,
                                            const std::vector<FlowCell>& cells, std::vector<std::string>& degeneracies) {
-  require_planar_unweighted(kernel, "traced_incidences_2");
+  require_planar(kernel, "traced_incidences_2");
   const CriticalId infinity = id_of(cells.size() - 1);
+  if (kernel.sites().weighted()) {
+    // Um(c) by Outflow (algorithms/unstable_manifold_2.h): the transversal power edges make
+    // Um(site) more than V_p and its vertices' flow lines; c′ ∈ Um(c) by exact membership.
+    const PlanarOutflow outflow(kernel, complex);
+    std::set<Incidence> out;
+    for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
+      if (cells[i].index == 2) continue;
+      const PlanarUnstableManifold um = outflow.manifold(cells[i].simplex);
+      for (const std::string& d : um.degeneracies) note(degeneracies, d);
+      for (std::size_t j = 0; j + 1 < cells.size(); ++j)
+        if (j != i && cells[j].index > cells[i].index && planar_unstable_contains(um, cells[j].location))
+          out.insert({id_of(i), id_of(j)});
+      if (um.unbounded) out.insert({id_of(i), infinity});
+    }
+    return {out.begin(), out.end()};
+  }
   std::map<Simplex, CriticalId> ids;
   std::map<SiteId, CriticalId> minima;
   for (std::size_t i = 0; i + 1 < cells.size(); ++i) {

@@ -16,6 +16,7 @@ add_executable(flowcert_tests
   algorithms/test_wrap_chapter6_checks.cpp
   algorithms/test_wrap_cli.cpp
   algorithms/test_stable_manifold_2.cpp
+  algorithms/test_unstable_manifold_2.cpp
   algorithms/test_flow_complex_2.cpp
   algorithms/test_reconstruct.cpp
   algorithms/test_stable_manifold_3.cpp

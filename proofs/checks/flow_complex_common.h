@@ -1,5 +1,5 @@
 // Shared by the flow-complex checks (Prop. 2.20, Lemma 2.21): the sample's stable flow complex,
-// built from the sample's (tamperable) stable manifolds, planar unweighted sites only.
+// built from the sample's (tamperable) stable manifolds: planar sites (weighted or not), and R³.
 #pragma once
 
 #include "algorithms/flow_complex_2.h"
@@ -12,9 +12,9 @@ inline bool planar_unweighted(SampleContext& sample) {
 }
 
 inline Hypothesis flow_complex_implemented(SampleContext& sample) {
-  return {"flow complex implemented for Q", "unweighted points in R² (3D and weighted: not implemented yet, issue [flow])",
+  return {"flow complex implemented for Q", "points in R², weighted or not (Inflow and Outflow, flow_complex_2.h)",
           std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted"),
-          planar_unweighted(sample)};
+          sample.points().dimension() == 2};
 }
 
 /// Sites in R³ up to which the checks build the whole 3D stable flow complex: Inflow in R³ is
@@ -23,16 +23,16 @@ inline Hypothesis flow_complex_implemented(SampleContext& sample) {
 /// 3D sample gets `hypothesis-unmet` naming this budget, not a guess.
 constexpr std::size_t kSpatialFlowComplexBudget = 400;
 
-/// The stable flow complex (Prop. 2.20) is built for planar unweighted sites and for sites in R³
+/// The stable flow complex (Prop. 2.20) is built for all planar sites and for sites in R³
 /// within the budget above.
 inline bool stable_complex_available(SampleContext& sample) {
-  return planar_unweighted(sample) ||
+  return sample.points().dimension() == 2 ||
          (sample.points().dimension() == 3 && sample.points().size() <= kSpatialFlowComplexBudget);
 }
 
 inline Hypothesis stable_complex_implemented(SampleContext& sample) {
   return {"stable flow complex implemented for Q",
-          "unweighted points in R², any points in R³ up to " + std::to_string(kSpatialFlowComplexBudget) +
+          "any points in R², any points in R³ up to " + std::to_string(kSpatialFlowComplexBudget) +
               " sites (the 3D complex's cost, docs/flow.md)",
           std::to_string(sample.points().dimension()) + "D" + (sample.points().weighted() ? ", weighted" : ", unweighted") +
               ", " + std::to_string(sample.points().size()) + " sites",

@@ -6,7 +6,9 @@
 // the left from Inflow's stable manifolds (c ∈ cl Sm(c′), the uncovered rim for ∞), the right
 // from the exact tracer alone (Um(saddle) = its two flow lines along V(l); Um(site p) = φ(V_p):
 // the saddles in V_p, where V_p's Voronoi vertices flow to, ∞ if V_p is unbounded; Um(maximum) =
-// {c}). Every pair in either relation is an instance; it holds iff it is in both.
+// {c}). Every pair in either relation is an instance; it holds iff it is in both. Weighted planar
+// sites: the right side from Outflow (algorithms/unstable_manifold_2.h: V_p swept across
+// transversal power edges), an algorithm independent of Inflow.
 //
 // In R³ (unweighted) the stable side is measured without stable manifolds, through the radial
 // flow on V(c) (Lemma 2.6: rel int V(c) flows straight away from c, so a point x ∈ rel int V(c)
@@ -89,7 +91,7 @@ static Verdict run_lemma_2_21(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(flow_complex_implemented(sample));
   v.quantity = "pairs (c, c′) in exactly one of Sm(c) < Sm(c′) and c′ ∈ Um(c) (must be 0)";
   InstanceTally tally(Bound::AtMost);
-  if (!planar_unweighted(sample)) {
+  if (sample.points().dimension() != 2) {
     finish_verdict(v, tally, sample);
     return v;
   }
@@ -124,7 +126,8 @@ Check lemma_2_21() {
   c.reference = "Lemma 2.21";
   c.lines = "3148-3153";
   c.statement = "Sm(c) < Sm(c′) in Sfc_Q if and only if c′ ∈ Um(c)";
-  c.measures = "planar unweighted: the poset from Inflow's stable manifolds equals the one from traced unstable flow lines; "
+  c.measures = "planar: the poset from Inflow's stable manifolds equals the one from traced unstable flow lines (weighted: "
+               "from Outflow's Um(c), algorithms/unstable_manifold_2.h); "
                "3D unweighted: Outflow's Um(c) against radial witnesses in V(c), both directions";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_lemma_2_21(c, s); };

@@ -3,7 +3,7 @@
 // manifold of a critical point of index i is made of stable manifolds of critical points of
 // index less than i."
 //
-// Measured for unweighted sites in the plane and any sites in R³ on the incidence poset computed
+// Measured for any sites in the plane (weighted or not) and in R³ on the incidence poset computed
 // from Inflow's stable manifolds (algorithms/flow_complex_2.h, flow_complex_3.h): Sm(c) < Sm(c′)
 // iff c ≠ c′ and c ∈ cl Sm(c′), an exact point-in-polytope test over all pairs, the maximum at
 // infinity included; every pair must have ind c < ind c′ (in R³ from the Inflow sweep,
@@ -149,7 +149,7 @@ Check proposition_2_20() {
   c.reference = "Proposition 2.20 (2)";
   c.lines = "3136-3146";
   c.statement = "if Sm(c) < Sm(c′) in the stable flow complex then ind c < ind c′";
-  c.measures = "planar unweighted and 3D: the tiling by probes, and the poset from Inflow's cl Sm(c′) ∋ c (exact, ∞ included) has ind c < ind c′";
+  c.measures = "planar (weighted or not) and 3D: the tiling by probes, and the poset from Inflow's cl Sm(c′) ∋ c (exact, ∞ included) has ind c < ind c′";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_proposition_2_20(c, s); };
   return c;

@@ -134,7 +134,26 @@ TEST_CASE("unstable manifold of a saddle: two exact polylines on which h increas
   REQUIRE_THROWS_AS(saddle_unstable_manifold_2(b.kernel, b.complex, Simplex{SiteId(0)}), std::invalid_argument);
 }
 
-TEST_CASE("flow complex: 3D and weighted sites are rejected", "[algorithms][poset]") {
+TEST_CASE("weighted planar flow complex: Inflow's poset equals Outflow's (Lemma 2.21), ∞ included", "[algorithms][poset][weighted]") {
+  std::size_t to_infinity = 0, bent = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    INFO("seed " << seed);
+    const Built b(random_cube_points(90, 2, seed, seed <= 2 ? 0.02 : 0.06));
+    REQUIRE(b.analysis.general_position());
+    const FlowComplex2 fc = stable_flow_complex_2(b.kernel, b.complex, b.analysis.critical);
+    std::vector<std::string> degeneracies;
+    const std::vector<Incidence> outflow = traced_incidences_2(b.kernel, b.complex, fc.cells, degeneracies);
+    REQUIRE(degeneracies.empty());
+    REQUIRE(fc.incidences == outflow);
+    for (const Incidence& i : fc.incidences) to_infinity += i.coface == fc.infinity();
+    for (const Simplex& c : b.analysis.critical)
+      if (c.dimension() == 1) bent += stable_manifold_2(b.kernel, b.complex, c).segments.size() > 2;
+  }
+  CHECK(to_infinity > 0);
+  CHECK(bent > 0);  // saddles whose stable manifold bends across a transversal power edge
+}
+
+TEST_CASE("flow complex: 3D sites are rejected, and the unweighted saddle helper rejects weighted sites", "[algorithms][poset]") {
   const PointSet sites = random_cube_points(20, 3, 5);
   const Kernel kernel(sites);
   const DelaunayComplex complex(sites);

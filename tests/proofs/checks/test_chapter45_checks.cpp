@@ -157,7 +157,7 @@ TEST_CASE("Thms 5.3 and 4.23 in R³: the core and S̃ of a torus sample have the
   CHECK(dropped.measured["S_eps2_in_S_tilde"]["instances_violated"].get<int>() > 0);
 }
 
-TEST_CASE("Thm 5.4 in R³: C_P ∪ φ_P(W) of a torus sample has the solid torus's Betti numbers; violated with a spurious loop in an inner Um",
+TEST_CASE("Thm 5.4 in R³: C_P ∪ φ_P(W) of a torus sample has the solid torus's Betti numbers — violated with a spurious loop in an inner Um",
           "[checks][chapter45][3d]") {
   // certified ε ≈ 0.14 ≤ 0.14; S is a solid torus (Betti 1 1 0, the surface's numbers)
   auto s = sample_of(surfaces::make_surface("torus:R=2,r=0.7"), 0.15);

@@ -97,15 +97,16 @@ TEST_CASE("Lemma 2.21 says violated when a maximum's triangles at one saddle are
   CHECK(status_of("prop-2.20", *s) == Status::Holds);  // the doctored poset still respects the index
 }
 
-TEST_CASE("flow-complex checks: hypothesis unmet for weighted planar sites (prop-2.20, lem-2.21) — prop-2.14 measured on them", "[checks][poset]") {
+TEST_CASE("flow-complex checks on weighted planar sites: prop-2.14, prop-2.20, lem-2.21 hold, violated when doctored", "[checks][poset]") {
   auto cube = SampleContext::from_points("random cube", random_cube_points(40, 3, 1), nullptr, options());
   CHECK(status_of("prop-2.20", *cube) == Status::Holds);  // the 3D stable flow complex is built
   CHECK(status_of("lem-2.21", *cube) == Status::Holds);   // 3D: Outflow against radial witnesses
   auto weighted = SampleContext::from_points("weighted square", random_cube_points(40, 2, 1, 0.01), nullptr, options());
-  CHECK(status_of("prop-2.20", *weighted) == Status::HypothesisUnmet);
-  CHECK(status_of("lem-2.21", *weighted) == Status::HypothesisUnmet);
-  // weighted planar Inflow (algorithms/stable_manifold_2.h): prop-2.14 holds, and says violated
-  // when a maximum's manifold is swapped for another's
+  // weighted planar Inflow (algorithms/stable_manifold_2.h) and Outflow (unstable_manifold_2.h):
+  // the tiling, the index order and the two sides of Lemma 2.21 agree; swapping a maximum's
+  // manifold for another's breaks prop-2.14 and Lemma 2.21
+  CHECK(status_of("prop-2.20", *weighted) == Status::Holds);
+  CHECK(status_of("lem-2.21", *weighted) == Status::Holds);
   CHECK(status_of("prop-2.14", *weighted) == Status::Holds);
   std::vector<Simplex> maxima;
   for (const CriticalPoint& c : weighted->critical_points())
@@ -115,6 +116,7 @@ TEST_CASE("flow-complex checks: hypothesis unmet for weighted planar sites (prop
   other.critical = maxima[0];
   weighted->tamper_stable_manifold(maxima[0], other);
   CHECK(status_of("prop-2.14", *weighted) == Status::Violated);
+  CHECK(status_of("lem-2.21", *weighted) == Status::Violated);
 }
 
 TEST_CASE("Sec. 3.4: the poset separates inner from outer medial axis critical points on an ellipse sample",

@@ -1,6 +1,6 @@
 // The stable flow complex of unweighted sites in the plane with its incidence poset, and the
 // unstable manifolds of its saddles and sites (thesis Sec. 2.4.2, Prop. 2.19, Prop. 2.20, Lemma 2.21).
-// Planar and unweighted only: 3D and weighted sites are not implemented (issue [flow]).
+// Planar sites, weighted or not (weighted Um by Outflow, unstable_manifold_2.h); R³: flow_complex_3.h.
 //
 // Sfc_P = {Sm(c) : c ∈ C_P}, C_P including the maximum at infinity. By Prop. 2.20 (1) the
 // boundary of a stable manifold is a union of stable manifolds, so for finite c′
@@ -10,7 +10,7 @@
 // two unstable directions along the Voronoi edge V(l), one to each side of the line of l, and
 // Inflow of a maximum c reaching z(l) covers the side of l that c's triangles at z(l) lie on.
 // A side no finite maximum covers flows to infinity, so Sm(l) < Sm(∞); a site is below ∞ iff
-// it is an endpoint of such a saddle edge (the 0-cells of ∂Sm(∞) are the ends of its 1-cells).
+// it is an end of such a saddle's Sm, l's site or a bend's (the 0-cells of ∂Sm(∞): its 1-cells' ends).
 //
 // Lemma 2.21 gives the same poset from the other side, Sm(c) < Sm(c′) iff c′ ∈ Um(c), which
 // `traced_incidences_2` computes with the exact tracer alone (algorithms/flow.h):
@@ -38,14 +38,14 @@ namespace flowcert {
 /// The planar stable flow complex (the shared type, algorithms/flow_complex_types.h).
 using FlowComplex2 = FlowComplex;
 
-/// The critical points of `critical` (critical simplices of planar unweighted sites) followed by
+/// The critical points of `critical` (critical simplices of planar sites, any weights) followed by
 /// the maximum at infinity, with exact locations.
 std::vector<FlowCell> flow_cells_2(const Kernel& kernel, const std::vector<Simplex>& critical);
 
 using StableManifoldSource = std::function<const StableManifold2&(const Simplex&)>;
 
 /// The stable flow complex and its incidence poset from the stable manifolds `manifold` returns
-/// (Inflow's by default). Throws std::invalid_argument for sites that are not planar unweighted.
+/// (Inflow's by default). Throws std::invalid_argument for sites that are not planar.
 FlowComplex2 stable_flow_complex_2(const Kernel& kernel, const DelaunayComplex& complex,
                                    const std::vector<Simplex>& critical, const StableManifoldSource& manifold);
 FlowComplex2 stable_flow_complex_2(const Kernel& kernel, const DelaunayComplex& complex,
@@ -87,7 +87,7 @@ struct SiteUnstableManifold2 {
 /// Um(p) of site p of planar unweighted sites (see SiteUnstableManifold2).
 SiteUnstableManifold2 site_unstable_manifold_2(const Kernel& kernel, const DelaunayComplex& complex, SiteId site);
 
-/// The incidences c < c′ by Lemma 2.21, c′ ∈ Um(c), from the exact tracer alone; `cells` as
+/// The incidences c < c′ by Lemma 2.21, c′ ∈ Um(c): the exact tracer (weighted: Outflow); `cells` as
 /// flow_cells_2 returns them. Degeneracies (a trace ending at no listed critical point, at the
 /// piece limit) are appended to `degeneracies`.
 std::vector<Incidence> traced_incidences_2(const Kernel& kernel, const DelaunayComplex& complex,

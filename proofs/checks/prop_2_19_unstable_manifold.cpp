@@ -3,7 +3,7 @@
 // topology of Rⁿ." With the remark of Sec. 2.4.2 (lines 3198-3204): for unweighted P, Um(c) lies
 // on the (n−1)-skeleton of Vor P once the cell V_p of a site is set aside.
 //
-// Measured for unweighted sites in R³ on Outflow's manifolds (SampleContext::unstable_manifold_3,
+// Measured for weighted planar sites on the planar Outflow's manifolds (below), and for unweighted sites in R³ on Outflow's manifolds (SampleContext::unstable_manifold_3,
 // tamperable): (a) φ(V(c)) ⊆ Um(c): exact points of V(c), read off the Voronoi diagram (vertices
 // and rational convex combinations), are traced exactly and every breakpoint of their flow line
 // must lie in the computed Um(c) (exact closed point-in-piece tests); (b) for index ≥ 1 every
@@ -11,6 +11,9 @@
 // (equidistant to its sites, no site closer; exact). Closedness holds by construction (finite
 // unions of closed convex pieces) and is not measured.
 #include "proofs/checks/unstable_common.h"
+
+#include "algorithms/power_cells_2.h"
+#include "algorithms/unstable_manifold_2.h"
 
 namespace flowcert::checks {
 
@@ -21,10 +24,97 @@ static bool on_closed_voronoi_face(SampleContext& sample, const Simplex& face, c
   return true;
 }
 
+/// Weighted planar sites: Um(c) by the planar Outflow (algorithms/unstable_manifold_2.h), the
+/// points of V(c) read off the power diagram (the cell V(p) cut by Outflow's box, with rational
+/// convex combinations towards p; points of V(l) between z(l) and its Voronoi vertices; the
+/// maximum itself). A breakpoint outside the box needs Um(c) flagged unbounded (the line never
+/// comes back). Weighted Um(c) is not on the 1-skeleton, so part (b) does not apply.
+namespace {
+std::function<void(PlanarUnstableManifold&)>& planar_doctor() {
+  static std::function<void(PlanarUnstableManifold&)> d;
+  return d;
+}
+}  // namespace
+
+void tamper_proposition_2_19_planar(std::function<void(PlanarUnstableManifold& manifold)> doctor) {
+  planar_doctor() = std::move(doctor);
+}
+
+static Verdict run_weighted_planar(Verdict v, SampleContext& sample) {
+  v.hypotheses.push_back({"unstable manifolds implemented for Q", "planar sites: Outflow (algorithms/unstable_manifold_2.h)",
+                          "2D, weighted, " + std::to_string(sample.points().size()) + " sites", true});
+  InstanceTally tally(Bound::AtMost);
+  const PointSet& sites = sample.points();
+  const PlanarOutflow outflow(sample.kernel(), sample.complex());
+  const auto &lo = outflow.box_lo(), &hi = outflow.box_hi();
+  auto in_box = [&](const ExactPoint& y) { return y[0] >= lo[0] && y[0] <= hi[0] && y[1] >= lo[1] && y[1] <= hi[1]; };
+  const std::vector<ExactPoint> box{{lo[0], lo[1]}, {hi[0], lo[1]}, {hi[0], hi[1]}, {lo[0], hi[1]}};
+  std::size_t traced = 0, sweeps = 0;
+  std::vector<std::string> events;
+  for (std::size_t i : examined_critical_points(sample, sample.options().traced_lines)) {
+    const CriticalPoint& c = sample.critical_points()[i];
+    PlanarUnstableManifold um = outflow.manifold(c.simplex);
+    if (planar_doctor()) planar_doctor()(um);
+    sweeps += um.transversal_sweeps;
+    for (const std::string& d : um.degeneracies)
+      if (events.size() < 20) events.push_back(d);
+    std::vector<ExactPoint> seeds;
+    if (c.index == 0) {
+      const ExactPoint p = sites.exact_point(c.simplex[0]);
+      const std::vector<ExactPoint> cell = planar::clip_to_cell(sites, sample.complex(), c.simplex[0], box);
+      for (std::size_t k = 0; k < cell.size(); ++k) {
+        const ExactPoint &a = cell[k], &b = cell[(k + 1) % cell.size()];
+        seeds.push_back(a);
+        for (const Rational& t : {Rational(1, 3), Rational(2, 3)})
+          seeds.push_back({(p[0] + a[0] * t + b[0] * (1 - t)) / 2, (p[1] + a[1] * t + b[1] * (1 - t)) / 2});
+      }
+    } else if (c.index == 1) {
+      const auto link = sample.complex().link(c.simplex.vertices());
+      if (link)
+        for (SiteId o : *link) {
+          const ExactPoint w = sample.kernel().weighted_circumcenter(Simplex{c.simplex[0], c.simplex[1], o});
+          seeds.push_back({(c.location[0] + w[0]) / 2, (c.location[1] + w[1]) / 2});
+        }
+    } else {
+      seeds.push_back(c.location);
+    }
+    for (const ExactPoint& x : seeds) {
+      const FlowLine line = trace_flow(sample.kernel(), sample.complex(), x);
+      ++traced;
+      std::vector<ExactPoint> breakpoints{x};
+      for (const FlowPiece& piece : line.pieces)
+        if (!piece.end.empty()) breakpoints.push_back(piece.end);
+      for (std::size_t k = 0; k < breakpoints.size(); ++k) {
+        const bool inside = in_box(breakpoints[k]);
+        const bool in = inside ? planar_unstable_contains(um, breakpoints[k]) : um.unbounded;
+        tally.record_decided(in, in ? 0 : 1, [&] {
+          return nlohmann::json{{"critical_point", critical_witness(sample, i)},
+                                {"start", point_json(x)},
+                                {"breakpoint", k},
+                                {"point", point_json(breakpoints[k])},
+                                {inside ? "in_computed_unstable_manifold" : "outside_the_box_but_um_bounded", !inside}};
+        });
+        if (!inside) break;
+      }
+      if (line.end == FlowEnd::Infinity) tally.record_decided(um.unbounded, um.unbounded ? 0 : 1, [&] {
+        return nlohmann::json{{"critical_point", critical_witness(sample, i)}, {"start", point_json(x)}, {"to_infinity", true},
+                              {"um_unbounded", false}};
+      });
+    }
+  }
+  v.measured["flow_lines_traced"] = traced;
+  v.measured["transversal_sweeps"] = sweeps;
+  if (!events.empty()) v.measured["outflow_events"] = events;
+  v.bound = 0;
+  finish_verdict(v, tally, sample);
+  return v;
+}
+
 static Verdict run_proposition_2_19(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
-  v.hypotheses.push_back(unstable_manifolds_implemented(sample));
   v.quantity = "breakpoints of flow lines from V(c) outside Um(c), and piece vertices off their Voronoi face (must be 0)";
+  if (sample.points().dimension() == 2 && sample.points().weighted()) return run_weighted_planar(std::move(v), sample);
+  v.hypotheses.push_back(unstable_manifolds_implemented(sample));
   InstanceTally tally(Bound::AtMost);
   if (!unstable_supported(sample)) {
     finish_verdict(v, tally, sample);
@@ -112,7 +202,7 @@ Check proposition_2_19() {
   c.reference = "Proposition 2.19";
   c.lines = "3078-3084";
   c.statement = "Um(c) = φ_Q(V_Q(c)), and Um(c) is closed; unweighted, Um(c) lies on the (n−1)-skeleton of Vor P (index ≥ 1)";
-  c.measures = "unweighted, 2D and 3D: flow lines traced from exact points of V(c) stay in Outflow's Um(c) at every breakpoint; "
+  c.measures = "unweighted 2D and 3D, weighted 2D: flow lines traced from exact points of V(c) stay in Outflow's Um(c) at every breakpoint; "
                "every piece vertex lies on its closed Voronoi face";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_proposition_2_19(c, s); };

@@ -2,8 +2,11 @@
 // samples they run on, which critical points they examine, exact points of V(c).
 #pragma once
 
+#include "algorithms/unstable_manifold_2.h"
 #include "algorithms/unstable_manifold_3.h"
 #include "proofs/checks/chapter2_common.h"
+
+#include <functional>
 
 namespace flowcert::checks {
 
@@ -12,6 +15,10 @@ namespace flowcert::checks {
 /// on surface samples (docs/flow.md: Um(site) ≈ 31 s, Um(1-saddle) ≈ 3 s on a 20k torus), so a
 /// larger 3D sample gets `hypothesis-unmet` naming this budget.
 constexpr std::size_t kSpatialUnstableBudget = 400;
+
+/// Tests: doctors every planar Outflow manifold `prop-2.19` computes on weighted planar sites
+/// (an empty function restores Outflow's own).
+void tamper_proposition_2_19_planar(std::function<void(PlanarUnstableManifold& manifold)> doctor);
 
 inline bool unstable_supported(SampleContext& sample) {
   return !sample.points().weighted() &&

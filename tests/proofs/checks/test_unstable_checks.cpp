@@ -3,6 +3,7 @@
 // tampered with (SampleContext::tamper_unstable_manifold).
 #include "algorithms/random_samples.h"
 #include "proofs/checks/check.h"
+#include "proofs/checks/unstable_common.h"
 #include "proofs/surfaces/samplers.h"
 
 #include <catch2/catch.hpp>
@@ -62,7 +63,26 @@ TEST_CASE("Prop. 2.19, Lemma 2.21 and Cor. 2.22 hold on random points in a cube 
   CHECK(run("prop-2.19", *square).status == Status::Holds);
   CHECK(run("cor-2.22", *square).status == Status::Holds);
   auto weighted = SampleContext::from_points("weighted cube", random_cube_points(30, 3, 1, 0.01), nullptr, options());
-  CHECK(run("prop-2.19", *weighted).status == Status::HypothesisUnmet);
+  CHECK(run("prop-2.19", *weighted).status == Status::HypothesisUnmet);  // weighted Outflow in R³: not done
+}
+
+TEST_CASE("Prop. 2.19 on weighted planar sites by the planar Outflow — violated when Um keeps its regions only",
+          "[checks][unstable][weighted][violated]") {
+  SampleOptions o = options();
+  o.traced_lines = 400;  // every critical point
+  auto s = SampleContext::from_points("weighted square", random_cube_points(80, 2, 4, 0.06), nullptr, o);
+  const Verdict v = run("prop-2.19", *s);
+  REQUIRE(v.status == Status::Holds);
+  REQUIRE(v.measured.at("transversal_sweeps").get<std::size_t>() > 0);
+  // Breakpoints lie on edges and flow lines, not inside the swept regions: without the edge
+  // pieces and the vertices' flow lines, lines from V(c) leave the doctored Um(c).
+  tamper_proposition_2_19_planar([](PlanarUnstableManifold& um) {
+    um.segments.clear();
+    um.lines.clear();
+  });
+  const Verdict doctored = run("prop-2.19", *s);
+  tamper_proposition_2_19_planar({});
+  CHECK(doctored.status == Status::Violated);
 }
 
 TEST_CASE("Prop. 2.19 and Lemma 2.21 say violated when a 1-saddle's outflow is dropped", "[checks][unstable3][violated]") {

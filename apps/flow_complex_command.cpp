@@ -1,11 +1,12 @@
 // flowcert complex FILE --json OUT          the stable flow complex's cells and incidence poset
 // flowcert unstable FILE [--critical ID | --index K] -o OUT.(svg|json)   unstable manifolds
-// complex: planar unweighted sites (flow_complex_2.h) and 3D sites, weighted or not
-// (flow_complex_3.h); unstable: planar unweighted sites and, on 3D files, Outflow
-// (apps/unstable_3_command.h). Weighted input to unstable exits 2.
+// complex: planar sites (flow_complex_2.h) and 3D sites (flow_complex_3.h), weighted or not;
+// unstable: planar sites (weighted: the planar Outflow, unstable_manifold_2.h) and, on 3D files,
+// Outflow (apps/unstable_3_command.h). Weighted input in 3D to unstable exits 2.
 #include "algorithms/critical_points.h"
 #include "algorithms/flow_complex_2.h"
 #include "algorithms/flow_complex_3.h"
+#include "algorithms/unstable_manifold_2.h"
 #include "apps/commands.h"
 #include "apps/output.h"
 #include "apps/unstable_3_command.h"
@@ -54,7 +55,7 @@ nlohmann::json branch_json(const UnstableBranch& b) {
   return branch;
 }
 
-/// Reads the sites; planar unweighted only.
+/// Reads planar sites, weighted or not.
 PointSet read_planar(const std::string& command, const ComplexArguments& args) {
   PointReadOptions options;
   options.weighted = args.weighted;
@@ -62,9 +63,7 @@ PointSet read_planar(const std::string& command, const ComplexArguments& args) {
   PointReadResult input = read_points(args.file, options);
   if (input.sites.dimension() != 2)
     throw InputError("flowcert " + command + ": " + args.file + " is " + std::to_string(input.sites.dimension()) +
-                     "D: flow complexes are not implemented in 3D yet (planar unweighted sites only)");
-  if (input.sites.weighted())
-    throw InputError("flowcert " + command + ": weighted sites: flow complexes are not implemented for weighted sites yet");
+                     "D: expected planar sites");
   if (affine_rank(input.sites) < 2) throw InputError(args.file + ": the points do not span the plane");
   return std::move(input.sites);
 }
@@ -177,6 +176,92 @@ void write_svg(std::ostream& out, const PointSet& sites, const std::vector<Unsta
   out << "</svg>\n";
 }
 
+/// Weighted planar sites: Um(c) by the planar Outflow (regions swept across transversal power
+/// edges, edge pieces, the flow lines of the Voronoi vertices reached), as exact JSON or SVG.
+int write_weighted_unstable(const ComplexArguments& args, const PointSet& sites, const Kernel& kernel,
+                            const DelaunayComplex& complex, const std::vector<Simplex>& chosen) {
+  const PlanarOutflow outflow(kernel, complex);
+  std::vector<PlanarUnstableManifold> manifolds;
+  for (const Simplex& s : chosen) manifolds.push_back(outflow.manifold(s));
+  auto polyline_points = [](const PlanarFlowPath& line) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const ExactPoint& p : line.points) points.push_back(point_json(p));
+    return points;
+  };
+  if (ends_with(args.out, ".svg")) {
+    write_output(args.out, [&](std::ostream& out) {
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (std::uint32_t i = 0; i < sites.size(); ++i)
+        for (int a = 0; a < 2; ++a) {
+          lo[a] = std::min(lo[a], sites.approx(SiteId(i), a));
+          hi[a] = std::max(hi[a], sites.approx(SiteId(i), a));
+        }
+      const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]), margin = 0.05 * span, size = 800;
+      auto X = [&](const Rational& x) { return (x.get_d() - lo[0] + margin) / (span + 2 * margin) * size; };
+      auto Y = [&](const Rational& y) { return size - (y.get_d() - lo[1] + margin) / (span + 2 * margin) * size; };
+      out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size
+          << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
+          << "<title>Unstable manifolds of weighted sites (flowcert unstable --weighted; planar Outflow, drawn in doubles, "
+             "computed exactly)</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+      for (const PlanarUnstableManifold& um : manifolds) {
+        out << "<g class=\"unstable-manifold\" data-index=\"" << um.critical.dimension() << "\">\n";
+        for (const auto& region : um.regions) {
+          out << "<polygon fill=\"#4e79a7\" fill-opacity=\"0.35\" stroke=\"#4e79a7\" stroke-width=\"0.5\" points=\"";
+          for (const ExactPoint& v : region) out << X(v[0]) << "," << Y(v[1]) << " ";
+          out << "\"/>\n";
+        }
+        for (const auto& seg : um.segments)
+          out << "<line stroke=\"#59a14f\" stroke-width=\"1.2\" x1=\"" << X(seg[0][0]) << "\" y1=\"" << Y(seg[0][1])
+              << "\" x2=\"" << X(seg[1][0]) << "\" y2=\"" << Y(seg[1][1]) << "\"/>\n";
+        for (const PlanarFlowPath& line : um.lines) {
+          out << "<polyline fill=\"none\" stroke=\"#e15759\" stroke-width=\"1.2\" points=\"";
+          for (const ExactPoint& p : line.points) out << X(p[0]) << "," << Y(p[1]) << " ";
+          out << "\"/>\n";
+        }
+        out << "<circle class=\"critical\" cx=\"" << X(um.location[0]) << "\" cy=\"" << Y(um.location[1])
+            << "\" r=\"2.5\" fill=\"#f28e2b\"/>\n</g>\n";
+      }
+      for (std::uint32_t i = 0; i < sites.size(); ++i)
+        out << "<circle class=\"site\" cx=\"" << X(sites.exact(SiteId(i), 0)) << "\" cy=\"" << Y(sites.exact(SiteId(i), 1))
+            << "\" r=\"2\" fill=\"black\"/>\n";
+      out << "</svg>\n";
+    });
+  } else {
+    nlohmann::json doc;
+    doc["input"] = args.file;
+    doc["weighted"] = true;
+    doc["arithmetic"] = to_string(sites.mode());
+    doc["box"] = {point_json({outflow.box_lo()[0], outflow.box_lo()[1]}), point_json({outflow.box_hi()[0], outflow.box_hi()[1]})};
+    nlohmann::json list = nlohmann::json::array();
+    for (const PlanarUnstableManifold& um : manifolds) {
+      nlohmann::json j{{"critical_simplex", sites_json(um.critical)}, {"index", um.critical.dimension()},
+                       {"location", point_json(um.location)}, {"unbounded", um.unbounded},
+                       {"transversal_sweeps", um.transversal_sweeps}, {"degeneracies", um.degeneracies}};
+      j["regions"] = nlohmann::json::array();
+      for (const auto& region : um.regions) {
+        nlohmann::json polygon = nlohmann::json::array();
+        for (const ExactPoint& v : region) polygon.push_back(point_json(v));
+        j["regions"].push_back(polygon);
+      }
+      j["segments"] = nlohmann::json::array();
+      for (const auto& seg : um.segments) j["segments"].push_back({point_json(seg[0]), point_json(seg[1])});
+      j["flow_lines"] = nlohmann::json::array();
+      for (const PlanarFlowPath& line : um.lines) {
+        nlohmann::json l{{"points", polyline_points(line)}, {"to_infinity", line.end == FlowEnd::Infinity}};
+        if (line.ray) l["ray"] = point_json(*line.ray);
+        j["flow_lines"].push_back(l);
+      }
+      list.push_back(j);
+    }
+    doc["unstable_manifolds"] = list;
+    write_output(args.out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  }
+  if (args.out != "-")
+    std::cout << "flowcert unstable: " << manifolds.size() << " unstable manifolds of weighted " << args.file << " (planar Outflow) -> "
+              << args.out << "\n";
+  return 0;
+}
+
 int run_unstable(const ComplexArguments& args) {
   {
     PointReadOptions options;
@@ -204,6 +289,7 @@ int run_unstable(const ComplexArguments& args) {
   }
   const DelaunayComplex complex(sites);
   const Kernel kernel(sites);
+  if (sites.weighted()) return write_weighted_unstable(args, sites, kernel, complex, chosen);
   std::vector<UnstableManifold2> manifolds;
   std::vector<SiteUnstableManifold2> site_manifolds;
   for (const Simplex& s : chosen) {
@@ -256,9 +342,9 @@ int run_unstable(const ComplexArguments& args) {
 
 Command register_complex(CLI::App& app) {
   auto args = std::make_shared<ComplexArguments>();
-  CLI::App* sub = app.add_subcommand("complex", "Stable flow complex: cells and incidence poset (planar unweighted; 3D, weighted or not), exact");
+  CLI::App* sub = app.add_subcommand("complex", "Stable flow complex: cells and incidence poset (2D and 3D, weighted or not), exact");
   sub->add_option("FILE", args->file, "planar or 3D sites (the format of flowcert critical)")->required();
-  sub->add_flag("--weighted", args->weighted, "last column is the weight (3D only; planar weighted sites are rejected)");
+  sub->add_flag("--weighted", args->weighted, "last column is the weight");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
   sub->add_option("--json", args->out, "OUT.json with cells and incidences; '-' = stdout")->required();
   return [args] { return run_complex(*args); };
@@ -266,11 +352,11 @@ Command register_complex(CLI::App& app) {
 
 Command register_unstable(CLI::App& app) {
   auto args = std::make_shared<ComplexArguments>();
-  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: exact flow closures of Voronoi faces (Prop. 2.19; unweighted, 2D and 3D)");
+  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: exact flow closures of Voronoi faces (Prop. 2.19; 2D weighted or not, 3D unweighted)");
   sub->add_option("FILE", args->file, "sites in R^2 or R^3 (the format of flowcert critical)")->required();
   auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
   sub->add_option("--index", args->index, "all critical points of this index (default 1: the saddles)")->excludes(id);
-  sub->add_flag("--weighted", args->weighted, "last column is the weight (rejected: not implemented yet)");
+  sub->add_flag("--weighted", args->weighted, "last column is the weight (planar: Outflow across transversal power edges; 3D: not implemented)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
   sub->add_option("-o,--output", args->out,
                   "2D: OUT.svg or OUT.json; 3D: OUT.json (exact), OUT.ply / OUT.off (meshes for viewers); '-' = JSON on stdout")

@@ -165,7 +165,7 @@ int run_unstable_3(const PointSet& sites, const std::string& file, const std::st
   const bool mesh = ends_with(out, ".ply") || ends_with(out, ".off");
   if (!mesh && !ends_with(out, ".json") && out != "-")
     throw InputError("-o: for 3D sites the output must end in .json, .ply or .off (or be '-' for JSON on stdout)");
-  if (sites.weighted()) throw InputError("flowcert unstable: weighted sites: unstable manifolds are not implemented for weighted sites yet");
+  if (sites.weighted()) throw InputError("flowcert unstable: weighted sites in 3D: unstable manifolds are not implemented for them yet (planar weighted sites are)");
   if (affine_rank(sites) < 3) throw InputError(file + ": the points do not span R^3");
   if (index > 3) throw InputError("--index must be 0, 1, 2 or 3 in R^3");
   const CriticalAnalysis critical = find_critical_points(sites);

@@ -1,5 +1,5 @@
 // flowcert complex / flowcert unstable: exact JSON for a hand-checked triangle, a well-formed
-// SVG, and exit 2 (with a clear message) for 3D, weighted and bad usage.
+// SVG, weighted planar sites by Outflow, and exit 2 (with a clear message) for bad usage.
 #include "support/cli_run.h"
 
 #include <catch2/catch.hpp>
@@ -50,7 +50,7 @@ TEST_CASE("complex: cells with infinity and the incidences of an acute triangle"
   REQUIRE(below_infinity == 6);
 }
 
-TEST_CASE("unstable: the saddles' exact polylines, SVG, and exit 2 for 3D or weighted input", "[apps][cli][poset][unstable]") {
+TEST_CASE("unstable: the saddles' exact polylines, SVG, weighted planar Outflow, and exit 2 for weighted 3D input", "[apps][cli][poset][unstable]") {
   const fs::path file = write_file("unstable-acute.xy", "0 0\n4 0\n2 3\n");
   Run run = run_flowcert("unstable " + file.string() + " --exact-input -o -");
   REQUIRE(run.status == 0);
@@ -94,10 +94,34 @@ TEST_CASE("unstable: the saddles' exact polylines, SVG, and exit 2 for 3D or wei
     REQUIRE(doc["dimension"] == 3);
     REQUIRE(doc["cells"].size() == doc["infinity"].get<std::size_t>() + 1);
   }
-  const fs::path weighted = write_file("unstable-weighted.xyw", "0 0 0\n4 0 0.5\n2 3 0\n");
-  run = run_flowcert("complex " + weighted.string() + " --weighted --json -");
+  // weighted planar sites: the stable complex, and Um by the planar Outflow (exact JSON, SVG);
+  // p = (0,0) with weight 3/2 and q = (1,0): the edge V(pq) is transversal into V(q), swept
+  const fs::path weighted = write_file("unstable-weighted.xyw", "0 0 3/2\n1 0 0\n1/2 3 0\n1/2 -3 0\n");
+  run = run_flowcert("complex " + weighted.string() + " --weighted --exact-input --json -");
+  REQUIRE(run.status == 0);
+  REQUIRE(nlohmann::json::parse(run.out)["weighted"] == true);
+  run = run_flowcert("unstable " + weighted.string() + " --weighted --exact-input --index 0 -o -");
+  REQUIRE(run.status == 0);
+  {
+    const nlohmann::json doc = nlohmann::json::parse(run.out);
+    REQUIRE(doc["weighted"] == true);
+    bool swept = false;
+    for (const auto& um : doc["unstable_manifolds"]) {
+      REQUIRE(um["index"] == 0);
+      REQUIRE(!um["regions"].empty());
+      swept |= um["transversal_sweeps"].get<int>() > 0;
+    }
+    REQUIRE(swept);
+  }
+  const fs::path weighted_svg = scratch_dir() / "unstable-weighted.svg";
+  REQUIRE(run_flowcert("unstable " + weighted.string() + " --weighted --exact-input --index 0 -o " + weighted_svg.string()).status == 0);
+  const std::string drawn = slurp(weighted_svg);
+  REQUIRE(drawn.find("<polygon") != std::string::npos);
+  REQUIRE(std::count(drawn.begin(), drawn.end(), '<') == std::count(drawn.begin(), drawn.end(), '>'));
+  const fs::path weighted_3d = write_file("unstable-weighted-3d.xyzw", "0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0.1\n");
+  run = run_flowcert("unstable " + weighted_3d.string() + " --weighted -o -");
   REQUIRE(run.status == 2);
-  REQUIRE(run.err.find("weighted sites") != std::string::npos);
+  REQUIRE(run.err.find("weighted sites in 3D") != std::string::npos);
   REQUIRE(run_flowcert("unstable " + file.string() + " -o out.txt").status == 2);
   REQUIRE(run_flowcert("unstable " + file.string() + " --index 3 -o -").status == 2);
   REQUIRE(run_flowcert("unstable " + file.string() + " --critical 99 -o -").status == 2);

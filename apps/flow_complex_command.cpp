@@ -9,6 +9,7 @@
 #include "algorithms/unstable_manifold_2.h"
 #include "apps/commands.h"
 #include "apps/output.h"
+#include "apps/svg_frame.h"
 #include "apps/unstable_3_command.h"
 #include "kernel/point_io.h"
 
@@ -131,19 +132,11 @@ int run_complex(const ComplexArguments& args) {
 
 void write_svg(std::ostream& out, const PointSet& sites, const std::vector<UnstableManifold2>& manifolds,
                const std::vector<SiteUnstableManifold2>& site_manifolds) {
-  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-  for (std::uint32_t i = 0; i < sites.size(); ++i)
-    for (int a = 0; a < 2; ++a) {
-      lo[a] = std::min(lo[a], sites.approx(SiteId(i), a));
-      hi[a] = std::max(hi[a], sites.approx(SiteId(i), a));
-    }
-  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]), margin = 0.05 * span, size = 800;
-  auto X = [&](double x) { return (x - lo[0] + margin) / (span + 2 * margin) * size; };
-  auto Y = [&](double y) { return size - (y - lo[1] + margin) / (span + 2 * margin) * size; };
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size
-      << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
-      << "<title>Unstable manifolds of saddles (flowcert unstable; drawn in doubles, computed exactly)</title>\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  const PlanarSvgFrame frame(sites);
+  const double span = frame.span();
+  auto X = [&](double x) { return frame.x(x); };
+  auto Y = [&](double y) { return frame.y(y); };
+  frame.open(out, "Unstable manifolds of saddles (flowcert unstable; drawn in doubles, computed exactly)");
   auto polyline = [&](const UnstableBranch& b) {
     out << "<polyline fill=\"none\" stroke=\"#e15759\" stroke-width=\"1.2\" points=\"";
     for (const ExactPoint& p : b.points) out << X(p[0].get_d()) << "," << Y(p[1].get_d()) << " ";
@@ -190,19 +183,11 @@ int write_weighted_unstable(const ComplexArguments& args, const PointSet& sites,
   };
   if (ends_with(args.out, ".svg")) {
     write_output(args.out, [&](std::ostream& out) {
-      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-      for (std::uint32_t i = 0; i < sites.size(); ++i)
-        for (int a = 0; a < 2; ++a) {
-          lo[a] = std::min(lo[a], sites.approx(SiteId(i), a));
-          hi[a] = std::max(hi[a], sites.approx(SiteId(i), a));
-        }
-      const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]), margin = 0.05 * span, size = 800;
-      auto X = [&](const Rational& x) { return (x.get_d() - lo[0] + margin) / (span + 2 * margin) * size; };
-      auto Y = [&](const Rational& y) { return size - (y.get_d() - lo[1] + margin) / (span + 2 * margin) * size; };
-      out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size
-          << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
-          << "<title>Unstable manifolds of weighted sites (flowcert unstable --weighted; planar Outflow, drawn in doubles, "
-             "computed exactly)</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+      const PlanarSvgFrame frame(sites);
+      auto X = [&](const Rational& x) { return frame.x(x); };
+      auto Y = [&](const Rational& y) { return frame.y(y); };
+      frame.open(out, "Unstable manifolds of weighted sites (flowcert unstable --weighted; planar Outflow, drawn in doubles, "
+                      "computed exactly)");
       for (const PlanarUnstableManifold& um : manifolds) {
         out << "<g class=\"unstable-manifold\" data-index=\"" << um.critical.dimension() << "\">\n";
         for (const auto& region : um.regions) {

@@ -5,6 +5,7 @@
 #include "algorithms/stable_manifold_3.h"
 #include "apps/commands.h"
 #include "apps/output.h"
+#include "apps/svg_frame.h"
 #include "kernel/point_io.h"
 
 #include <nlohmann/json.hpp>
@@ -33,19 +34,10 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }
 
 void write_svg(std::ostream& out, const PointSet& sites, const std::vector<StableManifold2>& manifolds) {
-  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-  for (std::uint32_t i = 0; i < sites.size(); ++i)
-    for (int a = 0; a < 2; ++a) {
-      lo[a] = std::min(lo[a], sites.approx(SiteId(i), a));
-      hi[a] = std::max(hi[a], sites.approx(SiteId(i), a));
-    }
-  const double span = std::max(hi[0] - lo[0], hi[1] - lo[1]), margin = 0.05 * span, size = 800;
-  auto X = [&](const Rational& x) { return (x.get_d() - lo[0] + margin) / (span + 2 * margin) * size; };
-  auto Y = [&](const Rational& y) { return size - (y.get_d() - lo[1] + margin) / (span + 2 * margin) * size; };
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size
-      << "\" height=\"" << size << "\" viewBox=\"0 0 " << size << " " << size << "\">\n"
-      << "<title>Stable manifolds (flowcert stable; drawn in doubles, computed exactly)</title>\n"
-      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  const PlanarSvgFrame frame(sites);
+  auto X = [&](const Rational& x) { return frame.x(x); };
+  auto Y = [&](const Rational& y) { return frame.y(y); };
+  frame.open(out, "Stable manifolds (flowcert stable; drawn in doubles, computed exactly)");
   const char* palette[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7"};
   for (std::size_t k = 0; k < manifolds.size(); ++k) {
     const char* colour = palette[k % 8];

@@ -251,7 +251,7 @@ std::vector<Incidence> traced_incidences_2(const Kernel& kernel, const DelaunayC
       const PlanarUnstableManifold um = outflow.manifold(cells[i].simplex);
       for (const std::string& d : um.degeneracies) note(degeneracies, d);
       for (std::size_t j = 0; j + 1 < cells.size(); ++j)
-        if (j != i && cells[j].index > cells[i].index && planar_unstable_contains(um, cells[j].location))
+        if (j != i && planar_unstable_contains(um, cells[j].location))  // any index: a wrong Um shows
           out.insert({id_of(i), id_of(j)});
       if (um.unbounded) out.insert({id_of(i), infinity});
     }

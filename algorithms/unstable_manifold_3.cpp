@@ -278,6 +278,8 @@ const std::set<Simplex>& critical_set_of(const std::vector<Simplex>& critical) {
   thread_local std::size_t size = 0;
   thread_local std::vector<Simplex> copy;
   thread_local std::set<Simplex> set;
+  // the same list object (pointer and size) is compared element-wise, which is linear but
+  // allocation-free; only a different list rebuilds the set
   if (key != critical.data() || size != critical.size() || copy != critical) {
     copy = critical;
     set = std::set<Simplex>(critical.begin(), critical.end());

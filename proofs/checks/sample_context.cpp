@@ -309,8 +309,14 @@ void SampleContext::tamper_unstable_manifold(const Simplex& critical, UnstableMa
 const UnstableManifold3& SampleContext::unstable_manifold(const Simplex& critical) {
   auto it = unstable_manifolds_3_.find(critical);
   if (it == unstable_manifolds_3_.end()) {
-    std::vector<Simplex> all;
-    for (const CriticalPoint& c : critical_points()) all.push_back(c.simplex);
+    // One list for every call: Outflow keys its set of critical simplices on the list
+    // (critical_set_of), so a fresh copy per manifold rebuilt that set each time — quadratic over
+    // a sample's ~10⁵ inner critical points (the 100k-point bench_reconstruct core).
+    const std::vector<Simplex>& all = shared_result<std::vector<Simplex>>("critical simplices", [this] {
+      std::vector<Simplex> list;
+      for (const CriticalPoint& c : critical_points()) list.push_back(c.simplex);
+      return list;
+    });
     if (points().dimension() == 2) {
       it = unstable_manifolds_3_.emplace(critical, unstable_manifold_2_embedded(kernel(), complex(), critical, all)).first;
     } else {

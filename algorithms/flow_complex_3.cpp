@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -21,23 +22,6 @@ void note(std::vector<std::string>& list, const std::string& what) {
 void require_spatial(const Kernel& kernel, const char* what) {
   if (kernel.sites().dimension() != 3) throw std::invalid_argument(std::string(what) + ": sites in R³ only");
 }
-
-struct Box {
-  bool empty = true;
-  Rational lo[3], hi[3];
-  void add(const ExactPoint& p) {
-    for (int a = 0; a < 3; ++a) {
-      if (empty || p[a] < lo[a]) lo[a] = p[a];
-      if (empty || p[a] > hi[a]) hi[a] = p[a];
-    }
-    empty = false;
-  }
-  bool contains(const ExactPoint& p) const {
-    for (int a = 0; a < 3; ++a)
-      if (p[a] < lo[a] || p[a] > hi[a]) return false;
-    return true;
-  }
-};
 
 const std::vector<ExactPoint>& piece_vertices(const StablePiece3& piece) {
   return piece.dimension == 3 ? piece.vertices : piece.polygon;
@@ -86,9 +70,10 @@ StableComplexBuilder3::StableComplexBuilder3(const Kernel& kernel, const std::ve
   out_.cells = flow_cells_3(kernel, critical);
   const std::size_t finite = out_.cells.size() - 1;
   for (std::size_t i = 0; i < finite; ++i) id_.emplace(out_.cells[i].simplex, i);
-  by_x_.resize(finite);
-  for (std::size_t i = 0; i < finite; ++i) by_x_[i] = i;
-  std::sort(by_x_.begin(), by_x_.end(), [&](std::size_t a, std::size_t b) { return out_.cells[a].location[0] < out_.cells[b].location[0]; });
+  by_site_.resize(kernel.sites().size());
+  for (std::size_t i = 0; i < finite; ++i)
+    for (SiteId s : out_.cells[i].simplex) by_site_[s.value()].push_back(i);
+  seen_.assign(finite, 0);
 }
 
 void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm) {
@@ -102,32 +87,45 @@ void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm) {
     if (it != id_.end()) drivers_.insert({id_of(it->second), id_of(j)});
     else note(out_.degeneracies, "Inflow met a critical driver not in the list of critical points");
   }
-  Box box;
-  for (const StablePiece3& piece : sm.pieces)
-    for (const ExactPoint& p : piece_vertices(piece)) box.add(p);
-  if (box.empty) return;
-  auto first = std::lower_bound(by_x_.begin(), by_x_.end(), box.lo[0],
-                                [&](std::size_t i, const Rational& x) { return out_.cells[i].location[0] < x; });
-  for (auto it = first; it != by_x_.end() && out_.cells[*it].location[0] <= box.hi[0]; ++it) {
-    const std::size_t i = *it;
+  // The critical points a piece can hold: those with a vertex at the piece's cell's site
+  // (a piece holding x lies in a cell of A(x), the vertices of x's simplex).
+  ++stamp_;
+  std::vector<std::size_t> candidates;
+  std::optional<SiteId> last;
+  for (const auto& [site, piece] : sm.by_cell) {
+    if (last && *last == site) continue;
+    last = site;
+    if (site.value() >= by_site_.size()) continue;
+    for (std::size_t i : by_site_[site.value()])
+      if (seen_[i] != stamp_) {
+        seen_[i] = stamp_;
+        candidates.push_back(i);
+      }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (const std::size_t i : candidates) {
     const ExactPoint& x = out_.cells[i].location;
-    if (i == j || !box.contains(x)) continue;
-    if (!stable_manifold_contains(sm, x, out_.cells[i].simplex.vertices())) continue;
+    if (i == j || !stable_manifold_contains(sm, x, out_.cells[i].simplex.vertices())) continue;
     incidences_.insert({id_of(i), id_of(j)});
     if (out_.cells[i].index != 2 || coface.index != 3) continue;
-    // the sides of aff t the pieces through z(t) reach (their vertices' strict sides)
+    // the sides of aff t the pieces through z(t) reach (their vertices' strict sides); those
+    // pieces lie in the cells of t's vertices
     const Simplex& t = out_.cells[i].simplex;
     const ExactPoint p = kernel_.sites().exact_point(t[0]), q = kernel_.sites().exact_point(t[1]),
                      r = kernel_.sites().exact_point(t[2]);
     const ExactPoint u{q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
     const ExactPoint n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-    for (const StablePiece3& piece : sm.pieces) {
-      if (!piece_contains(piece, x)) continue;
-      for (const ExactPoint& v : piece_vertices(piece)) {
+    std::set<std::uint32_t> through;
+    for (SiteId s : t) {
+      auto it = std::lower_bound(sm.by_cell.begin(), sm.by_cell.end(), std::make_pair(s, std::uint32_t(0)));
+      for (; it != sm.by_cell.end() && it->first == s; ++it)
+        if (piece_contains(sm.pieces[it->second], x)) through.insert(it->second);
+    }
+    for (const std::uint32_t k : through)
+      for (const ExactPoint& v : piece_vertices(sm.pieces[k])) {
         const int side = sgn(n[0] * (v[0] - p[0]) + n[1] * (v[1] - p[1]) + n[2] * (v[2] - p[2]));
         if (side != 0) covered_[i].insert(side);
       }
-    }
   }
 }
 

@@ -68,7 +68,9 @@ class StableComplexBuilder3 {
   const Kernel& kernel_;
   FlowComplex3 out_;
   std::map<Simplex, std::size_t> id_;
-  std::vector<std::size_t> by_x_;  ///< finite cells by the x-coordinate of their location
+  std::vector<std::vector<std::size_t>> by_site_;  ///< site → the finite cells whose simplex has it
+  std::vector<std::size_t> seen_;                  ///< per finite cell: the last add() that listed it
+  std::size_t stamp_ = 0;
   std::set<Incidence> incidences_, drivers_;
   std::map<std::size_t, std::set<int>> covered_;  ///< 2-saddle → sides of aff t covered by finite maxima
 };

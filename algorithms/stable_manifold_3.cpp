@@ -145,16 +145,24 @@ Cycle clip_cycle(const Cycle& c, const FilteredPlane3& h, std::vector<Point>* on
   return out;
 }
 
-Poly clip(const Poly& p, const FilteredPlane3& h) {
-  if (p.dim < 0) return p;
+Poly clipped(const Poly& p, const FilteredPlane3& h, const std::vector<CGAL::Sign>& sides, bool outside);
+
+/// p ∩ {h ≤ 0}, replacing p; p is left untouched (no copy) when it lies on the side already.
+void clip_in_place(Poly& p, const FilteredPlane3& h) {
+  if (p.dim < 0) return;
   bool inside = true, outside = true;
   std::vector<CGAL::Sign> sides;
+  sides.reserve(p.vertices.size());
   for (const Point& v : p.vertices) {
     sides.push_back(h.side(v));
     if (sides.back() == CGAL::POSITIVE) inside = false;
     if (sides.back() == CGAL::NEGATIVE) outside = false;
   }
-  if (inside) return p;
+  if (inside) return;
+  p = clipped(p, h, sides, outside);
+}
+
+Poly clipped(const Poly& p, const FilteredPlane3& h, const std::vector<CGAL::Sign>& sides, bool outside) {
   if (p.dim <= 2) return make_low(clip_cycle(p.cycle, h), true);
   if (outside) {  // at most a face on the plane
     std::vector<Point> on;
@@ -222,60 +230,72 @@ std::string sites_text(const Simplex& s) {
   return t + "}";
 }
 
-struct Inflow {
-  Inflow(const Kernel& kernel_in, const DelaunayComplex& complex_in, StableManifold3& out_in)
-      : kernel(kernel_in), complex(complex_in), out(out_in) {}
-  const Kernel& kernel;
-  const DelaunayComplex& complex;
-  StableManifold3& out;
-  std::vector<StablePiece3> all;
+}  // namespace
+
+/// The site-level tables Inflow fills on demand (see InflowCache in the header).
+struct InflowCache::Tables {
   std::map<Simplex, std::optional<Driver>> drivers;
   std::map<Simplex, std::optional<std::vector<SiteId>>> links;
   std::map<SiteId, Point> site_points;
   std::map<SiteId, Rational> lifted;  // ‖p̃‖² − w_p
   std::map<std::pair<SiteId, SiteId>, FilteredPlane3> bisectors;
   std::map<Simplex, Point> driver_points;
+};
+
+InflowCache::InflowCache() : tables_(std::make_unique<Tables>()) {}
+InflowCache::~InflowCache() = default;
+
+namespace {
+
+struct Inflow {
+  Inflow(const Kernel& kernel_in, const DelaunayComplex& complex_in, StableManifold3& out_in, InflowCache::Tables& tables_in)
+      : kernel(kernel_in), complex(complex_in), out(out_in), tables(tables_in) {}
+  const Kernel& kernel;
+  const DelaunayComplex& complex;
+  StableManifold3& out;
+  InflowCache::Tables& tables;
+  std::vector<StablePiece3> all;
   std::set<std::pair<Simplex, std::vector<ExactPoint>>> visited;
   std::set<std::string> noted;
   std::size_t calls = 0;
 
   const Point& point(SiteId s) {
-    auto it = site_points.find(s);
-    if (it == site_points.end()) it = site_points.emplace(s, Point(kernel.sites().exact_point(s))).first;
+    auto it = tables.site_points.find(s);
+    if (it == tables.site_points.end()) it = tables.site_points.emplace(s, Point(kernel.sites().exact_point(s))).first;
     return it->second;
   }
   const Rational& lift(SiteId s) {
-    auto it = lifted.find(s);
-    if (it == lifted.end()) {
+    auto it = tables.lifted.find(s);
+    if (it == tables.lifted.end()) {
       const Point& p = point(s);
-      it = lifted.emplace(s, p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - kernel.sites().exact_weight(s)).first;
+      it = tables.lifted.emplace(s, p[0] * p[0] + p[1] * p[1] + p[2] * p[2] - kernel.sites().exact_weight(s)).first;
     }
     return it->second;
   }
   /// π_a(x) − π_s(x) = 2⟨x, s̃ − ã⟩ + (‖ã‖² − w_a) − (‖s̃‖² − w_s) ≤ 0 on the side of a.
   const FilteredPlane3& bisector(SiteId a, SiteId s) {
-    auto it = bisectors.find({a, s});
-    if (it == bisectors.end()) {
+    auto it = tables.bisectors.find({a, s});
+    if (it == tables.bisectors.end()) {
       const Point& pa = point(a);
       const Point& ps = point(s);
       ExactPoint n{2 * (ps[0] - pa[0]), 2 * (ps[1] - pa[1]), 2 * (ps[2] - pa[2])};
-      it = bisectors.emplace(std::make_pair(a, s), FilteredPlane3(std::move(n), lift(a) - lift(s))).first;
+      it = tables.bisectors.emplace(std::make_pair(a, s), FilteredPlane3(std::move(n), lift(a) - lift(s))).first;
     }
     return it->second;
   }
   const Point& driver_point(const Simplex& s, const Driver& d) {
-    auto it = driver_points.find(s);
-    if (it == driver_points.end()) it = driver_points.emplace(s, Point(d.point)).first;
+    auto it = tables.driver_points.find(s);
+    if (it == tables.driver_points.end()) it = tables.driver_points.emplace(s, Point(d.point)).first;
     return it->second;
   }
   const std::optional<std::vector<SiteId>>& link(const Simplex& s) {
-    auto it = links.find(s);
-    if (it == links.end()) it = links.emplace(s, complex.link(s.vertices())).first;
+    auto it = tables.links.find(s);
+    if (it == tables.links.end()) it = tables.links.emplace(s, complex.link(s.vertices())).first;
     return it->second;
   }
   const Driver& driver(const Simplex& s) {
-    auto it = drivers.find(s);
-    if (it == drivers.end()) it = drivers.emplace(s, kernel.driver(s)).first;
+    auto it = tables.drivers.find(s);
+    if (it == tables.drivers.end()) it = tables.drivers.emplace(s, kernel.driver(s)).first;
     return *it->second;
   }
   void event(const std::string& assumption, const Simplex& s, const std::string& detail) {
@@ -340,7 +360,7 @@ struct Inflow {
         continue;
       }
       Poly q = conv;
-      for (SiteId s : *lk) q = clip(q, bisector(tau[0], s));
+      for (SiteId s : *lk) clip_in_place(q, bisector(tau[0], s));
       if (q.dim <= p.dim) continue;  // S ∩ V′ ⊆ P
       record(q, tau);
       // V″ = V′ itself and the proper faces V(τ ∪ A) of V′ met by S, not faces of V
@@ -455,17 +475,19 @@ bool piece_contains_point(const StablePiece3& piece, const std::vector<FilteredP
 
 }  // namespace
 
-void index_pieces(StableManifold3& manifold) {
+void index_pieces(StableManifold3& manifold, bool with_containment_planes) {
   manifold.by_cell.clear();
   for (std::uint32_t i = 0; i < manifold.pieces.size(); ++i) {
     StablePiece3& piece = manifold.pieces[i];
     for (SiteId s : piece.face) manifold.by_cell.emplace_back(s, i);
-    piece.containment = containment_planes(piece);
+    if (with_containment_planes) piece.containment = containment_planes(piece);
+    else piece.containment.clear();
   }
   std::sort(manifold.by_cell.begin(), manifold.by_cell.end());
 }
 
-StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& critical) {
+StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& critical,
+                                  const InflowOptions& options) {
   const PointSet& sites = kernel.sites();
   if (sites.dimension() != 3) throw std::invalid_argument("stable_manifold_3: sites in R³ only");
   if (critical.size() == 0) throw std::invalid_argument("stable_manifold_3: an empty simplex");
@@ -474,7 +496,8 @@ StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& c
   StableManifold3 out;
   out.critical = critical;
   out.index = critical.dimension();
-  Inflow inflow(kernel, complex, out);
+  InflowCache own_cache;
+  Inflow inflow(kernel, complex, out, (options.cache ? *options.cache : own_cache).tables());
   const std::optional<std::vector<SiteId>>& lk = inflow.link(critical);
   if (!lk) throw std::invalid_argument("stable_manifold_3: " + sites_text(critical) + " is no simplex of the triangulation");
   if (critical.dimension() > 0 && kernel.is_flat(critical)) throw std::invalid_argument("stable_manifold_3: a flat simplex");
@@ -507,7 +530,7 @@ StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& c
       ++out.lower_pieces;
     }
   }
-  index_pieces(out);
+  index_pieces(out, options.containment_planes);
   if (out.index == 2 && !sites.weighted()) out.patch_violations = verify_patch_triangles(kernel, out);
   return out;
 }

@@ -36,6 +36,7 @@
 #include "kernel/filtered_geometry_3.h"
 #include "kernel/power_kernel.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,10 +77,37 @@ struct StableManifold3 {
   bool general_position() const { return degeneracies.empty(); }
 };
 
+/// What Inflow computes about the sites themselves — drivers, links, bisector planes, exact site
+/// points — kept across the manifolds of one worker: the maxima of a dense sample share most of
+/// their Voronoi faces, and a driver is a small exact least-squares problem. Not thread-safe (one
+/// per thread); it must only be used with the sites and triangulation it was first used with.
+class InflowCache {
+ public:
+  InflowCache();
+  ~InflowCache();
+  InflowCache(const InflowCache&) = delete;
+  InflowCache& operator=(const InflowCache&) = delete;
+  struct Tables;
+  Tables& tables() { return *tables_; }
+
+ private:
+  std::unique_ptr<Tables> tables_;
+};
+
+struct InflowOptions {
+  /// Shared state across calls (nullptr: a fresh one per call).
+  InflowCache* cache = nullptr;
+  /// Store each piece's bounding planes (`StablePiece3::containment`) for repeated point
+  /// location; without them a query computes the piece's planes itself (the right choice for a
+  /// manifold visited once and dropped, e.g. by for_each_stable_manifold_3).
+  bool containment_planes = true;
+};
+
 /// Sm(c) for the critical simplex `critical` of 3D sites (weighted or not). Throws
 /// std::invalid_argument if `critical` is no critical simplex (z(σ) ∉ σ ∩ V(σ)) or no simplex of
 /// the triangulation.
-StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& critical);
+StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& complex, const Simplex& critical,
+                                  const InflowOptions& options = {});
 
 /// Whether the exact point x lies in cl Sm (exact point-in-polytope over the pieces).
 bool stable_manifold_contains(const StableManifold3& manifold, const ExactPoint& x);
@@ -89,8 +117,9 @@ bool stable_manifold_contains(const StableManifold3& manifold, const ExactPoint&
 /// Whether x lies in the closed piece.
 bool piece_contains(const StablePiece3& piece, const ExactPoint& x);
 
-/// Rebuilds `by_cell` from `pieces` (after editing the pieces, e.g. in tests).
-void index_pieces(StableManifold3& manifold);
+/// Rebuilds `by_cell` from `pieces` (after editing the pieces, e.g. in tests), and the pieces'
+/// bounding planes when `containment_planes`.
+void index_pieces(StableManifold3& manifold, bool containment_planes = true);
 
 /// Verifies the index-2 structure of Sec. 2.4.1 on the sites of `kernel`: every piece is a
 /// triangle in a cell V(p) with exactly one vertex in P (that vertex p). Returns the violations.

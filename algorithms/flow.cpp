@@ -1,10 +1,10 @@
 #include "algorithms/flow.h"
 #include "algorithms/flow_end_cache.h"
 #include "algorithms/flow_from_site.h"
+#include "kernel/certified_log.h"
 
 #include <CGAL/Interval_nt.h>
 #include <CGAL/mpq_class.h>
-#include <mpfr.h>
 
 #include <algorithm>
 #include <array>
@@ -26,19 +26,6 @@ ExactPoint minus(const ExactPoint& a, const ExactPoint& b) {
   ExactPoint r(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) r[i] = a[i] - b[i];
   return r;
-}
-
-// Certified enclosure of ½ ln s for a rational s ≥ 1 (MPFR with directed rounding).
-void half_log(const Rational& s, double& lower, double& upper) {
-  mpfr_t x, y;
-  mpfr_inits2(80, x, y, static_cast<mpfr_ptr>(nullptr));
-  mpfr_set_q(x, s.get_mpq_t(), MPFR_RNDD);
-  mpfr_log(y, x, MPFR_RNDD);
-  lower = mpfr_get_d(y, MPFR_RNDD) / 2;  // division by 2 is exact
-  mpfr_set_q(x, s.get_mpq_t(), MPFR_RNDU);
-  mpfr_log(y, x, MPFR_RNDU);
-  upper = mpfr_get_d(y, MPFR_RNDU) / 2;
-  mpfr_clears(x, y, static_cast<mpfr_ptr>(nullptr));
 }
 
 // Completes `closest`, a subset of A_Q(x) holding a non-hidden site, to all of A_Q(x); `h` is
@@ -220,7 +207,7 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
     piece.end.resize(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) piece.end[i] = driver.point[i] + *exit_ratio * u[i];
     piece.h_end = kernel.power(q, piece.end);
-    half_log(*exit_ratio, piece.time_lower, piece.time_upper);
+    half_log_enclosure(*exit_ratio, piece.time_lower, piece.time_upper);
     total += CGAL::Interval_nt<true>(piece.time_lower, piece.time_upper);
     if (entering.size() > 1)
       line.degeneracies.push_back("piece " + std::to_string(line.pieces.size()) + " ends where " +

@@ -1,17 +1,19 @@
 // Corollary 6.6 (thesis.txt lines 7434-7467): "For ε ≤ 1/10 and 9ε² < δ ≤ 3/10 − 2ε, no flow line
 // of φ_Q1 leaves the δ-tubular neighborhood Σ_δ. In other words, Σ_δ is flow-tight for φ_Q."
 //
-// Measured with exact flow lines of h_Q1 (trace_flow on the weighted set Q1 = the circumcentres of
-// Del P1 weighted by their squared circumradius, P1 = P ∪ P0 with P0 the sphere of Sec. 6.2,
-// `sphere_extension`). Starting points: the rational points x = p ± k·f(p)·n_p near the normal
-// lines at up to 40 random sample points p (4 in space, where P1 may have at most 1500 sites: the
-// exact regular triangulation of the degenerate Q1 is the cost), k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with
-// δ_x = s(x)/f(x̂) certified in (9ε², 3/10 − 2ε] (x ∈ ∂Σ_{δ_x}; other k are skipped). Each line is
-// traced to its critical point (at most 400 pieces; 60 in space), and at exact points y of every piece (fractions
-// 1/1024, 1/32, 1/4, 1/2, 3/4, 1 of it) s(y)/f(ŷ) ≤ δ_x must hold, certified (Σ_δ taken closed: x
-// itself is on its boundary); a piece to infinity leaves Σ_δ. Probes on the medial axis are skipped.
+// Measured with exact flow lines of h_Q1, Q1 = the circumcentres of Del P1 weighted by their
+// squared circumradius, P1 = P ∪ P0 with P0 the sphere of Sec. 6.2 (`sphere_extension`), traced on
+// Del P1 itself (Vor Q1 = Del P1; algorithms/wrap_flow_trace.h, from WrapFlow's drivers: no
+// triangulation of the degenerate Q1, so no site budget). Starting points: the rational points
+// x = p ± k·f(p)·n_p near the normal lines at up to 40 random sample points p,
+// k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with δ_x = s(x)/f(x̂) certified in (9ε², 3/10 − 2ε]
+// (x ∈ ∂Σ_{δ_x}; other k are skipped). Each line is traced to its critical point (at most 400
+// pieces), and at exact points y of every piece (fractions 1/1024, 1/32, 1/4, 1/2, 3/4, 1 of it)
+// s(y)/f(ŷ) ≤ δ_x must hold, certified (Σ_δ taken closed: x itself is on its boundary). Probes on
+// the medial axis are skipped.
 // Points between the probes are not covered: this samples the statement, it does not prove it.
 // `tamper_corollary_6_6_line` lets tests doctor the traced lines (a constructed counterexample).
+#include "algorithms/wrap_flow_trace.h"
 #include "proofs/checks/wrap_common.h"
 
 namespace flowcert::checks {
@@ -45,24 +47,17 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
     return v;
   }
   const InfinitySimulation sim = sphere_extension(sample);
-  // The 3D budget: Q1 is degenerate at every site of P1 (the cells of its star have equal power
-  // there), so nearly every power test of its regular triangulation is exactly zero and evaluated
-  // in mpq: about 10⁴ Q1 points (P1 of 6500 sites, the ellipsoid at ε ≤ 0.085) take over 10 CPU
-  // minutes. In space P1 may have at most 1500 sites.
-  const bool space = sample.points().dimension() == 3;
-  v.hypotheses.push_back({"3D budget: P1 = P ∪ P0 of at most 1500 sites (the exact regular triangulation of Q1)",
-                          space ? "|P1| ≤ 1500" : "planar (no budget)",
-                          "|P1| = " + std::to_string(sim.points.size()), !space || sim.points.size() <= 1500});
+  // h_Q1 is traced on Del P1 itself (Vor Q1 = Del P1, Sec. 6.1) from WrapFlow's drivers
+  // (algorithms/wrap_flow_trace.h): no triangulation of the degenerate Q1 is built.
+  const DelaunayComplex complex1(sim.points);
+  const Kernel kernel1(sim.points);
+  const WrapFlow flow1(kernel1, complex1);
+  v.hypotheses.push_back({"the flow of h_Q1 on Del P1 in general position (no tie of WrapFlow)", "0 ties",
+                          std::to_string(flow1.degeneracies().size()) + " ties", flow1.general_position()});
   if (!v.hypotheses_met()) {
     finish_verdict(v, tally, sample);
     return v;
   }
-  const DelaunayComplex complex1(sim.points);
-  const PointSet q1 = dual_weighted_sites(sim.points, complex1);
-  const DelaunayComplex q_complex(q1);
-  const Kernel q_kernel(q1);
-  v.hypotheses.push_back({"Vor Q1 = Del P1 (no hidden weighted site)", "0 hidden sites",
-                          std::to_string(q_complex.hidden_sites().size()) + " hidden", q_complex.hidden_sites().empty()});
   std::vector<double> offsets;
   for (double k : {12 * eps * eps, 0.05, 0.1, 0.2, 0.3 - 2 * eps}) {
     offsets.push_back(k);
@@ -70,22 +65,21 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
   }
   const std::vector<Rational> fractions{Rational(1, 1024), Rational(1, 32), Rational(1, 4), Rational(1, 2),
                                         Rational(3, 4), Rational(1)};
-  std::size_t lines = 0, pieces = 0, truncated_lines = 0, degenerate_lines = 0, unfinished = 0;
+  std::size_t lines = 0, pieces = 0, degenerate_lines = 0, unfinished = 0;
   std::string first_degeneracy;
-  // In space, few lines (the budget above is for the triangulation; the lines are cheap by comparison).
-  const std::size_t sites = space ? 4 : 40, max_pieces = space ? 60 : 400;
+  const std::size_t sites = 40, max_pieces = 400;
   v.measured["budget"] = {{"sites", sites}, {"pieces_per_line", max_pieces}};
   for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 8209 + 13, sites, offsets, false)) {
     if (!probe_applies(probe, tally, nine_eps2, top, true, "(9ε², 3/10 − 2ε]", false, "")) continue;
-    bool truncated = false;
-    std::optional<FlowLine> line = trace_flow_within_limits(q_kernel, q_complex, probe.x, max_pieces, &truncated);
-    if (!line) {
-      tally.skip("flow line not traceable (a site with more than 16 cells at once)");
+    std::optional<FlowLine> line;
+    try {
+      line = trace_wrap_flow(kernel1, complex1, flow1, probe.x, max_pieces);
+    } catch (const std::invalid_argument&) {
+      tally.skip("probe outside conv P1");
       continue;
     }
     if (line_doctor()) line_doctor()(*line, probe.x, midpoint(probe.truth.closest));
     ++lines;
-    if (truncated) ++truncated_lines;
     if (line->end == FlowEnd::PieceLimit) ++unfinished;
     if (!line->degeneracies.empty() && degenerate_lines++ == 0) first_degeneracy = line->degeneracies.front();
     for (std::size_t k = 0; k < line->pieces.size(); ++k) {
@@ -116,10 +110,8 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
   v.measured["sphere_points"] = sim.points.size() - sim.original;
   v.measured["lines"] = lines;
   v.measured["pieces"] = pieces;
-  v.measured["lines_truncated_at_the_tracer_limit"] = truncated_lines;
   v.measured["lines_stopped_before_a_critical_point"] = unfinished;
-  // Expected: Q1 is not in general position at the sites of P1 (every cell of a site's star has
-  // equal power there), where the lines end; the tracer completes A_Q(x) exactly (algorithms/flow.h).
+  // breakpoints on faces of codimension ≥ 2 (Assumption 2.17), reported by the tracer
   v.measured["lines_with_degeneracies"] = degenerate_lines;
   v.measured["first_degeneracy"] = first_degeneracy;
   finish_verdict(v, tally, sample);

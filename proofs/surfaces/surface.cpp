@@ -117,6 +117,21 @@ std::vector<Ival> Surface::point(const ParamBox& box) const {
 }
 
 CGAL::Oriented_side Surface::side(const std::vector<Rational>& x) const {
+  // Filtered: F over an outward-rounded enclosure of x first (points on long flow lines have
+  // rationals of thousands of digits, where the exact polynomial is costly); exact only when the
+  // enclosure holds 0.
+  std::vector<Ad> enclosure;
+  for (const Rational& c : x) {
+    const Ival e(c);  // keeps c exactly; its MPFR endpoints are short
+    enclosure.emplace_back(Ival(e.enclosure_lower(), e.enclosure_upper()));
+  }
+  try {
+    const Ival f = implicit_ad(enclosure).value;
+    if (f.is_bounded() && sgn(f.upper()) < 0) return CGAL::ON_NEGATIVE_SIDE;
+    if (f.is_bounded() && sgn(f.lower()) > 0) return CGAL::ON_POSITIVE_SIDE;
+  } catch (const claims::IntervalDomainError&) {
+    // an enclosure the interval evaluation cannot handle: decide exactly
+  }
   const int s = sgn(implicit(x));
   return s < 0 ? CGAL::ON_NEGATIVE_SIDE : (s > 0 ? CGAL::ON_POSITIVE_SIDE : CGAL::ON_ORIENTED_BOUNDARY);
 }

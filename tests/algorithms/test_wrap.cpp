@@ -6,6 +6,7 @@
 #include "algorithms/random_samples.h"
 #include "algorithms/topology/topology_summary.h"
 #include "algorithms/wrap.h"
+#include "algorithms/wrap_flow_trace.h"
 #include "proofs/checks/wrap_common.h"
 #include "support/point_sets.h"
 
@@ -291,5 +292,111 @@ TEST_CASE("original Wrap wraps the concavities of a planar flower curve (Fig. 6.
     INFO("removed triangle barycentre (" << x << ", " << y << ")");
     REQUIRE(std::hypot(x, y) > 0.7);  // not in the core of the flower (coarse sanity; not a decision)
     (void)t0;
+  }
+}
+
+TEST_CASE("wrap flow tracer: a line of h_Q in an acute triangle, checked by hand", "[wrap][trace]") {
+  // Del P = one acute triangle; Q = its circumcentre c = (2, 1), weighted R² = 5. Inside, the flow
+  // moves radially away from c; on the Gabriel edge p0p1 it moves away from its midpoint (2, 0).
+  const PointSet sites = exact_points(2, {{0, 0}, {4, 0}, {1, 3}});
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const WrapFlow flow(kernel, complex);
+  const FlowLine line = trace_wrap_flow(kernel, complex, flow, {Rational(3, 2), Rational(1, 2)});
+  REQUIRE(line.end == FlowEnd::CriticalPoint);
+  REQUIRE(line.critical == S({0}));
+  REQUIRE(line.pieces.size() == 2);
+  // c + 2((3/2, 1/2) − c) = (1, 0) on p0p1; then from (2, 0) through (1, 0) to the site (0, 0)
+  CHECK(line.pieces[0].end == ExactPoint{1, 0});
+  CHECK(line.pieces[0].driver == ExactPoint{2, 1});
+  CHECK(line.pieces[0].ratio == 2);
+  CHECK(line.pieces[0].h_start == Rational(-9, 2));  // ‖(−1/2, −1/2)‖² − 5
+  CHECK(line.pieces[0].h_end == -3);
+  CHECK(line.pieces[1].driver == ExactPoint{2, 0});
+  CHECK(line.pieces[1].voronoi_face == std::vector<SiteId>{SiteId(0), SiteId(1)});
+  CHECK(line.pieces[1].end == ExactPoint{0, 0});
+  CHECK(line.pieces[1].h_start == -3);  // ‖(−1, 0)‖² − 4: the same h from the edge's own sphere
+  CHECK(line.pieces[1].h_end == 0);
+  CHECK(line.total_time_lower <= std::log(2.0));
+  CHECK(line.total_time_upper >= std::log(2.0));  // ½ ln 2 twice
+  // straight down from c the line meets the saddle z(p0p1) = (2, 0) itself and stops there
+  const FlowLine to_saddle = trace_wrap_flow(kernel, complex, flow, {Rational(2), Rational(1, 2)});
+  REQUIRE(to_saddle.end == FlowEnd::CriticalPoint);
+  CHECK(to_saddle.critical == S({0, 1}));
+  CHECK(to_saddle.pieces.back().end == ExactPoint{2, 0});
+  // outside conv P the flow belongs to Q's point at infinity: refused
+  CHECK_THROWS_AS(trace_wrap_flow(kernel, complex, flow, {Rational(5), Rational(5)}), std::invalid_argument);
+}
+
+TEST_CASE("wrap flow tracer: an obtuse triangle's long edge sends the flow into the triangle", "[wrap][trace]") {
+  // P = (0,0), (4,0), (2,1): the angle at (2,1) is obtuse, so z(p0p1) = (2, 0) lies outside V(p0p1)
+  // (p2 is inside the edge's diametral circle): the edge is equivocal, its driver face the
+  // triangle with circumcentre (2, −3/2). A point of the edge enters the triangle at once and
+  // moves away from (2, −3/2).
+  const PointSet sites = exact_points(2, {{0, 0}, {4, 0}, {2, 1}});
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const WrapFlow flow(kernel, complex);
+  REQUIRE(flow.type(id_of(flow, S({0, 1}))) == WrapFlowType::Equivocal);
+  const FlowLine line = trace_wrap_flow(kernel, complex, flow, {Rational(3), Rational(0)});
+  REQUIRE(!line.pieces.empty());
+  CHECK(line.pieces[0].driver == ExactPoint{2, Rational(-3, 2)});
+  CHECK(line.pieces[0].voronoi_face == std::vector<SiteId>{SiteId(0), SiteId(1), SiteId(2)});
+  // the ray (2, −3/2) + s(1, 3/2) meets p1p2 (x + 2y = 4) at s = 5/4, before p0p2 (s = 5/2)
+  CHECK(line.pieces[0].end == ExactPoint{Rational(13, 4), Rational(3, 8)});
+  CHECK(line.pieces[0].ratio == Rational(5, 4));
+  for (const FlowPiece& piece : line.pieces) CHECK(piece.h_end > piece.h_start);
+  REQUIRE(line.end == FlowEnd::CriticalPoint);
+}
+
+TEST_CASE("wrap flow tracer: the same lines as trace_flow on the weighted Q, inside conv P (2D, 3D)", "[wrap][trace]") {
+  for (int dim : {2, 3}) {
+    const PointSet sites = random_cube_points(dim == 2 ? 80 : 40, dim, 21);
+    const DelaunayComplex complex(sites);
+    const Kernel kernel(sites);
+    const WrapFlow flow(kernel, complex);
+    REQUIRE(flow.general_position());
+    std::vector<Simplex> cells;
+    const PointSet q = dual_weighted_sites(sites, complex, cells);
+    const DelaunayComplex q_complex(q);
+    REQUIRE(q_complex.hidden_sites().empty());
+    const Kernel q_kernel(q);
+    const Hull hull = hull_of(sites, flow, cells);
+    SampleRandom random(7);
+    std::size_t compared = 0, breakpoints = 0;
+    for (int line_no = 0; line_no < (dim == 2 ? 40 : 12); ++line_no) {
+      const Simplex& cell = cells[static_cast<std::size_t>(random.next() % cells.size())];
+      std::vector<Rational> weight;
+      Rational total(0);
+      for (int k = 0; k <= dim; ++k) {
+        weight.emplace_back(static_cast<long>(1 + random.next() % 1000));
+        total += weight.back();
+      }
+      ExactPoint x(static_cast<std::size_t>(dim), Rational(0));
+      for (int k = 0; k <= dim; ++k)
+        for (int a = 0; a < dim; ++a) x[a] += weight[k] / total * sites.exact(cell[k], a);
+      const FlowLine mine = trace_wrap_flow(kernel, complex, flow, x);
+      REQUIRE(mine.end == FlowEnd::CriticalPoint);
+      for (const FlowPiece& piece : mine.pieces) REQUIRE(piece.h_end > piece.h_start);  // h_Q increases
+      const std::optional<FlowLine> theirs = checks::trace_flow_within_limits(q_kernel, q_complex, x, 2000);
+      if (!theirs) continue;
+      // the breakpoints strictly inside conv P (on ∂conv P the finite Q and Q⁺ differ), in order
+      auto inner_points = [&](const FlowLine& line) {
+        std::vector<ExactPoint> points{x};
+        for (const FlowPiece& piece : line.pieces) {
+          if (piece.end.empty() || !hull.strictly_inside(piece.end)) break;
+          if (!(piece.end == points.back())) points.push_back(piece.end);
+        }
+        return points;
+      };
+      const std::vector<ExactPoint> a = inner_points(mine), b = inner_points(*theirs);
+      const std::size_t common = std::min(a.size(), b.size());
+      INFO("dim " << dim << " line " << line_no);
+      for (std::size_t k = 0; k < common; ++k) REQUIRE(a[k] == b[k]);
+      ++compared;
+      breakpoints += common - 1;
+    }
+    CHECK(compared >= (dim == 2 ? 30u : 6u));
+    CHECK(breakpoints >= compared);
   }
 }

@@ -35,6 +35,7 @@ add_executable(flowcert_tests
   algorithms/topology/test_complexes.cpp
   algorithms/topology/test_integer_homology.cpp
   algorithms/topology/test_mesh_io.cpp
+  algorithms/topology/test_convex_nerve_2.cpp
   apps/test_homology_command.cpp
   proofs/surfaces/test_ground_truth.cpp
   proofs/surfaces/test_sampling.cpp

@@ -8,6 +8,7 @@ add_library(flowcert_topology
   surface_topology.cpp
   topology_summary.cpp
   mesh_io.cpp
+  convex_nerve_2.cpp
 )
 target_link_libraries(flowcert_topology PUBLIC flowcert_kernel PRIVATE nlohmann_json::nlohmann_json)
 # GUDHI (header-only, Debian ships no CMake config) is included by betti_numbers.cpp only, to

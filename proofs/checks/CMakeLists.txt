@@ -69,6 +69,7 @@ add_library(flowcert_checks
   lem_6_9_boundary_triangles.cpp
   lem_6_10_no_entry_into_d.cpp
   thm_6_11_wrap_geometry.cpp
+  lem_6_13_unstable_union.cpp
   lem_6_14_wrap_flow_tight.cpp
   thm_6_15_wrap_homotopy.cpp
 )

@@ -8,7 +8,7 @@
 // x = p ± k·f(p)·n_p near the normal lines at up to 40 random sample points p,
 // k ∈ {12ε², 1/20, 1/10, 1/5, 3/10 − 2ε}, with δ_x = s(x)/f(x̂) certified in (9ε², 3/10 − 2ε]
 // (x ∈ ∂Σ_{δ_x}; other k are skipped). Each line is traced to its critical point (at most 400
-// pieces), and at exact points y of every piece (fractions 1/1024, 1/32, 1/4, 1/2, 3/4, 1 of it)
+// pieces; 60 in space), and at exact points y of every piece (fractions 1/1024, 1/32, 1/4, 1/2, 3/4, 1 of it)
 // s(y)/f(ŷ) ≤ δ_x must hold, certified (Σ_δ taken closed: x itself is on its boundary). Probes on
 // the medial axis are skipped.
 // Points between the probes are not covered: this samples the statement, it does not prove it.
@@ -67,7 +67,9 @@ static Verdict run_corollary_6_6(const Check& check, SampleContext& sample) {
                                         Rational(3, 4), Rational(1)};
   std::size_t lines = 0, pieces = 0, degenerate_lines = 0, unfinished = 0;
   std::string first_degeneracy;
-  const std::size_t sites = 40, max_pieces = 400;
+  // In space a line's exact breakpoints grow by a few hundred bits per piece (each is constructed
+  // from the one before), so lines are followed for 60 pieces there (lines_stopped_before_a_critical_point).
+  const std::size_t sites = 40, max_pieces = sample.points().dimension() == 3 ? 60 : 400;
   v.measured["budget"] = {{"sites", sites}, {"pieces_per_line", max_pieces}};
   for (const NormalProbe& probe : normal_probes(sample, sample.options().seed * 8209 + 13, sites, offsets, false)) {
     if (!probe_applies(probe, tally, nine_eps2, top, true, "(9ε², 3/10 − 2ε]", false, "")) continue;

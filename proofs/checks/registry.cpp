@@ -19,7 +19,7 @@ const std::vector<Check>& registry() {
       theorem_5_3(),    theorem_5_4(),     lemma_5_6(),       corollary_5_11(),
       proposition_6_1(), proposition_6_2(), lemma_6_3(),        lemma_6_4(),       corollary_6_6(),
       lemma_6_7(),       lemma_6_8(),       lemma_6_9(),       lemma_6_10(),
-      theorem_6_11(),    lemma_6_14(),      theorem_6_15()};
+      theorem_6_11(),    lemma_6_13(),      lemma_6_14(),      theorem_6_15()};
   return checks;
 }
 

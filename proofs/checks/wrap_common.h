@@ -55,6 +55,7 @@ Check lemma_6_4();
 
 Check lemma_6_3();
 Check lemma_6_7();
+Check lemma_6_13();
 Check lemma_6_14();
 Check proposition_6_1();
 Check corollary_6_6();
@@ -68,6 +69,9 @@ void tamper_lemma_6_7_simplex(std::function<Simplex(const Simplex&)> doctor);
 
 /// Tests: prop-6.1 passes h_Q1's critical simplices through doctor (a constructed counterexample).
 void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor);
+
+/// Tests: lem-6.13 passes E's convex pieces through doctor before their nerve (a counterexample).
+void tamper_lemma_6_13_pieces(std::function<void(std::vector<std::vector<ExactPoint>>& pieces)> doctor);
 
 /// Tests: cor-6.6 passes each traced flow line through doctor(line, x, x̂) (a counterexample).
 void tamper_corollary_6_6_line(std::function<void(FlowLine& line, const ExactPoint& x, const ExactPoint& xhat)> doctor);

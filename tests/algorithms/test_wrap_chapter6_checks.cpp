@@ -139,6 +139,30 @@ TEST_CASE("cor-6.6: flow lines of h_Q1 from ∂Σ_δ stay in Σ_δ — violated 
   REQUIRE(doctored.status == Status::Violated);
 }
 
+TEST_CASE("lem-6.13: E has the Betti numbers of S on an ellipse — violated when doctored", "[wrap]") {
+  auto sample = ellipse(0.05);
+  const Verdict v = run("lem-6.13", *sample);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.status == Status::Holds);
+  CHECK(v.measured["betti_E"]["Z/2"] == nlohmann::json::array({1, 0}));
+  CHECK(v.measured["unstable_manifolds"].get<std::size_t>() > sample->points().size() / 2);
+  // a square annulus far from the ellipse joins E: a second component with a hole
+  tamper_lemma_6_13_pieces([](std::vector<std::vector<ExactPoint>>& pieces) {
+    auto p = [](long x, long y) { return ExactPoint{Rational(x), Rational(y)}; };
+    pieces.push_back({p(10, 10), p(14, 10), p(13, 11), p(11, 11)});
+    pieces.push_back({p(14, 10), p(14, 14), p(13, 13), p(13, 11)});
+    pieces.push_back({p(14, 14), p(10, 14), p(11, 13), p(13, 13)});
+    pieces.push_back({p(10, 14), p(10, 10), p(11, 11), p(11, 13)});
+  });
+  const Verdict doctored = run("lem-6.13", *sample);
+  tamper_lemma_6_13_pieces({});
+  REQUIRE(doctored.status == Status::Violated);
+  CHECK(doctored.measured["betti_E"]["Z/2"] == nlohmann::json::array({2, 1}));
+  // outside the hypotheses: ε > 1/10 in the plane, and R³ (no weighted Outflow in space)
+  auto coarse = ellipse(0.2);
+  CHECK(run("lem-6.13", *coarse).status == Status::HypothesisUnmet);
+}
+
 namespace {
 const std::shared_ptr<const Surface>& torus() {
   static const std::shared_ptr<const Surface> t = surfaces::make_surface("torus:R=2,r=0.7");

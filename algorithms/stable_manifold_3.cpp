@@ -230,30 +230,22 @@ std::string sites_text(const Simplex& s) {
   return t + "}";
 }
 
-}  // namespace
-
-/// The site-level tables Inflow fills on demand (see InflowCache in the header).
-struct InflowCache::Tables {
-  std::map<Simplex, std::optional<Driver>> drivers;
-  std::map<Simplex, std::optional<std::vector<SiteId>>> links;
-  std::map<SiteId, Point> site_points;
-  std::map<SiteId, Rational> lifted;  // ‖p̃‖² − w_p
-  std::map<std::pair<SiteId, SiteId>, FilteredPlane3> bisectors;
-  std::map<Simplex, Point> driver_points;
-};
-
-InflowCache::InflowCache() : tables_(std::make_unique<Tables>()) {}
-InflowCache::~InflowCache() = default;
-
-namespace {
-
 struct Inflow {
-  Inflow(const Kernel& kernel_in, const DelaunayComplex& complex_in, StableManifold3& out_in, InflowCache::Tables& tables_in)
-      : kernel(kernel_in), complex(complex_in), out(out_in), tables(tables_in) {}
+  Inflow(const Kernel& kernel_in, const DelaunayComplex& complex_in, StableManifold3& out_in)
+      : kernel(kernel_in), complex(complex_in), out(out_in) {}
   const Kernel& kernel;
   const DelaunayComplex& complex;
   StableManifold3& out;
-  InflowCache::Tables& tables;
+  // per manifold: a cache shared by a worker's manifolds was measured slower (its tables outgrow
+  // the processor caches, and maxima share few faces)
+  struct Tables {
+    std::map<Simplex, std::optional<Driver>> drivers;
+    std::map<Simplex, std::optional<std::vector<SiteId>>> links;
+    std::map<SiteId, Point> site_points;
+    std::map<SiteId, Rational> lifted;  // ‖p̃‖² − w_p
+    std::map<std::pair<SiteId, SiteId>, FilteredPlane3> bisectors;
+    std::map<Simplex, Point> driver_points;
+  } tables;
   std::vector<StablePiece3> all;
   std::set<std::pair<Simplex, std::vector<ExactPoint>>> visited;
   std::set<std::string> noted;
@@ -496,8 +488,7 @@ StableManifold3 stable_manifold_3(const Kernel& kernel, const DelaunayComplex& c
   StableManifold3 out;
   out.critical = critical;
   out.index = critical.dimension();
-  InflowCache own_cache;
-  Inflow inflow(kernel, complex, out, (options.cache ? *options.cache : own_cache).tables());
+  Inflow inflow(kernel, complex, out);
   const std::optional<std::vector<SiteId>>& lk = inflow.link(critical);
   if (!lk) throw std::invalid_argument("stable_manifold_3: " + sites_text(critical) + " is no simplex of the triangulation");
   if (critical.dimension() > 0 && kernel.is_flat(critical)) throw std::invalid_argument("stable_manifold_3: a flat simplex");

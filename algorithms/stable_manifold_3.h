@@ -36,7 +36,6 @@
 #include "kernel/filtered_geometry_3.h"
 #include "kernel/power_kernel.h"
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,26 +76,7 @@ struct StableManifold3 {
   bool general_position() const { return degeneracies.empty(); }
 };
 
-/// What Inflow computes about the sites themselves — drivers, links, bisector planes, exact site
-/// points — kept across the manifolds of one worker: the maxima of a dense sample share most of
-/// their Voronoi faces, and a driver is a small exact least-squares problem. Not thread-safe (one
-/// per thread); it must only be used with the sites and triangulation it was first used with.
-class InflowCache {
- public:
-  InflowCache();
-  ~InflowCache();
-  InflowCache(const InflowCache&) = delete;
-  InflowCache& operator=(const InflowCache&) = delete;
-  struct Tables;
-  Tables& tables() { return *tables_; }
-
- private:
-  std::unique_ptr<Tables> tables_;
-};
-
 struct InflowOptions {
-  /// Shared state across calls (nullptr: a fresh one per call).
-  InflowCache* cache = nullptr;
   /// Store each piece's bounding planes (`StablePiece3::containment`) for repeated point
   /// location; without them a query computes the piece's planes itself (the right choice for a
   /// manifold visited once and dropped, e.g. by for_each_stable_manifold_3).

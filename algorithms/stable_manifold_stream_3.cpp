@@ -23,9 +23,7 @@ void for_each_stable_manifold_3(const PointSet& sites, const DelaunayComplex& co
   std::size_t done = 0;
   auto work = [&] {
     const Kernel kernel(sites);
-    InflowCache cache;  // this worker's drivers, links and bisectors, shared by its manifolds
     InflowOptions options;
-    options.cache = &cache;
     options.containment_planes = false;  // each manifold is visited once: planes only where a query needs them
     try {
       for (std::size_t i = next++; i < critical.size() && !stop; i = next++) {

@@ -405,6 +405,96 @@ Rational Kernel::circumcenter_power(const Simplex& sigma) const {
   return power(sigma[0], weighted_circumcenter(sigma));
 }
 
+namespace {
+
+// Unweighted squared circumradius R² = numerator / denominator (denominator > 0 for a non-flat
+// simplex) in closed form, with u_j = p̃_j − p̃_0:
+//   edge         R² = ‖u₁‖² / 4
+//   triangle     R² = ‖u₁‖² ‖u₂‖² ‖u₁ − u₂‖² / 4‖u₁ × u₂‖²     (R²: 4·area² = (u₁ × u₂)²)
+//   tetrahedron  R² = ‖N‖² / 4D²,  D = u₁·(u₂×u₃),  N = ‖u₁‖² u₂×u₃ + ‖u₂‖² u₃×u₁ + ‖u₃‖² u₁×u₂
+// (the tetrahedron's circumcentre is p̃₀ + N/2D). On a sliver these lose ~u/sin of the flatness
+// where the Gram form (D = det G is the squared volume) loses its square: the intervals stay
+// narrow enough that the exact stage is rare. Returns false outside these cases.
+template <class FT, class Reader>
+bool closed_form_squared_radius(const Reader& read, const Simplex& sigma, int n, FT& numerator, FT& denominator) {
+  const int k = sigma.dimension();
+  if (k < 1 || k > n || n > 3 || (k == 3 && n != 3)) return false;
+  std::array<std::array<FT, 3>, 3> u;
+  for (int j = 0; j < k; ++j)
+    for (int a = 0; a < 3; ++a)
+      u[j][a] = a < n ? FT(read.coordinate(sigma[j + 1], a) - read.coordinate(sigma[0], a)) : FT(0);
+  auto dot = [](const std::array<FT, 3>& x, const std::array<FT, 3>& y) -> FT {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
+  auto cross = [](const std::array<FT, 3>& x, const std::array<FT, 3>& y) -> std::array<FT, 3> {
+    return std::array<FT, 3>{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+  };
+  if (k == 1) {
+    numerator = dot(u[0], u[0]);
+    denominator = FT(4);
+    return true;
+  }
+  if (k == 2) {
+    std::array<FT, 3> d;
+    for (int a = 0; a < 3; ++a) d[a] = u[0][a] - u[1][a];
+    const std::array<FT, 3> c = cross(u[0], u[1]);
+    numerator = dot(u[0], u[0]) * dot(u[1], u[1]) * dot(d, d);
+    denominator = FT(4) * dot(c, c);
+    return true;
+  }
+  const std::array<FT, 3> x = cross(u[1], u[2]), y = cross(u[2], u[0]), z = cross(u[0], u[1]);
+  const FT volume = dot(u[0], x);
+  const FT a2 = dot(u[0], u[0]), b2 = dot(u[1], u[1]), c2 = dot(u[2], u[2]);
+  std::array<FT, 3> N;
+  for (int a = 0; a < 3; ++a) N[a] = a2 * x[a] + b2 * y[a] + c2 * z[a];
+  numerator = dot(N, N);
+  denominator = FT(4) * volume * volume;
+  return true;
+}
+
+}  // namespace
+
+Interval Kernel::circumcenter_power_interval(const Simplex& sigma) const {
+  RoundingGuard rounding;
+  const IntervalReader read{sites_};
+  const Interval w0 = read.weight(sigma[0]);
+  if (sigma.dimension() == 0) return -w0;
+  Interval numerator, denominator;
+  if (!sites_.weighted() && closed_form_squared_radius(read, sigma, sites_.dimension(), numerator, denominator))
+    return denominator.inf() > 0 ? numerator / denominator : Interval::largest();
+  GramSystem<Interval> system;
+  system.set_edges(read, sigma, sites_.dimension());
+  std::array<Interval, kMax> rhs;
+  for (int j = 0; j < system.k; ++j) rhs[j] = system.gram[j][j] + w0 - read.weight(sigma[j + 1]);
+  system.solve(rhs);
+  if (!(system.det.inf() > 0)) return Interval::largest();  // D not certified positive: no bound
+  Interval sum(0);
+  for (int j = 0; j < system.k; ++j) sum += system.numerators[j] * rhs[j];
+  return sum / (Interval(4) * system.det) - w0;
+}
+
+CGAL::Comparison_result Kernel::compare_circumcenter_power(const Simplex& a, const Interval& a_power,
+                                                           const Simplex& b, const Interval& b_power,
+                                                           bool* exact_used) const {
+  if (exact_used) *exact_used = false;
+  if (evaluation_ == Evaluation::Filtered) {
+    if (a_power.sup() < b_power.inf()) return CGAL::SMALLER;
+    if (a_power.inf() > b_power.sup()) return CGAL::LARGER;
+  }
+  if (exact_used) *exact_used = true;
+  int c = 0;
+  const ExactReader read{sites_};
+  Rational na, da, nb, db;
+  if (!sites_.weighted() && closed_form_squared_radius(read, a, sites_.dimension(), na, da) &&
+      closed_form_squared_radius(read, b, sites_.dimension(), nb, db)) {
+    if (sgn(da) <= 0 || sgn(db) <= 0) throw std::invalid_argument("compare_circumcenter_power: a flat simplex");
+    c = cmp(na * db, nb * da);  // no division: R²(a) − R²(b) has the sign of na·db − nb·da
+  } else {
+    c = cmp(circumcenter_power(a), circumcenter_power(b));
+  }
+  return c < 0 ? CGAL::SMALLER : (c > 0 ? CGAL::LARGER : CGAL::EQUAL);
+}
+
 Driver Kernel::closest_point_of_hull(const std::vector<SiteId>& hull_sites,
                                      const ExactPoint& x) const {
   const std::size_t m = hull_sites.size();

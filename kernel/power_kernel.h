@@ -96,6 +96,16 @@ class Kernel {
   ExactPoint weighted_circumcenter(const Simplex& sigma) const;
   /// π_σ(z(σ)) — the value of h at z(σ) if z(σ) ∈ V(σ).
   Rational circumcenter_power(const Simplex& sigma) const;
+  /// An outward-rounded interval holding π_σ(z(σ)) (sets the rounding mode itself). Unweighted
+  /// edges, triangles, tetrahedra: R² in closed form (power_kernel.cpp; narrow on slivers); else,
+  /// with the Cramer numerators N_j of G λ' = 2b, π_σ(z(σ)) = Σ_j N_j (2b)_j / 4D − w_0. Unbounded
+  /// when the denominator's interval reaches 0. A vertex's is −w exactly.
+  Interval circumcenter_power_interval(const Simplex& sigma) const;
+  /// Exact comparison of π_a(z(a)) with π_b(z(b)) given intervals holding them: disjoint ones decide,
+  /// overlapping ones (equal values always overlap) go to exact rationals; `exact_used` (optional)
+  /// says which. Evaluation::ExactOnly: always exact.
+  CGAL::Comparison_result compare_circumcenter_power(const Simplex& a, const Interval& a_power, const Simplex& b,
+                                                     const Interval& b_power, bool* exact_used = nullptr) const;
   /// π_q(x), exact.
   Rational power(SiteId q, const ExactPoint& x) const;
 

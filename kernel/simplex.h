@@ -26,6 +26,11 @@ class Simplex {
     for (SiteId v : vertices) push(v);
     normalise();
   }
+  /// From a range of at most kMaxVertices ids (no allocation: for enumerating many faces).
+  Simplex(const SiteId* first, const SiteId* last) {
+    for (; first != last; ++first) push(*first);
+    normalise();
+  }
 
   int size() const { return size_; }
   int dimension() const { return size_ - 1; }

@@ -5,6 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <iostream>
+#include <random>
+
 using namespace flowcert;
 using flowcert::testing::exact_points;
 
@@ -140,4 +143,65 @@ TEST_CASE("filter failures are counted and fall back to the exact answer", "[ker
   REQUIRE(filtered.stats().failures == 1);
   REQUIRE(a == exact.side_of_orthogonal_sphere(triangle012, SiteId(3)));
   REQUIRE(exact.stats().evaluations == 0);
+}
+
+TEST_CASE("circumcenter power intervals enclose the exact value, and the comparison is exact on ties",
+          "[kernel][filter]") {
+  // Non-dyadic exact-rational sites (their intervals have width) and double-input sites.
+  const std::uint64_t seed = 20261213;
+  std::cout << "[kernel] circumcenter power intervals, seed " << seed << "\n";
+  std::mt19937_64 random(seed);
+  for (int dim : {2, 3}) {
+    for (ArithmeticMode mode : {ArithmeticMode::ExactRational, ArithmeticMode::DoubleInput}) {
+      PointSet sites(dim, false, mode);
+      for (int i = 0; i < 8; ++i) {
+        std::vector<Rational> x;
+        for (int a = 0; a < dim; ++a) x.emplace_back(static_cast<long>(random() % 2001) - 1000, 3 * 97);
+        if (mode == ArithmeticMode::ExactRational) {
+          sites.add_exact(x, Rational(0));
+        } else {
+          std::vector<double> d;
+          for (const Rational& c : x) d.push_back(c.get_d());
+          sites.add_double(d, 0);
+        }
+      }
+      const Kernel kernel(sites);
+      for (unsigned mask = 1; mask < (1u << 8); ++mask) {
+        const int k = __builtin_popcount(mask);
+        if (k > dim + 1) continue;
+        std::vector<SiteId> v;
+        for (std::uint32_t i = 0; i < 8; ++i)
+          if (mask & (1u << i)) v.emplace_back(i);
+        const Simplex s(v);
+        if (k > 1 && kernel.is_flat(s)) continue;
+        const Rational exact = kernel.circumcenter_power(s);
+        const Interval enclosure = kernel.circumcenter_power_interval(s);
+        INFO("dim " << dim << " mask " << mask);
+        REQUIRE(Rational(enclosure.inf()) <= exact);
+        REQUIRE(exact <= Rational(enclosure.sup()));
+      }
+    }
+  }
+  // Exact ties: the two triangles of a square share their circumcircle, and a translated copy of
+  // a triangle has the same circumradius; the intervals overlap, the exact stage says EQUAL.
+  const Rational t(1, 3);
+  const PointSet square = exact_points(2, {{0, 0}, {t, 0}, {t, t}, {0, t}, {5 * t, 7 * t}, {6 * t, 7 * t}, {6 * t, 8 * t}});
+  for (Evaluation evaluation : {Evaluation::Filtered, Evaluation::ExactOnly}) {
+    const Kernel kernel(square, evaluation);
+    const Simplex a{SiteId(0), SiteId(1), SiteId(2)}, b{SiteId(0), SiteId(2), SiteId(3)}, c{SiteId(4), SiteId(5), SiteId(6)};
+    const Simplex edge{SiteId(0), SiteId(1)};
+    bool exact_used = false;
+    REQUIRE(kernel.compare_circumcenter_power(a, kernel.circumcenter_power_interval(a), b,
+                                              kernel.circumcenter_power_interval(b), &exact_used) == CGAL::EQUAL);
+    REQUIRE(exact_used);
+    REQUIRE(kernel.compare_circumcenter_power(a, kernel.circumcenter_power_interval(a), c,
+                                              kernel.circumcenter_power_interval(c), &exact_used) == CGAL::EQUAL);
+    REQUIRE(exact_used);
+    // R²(edge) = 1/36 < R²(a) = 1/18: decided by the intervals when filtered.
+    REQUIRE(kernel.compare_circumcenter_power(edge, kernel.circumcenter_power_interval(edge), a,
+                                              kernel.circumcenter_power_interval(a), &exact_used) == CGAL::SMALLER);
+    REQUIRE(exact_used == (evaluation == Evaluation::ExactOnly));
+    REQUIRE(kernel.compare_circumcenter_power(a, kernel.circumcenter_power_interval(a), edge,
+                                              kernel.circumcenter_power_interval(edge)) == CGAL::LARGER);
+  }
 }

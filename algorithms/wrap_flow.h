@@ -29,7 +29,10 @@
 // infinite weight); the rule above uses the unbounded face, so the flow never leaves conv P.
 //
 // Every decision is a sign: the smallest-circumsphere test and barycentric signs are the kernel's
-// filtered predicates, α values are compared as exact rationals. General-position failures are
+// filtered predicates; α values are compared by certified (outward-rounded) intervals and, when
+// the intervals overlap — always so for equal values —, as exact rationals recomputed from the
+// simplices, so every comparison has the exact answer. α is stored as neither: alpha() recomputes
+// it exactly (the memory of an mpq per simplex made 10⁶ points infeasible). General-position failures are
 // reported with their simplices, never broken silently: a link site on the smallest circumsphere
 // of a Gabriel simplex (z(τ) on the relative boundary of V(τ); then α(τ) equals the α of a coface,
 // CGAL issue #3460), a zero barycentric coordinate of z(τ) of a tangential simplex, and two
@@ -53,7 +56,7 @@ struct WrapSimplexTag {};
 /// lexicographically by vertex ids).
 using WrapSimplexId = StrongId<WrapSimplexTag>;
 
-enum class WrapFlowType { Centred, Confident, Equivocal };
+enum class WrapFlowType : std::uint8_t { Centred, Confident, Equivocal };
 std::string to_string(WrapFlowType type);  // "centred" | "confident" | "equivocal"
 
 struct WrapDegeneracy {
@@ -80,8 +83,19 @@ class WrapFlow {
   bool tangential(WrapSimplexId id) const { return type(id) != WrapFlowType::Equivocal; }
   /// τ*: the coface whose dual face holds d_Q(τ) = z(τ*) in its relative interior.
   WrapSimplexId driver_face(WrapSimplexId id) const { return WrapSimplexId(driver_[id.value()]); }
-  /// α(τ) = π_τ(d_Q(τ)): the squared radius of the smallest empty sphere through τ, exact.
-  const Rational& alpha(WrapSimplexId id) const { return alpha_[driver_[id.value()]]; }
+  /// α(τ) = π_τ(d_Q(τ)): the squared radius of the smallest empty sphere through τ, exact
+  /// (recomputed from τ* on each call).
+  Rational alpha(WrapSimplexId id) const;
+  /// sign(α(a) − α(b)), exact: certified intervals first, exact rationals when they overlap (the
+  /// same filter the construction compares with).
+  CGAL::Comparison_result compare_alpha(WrapSimplexId a, WrapSimplexId b) const;
+  /// The construction's α comparisons of distinct driver faces, and how many the intervals left
+  /// to the exact stage (every comparison of equal α goes there).
+  struct AlphaComparisons {
+    std::uint64_t total = 0;
+    std::uint64_t exact = 0;
+  };
+  AlphaComparisons alpha_comparisons() const { return alpha_comparisons_; }
   /// d_Q(τ) = z(τ*), exact (computed on demand).
   ExactPoint driver_point(WrapSimplexId id) const;
   /// τ lies in the boundary of conv P: ω ≺ τ.
@@ -114,14 +128,16 @@ class WrapFlow {
 
  private:
   int dimension_;
+  std::uint32_t site_count_;
   std::vector<Simplex> simplices_;
-  std::vector<std::uint32_t> offsets_;  // per dimension, plus the end
+  std::vector<std::uint32_t> offsets_;     // per dimension, plus the end
+  std::vector<std::uint32_t> by_vertex_;   // [d·(site_count_ + 1) + v]: first id of dim d with first vertex ≥ v
   std::vector<WrapFlowType> type_;
   std::vector<std::uint32_t> driver_;
-  std::vector<Rational> alpha_;  // meaningful at ids that are their own driver face
   std::vector<bool> hull_;
-  std::vector<std::size_t> successor_begin_;
+  std::vector<std::uint32_t> successor_begin_;
   std::vector<std::uint32_t> successor_;
+  AlphaComparisons alpha_comparisons_;
   std::vector<WrapDegeneracy> degeneracies_;
   const Kernel& kernel_;
 };

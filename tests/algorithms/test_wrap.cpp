@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <set>
+#include <string>
 
 using namespace flowcert;
 using flowcert::testing::exact_points;
@@ -197,6 +199,129 @@ TEST_CASE("wrap flow: an obtuse triangle's long edge is equivocal, crossed into 
   // Hull: everything but the diagonal ab and the triangles.
   REQUIRE(flow.on_hull(id_of(flow, S({0, 2}))));
   REQUIRE_FALSE(flow.on_hull(ab));
+}
+
+namespace {
+
+// Cospherical inputs: integer grids, scaled by 1/3 so that the intervals have width.
+PointSet grid_points(int dimension, int side) {
+  PointSet sites(dimension, false, ArithmeticMode::ExactRational);
+  const int count = dimension == 2 ? side * side : side * side * side;
+  for (int i = 0; i < count; ++i) {
+    std::vector<Rational> x;
+    for (int a = 0, rest = i; a < dimension; ++a, rest /= side) x.emplace_back(rest % side, 3);
+    sites.add_exact(x, Rational(0));
+  }
+  return sites;
+}
+
+// Random points with x ≥ 0.05 and their mirror images in the plane x = 0. Every Voronoi vertex on
+// the mirror lies on the Voronoi faces of mirror pairs: its Delaunay cell is cospherical (a cyclic
+// trapezoid p q q' p' in the plane), the triangulation splits it into simplices of exactly equal
+// α, and a non-Gabriel diagonal then has two cofacets with distinct drivers of equal α.
+PointSet mirrored_points(std::size_t pairs, int dimension, std::uint64_t seed) {
+  SampleRandom random(seed);
+  PointSet sites(dimension, false, ArithmeticMode::DoubleInput);
+  for (std::size_t i = 0; i < pairs; ++i) {
+    std::vector<double> x{random.uniform(0.05, 1.0)};
+    for (int a = 1; a < dimension; ++a) x.push_back(random.uniform(-1.0, 1.0));
+    sites.add_double(x, 0);
+    x[0] = -x[0];
+    sites.add_double(x, 0);
+  }
+  return sites;
+}
+
+}  // namespace
+
+TEST_CASE("wrap flow: filtered α comparisons agree with exact rationals, exact ties included", "[wrap]") {
+  struct Input {
+    std::string name;
+    PointSet sites;
+    bool ties;              // cospherical: equal α of distinct driver faces must occur
+    bool construction_ties;  // … and among the construction's comparisons
+  };
+  std::vector<Input> inputs;
+  inputs.push_back({"cube 2D 300, seed 1", random_cube_points(300, 2, 1), false, false});
+  inputs.push_back({"cube 3D 200, seed 2", random_cube_points(200, 3, 2), false, false});
+  inputs.push_back({"torus 400, seed 3", random_torus_points(400, 2, 0.7, 3), false, false});
+  inputs.push_back({"grid 2D 6×6", grid_points(2, 6), true, false});
+  inputs.push_back({"grid 3D 3×3×3", grid_points(3, 3), true, false});
+  inputs.push_back({"mirrored 2D 150 pairs, seed 4", mirrored_points(150, 2, 4), true, true});
+  inputs.push_back({"mirrored 3D 80 pairs, seed 5", mirrored_points(80, 3, 5), true, true});
+  for (const Input& input : inputs) {
+    std::cout << "[wrap] filtered α vs exact: " << input.name << "\n";
+    INFO(input.name);
+    const DelaunayComplex complex(input.sites);
+    const Kernel filtered_kernel(input.sites), exact_kernel(input.sites, Evaluation::ExactOnly);
+    const WrapFlow flow(filtered_kernel, complex), exact(exact_kernel, complex);
+    // The construction: the exact-only kernel compares every α exactly; both flows are identical.
+    REQUIRE(exact.alpha_comparisons().exact == exact.alpha_comparisons().total);
+    REQUIRE(flow.alpha_comparisons().total == exact.alpha_comparisons().total);
+    REQUIRE(flow.size() == exact.size());
+    for (std::uint32_t i = 0; i < flow.size(); ++i) {
+      const WrapSimplexId id(i);
+      REQUIRE(flow.simplex(id) == exact.simplex(id));
+      REQUIRE(flow.type(id) == exact.type(id));
+      REQUIRE(flow.driver_face(id) == exact.driver_face(id));
+      REQUIRE(flow.on_hull(id) == exact.on_hull(id));
+      const auto a = flow.successors(id), b = exact.successors(id);
+      REQUIRE(std::vector<std::uint32_t>(a.begin(), a.end()) == std::vector<std::uint32_t>(b.begin(), b.end()));
+    }
+    REQUIRE(flow.degeneracies().size() == exact.degeneracies().size());
+    std::size_t equal_alpha = 0;  // "1.3": two cofacets with distinct drivers of equal α
+    for (std::size_t k = 0; k < flow.degeneracies().size(); ++k) {
+      REQUIRE(flow.degeneracies()[k].assumption == exact.degeneracies()[k].assumption);
+      REQUIRE(flow.degeneracies()[k].simplices == exact.degeneracies()[k].simplices);
+      if (flow.degeneracies()[k].assumption == "1.3") ++equal_alpha;
+    }
+    // compare_alpha against the exact rationals: on all pairs of small flows, else on a seeded
+    // sample, and on every pair of cofacets of a common facet (the pairs the construction meets).
+    std::vector<Rational> alpha;
+    for (std::uint32_t i = 0; i < flow.size(); ++i) alpha.push_back(flow.alpha(WrapSimplexId(i)));
+    std::size_t ties = 0, pairs = 0;
+    auto check = [&](std::uint32_t i, std::uint32_t j) {
+      const int c = cmp(alpha[i], alpha[j]);
+      const CGAL::Comparison_result expected = c < 0 ? CGAL::SMALLER : (c > 0 ? CGAL::LARGER : CGAL::EQUAL);
+      INFO("simplices " << i << ", " << j);
+      REQUIRE(flow.compare_alpha(WrapSimplexId(i), WrapSimplexId(j)) == expected);
+      ++pairs;
+      const WrapSimplexId fi = flow.driver_face(WrapSimplexId(i)), fj = flow.driver_face(WrapSimplexId(j));
+      if (c == 0 && fi != fj && flow.simplex(fi).dimension() > 0) ++ties;  // sites' α = 0: not counted
+    };
+    if (flow.size() <= 400) {
+      for (std::uint32_t i = 0; i < flow.size(); ++i)
+        for (std::uint32_t j = 0; j < flow.size(); ++j) check(i, j);
+    } else {
+      SampleRandom random(17);
+      for (int k = 0; k < 20000; ++k)
+        check(static_cast<std::uint32_t>(random.next() % flow.size()), static_cast<std::uint32_t>(random.next() % flow.size()));
+    }
+    std::map<std::uint32_t, std::vector<std::uint32_t>> cofacets;
+    for (std::uint32_t i = flow.first(1); i < flow.size(); ++i) {
+      const Simplex& s = flow.simplex(WrapSimplexId(i));
+      for (int k = 0; k < s.size(); ++k) {
+        std::vector<SiteId> v = s.vertices();
+        v.erase(v.begin() + k);
+        cofacets[id_of(flow, Simplex(v)).value()].push_back(i);
+      }
+    }
+    for (const auto& entry : cofacets)
+      for (std::uint32_t i : entry.second)
+        for (std::uint32_t j : entry.second) check(i, j);
+    std::cout << "  " << flow.size() << " simplices, " << flow.alpha_comparisons().total << " α comparisons in the "
+              << "construction (" << flow.alpha_comparisons().exact << " exact, " << equal_alpha << " equal), "
+              << pairs << " pairs checked, " << ties << " exact ties of distinct driver faces\n";
+    if (input.ties) {
+      REQUIRE(ties > 0);
+    } else {
+      REQUIRE(flow.general_position());
+    }
+    if (input.construction_ties) {
+      REQUIRE(equal_alpha > 0);
+      REQUIRE(flow.alpha_comparisons().exact >= equal_alpha);
+    }
+  }
 }
 
 TEST_CASE("wrap flow: centred simplices are the critical simplices of h_P", "[wrap]") {

@@ -166,8 +166,7 @@ ConvexUnionBetti convex_union_betti_2(const std::vector<std::vector<ExactPoint>>
   const SimplicialComplex nerve = SimplicialComplex::from_facets(pieces.size(), facets);
   for (const FieldBetti& b : betti_numbers(nerve, {2, 3})) {
     std::vector<int> values = b.values;
-    values.resize(2, 0);  // β₀, β₁ of the 2-skeleton are those of the union
-    values.resize(2);
+    values.resize(2, 0);  // β₀, β₁ of the 2-skeleton are those of the union; the rest is dropped
     (b.prime == 2 ? out.betti_z2 : out.betti_z3) = values;
   }
   return out;

@@ -491,15 +491,7 @@ TEST_CASE("wrap flow tracer: the same lines as trace_flow on the weighted Q, ins
     std::size_t compared = 0, breakpoints = 0;
     for (int line_no = 0; line_no < (dim == 2 ? 40 : 12); ++line_no) {
       const Simplex& cell = cells[static_cast<std::size_t>(random.next() % cells.size())];
-      std::vector<Rational> weight;
-      Rational total(0);
-      for (int k = 0; k <= dim; ++k) {
-        weight.emplace_back(static_cast<long>(1 + random.next() % 1000));
-        total += weight.back();
-      }
-      ExactPoint x(static_cast<std::size_t>(dim), Rational(0));
-      for (int k = 0; k <= dim; ++k)
-        for (int a = 0; a < dim; ++a) x[a] += weight[k] / total * sites.exact(cell[k], a);
+      const ExactPoint x = checks::point_in_simplex(sites, cell, &random);
       const FlowLine mine = trace_wrap_flow(kernel, complex, flow, x);
       REQUIRE(mine.end == FlowEnd::CriticalPoint);
       for (const FlowPiece& piece : mine.pieces) REQUIRE(piece.h_end > piece.h_start);  // h_Q increases

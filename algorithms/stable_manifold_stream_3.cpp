@@ -12,7 +12,8 @@ namespace flowcert {
 void for_each_stable_manifold_3(const PointSet& sites, const DelaunayComplex& complex,
                                 const std::vector<Simplex>& critical, unsigned threads,
                                 const StableManifoldVisitor& visit,
-                                const std::function<void(std::size_t done)>& progress) {
+                                const std::function<void(std::size_t done)>& progress,
+                                const StableManifoldVisitor& unlocked_visit) {
   if (sites.dimension() != 3) throw std::invalid_argument("for_each_stable_manifold_3: the sites must lie in R³");
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, critical.size())));
@@ -28,6 +29,7 @@ void for_each_stable_manifold_3(const PointSet& sites, const DelaunayComplex& co
     try {
       for (std::size_t i = next++; i < critical.size() && !stop; i = next++) {
         const StableManifold3 manifold = stable_manifold_3(kernel, complex, critical[i], options);
+        if (unlocked_visit) unlocked_visit(i, manifold);
         const std::lock_guard<std::mutex> guard(lock);
         if (stop) break;
         visit(i, manifold);

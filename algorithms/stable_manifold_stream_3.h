@@ -27,10 +27,14 @@ using StableManifoldVisitor = std::function<void(std::size_t position, const Sta
 /// cell, without stored bounding planes: a query computes them), the calls serialised by a lock
 /// so that the visitor needs no locking of its own. An exception thrown by Inflow or by
 /// the visitor stops the workers and is rethrown here. `progress`, when given, is called under
-/// the same lock after each visit with the number done.
+/// the same lock after each visit with the number done. `unlocked_visit`, when given, is called
+/// first, in the worker and without the lock, for work that only reads the manifold and shared
+/// read-only data and writes to storage of its own position (e.g. point location of fixed
+/// probes): it runs on all workers at once.
 void for_each_stable_manifold_3(const PointSet& sites, const DelaunayComplex& complex,
                                 const std::vector<Simplex>& critical, unsigned threads,
                                 const StableManifoldVisitor& visit,
-                                const std::function<void(std::size_t done)>& progress = {});
+                                const std::function<void(std::size_t done)>& progress = {},
+                                const StableManifoldVisitor& unlocked_visit = {});
 
 }  // namespace flowcert

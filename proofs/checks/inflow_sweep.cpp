@@ -57,9 +57,9 @@ InflowSweep3 sweep(SampleContext& sample) {
   for (std::size_t j = 0; j < critical.size(); ++j)
     if (critical[j].dimension() > 0 && chosen[critical[j].dimension()]++ < 6) centroids_wanted[j] = true;
 
-  auto visit = [&](std::size_t j, const StableManifold3& sm) {
-    ++out.manifolds;
-    out.pieces += sm.pieces.size();
+  // the probes in cl Sm (read-only: safe on every worker at once)
+  auto probes_held = [&](const StableManifold3& sm) {
+    std::vector<std::size_t> held;
     std::optional<SiteId> last;
     for (const auto& [site, piece] : sm.by_cell) {
       if (last && *last == site) continue;
@@ -67,11 +67,16 @@ InflowSweep3 sweep(SampleContext& sample) {
       const auto it = probes_in_cell.find(site);
       if (it == probes_in_cell.end()) continue;
       for (std::size_t i : it->second) {
-        std::vector<std::size_t>& held = out.holders[i];
-        if (!held.empty() && held.back() == j) continue;
-        if (stable_manifold_contains(sm, probes[i].x, probes[i].gradient.closest_sites)) held.push_back(j);
+        if (std::find(held.begin(), held.end(), i) != held.end()) continue;
+        if (stable_manifold_contains(sm, probes[i].x, probes[i].gradient.closest_sites)) held.push_back(i);
       }
     }
+    return held;
+  };
+  auto visit = [&](std::size_t j, const StableManifold3& sm, const std::vector<std::size_t>& held) {
+    ++out.manifolds;
+    out.pieces += sm.pieces.size();
+    for (std::size_t i : held) out.holders[i].push_back(j);
     if (!centroids_wanted[j]) return;
     if (!sm.degeneracies.empty()) {
       out.degenerate_centroid_manifolds.push_back(j);
@@ -83,7 +88,10 @@ InflowSweep3 sweep(SampleContext& sample) {
   out.streamed = sample.options().stream_inflow || sample.points().size() > kSpatialFlowComplexBudget;
   if (!out.streamed) {
     for (std::size_t j = 0; j < critical.size(); ++j)
-      if (critical[j].dimension() > 0) visit(j, sample.stable_manifold_3(critical[j]));
+      if (critical[j].dimension() > 0) {
+        const StableManifold3& sm = sample.stable_manifold_3(critical[j]);
+        visit(j, sm, probes_held(sm));
+      }
     out.complex = sample.flow_complex();
   } else {
     std::vector<Simplex> positive;
@@ -95,10 +103,15 @@ InflowSweep3 sweep(SampleContext& sample) {
       }
     StableComplexBuilder3 builder(kernel, critical);
     out.threads = sample.options().threads;
-    for_each_stable_manifold_3(sample.points(), del, positive, out.threads, [&](std::size_t k, const StableManifold3& sm) {
-      builder.add(position[k], sm);
-      visit(position[k], sm);
-    });
+    std::vector<std::vector<std::size_t>> held_by(positive.size());  // slot k: written by k's worker only
+    for_each_stable_manifold_3(
+        sample.points(), del, positive, out.threads,
+        [&](std::size_t k, const StableManifold3& sm) {
+          builder.add(position[k], sm);
+          visit(position[k], sm, held_by[k]);
+          std::vector<std::size_t>().swap(held_by[k]);
+        },
+        {}, [&](std::size_t k, const StableManifold3& sm) { held_by[k] = probes_held(sm); });
     if (out.threads == 0) out.threads = std::max(1u, std::thread::hardware_concurrency());
     out.complex = builder.finish();
   }

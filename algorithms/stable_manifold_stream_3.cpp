@@ -24,8 +24,9 @@ void for_each_stable_manifold_3(const PointSet& sites, const DelaunayComplex& co
   std::size_t done = 0;
   auto work = [&] {
     const Kernel kernel(sites);
-    InflowOptions options;
-    options.containment_planes = false;  // each manifold is visited once: planes only where a query needs them
+    // the pieces' bounding planes are computed here, on the worker: visitors query each piece
+    // several times (the critical points and probes in its cell), under the lock
+    const InflowOptions options;
     try {
       for (std::size_t i = next++; i < critical.size() && !stop; i = next++) {
         const StableManifold3 manifold = stable_manifold_3(kernel, complex, critical[i], options);

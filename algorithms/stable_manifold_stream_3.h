@@ -24,8 +24,8 @@ using StableManifoldVisitor = std::function<void(std::size_t position, const Sta
 /// Computes Sm(c) for every simplex of `critical` (R³ sites, weighted or not) on `threads`
 /// workers (0: the hardware's count), each with its own Kernel over `sites` (a Kernel keeps
 /// filter statistics, so it is not shared), and calls `visit` for each (its pieces indexed by
-/// cell, without stored bounding planes: a query computes them), the calls serialised by a lock
-/// so that the visitor needs no locking of its own. An exception thrown by Inflow or by
+/// cell, with their bounding planes, computed on the worker), the calls serialised by a lock so
+/// that the visitor needs no locking of its own. An exception thrown by Inflow or by
 /// the visitor stops the workers and is rethrown here. `progress`, when given, is called under
 /// the same lock after each visit with the number done. `unlocked_visit`, when given, is called
 /// first, in the worker and without the lock, for work that only reads the manifold and shared

@@ -4,8 +4,8 @@
 //   bench_stable [N]     N points of torus:R=2,r=0.7, uniform by area (default 100000)
 //
 // Work measured: the critical points (exact, flowcert's triangulation adaptor included), then
-// Sm(c) for every critical point of index 1, 2 and 3 (index 0 is the site itself), without
-// stored bounding planes, as the Inflow sweep's workers run it. Baseline:
+// Sm(c) for every critical point of index 1, 2 and 3 (index 0 is the site itself), without the
+// pieces' bounding planes (those serve point location, which the bench does not do). Baseline:
 // CGAL's Delaunay_triangulation_3 with the double kernel of the same points. CPU seconds of this
 // thread (bench/bench_clock.h), and the peak resident memory of the process.
 #include "algorithms/critical_points.h"
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
 
   std::size_t manifolds[4] = {0, 0, 0, 0}, pieces[4] = {0, 0, 0, 0}, events = 0, patch_violations = 0, failures = 0;
   double seconds[4] = {0, 0, 0, 0};
-  InflowOptions options;  // as each worker of for_each_stable_manifold_3 runs it
+  InflowOptions options;  // Inflow alone: no point location follows, so no bounding planes
   options.containment_planes = false;
   for (const Simplex& s : critical.critical) {
     const int k = s.dimension();

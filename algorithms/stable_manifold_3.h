@@ -77,9 +77,9 @@ struct StableManifold3 {
 };
 
 struct InflowOptions {
-  /// Store each piece's bounding planes (`StablePiece3::containment`) for repeated point
-  /// location; without them a query computes the piece's planes itself (the right choice for a
-  /// manifold visited once and dropped, e.g. by for_each_stable_manifold_3).
+  /// Store each piece's bounding planes (`StablePiece3::containment`) for point location;
+  /// without them a query computes the planes of the pieces it looks at (the right choice when
+  /// no point location follows, as in bench_stable).
   bool containment_planes = true;
 };
 

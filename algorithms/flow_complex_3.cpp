@@ -73,40 +73,31 @@ StableComplexBuilder3::StableComplexBuilder3(const Kernel& kernel, const std::ve
   by_site_.resize(kernel.sites().size());
   for (std::size_t i = 0; i < finite; ++i)
     for (SiteId s : out_.cells[i].simplex) by_site_[s.value()].push_back(i);
-  seen_.assign(finite, 0);
 }
 
-void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm) {
-  if (j + 1 >= out_.cells.size()) throw std::invalid_argument("StableComplexBuilder3::add: no such critical point");
+void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm) { add(j, sm, locate(j, sm)); }
+
+StableComplexBuilder3::Located StableComplexBuilder3::locate(std::size_t j, const StableManifold3& sm) const {
+  if (j + 1 >= out_.cells.size()) throw std::invalid_argument("StableComplexBuilder3::locate: no such critical point");
+  Located out;
   const FlowCell& coface = out_.cells[j];
-  if (coface.index == 0) return;
-  for (const Degeneracy& d : sm.degeneracies) note(out_.degeneracies, describe_degeneracy(d));
-  for (const std::string& v : sm.patch_violations) note(out_.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
-  for (const Simplex& d : sm.boundary_drivers) {
-    const auto it = id_.find(d);
-    if (it != id_.end()) drivers_.insert({id_of(it->second), id_of(j)});
-    else note(out_.degeneracies, "Inflow met a critical driver not in the list of critical points");
-  }
+  if (coface.index == 0) return out;
   // The critical points a piece can hold: those with a vertex at the piece's cell's site
   // (a piece holding x lies in a cell of A(x), the vertices of x's simplex).
-  ++stamp_;
   std::vector<std::size_t> candidates;
   std::optional<SiteId> last;
   for (const auto& [site, piece] : sm.by_cell) {
     if (last && *last == site) continue;
     last = site;
     if (site.value() >= by_site_.size()) continue;
-    for (std::size_t i : by_site_[site.value()])
-      if (seen_[i] != stamp_) {
-        seen_[i] = stamp_;
-        candidates.push_back(i);
-      }
+    candidates.insert(candidates.end(), by_site_[site.value()].begin(), by_site_[site.value()].end());
   }
   std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   for (const std::size_t i : candidates) {
     const ExactPoint& x = out_.cells[i].location;
     if (i == j || !stable_manifold_contains(sm, x, out_.cells[i].simplex.vertices())) continue;
-    incidences_.insert({id_of(i), id_of(j)});
+    out.faces.push_back(i);
     if (out_.cells[i].index != 2 || coface.index != 3) continue;
     // the sides of aff t the pieces through z(t) reach (their vertices' strict sides); those
     // pieces lie in the cells of t's vertices
@@ -121,12 +112,30 @@ void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm) {
       for (; it != sm.by_cell.end() && it->first == s; ++it)
         if (piece_contains(sm.pieces[it->second], x)) through.insert(it->second);
     }
+    std::set<int> sides;
     for (const std::uint32_t k : through)
       for (const ExactPoint& v : piece_vertices(sm.pieces[k])) {
         const int side = sgn(n[0] * (v[0] - p[0]) + n[1] * (v[1] - p[1]) + n[2] * (v[2] - p[2]));
-        if (side != 0) covered_[i].insert(side);
+        if (side != 0) sides.insert(side);
       }
+    for (int side : sides) out.covered.emplace_back(i, side);
   }
+  return out;
+}
+
+void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm, const Located& located) {
+  if (j + 1 >= out_.cells.size()) throw std::invalid_argument("StableComplexBuilder3::add: no such critical point");
+  const FlowCell& coface = out_.cells[j];
+  if (coface.index == 0) return;
+  for (const Degeneracy& d : sm.degeneracies) note(out_.degeneracies, describe_degeneracy(d));
+  for (const std::string& v : sm.patch_violations) note(out_.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
+  for (const Simplex& d : sm.boundary_drivers) {
+    const auto it = id_.find(d);
+    if (it != id_.end()) drivers_.insert({id_of(it->second), id_of(j)});
+    else note(out_.degeneracies, "Inflow met a critical driver not in the list of critical points");
+  }
+  for (const std::size_t i : located.faces) incidences_.insert({id_of(i), id_of(j)});
+  for (const auto& [i, side] : located.covered) covered_[i].insert(side);
 }
 
 FlowComplex3 StableComplexBuilder3::finish() {

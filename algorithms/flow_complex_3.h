@@ -59,8 +59,17 @@ class StableComplexBuilder3 {
   StableComplexBuilder3(const Kernel& kernel, const std::vector<Simplex>& critical);
   /// The cells: `critical` in order, then the maximum at infinity.
   const std::vector<FlowCell>& cells() const { return out_.cells; }
-  /// Sm(critical[position]).
+  /// What add() learns from one manifold by point location alone: the finite critical points
+  /// in its closure and, for a maximum, the sides of aff t it covers at 2-saddles z(t). Const and
+  /// thread-safe, so that workers can compute it outside any lock.
+  struct Located {
+    std::vector<std::size_t> faces;                    ///< finite cells i ≠ position with z_i ∈ cl Sm
+    std::vector<std::pair<std::size_t, int>> covered;  ///< (2-saddle cell, side ±1 of aff t)
+  };
+  Located locate(std::size_t position, const StableManifold3& manifold) const;
+  /// Sm(critical[position]): add(position, manifold, locate(position, manifold)).
   void add(std::size_t position, const StableManifold3& manifold);
+  void add(std::size_t position, const StableManifold3& manifold, const Located& located);
   /// The complex, ∞'s incidences included (call once, after every add).
   FlowComplex3 finish();
 
@@ -69,8 +78,6 @@ class StableComplexBuilder3 {
   FlowComplex3 out_;
   std::map<Simplex, std::size_t> id_;
   std::vector<std::vector<std::size_t>> by_site_;  ///< site → the finite cells whose simplex has it
-  std::vector<std::size_t> seen_;                  ///< per finite cell: the last add() that listed it
-  std::size_t stamp_ = 0;
   std::set<Incidence> incidences_, drivers_;
   std::map<std::size_t, std::set<int>> covered_;  ///< 2-saddle → sides of aff t covered by finite maxima
 };

@@ -103,15 +103,22 @@ InflowSweep3 sweep(SampleContext& sample) {
       }
     StableComplexBuilder3 builder(kernel, critical);
     out.threads = sample.options().threads;
-    std::vector<std::vector<std::size_t>> held_by(positive.size());  // slot k: written by k's worker only
+    // point location on the workers, outside the lock; slot k is written by k's worker only
+    std::vector<std::vector<std::size_t>> held_by(positive.size());
+    std::vector<StableComplexBuilder3::Located> located(positive.size());
     for_each_stable_manifold_3(
         sample.points(), del, positive, out.threads,
         [&](std::size_t k, const StableManifold3& sm) {
-          builder.add(position[k], sm);
+          builder.add(position[k], sm, located[k]);
           visit(position[k], sm, held_by[k]);
           std::vector<std::size_t>().swap(held_by[k]);
+          located[k] = {};
         },
-        {}, [&](std::size_t k, const StableManifold3& sm) { held_by[k] = probes_held(sm); });
+        {},
+        [&](std::size_t k, const StableManifold3& sm) {
+          held_by[k] = probes_held(sm);
+          located[k] = builder.locate(position[k], sm);
+        });
     if (out.threads == 0) out.threads = std::max(1u, std::thread::hardware_concurrency());
     out.complex = builder.finish();
   }

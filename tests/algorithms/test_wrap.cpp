@@ -96,20 +96,36 @@ Hull hull_of(const PointSet& sites, const WrapFlow& flow, const std::vector<Simp
   return h;
 }
 
+// Del P with its WrapFlow, and Q (the weighted circumcentres) with its own triangulation: the
+// two sides every cross-check against trace_flow on Q needs.
+struct WrapAndDual {
+  explicit WrapAndDual(const PointSet& points)
+      : sites(points), complex(points), kernel(points), flow(kernel, complex), q(dual_weighted_sites(points, complex, cells)),
+        q_complex(q), q_kernel(q), hull(hull_of(points, flow, cells)) {
+    REQUIRE(q_complex.hidden_sites().empty());
+  }
+  const PointSet& sites;
+  const DelaunayComplex complex;
+  const Kernel kernel;
+  const WrapFlow flow;
+  std::vector<Simplex> cells;  // filled by dual_weighted_sites, in Q's site order
+  const PointSet q;
+  const DelaunayComplex q_complex;
+  const Kernel q_kernel;
+  const Hull hull;
+};
+
 // Traces flow lines of h_Q from random points in random cells and checks that each change of the
 // Delaunay simplex holding the flow is a precedence τ ≺ σ of WrapFlow, as long as the flow stays
 // strictly inside conv P (outside, the finite Q and Q⁺ differ: Sec. 6.2; on ∂conv P the Voronoi
 // face of Q no longer names the Delaunay simplex). Returns the transitions checked.
 std::size_t cross_check_precedence(const PointSet& sites, std::uint64_t seed, std::size_t lines) {
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
-  const WrapFlow flow(kernel, complex);
-  std::vector<Simplex> cells;
-  const PointSet q = dual_weighted_sites(sites, complex, cells);
-  const DelaunayComplex q_complex(q);
-  REQUIRE(q_complex.hidden_sites().empty());
-  const Kernel q_kernel(q);
-  const Hull hull = hull_of(sites, flow, cells);
+  const WrapAndDual both(sites);
+  const WrapFlow& flow = both.flow;
+  const std::vector<Simplex>& cells = both.cells;
+  const DelaunayComplex& q_complex = both.q_complex;
+  const Kernel& q_kernel = both.q_kernel;
+  const Hull& hull = both.hull;
   SampleRandom random(seed);
   std::size_t transitions = 0;
   const int n = sites.dimension();
@@ -477,16 +493,15 @@ TEST_CASE("wrap flow tracer: an obtuse triangle's long edge sends the flow into 
 TEST_CASE("wrap flow tracer: the same lines as trace_flow on the weighted Q, inside conv P (2D, 3D)", "[wrap][trace]") {
   for (int dim : {2, 3}) {
     const PointSet sites = random_cube_points(dim == 2 ? 80 : 40, dim, 21);
-    const DelaunayComplex complex(sites);
-    const Kernel kernel(sites);
-    const WrapFlow flow(kernel, complex);
+    const WrapAndDual both(sites);
+    const DelaunayComplex& complex = both.complex;
+    const Kernel& kernel = both.kernel;
+    const WrapFlow& flow = both.flow;
     REQUIRE(flow.general_position());
-    std::vector<Simplex> cells;
-    const PointSet q = dual_weighted_sites(sites, complex, cells);
-    const DelaunayComplex q_complex(q);
-    REQUIRE(q_complex.hidden_sites().empty());
-    const Kernel q_kernel(q);
-    const Hull hull = hull_of(sites, flow, cells);
+    const std::vector<Simplex>& cells = both.cells;
+    const DelaunayComplex& q_complex = both.q_complex;
+    const Kernel& q_kernel = both.q_kernel;
+    const Hull& hull = both.hull;
     SampleRandom random(7);
     std::size_t compared = 0, breakpoints = 0;
     for (int line_no = 0; line_no < (dim == 2 ? 40 : 12); ++line_no) {

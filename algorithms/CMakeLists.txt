@@ -21,6 +21,7 @@ add_library(flowcert_algorithms
   medial_core.cpp
   wrap_flow.cpp
   wrap_flow_trace.cpp
+  wrap_unstable.cpp
   wrap.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel Threads::Threads)

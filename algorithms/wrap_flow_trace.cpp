@@ -19,9 +19,11 @@ std::string simplex_text(const Simplex& s) {
   return t + "}";
 }
 
-/// The barycentric coordinates of x in the simplex s (x ∈ aff s), exact: the Gram system of the
-/// edge vectors from the first vertex, solved by Gaussian elimination over the rationals.
-std::vector<Rational> barycentric(const PointSet& sites, const Simplex& s, const ExactPoint& x) {
+}  // namespace
+
+/// The Gram system of the edge vectors from the first vertex, solved by Gaussian elimination over
+/// the rationals.
+std::vector<Rational> barycentric_coordinates(const PointSet& sites, const Simplex& s, const ExactPoint& x) {
   const int k = s.dimension();
   std::vector<Rational> out(static_cast<std::size_t>(k + 1), Rational(0));
   if (k == 0) {
@@ -64,6 +66,8 @@ std::vector<Rational> barycentric(const PointSet& sites, const Simplex& s, const
   return out;
 }
 
+namespace {
+
 double squared_distance_approx(const PointSet& sites, SiteId s, const ExactPoint& x) {
   double d = 0;
   for (int a = 0; a < sites.dimension(); ++a) {
@@ -100,7 +104,7 @@ std::optional<WrapSimplexId> locate_in_delaunay(const Kernel& kernel, const Dela
   Simplex cell = cell_simplex(complex, *complex.star(start).begin());
   // Visibility walk (terminates on a Delaunay triangulation); bounded for safety.
   for (std::size_t step = 0; step <= 4 * complex.finite_cells().size() + 16; ++step) {
-    const std::vector<Rational> beta = barycentric(sites, cell, x);
+    const std::vector<Rational> beta = barycentric_coordinates(sites, cell, x);
     int leave = -1;
     for (int j = 0; j < cell.size(); ++j)
       if (sgn(beta[static_cast<std::size_t>(j)]) < 0) {
@@ -158,7 +162,7 @@ FlowLine trace_wrap_flow(const Kernel& kernel, const DelaunayComplex& complex, c
       line.end = FlowEnd::PieceLimit;
       break;
     }
-    const std::vector<Rational> bx = barycentric(sites, sigma, x), bd = barycentric(sites, sigma, d);
+    const std::vector<Rational> bx = barycentric_coordinates(sites, sigma, x), bd = barycentric_coordinates(sites, sigma, d);
     // the ray d + s(x − d), s ≥ 1: its barycentric coordinates are bd + s(bx − bd)
     std::optional<Rational> exit;
     std::vector<SiteId> holder;

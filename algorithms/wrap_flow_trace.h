@@ -32,8 +32,13 @@
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 namespace flowcert {
+
+/// The barycentric coordinates of x ∈ aff s in the simplex s, exact rationals (in s's vertex
+/// order). Throws std::invalid_argument for a flat simplex.
+std::vector<Rational> barycentric_coordinates(const PointSet& sites, const Simplex& s, const ExactPoint& x);
 
 /// A Delaunay simplex of P whose closure holds x, found by a visibility walk over the cells
 /// (exact barycentric signs), and the face of it whose relative interior holds x; nullopt when

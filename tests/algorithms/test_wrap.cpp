@@ -7,6 +7,8 @@
 #include "algorithms/topology/topology_summary.h"
 #include "algorithms/wrap.h"
 #include "algorithms/wrap_flow_trace.h"
+#include "algorithms/wrap_unstable.h"
+#include "algorithms/unstable_manifold_2.h"
 #include "proofs/checks/wrap_common.h"
 #include "support/point_sets.h"
 
@@ -531,4 +533,163 @@ TEST_CASE("wrap flow tracer: the same lines as trace_flow on the weighted Q, ins
     CHECK(compared >= (dim == 2 ? 30u : 6u));
     CHECK(breakpoints >= compared);
   }
+}
+
+// ---- Unstable manifolds of h_Q on Del P (algorithms/wrap_unstable.h) ----
+
+namespace {
+
+ExactPoint centroid_of(const std::vector<ExactPoint>& points) {
+  ExactPoint c(points.front().size(), Rational(0));
+  for (const ExactPoint& p : points)
+    for (std::size_t a = 0; a < c.size(); ++a) c[a] += p[a];
+  for (Rational& x : c) x /= static_cast<long>(points.size());
+  return c;
+}
+
+bool in_union(const std::vector<WrapUnstablePiece>& pieces, const ExactPoint& x) {
+  return std::any_of(pieces.begin(), pieces.end(), [&](const WrapUnstablePiece& p) { return convex_hull_contains(p.points, x); });
+}
+
+}  // namespace
+
+TEST_CASE("wrap unstable manifolds: a centred triangle's Um crosses an equivocal edge, by hand", "[wrap][unstable]") {
+  // a, b, c acute (z(abc) = (2, 5/6) inside); a, b, d obtuse at d, so z(abd) = (2, 7/12) lies
+  // beyond ab, on abc's side: ab is not Gabriel, α(ab) = R²(abd) < R²(abc), and the flow of ab
+  // enters abd. Um(z(abc)) is abc, then the radial shadow of ab from z(abd) in abd: all of abd.
+  const PointSet sites = exact_points(2, {{0, 0}, {4, 0}, {2, 3}, {Rational(2), Rational(-3, 2)}});
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const WrapFlow flow(kernel, complex);
+  REQUIRE(flow.general_position());
+  const WrapSimplexId abc = id_of(flow, S({0, 1, 2})), abd = id_of(flow, S({0, 1, 3})), ab = id_of(flow, S({0, 1}));
+  REQUIRE(flow.type(abc) == WrapFlowType::Centred);
+  REQUIRE(flow.type(ab) == WrapFlowType::Equivocal);
+  REQUIRE(flow.driver_face(ab) == abd);
+  REQUIRE(flow.driver_point(abd) == ExactPoint{Rational(2), Rational(7, 12)});
+  WrapUnstableSweep sweep(kernel, flow);
+  const WrapUnstableResult um = sweep.unstable_manifold(abc);
+  CHECK(!um.work_limit);
+  CHECK(um.degeneracies.empty());
+  auto as_set = [](const std::vector<ExactPoint>& v) { return std::set<ExactPoint>(v.begin(), v.end()); };
+  const std::set<ExactPoint> whole_abd{sites.exact_point(SiteId(0)), sites.exact_point(SiteId(1)), sites.exact_point(SiteId(3))};
+  bool abd_swept = false;
+  for (const WrapUnstablePiece& piece : um.pieces) {
+    const Simplex& carrier = flow.simplex(piece.carrier);
+    INFO("carrier " << carrier.size() << " vertices");
+    CHECK(std::all_of(carrier.begin(), carrier.end(), [](SiteId v) { return v.value() <= 3; }));
+    if (piece.carrier == abd) abd_swept = abd_swept || as_set(piece.points) == whole_abd;
+  }
+  CHECK(abd_swept);
+  CHECK(in_union(um.pieces, {Rational(2), Rational(-1, 2)}));  // the centroid of abd
+  CHECK(in_union(um.pieces, {Rational(2), Rational(1)}));      // the centroid of abc
+  CHECK(!in_union(um.pieces, {Rational(5), Rational(0)}));
+  // the saddle z(ac) (ac is Gabriel): its Um is the segment ac, flowing to a and c
+  const WrapUnstableResult saddle = sweep.unstable_manifold(id_of(flow, S({0, 2})));
+  for (const WrapUnstablePiece& piece : saddle.pieces) {
+    const Simplex& carrier = flow.simplex(piece.carrier);
+    CHECK((carrier == S({0, 2}) || carrier == S({0}) || carrier == S({2})));
+  }
+  CHECK(in_union(saddle.pieces, {Rational(1), Rational(3, 2)}));
+  CHECK(!in_union(saddle.pieces, {Rational(2), Rational(1)}));
+  // a simplex that is not centred has no unstable manifold
+  CHECK_THROWS_AS(sweep.unstable_manifold(abd), std::invalid_argument);
+}
+
+TEST_CASE("wrap unstable manifolds: the same sets as planar Outflow on the weighted Q, inside conv P", "[wrap][unstable]") {
+  // Two independent algorithms: the sweep through Del P and PlanarOutflow on Q's power diagram
+  // (algorithms/unstable_manifold_2.h). Where the Outflow manifold lies strictly inside conv P the
+  // finite Q and Q⁺ have the same flow, so the sets must be equal: every point of a piece of one
+  // (its vertices and centroid) lies in the other.
+  for (std::uint64_t seed : {31u, 32u}) {
+    const PointSet sites = random_cube_points(60, 2, seed);
+    const WrapAndDual both(sites);
+    REQUIRE(both.flow.general_position());
+    std::map<Simplex, std::uint32_t> q_site;
+    for (std::uint32_t i = 0; i < both.cells.size(); ++i) q_site.emplace(both.cells[i], i);
+    const PlanarOutflow outflow(both.q_kernel, both.q_complex);
+    WrapUnstableSweep sweep(both.kernel, both.flow);
+    std::size_t compared = 0, with_transversal = 0;
+    for (WrapSimplexId c : both.flow.centred()) {
+      const Simplex& sigma = both.flow.simplex(c);
+      if (sigma.size() == 1) continue;
+      std::vector<SiteId> q;
+      if (sigma.size() == 3) {
+        q.emplace_back(q_site.at(sigma));
+      } else {
+        for (const auto& [cell, i] : q_site)
+          if (cell.contains(sigma[0]) && cell.contains(sigma[1])) q.emplace_back(i);
+        if (q.size() != 2) continue;  // a hull edge: one cell
+      }
+      const PlanarUnstableManifold theirs = outflow.manifold(Simplex(q));
+      std::vector<ExactPoint> probes;
+      for (const auto& region : theirs.regions) {
+        probes.insert(probes.end(), region.begin(), region.end());
+        probes.push_back(centroid_of(region));
+      }
+      for (const auto& segment : theirs.segments) {
+        probes.insert(probes.end(), segment.begin(), segment.end());
+        probes.push_back(centroid_of({segment[0], segment[1]}));
+      }
+      for (const PlanarFlowPath& line : theirs.lines) {
+        if (line.ray) probes.clear();
+        for (std::size_t k = 0; k + 1 < line.points.size(); ++k) probes.push_back(centroid_of({line.points[k], line.points[k + 1]}));
+        probes.insert(probes.end(), line.points.begin(), line.points.end());
+      }
+      if (theirs.unbounded || probes.empty() ||
+          !std::all_of(probes.begin(), probes.end(), [&](const ExactPoint& x) { return both.hull.strictly_inside(x); }))
+        continue;
+      const WrapUnstableResult mine = sweep.unstable_manifold(c);
+      REQUIRE(!mine.work_limit);
+      INFO("seed " << seed << ", critical simplex of " << sigma.size() << " vertices");
+      for (const ExactPoint& x : probes) REQUIRE(in_union(mine.pieces, x));
+      for (const WrapUnstablePiece& piece : mine.pieces) {
+        for (const ExactPoint& x : piece.points) REQUIRE(planar_unstable_contains(theirs, x));
+        REQUIRE(planar_unstable_contains(theirs, centroid_of(piece.points)));
+      }
+      ++compared;
+      if (theirs.transversal_sweeps > 0) ++with_transversal;
+    }
+    CHECK(compared >= 10);
+    CHECK(with_transversal >= 2);
+  }
+}
+
+TEST_CASE("wrap unstable manifolds in R³: forward-invariant under the exact flow of h_Q", "[wrap][unstable]") {
+  // Um(c) is the closure of the forward flow of V(c), so the flow line of any point of it stays in
+  // it: every breakpoint of trace_wrap_flow from the centroid of a piece lies in the union of the
+  // pieces. (The 2D test above compares with an independent algorithm; in R³ there is none for
+  // the weighted Q, and this is the property that fails when a sweep step is missed.)
+  const PointSet sites = random_cube_points(40, 3, 23);
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const WrapFlow flow(kernel, complex);
+  REQUIRE(flow.general_position());
+  WrapUnstableSweep sweep(kernel, flow);
+  std::size_t manifolds = 0, lines = 0, breakpoints = 0, beyond_own_simplex = 0;
+  for (WrapSimplexId c : flow.centred()) {
+    if (flow.simplex(c).size() == 1) continue;
+    const WrapUnstableResult um = sweep.unstable_manifold(c);
+    REQUIRE(!um.work_limit);
+    ++manifolds;
+    bool beyond = false;
+    for (const WrapUnstablePiece& piece : um.pieces) {
+      const Simplex& carrier = flow.simplex(piece.carrier);
+      if (!std::all_of(carrier.begin(), carrier.end(), [&](SiteId v) { return flow.simplex(c).contains(v); })) beyond = true;
+    }
+    if (beyond) ++beyond_own_simplex;
+    for (std::size_t k = 0; k < um.pieces.size(); k += 3) {
+      if (um.pieces[k].points.size() < 2) continue;  // a site or z(c): the line has no piece
+      const FlowLine line = trace_wrap_flow(kernel, complex, flow, centroid_of(um.pieces[k].points), 40);
+      ++lines;
+      for (const FlowPiece& piece : line.pieces) {
+        INFO("critical simplex of " << flow.simplex(c).size() << " vertices, piece " << k);
+        REQUIRE(in_union(um.pieces, piece.end));
+        ++breakpoints;
+      }
+    }
+  }
+  CHECK(manifolds >= 20);
+  CHECK(beyond_own_simplex >= 3);
+  CHECK(breakpoints >= lines);
 }

@@ -1,0 +1,91 @@
+// Unstable manifolds of h_Q on Del P, exactly, by a forward sweep through the Delaunay simplices
+// (thesis Prop. 2.19, lines 3078-3084: Um(c) = φ_Q(V_Q(c)), closed; Sec. 6.1: Vor Q = Del P), in
+// R² and R³. Q = the Voronoi vertices of P weighted by their squared circumradius; no
+// triangulation of Q is built (wrap_flow_trace.h says why).
+//
+// The flow on Del P (wrap_flow.h): a point of rel int H moves on the ray from the driver
+// z(H*) of H's driver face H* ⊇ H — inside H when H is tangential (H* = H), into rel int H* at once
+// when H is equivocal. A critical point c = z(σ) of a centred σ has V_Q(c) = σ (the Voronoi face
+// of Q dual to c is the Delaunay simplex itself). The sweep follows the closed convex sets the
+// flow carries:
+//   an item (H, A): A a convex polytope in the closed simplex H whose points of rel int H move by
+//   H's rule. Its points on ∂H move by the rules of the faces holding them: for each facet F of H,
+//   A ∩ F (a face of A: the vertices of A in F) is an item (F, A ∩ F), and so on down to sites.
+//   The points of A ∩ rel int H go to σ = H* (A lifted to σ's barycentric coordinates β), where
+//   they move away from d = z(σ). The ray d + s(a − d), s ≥ 1, leaves σ through the facet G_j
+//   opposite vertex j where β_j first vanishes; it can only be a facet with β_j(d) > 0. The points
+//   of A whose rays leave through G_j are A_j = A ∩ {β_j(d) β_i(a) − β_j(a) β_i(d) ≥ 0, i ≠ j}
+//   (the exit point then has every coordinate ≥ 0), and the exit set is the projective image
+//   X_j = {(β_j(d) a − β_j(a) d) / (β_j(d) − β_j(a)) : a ∈ A_j}, a convex polytope in G_j (the map
+//   is projective and A_j avoids its horizon). The swept piece conv(A ∪ ⋃ X_j) (the union of the
+//   segments [a, exit(a)]) is emitted; each (G_j, X_j) is a new item.
+//   The root of Um(c): the piece σ itself, and an item (F, F) for each facet F of σ.
+// Items are deduplicated (the flow is a function, so an item met twice has the same image), and h
+// increases along the flow (WrapFlow's precedence is acyclic), so the sweep ends; a work limit
+// guards it and is reported. Every coordinate is an exact rational and every decision a sign of
+// one; pieces in faces are pruned to their exact extreme points (a planar convex hull in
+// barycentric coordinates), the swept pieces of tetrahedra keep the points they are the hull of.
+// A zero coordinate of a driver that decides an exit or an entry (Assumption 2.17: the flow of a
+// simplex runs on a face of it) is reported, and the sweep goes on with WrapFlow's stated choice.
+#pragma once
+
+#include "algorithms/wrap_flow.h"
+#include "kernel/power_kernel.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace flowcert {
+
+/// A closed convex piece of an unstable manifold: the convex hull of `points` (exact; its
+/// extreme points, except for the 3D pieces of tetrahedra, whose hull may leave some out),
+/// inside the closed Delaunay simplex `carrier` (the driver face whose flow swept it).
+struct WrapUnstablePiece {
+  WrapSimplexId carrier;
+  std::vector<ExactPoint> points;
+};
+
+struct WrapUnstableOptions {
+  std::size_t max_items = 1000000;  ///< work items per sweep before it gives up (reported)
+};
+
+struct WrapUnstableResult {
+  std::vector<WrapSimplexId> critical;  ///< the centred simplices whose Um were swept
+  std::vector<WrapUnstablePiece> pieces;
+  std::size_t items = 0;                ///< distinct work items
+  bool work_limit = false;              ///< stopped at max_items: the union is incomplete
+  std::vector<std::string> degeneracies;
+};
+
+/// The sweep over one WrapFlow; caches the drivers' barycentric coordinates.
+class WrapUnstableSweep {
+ public:
+  /// `kernel` and `flow` must be those of the same unweighted sites (flow built from kernel).
+  WrapUnstableSweep(const Kernel& kernel, const WrapFlow& flow);
+  /// The union of Um(c) over the centred simplices `critical` (each must be centred:
+  /// std::invalid_argument otherwise), as closed convex pieces; an item reached from several
+  /// critical points is swept once.
+  WrapUnstableResult unstable_union(const std::vector<WrapSimplexId>& critical, const WrapUnstableOptions& options = {});
+  /// Um(c) alone.
+  WrapUnstableResult unstable_manifold(WrapSimplexId critical, const WrapUnstableOptions& options = {}) {
+    return unstable_union({critical}, options);
+  }
+
+ private:
+  const std::vector<Rational>& driver_coordinates(WrapSimplexId face);
+  const Kernel& kernel_;
+  const WrapFlow& flow_;
+  std::map<std::uint32_t, std::vector<Rational>> driver_coordinates_;
+};
+
+/// Whether the exact point x lies in the closed convex hull of `points` (any dimension ≤ 3; exact:
+/// x lies in a simplex spanned by at most n + 1 of them, Carathéodory). For tests and checks on
+/// small pieces: O(m^(n+1)) in the number of points m.
+bool convex_hull_contains(const std::vector<ExactPoint>& points, const ExactPoint& x);
+
+}  // namespace flowcert

@@ -22,6 +22,7 @@ add_library(flowcert_algorithms
   wrap_flow.cpp
   wrap_flow_trace.cpp
   wrap_unstable.cpp
+  wrap_unstable_nerve.cpp
   wrap.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel Threads::Threads)

@@ -25,10 +25,9 @@ Bary difference(const Bary& a, const Bary& b) {
   return d;
 }
 
-/// The extreme points of a finite point set whose affine hull has dimension ≤ 2 (a planar convex
-/// hull on two coordinates that are independent on that plane; collinear points are not
-/// extreme). A set of dimension 3 is returned deduplicated but unpruned.
-std::vector<Bary> extreme_points(std::vector<Bary> pts) {
+}  // namespace
+
+std::vector<std::vector<Rational>> planar_extreme_points(std::vector<std::vector<Rational>> pts) {
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() <= 2) return pts;
@@ -85,6 +84,10 @@ std::vector<Bary> extreme_points(std::vector<Bary> pts) {
   for (const Planar& p : hull) out.push_back(pts[p.index]);
   return out;
 }
+
+namespace {
+
+std::vector<Bary> extreme_points(std::vector<Bary> pts) { return planar_extreme_points(std::move(pts)); }
 
 /// conv(pts) ∩ {f ≥ 0} for an affine f, by its values at the points: the points with f ≥ 0 and
 /// the zero of f on every segment between points of opposite signs (a superset of the new
@@ -207,7 +210,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
   std::set<std::pair<std::uint32_t, std::vector<Bary>>> seen;
   std::vector<std::pair<WrapSimplexId, std::vector<Bary>>> work;
   std::set<std::string> events;
-  auto emit = [&](WrapSimplexId carrier, const std::vector<Bary>& pts) {
+  auto emit = [&](WrapSimplexId carrier, const std::vector<Bary>& pts, bool holds_driver) {
     const Simplex& s = flow_.simplex(carrier);
     WrapUnstablePiece piece;
     piece.carrier = carrier;
@@ -220,6 +223,8 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       }
       piece.points.push_back(std::move(x));
     }
+    piece.coordinates = pts;
+    piece.holds_driver = holds_driver;
     result.pieces.push_back(std::move(piece));
   };
   auto facet = [&](WrapSimplexId face, std::size_t drop) {
@@ -262,7 +267,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       e[i] = 1;
       whole.push_back(std::move(e));
     }
-    emit(c, whole);  // V_Q(c) = σ
+    emit(c, whole, true);  // V_Q(c) = σ
     if (size > 1)
       for (std::size_t j = 0; j < size; ++j) push(facet(c, j), restrict_to_facet(whole, j));
   }
@@ -273,7 +278,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
     const Simplex& h = flow_.simplex(face);
     const std::size_t size = static_cast<std::size_t>(h.size());
     if (size == 1) {  // a site: a maximum of h_Q
-      emit(face, pts);
+      emit(face, pts, true);
       continue;
     }
     // the points on ∂H move by the rules of their faces
@@ -315,7 +320,8 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
     // The rays from d through A. If d ∈ A (A holds the critical point z(σ): the flow passes
     // through it), they are the rays through the facets of A that miss d.
     std::vector<std::vector<Bary>> sources;
-    if (!convex_hull_contains(a, d)) {
+    const bool holds_driver = convex_hull_contains(a, d);
+    if (!holds_driver) {
       sources.push_back(a);
     } else {
       const std::vector<Bary> hull = extreme_points(a);
@@ -350,7 +356,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       swept.insert(swept.end(), exit.begin(), exit.end());
       push(facet(sigma_id, j), restrict_to_facet(exit, j));
     }
-    emit(sigma_id, extreme_points(std::move(swept)));
+    emit(sigma_id, extreme_points(std::move(swept)), holds_driver);
   }
   result.items = seen.size();
   result.degeneracies.assign(events.begin(), events.end());

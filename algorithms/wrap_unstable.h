@@ -48,6 +48,8 @@ namespace flowcert {
 struct WrapUnstablePiece {
   WrapSimplexId carrier;
   std::vector<ExactPoint> points;
+  std::vector<std::vector<Rational>> coordinates;  ///< the points' barycentric coordinates in the carrier
+  bool holds_driver = false;                       ///< z(carrier) lies in the piece (its rays start inside it)
 };
 
 struct WrapUnstableOptions {
@@ -60,6 +62,15 @@ struct WrapUnstableResult {
   std::size_t items = 0;                ///< distinct work items
   bool work_limit = false;              ///< stopped at max_items: the union is incomplete
   std::vector<std::string> degeneracies;
+};
+
+/// The Betti numbers of a union of pieces (wrap_unstable_union_betti).
+struct WrapUnionBetti {
+  std::vector<int> betti_z2, betti_z3;  ///< β₀ … β_{n−1} over Z/2 and Z/3 (n = 2, 3)
+  std::size_t pieces = 0;               ///< pieces given
+  std::size_t kept = 0;                 ///< after dropping duplicates and pieces inside a whole simplex piece
+  std::vector<std::size_t> nerve_simplices;  ///< meeting pairs, triples (and quadruples in R³)
+  bool exceeded = false;                ///< the nerve outgrew its budget: no Betti numbers
 };
 
 /// The sweep over one WrapFlow; caches the drivers' barycentric coordinates.
@@ -75,6 +86,23 @@ class WrapUnstableSweep {
   WrapUnstableResult unstable_manifold(WrapSimplexId critical, const WrapUnstableOptions& options = {}) {
     return unstable_union({critical}, options);
   }
+  /// β of the union of `pieces` (from this sweep), exactly, by the nerve of the pieces (Borsuk's
+  /// nerve theorem for finitely many closed convex sets; by Helly's theorem in Rⁿ the subfamilies
+  /// of at most n + 1 pieces decide the nerve's n-skeleton, hence β₀ … β_{n−1}).
+  ///   - A piece inside another is dropped first (the union and the homotopy type of the nerve are
+  ///     kept: a strong collapse): duplicates, and pieces whose carrier is a face of the carrier
+  ///     of a piece that is the whole closed simplex.
+  ///   - Pieces in closed Delaunay simplices meet only in the common face F of their carriers,
+  ///     where each is the hull of its points in F: F a site, an edge (intervals) or a triangle
+  ///     (exact planar clipping) decides at once.
+  ///   - Pieces swept in the same tetrahedron τ are unions of segments [a, exit(a)] on rays from
+  ///     z(τ), which all end on ∂τ: unless they all hold z(τ), they meet iff they meet on an exit
+  ///     facet of τ (each ray's exit point lies in every piece that holds a point of the ray).
+  /// Gives up (exceeded) beyond `max_simplices` nerve simplices.
+  WrapUnionBetti union_betti(const std::vector<WrapUnstablePiece>& pieces, std::size_t max_simplices = 4000000);
+  /// Whether pieces of this sweep have a common point: the exact test union_betti builds the
+  /// nerve with (see there).
+  bool pieces_meet(const std::vector<const WrapUnstablePiece*>& family);
 
  private:
   const std::vector<Rational>& driver_coordinates(WrapSimplexId face);
@@ -82,6 +110,12 @@ class WrapUnstableSweep {
   const WrapFlow& flow_;
   std::map<std::uint32_t, std::vector<Rational>> driver_coordinates_;
 };
+
+/// The extreme points of a finite set of exact points (barycentric or Cartesian coordinates)
+/// whose affine hull has dimension ≤ 2, in cyclic order (a planar convex hull on two coordinates
+/// independent on that plane; collinear points are not extreme; two ends for a segment). A set
+/// of dimension 3 is returned sorted and deduplicated, unpruned.
+std::vector<std::vector<Rational>> planar_extreme_points(std::vector<std::vector<Rational>> points);
 
 /// Whether the exact point x lies in the closed convex hull of `points` (any dimension ≤ 3; exact:
 /// x lies in a simplex spanned by at most n + 1 of them, Carathéodory). For tests and checks on

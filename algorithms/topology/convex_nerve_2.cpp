@@ -123,6 +123,13 @@ bool boxes_meet(const Piece& a, const Piece& b) {
 
 }  // namespace
 
+bool convex_pieces_meet_2(const std::vector<std::vector<ExactPoint>>& input) {
+  if (input.empty()) return true;
+  std::vector<ExactPoint> common = make_piece(input[0], 0).vertices;
+  for (std::size_t i = 1; i < input.size() && !common.empty(); ++i) common = intersect(common, make_piece(input[i], i));
+  return !common.empty();
+}
+
 ConvexUnionBetti convex_union_betti_2(const std::vector<std::vector<ExactPoint>>& input) {
   std::vector<Piece> pieces;
   pieces.reserve(input.size());

@@ -28,4 +28,8 @@ struct ConvexUnionBetti {
 /// not in convex position.
 ConvexUnionBetti convex_union_betti_2(const std::vector<std::vector<ExactPoint>>& pieces);
 
+/// Whether finitely many closed convex planar pieces (given as above) have a common point, by
+/// exact clipping. Throws like convex_union_betti_2.
+bool convex_pieces_meet_2(const std::vector<std::vector<ExactPoint>>& pieces);
+
 }  // namespace flowcert::topology

@@ -4,6 +4,8 @@
 #include "algorithms/critical_points.h"
 #include "algorithms/flow.h"
 #include "algorithms/random_samples.h"
+#include "algorithms/topology/betti_numbers.h"
+#include "algorithms/topology/convex_nerve_2.h"
 #include "algorithms/topology/topology_summary.h"
 #include "algorithms/wrap.h"
 #include "algorithms/wrap_flow_trace.h"
@@ -692,4 +694,153 @@ TEST_CASE("wrap unstable manifolds in R³: forward-invariant under the exact flo
   CHECK(manifolds >= 20);
   CHECK(beyond_own_simplex >= 3);
   CHECK(breakpoints >= lines);
+}
+
+namespace {
+
+std::vector<ExactPoint> planar_hull(const std::vector<ExactPoint>& points) { return planar_extreme_points(points); }
+
+// 0 ∈ conv{a − b}: the hulls of a and b meet (exact, Carathéodory; small sets only).
+bool hulls_meet_brute_force(const std::vector<ExactPoint>& a, const std::vector<ExactPoint>& b) {
+  std::vector<ExactPoint> difference;
+  for (const ExactPoint& x : a)
+    for (const ExactPoint& y : b) {
+      ExactPoint d(x.size());
+      for (std::size_t k = 0; k < d.size(); ++k) d[k] = x[k] - y[k];
+      difference.push_back(std::move(d));
+    }
+  return convex_hull_contains(difference, ExactPoint(a.front().size(), Rational(0)));
+}
+
+}  // namespace
+
+TEST_CASE("wrap unstable nerve: planar meets and Betti numbers agree with the generic planar nerve", "[wrap][unstable]") {
+  std::size_t unions = 0, with_topology = 0, pairs_compared = 0, triples_compared = 0;
+  for (std::uint64_t seed : {41u, 42u, 43u}) {
+    const PointSet sites = random_cube_points(50, 2, seed);
+    const DelaunayComplex complex(sites);
+    const Kernel kernel(sites);
+    const WrapFlow flow(kernel, complex);
+    REQUIRE(flow.general_position());
+    WrapUnstableSweep sweep(kernel, flow);
+    SampleRandom random(seed);
+    std::vector<WrapSimplexId> centred;
+    for (WrapSimplexId c : flow.centred())
+      if (flow.simplex(c).size() > 1) centred.push_back(c);
+    for (int round = 0; round < 4; ++round) {
+      std::vector<WrapSimplexId> chosen;
+      for (WrapSimplexId c : centred)
+        if (random.next() % 3 == 0) chosen.push_back(c);
+      if (chosen.empty()) continue;
+      const WrapUnstableResult e = sweep.unstable_union(chosen);
+      REQUIRE(!e.work_limit);
+      std::vector<std::vector<ExactPoint>> cartesian;
+      for (const WrapUnstablePiece& p : e.pieces) cartesian.push_back(planar_hull(p.points));
+      const topology::ConvexUnionBetti generic = topology::convex_union_betti_2(cartesian);
+      const WrapUnionBetti mine = sweep.union_betti(e.pieces);
+      REQUIRE(!mine.exceeded);
+      INFO("seed " << seed << " round " << round << ": " << e.pieces.size() << " pieces");
+      CHECK(mine.betti_z2 == generic.betti_z2);
+      CHECK(mine.betti_z3 == generic.betti_z3);
+      ++unions;
+      if (generic.betti_z2 != std::vector<int>{1, 0}) ++with_topology;
+      // the exact meet test itself, on pairs and triples of pieces
+      for (int t = 0; t < 300; ++t) {
+        const std::size_t i = random.next() % e.pieces.size(), j = random.next() % e.pieces.size(),
+                          k = random.next() % e.pieces.size();
+        REQUIRE(sweep.pieces_meet({&e.pieces[i], &e.pieces[j]}) == topology::convex_pieces_meet_2({cartesian[i], cartesian[j]}));
+        REQUIRE(sweep.pieces_meet({&e.pieces[i], &e.pieces[j], &e.pieces[k]}) ==
+                topology::convex_pieces_meet_2({cartesian[i], cartesian[j], cartesian[k]}));
+        pairs_compared += 1;
+        triples_compared += 1;
+      }
+    }
+  }
+  CHECK(unions >= 8);
+  CHECK(with_topology >= 2);  // unions with more than one component or with holes
+  CHECK(pairs_compared >= 2400);
+  CHECK(triples_compared >= 2400);
+}
+
+TEST_CASE("wrap unstable nerve in R³: meets by brute force, whole simplices by simplicial homology", "[wrap][unstable]") {
+  const PointSet sites = random_cube_points(40, 3, 29);
+  const DelaunayComplex complex(sites);
+  const Kernel kernel(sites);
+  const WrapFlow flow(kernel, complex);
+  REQUIRE(flow.general_position());
+  WrapUnstableSweep sweep(kernel, flow);
+  SampleRandom random(5);
+  // (1) pairs of swept pieces (same tetrahedron included) against 0 ∈ conv(A − B)
+  std::vector<WrapSimplexId> centred;
+  for (WrapSimplexId c : flow.centred())
+    if (flow.simplex(c).size() > 1) centred.push_back(c);
+  const WrapUnstableResult e = sweep.unstable_union(centred);
+  REQUIRE(!e.work_limit);
+  std::vector<const WrapUnstablePiece*> small;
+  for (const WrapUnstablePiece& p : e.pieces)
+    if (p.points.size() <= 6 && p.points.size() >= 2) small.push_back(&p);
+  REQUIRE(small.size() >= 20);
+  std::map<std::uint32_t, std::vector<const WrapUnstablePiece*>> by_tetrahedron;
+  for (const WrapUnstablePiece* p : small)
+    if (flow.simplex(p->carrier).size() == 4) by_tetrahedron[p->carrier.value()].push_back(p);
+  std::vector<const std::vector<const WrapUnstablePiece*>*> shared;
+  for (const auto& [id, list] : by_tetrahedron)
+    if (list.size() >= 2) shared.push_back(&list);
+  REQUIRE(shared.size() >= 5);
+  std::size_t same_tetrahedron = 0, meeting = 0, compared = 0;
+  for (int t = 0; t < 600; ++t) {
+    const WrapUnstablePiece* a = small[random.next() % small.size()];
+    const WrapUnstablePiece* b = small[random.next() % small.size()];
+    if (t % 2 == 0) {  // every other pair from one tetrahedron (pieces swept from the same z)
+      const auto& list = *shared[random.next() % shared.size()];
+      a = list[random.next() % list.size()];
+      b = list[random.next() % list.size()];
+    }
+    const bool mine = sweep.pieces_meet({a, b});
+    REQUIRE(mine == hulls_meet_brute_force(a->points, b->points));
+    ++compared;
+    if (mine) ++meeting;
+    if (a->carrier == b->carrier && a != b && flow.simplex(a->carrier).size() == 4) ++same_tetrahedron;
+  }
+  CHECK(same_tetrahedron >= 20);
+  CHECK(meeting >= 50);
+  CHECK(compared - meeting >= 50);
+  // (2) whole closed tetrahedra: the union is a subcomplex, whose homology is computed directly
+  std::vector<std::uint32_t> tetrahedra;
+  for (std::uint32_t id = flow.first(3); id < flow.first(4); ++id) tetrahedra.push_back(id);
+  std::size_t nontrivial = 0;
+  for (int round = 0; round < 6; ++round) {
+    std::vector<WrapUnstablePiece> pieces;
+    std::vector<std::vector<topology::VertexId>> facets;
+    for (std::uint32_t id : tetrahedra) {
+      if (random.next() % 2) continue;
+      WrapUnstablePiece p;
+      p.carrier = WrapSimplexId(id);
+      const Simplex& s = flow.simplex(p.carrier);
+      facets.emplace_back();
+      for (int i = 0; i < 4; ++i) {
+        p.points.push_back(sites.exact_point(s[i]));
+        std::vector<Rational> unit(4, Rational(0));
+        unit[static_cast<std::size_t>(i)] = 1;
+        p.coordinates.push_back(unit);
+        facets.back().push_back(topology::VertexId(s[i].value()));
+      }
+      pieces.push_back(std::move(p));
+    }
+    const WrapUnionBetti mine = sweep.union_betti(pieces);
+    REQUIRE(!mine.exceeded);
+    const auto direct = topology::betti_numbers(topology::SimplicialComplex::from_facets(sites.size(), facets), {2, 3});
+    std::vector<int> expected = direct[0].values;
+    expected.resize(3, 0);
+    // isolated sites of the vertex range are not in the union
+    expected[0] -= static_cast<int>(sites.size());
+    std::set<std::uint32_t> used;
+    for (const auto& f : facets)
+      for (topology::VertexId v : f) used.insert(v.value());
+    expected[0] += static_cast<int>(used.size());
+    INFO("round " << round);
+    CHECK(mine.betti_z2 == expected);
+    if (expected != std::vector<int>{1, 0, 0}) ++nontrivial;
+  }
+  CHECK(nontrivial >= 3);
 }

@@ -1,0 +1,232 @@
+// WrapUnstableSweep::union_betti (wrap_unstable.h): the Betti numbers of a union of unstable
+// manifold pieces by their exact nerve.
+#include "algorithms/topology/betti_numbers.h"
+#include "algorithms/topology/convex_nerve_2.h"
+#include "algorithms/wrap_unstable.h"
+
+#include <algorithm>
+#include <array>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace flowcert {
+
+namespace {
+
+using Bary = std::vector<Rational>;
+
+/// A piece restricted to a face F of its carrier: the hull of its points in F, in F's
+/// barycentric coordinates (F's vertices in increasing order).
+std::vector<Bary> restrict_to(const WrapUnstablePiece& piece, const Simplex& carrier, const Simplex& face) {
+  std::vector<std::size_t> at;  // position in the carrier of each vertex of the face
+  std::vector<bool> in_face(static_cast<std::size_t>(carrier.size()), false);
+  for (int i = 0; i < face.size(); ++i) {
+    int k = 0;
+    while (carrier[k] != face[i]) ++k;
+    at.push_back(static_cast<std::size_t>(k));
+    in_face[static_cast<std::size_t>(k)] = true;
+  }
+  std::vector<Bary> out;
+  for (const Bary& b : piece.coordinates) {
+    bool inside = true;
+    for (std::size_t k = 0; k < b.size() && inside; ++k) inside = in_face[k] || sgn(b[k]) == 0;
+    if (!inside) continue;
+    Bary r;
+    for (std::size_t k : at) r.push_back(b[k]);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<Bary> drop_coordinate(const std::vector<Bary>& pts, std::size_t j) {
+  std::vector<Bary> out;
+  for (const Bary& p : pts) {
+    if (sgn(p[j]) != 0) continue;
+    Bary q;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (i != j) q.push_back(p[i]);
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
+}  // namespace
+
+bool WrapUnstableSweep::pieces_meet(const std::vector<const WrapUnstablePiece*>& family) {
+  if (family.empty()) return true;
+  std::vector<SiteId> common = flow_.simplex(family[0]->carrier).vertices();
+  for (std::size_t f = 1; f < family.size() && !common.empty(); ++f) {
+    const Simplex& c = flow_.simplex(family[f]->carrier);
+    common.erase(std::remove_if(common.begin(), common.end(), [&](SiteId v) { return !c.contains(v); }), common.end());
+  }
+  if (common.empty()) return false;
+  const Simplex face(common);
+  std::vector<std::vector<Bary>> sets;
+  for (const WrapUnstablePiece* piece : family) {
+    sets.push_back(restrict_to(*piece, flow_.simplex(piece->carrier), face));
+    if (sets.back().empty()) return false;
+  }
+  // decide for sets in the face F (barycentric in F); `driver`: every set is swept from z(F)
+  std::function<bool(const Simplex&, const std::vector<std::vector<Bary>>&, const std::vector<bool>*)> decide;
+  decide = [&](const Simplex& f, const std::vector<std::vector<Bary>>& s, const std::vector<bool>* holds) -> bool {
+    for (const auto& set : s)
+      if (set.empty()) return false;
+    if (f.size() == 1) return true;
+    if (f.size() == 2) {  // intervals in the first coordinate
+      Rational lo = -1, hi = 2;
+      for (const auto& set : s) {
+        Rational a = set[0][0], b = set[0][0];
+        for (const Bary& p : set) {
+          a = std::min(a, p[0]);
+          b = std::max(b, p[0]);
+        }
+        lo = std::max(lo, a);
+        hi = std::min(hi, b);
+      }
+      return lo <= hi;
+    }
+    if (f.size() == 3) {  // the affine chart (β₁, β₂) of the triangle
+      std::vector<std::vector<ExactPoint>> planar;
+      for (const auto& set : s) {
+        planar.emplace_back();
+        for (const Bary& p : planar_extreme_points(set)) planar.back().push_back({p[1], p[2]});
+      }
+      return topology::convex_pieces_meet_2(planar);
+    }
+    // a tetrahedron: every set is a piece swept in it from d = z(F)
+    if (holds && std::all_of(holds->begin(), holds->end(), [](bool h) { return h; })) return true;
+    const std::optional<WrapSimplexId> id = flow_.find(f);
+    if (!id) throw std::logic_error("union_betti: a carrier that is no simplex");
+    const Bary& d = driver_coordinates(*id);
+    for (std::size_t j = 0; j < 4; ++j) {
+      if (sgn(d[j]) <= 0) continue;
+      std::vector<SiteId> g;
+      for (int i = 0; i < 4; ++i)
+        if (static_cast<std::size_t>(i) != j) g.push_back(f[i]);
+      std::vector<std::vector<Bary>> on_exit;
+      for (const auto& set : s) on_exit.push_back(drop_coordinate(set, j));
+      if (decide(Simplex(g), on_exit, nullptr)) return true;
+    }
+    return false;
+  };
+  std::vector<bool> holds;
+  for (const WrapUnstablePiece* piece : family) holds.push_back(piece->holds_driver);
+  return decide(face, sets, &holds);
+}
+
+WrapUnionBetti WrapUnstableSweep::union_betti(const std::vector<WrapUnstablePiece>& input, std::size_t max_simplices) {
+  const int n = flow_.dimension();
+  WrapUnionBetti out;
+  out.pieces = input.size();
+  // Drop duplicates and pieces inside a piece that is a whole closed simplex.
+  auto whole = [](const WrapUnstablePiece& p) {  // its points are the carrier's vertices
+    const std::size_t k = p.coordinates.empty() ? 0 : p.coordinates.front().size();
+    std::set<std::size_t> vertices;
+    for (const Bary& b : p.coordinates) {
+      if (std::count_if(b.begin(), b.end(), [](const Rational& x) { return sgn(x) != 0; }) != 1) return false;
+      vertices.insert(static_cast<std::size_t>(std::find_if(b.begin(), b.end(), [](const Rational& x) { return sgn(x) != 0; }) - b.begin()));
+    }
+    return k > 0 && vertices.size() == k;
+  };
+  std::map<Simplex, int> covered;  // a face → the largest dimension of a whole piece holding it
+  for (const WrapUnstablePiece& p : input) {
+    if (!whole(p)) continue;
+    const Simplex& s = flow_.simplex(p.carrier);
+    const std::size_t k = static_cast<std::size_t>(s.size());
+    for (std::uint32_t mask = 1; mask < (1u << k); ++mask) {
+      std::vector<SiteId> f;
+      for (std::size_t i = 0; i < k; ++i)
+        if (mask & (1u << i)) f.push_back(s[static_cast<int>(i)]);
+      int& d = covered[Simplex(f)];
+      d = std::max(d, s.dimension() + 1);  // stored +1 so that 0 means "not covered"
+    }
+  }
+  std::vector<const WrapUnstablePiece*> pieces;
+  std::set<std::pair<std::uint32_t, std::vector<Bary>>> seen;
+  std::set<std::uint32_t> whole_kept;
+  for (const WrapUnstablePiece& p : input) {
+    const Simplex& s = flow_.simplex(p.carrier);
+    const auto it = covered.find(s);
+    if (it != covered.end()) {
+      if (it->second > s.dimension() + 1 || !whole(p)) continue;  // inside a larger whole piece, or in its own
+      if (!whole_kept.insert(p.carrier.value()).second) continue;
+    }
+    std::vector<Bary> key = p.coordinates;
+    std::sort(key.begin(), key.end());
+    if (!seen.emplace(p.carrier.value(), std::move(key)).second) continue;
+    pieces.push_back(&p);
+  }
+  out.kept = pieces.size();
+
+  auto meet = [&](const std::vector<std::size_t>& family) {
+    std::vector<const WrapUnstablePiece*> f;
+    for (std::size_t i : family) f.push_back(pieces[i]);
+    return pieces_meet(f);
+  };
+
+  // pairs among pieces whose carriers share a vertex
+  std::map<SiteId, std::vector<std::size_t>> at_site;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (SiteId v : flow_.simplex(pieces[i]->carrier)) at_site[v].push_back(i);
+  std::vector<std::vector<std::size_t>> nb(pieces.size());
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < pieces.size() && !out.exceeded; ++i) {
+    std::set<std::size_t> candidates;
+    for (SiteId v : flow_.simplex(pieces[i]->carrier))
+      for (std::size_t j : at_site[v])
+        if (j > i) candidates.insert(j);
+    for (std::size_t j : candidates)
+      if (meet({i, j})) nb[i].push_back(j);
+    total += nb[i].size();
+    if (total > max_simplices) out.exceeded = true;
+  }
+  out.nerve_simplices.assign(static_cast<std::size_t>(n), 0);
+  out.nerve_simplices[0] = total;
+  std::vector<std::vector<topology::VertexId>> facets;
+  auto vertex = [](std::size_t i) { return topology::VertexId(static_cast<std::uint32_t>(i)); };
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    facets.push_back({vertex(i)});
+    for (std::size_t j : nb[i]) facets.push_back({vertex(i), vertex(j)});
+  }
+  auto common_after = [&](const std::vector<std::size_t>& a, const std::vector<std::size_t>& b) {
+    std::vector<std::size_t> c;
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(c));
+    return c;
+  };
+  std::set<std::array<std::size_t, 3>> triples;
+  for (std::size_t i = 0; i < pieces.size() && !out.exceeded; ++i)
+    for (std::size_t j : nb[i])
+      for (std::size_t k : common_after(nb[i], nb[j])) {
+        if (!meet({i, j, k})) continue;
+        triples.insert({i, j, k});
+        facets.push_back({vertex(i), vertex(j), vertex(k)});
+        if (++total > max_simplices) out.exceeded = true;
+      }
+  out.nerve_simplices[1] = triples.size();
+  if (n == 3) {
+    std::size_t quadruples = 0;
+    for (const auto& t : triples) {
+      if (out.exceeded) break;
+      for (std::size_t l : common_after(common_after(nb[t[0]], nb[t[1]]), nb[t[2]])) {
+        if (!triples.count({t[0], t[1], l}) || !triples.count({t[0], t[2], l}) || !triples.count({t[1], t[2], l})) continue;
+        if (!meet({t[0], t[1], t[2], l})) continue;
+        facets.push_back({vertex(t[0]), vertex(t[1]), vertex(t[2]), vertex(l)});
+        ++quadruples;
+        if (++total > max_simplices) out.exceeded = true;
+      }
+    }
+    out.nerve_simplices[2] = quadruples;
+  }
+  if (out.exceeded) return out;
+  const topology::SimplicialComplex nerve = topology::SimplicialComplex::from_facets(pieces.size(), facets);
+  for (const topology::FieldBetti& b : topology::betti_numbers(nerve, {2, 3})) {
+    std::vector<int> values = b.values;
+    values.resize(static_cast<std::size_t>(n), 0);  // β₀ … β_{n−1}: those of the union; the rest belongs to the skeleton
+    (b.prime == 2 ? out.betti_z2 : out.betti_z3) = values;
+  }
+  return out;
+}
+
+}  // namespace flowcert

@@ -89,6 +89,28 @@ namespace {
 
 std::vector<Bary> extreme_points(std::vector<Bary> pts) { return planar_extreme_points(std::move(pts)); }
 
+/// The dimension of the affine hull of a non-empty point set (exact elimination).
+int affine_dimension(const std::vector<Bary>& pts) {
+  std::vector<Bary> rows;
+  for (std::size_t i = 1; i < pts.size(); ++i) rows.push_back(difference(pts[i], pts[0]));
+  int rank = 0;
+  const std::size_t n = pts.front().size();
+  for (std::size_t c = 0; c < n && static_cast<std::size_t>(rank) < rows.size(); ++c) {
+    std::size_t pivot = static_cast<std::size_t>(rank);
+    while (pivot < rows.size() && sgn(rows[pivot][c]) == 0) ++pivot;
+    if (pivot == rows.size()) continue;
+    std::swap(rows[static_cast<std::size_t>(rank)], rows[pivot]);
+    const Bary& r = rows[static_cast<std::size_t>(rank)];
+    for (std::size_t i = static_cast<std::size_t>(rank) + 1; i < rows.size(); ++i) {
+      if (sgn(rows[i][c]) == 0) continue;
+      const Rational f = rows[i][c] / r[c];
+      for (std::size_t a = c; a < n; ++a) rows[i][a] -= f * r[a];
+    }
+    ++rank;
+  }
+  return rank;
+}
+
 /// conv(pts) ∩ {f ≥ 0} for an affine f, by its values at the points: the points with f ≥ 0 and
 /// the zero of f on every segment between points of opposite signs (a superset of the new
 /// vertices, pruned).
@@ -208,6 +230,16 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
   WrapUnstableResult result;
   result.critical = critical;
   std::set<std::pair<std::uint32_t, std::vector<Bary>>> seen;
+  // Driver faces swept whole (a swept piece that is the closed simplex): every ray of h_Q's flow
+  // in them is followed already, so an item driven into one adds nothing (the flow is a function).
+  std::vector<bool> swept_whole(flow_.size(), false);
+  auto is_whole = [](const std::vector<Bary>& pts, std::size_t k) {  // every vertex of the simplex is a point
+    std::size_t vertices = 0;
+    for (const Bary& p : pts)
+      if (std::count_if(p.begin(), p.end(), [](const Rational& x) { return sgn(x) != 0; }) == 1) ++vertices;
+    return vertices == k;
+  };
+
   std::vector<std::pair<WrapSimplexId, std::vector<Bary>>> work;
   std::set<std::string> events;
   auto emit = [&](WrapSimplexId carrier, const std::vector<Bary>& pts, bool holds_driver) {
@@ -268,6 +300,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       whole.push_back(std::move(e));
     }
     emit(c, whole, true);  // V_Q(c) = σ
+    swept_whole[c.value()] = true;
     if (size > 1)
       for (std::size_t j = 0; j < size; ++j) push(facet(c, j), restrict_to_facet(whole, j));
   }
@@ -281,17 +314,25 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       emit(face, pts, true);
       continue;
     }
-    // the points on ∂H move by the rules of their faces
-    for (std::size_t j = 0; j < size; ++j) push(facet(face, j), restrict_to_facet(pts, j));
-    // does A reach rel int H? (its centroid has every coordinate > 0)
-    bool interior = true;
-    for (std::size_t i = 0; i < size && interior; ++i) {
-      Rational sum = 0;
-      for (const Bary& p : pts) sum += p[i];
-      interior = sgn(sum) > 0;
+    // rel int A lies in rel int F for the face F of H spanned by the coordinates A uses
+    std::vector<SiteId> support;
+    for (std::size_t i = 0; i < size; ++i)
+      if (std::any_of(pts.begin(), pts.end(), [&](const Bary& p) { return sgn(p[i]) != 0; })) support.push_back(h[static_cast<int>(i)]);
+    if (support.size() < size) {
+      const std::optional<WrapSimplexId> lower = flow_.find(Simplex(support));
+      if (!lower) throw std::logic_error("wrap_unstable: a face of a Delaunay simplex is missing");
+      const std::vector<std::size_t> at = positions(Simplex(support), h);
+      std::vector<Bary> restricted;
+      for (const Bary& p : pts) {
+        Bary q;
+        for (std::size_t i : at) q.push_back(p[i]);
+        restricted.push_back(std::move(q));
+      }
+      push(*lower, std::move(restricted));
+      continue;
     }
-    if (!interior) continue;
     const WrapSimplexId sigma_id = flow_.driver_face(face);
+    if (swept_whole[sigma_id.value()]) continue;
     const Simplex& sigma = flow_.simplex(sigma_id);
     const std::size_t k = static_cast<std::size_t>(sigma.size());
     const Bary& d = driver_coordinates(sigma_id);
@@ -334,6 +375,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
                     sources.end());
     }
     std::vector<Bary> swept = a;
+    std::vector<std::vector<Bary>> exits(k);
     for (std::size_t j = 0; j < k; ++j) {
       if (sgn(d[j]) <= 0) continue;
       std::vector<Bary> exit;
@@ -354,9 +396,19 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       if (exit.empty()) continue;
       exit = extreme_points(std::move(exit));
       swept.insert(swept.end(), exit.begin(), exit.end());
-      push(facet(sigma_id, j), restrict_to_facet(exit, j));
+      exits[j] = std::move(exit);
     }
-    emit(sigma_id, extreme_points(std::move(swept)), holds_driver);
+    // The exit sets of the largest dimension go on. The others lie in their closure (the exit
+    // boundary is the image of A's rays, the closure of its part of top dimension), and so, the
+    // flow being continuous (Thm 2.11), do their flow lines: Um is closed.
+    int top = -1;
+    for (const auto& x : exits)
+      if (!x.empty()) top = std::max(top, affine_dimension(x));
+    for (std::size_t j = 0; j < k; ++j)
+      if (!exits[j].empty() && affine_dimension(exits[j]) == top) push(facet(sigma_id, j), restrict_to_facet(exits[j], j));
+    std::vector<Bary> piece = extreme_points(std::move(swept));
+    if (is_whole(piece, k)) swept_whole[sigma_id.value()] = true;
+    emit(sigma_id, piece, holds_driver);
   }
   result.items = seen.size();
   result.degeneracies.assign(events.begin(), events.end());

@@ -8,25 +8,36 @@
 // when H is equivocal. A critical point c = z(σ) of a centred σ has V_Q(c) = σ (the Voronoi face
 // of Q dual to c is the Delaunay simplex itself). The sweep follows the closed convex sets the
 // flow carries:
-//   an item (H, A): A a convex polytope in the closed simplex H whose points of rel int H move by
-//   H's rule. Its points on ∂H move by the rules of the faces holding them: for each facet F of H,
-//   A ∩ F (a face of A: the vertices of A in F) is an item (F, A ∩ F), and so on down to sites.
-//   The points of A ∩ rel int H go to σ = H* (A lifted to σ's barycentric coordinates β), where
-//   they move away from d = z(σ). The ray d + s(a − d), s ≥ 1, leaves σ through the facet G_j
-//   opposite vertex j where β_j first vanishes; it can only be a facet with β_j(d) > 0. The points
-//   of A whose rays leave through G_j are A_j = A ∩ {β_j(d) β_i(a) − β_j(a) β_i(d) ≥ 0, i ≠ j}
-//   (the exit point then has every coordinate ≥ 0), and the exit set is the projective image
+//   an item (H, A): A a convex polytope in the closed simplex H, whose relative interior lies in
+//   rel int H (else the item is moved to the face of H spanned by A). Its points move by H's
+//   rule: they go to σ = H* (A lifted to σ's barycentric coordinates β), where they move away
+//   from d = z(σ). The ray d + s(a − d), s ≥ 1, leaves σ through the facet G_j opposite vertex j
+//   where β_j first vanishes; it can only be a facet with β_j(d) > 0. The points of A whose rays
+//   leave through G_j are A_j = A ∩ {β_j(d) β_i(a) − β_j(a) β_i(d) ≥ 0, i ≠ j} (the exit point
+//   then has every coordinate ≥ 0), and the exit set is the projective image
 //   X_j = {(β_j(d) a − β_j(a) d) / (β_j(d) − β_j(a)) : a ∈ A_j}, a convex polytope in G_j (the map
-//   is projective and A_j avoids its horizon). The swept piece conv(A ∪ ⋃ X_j) (the union of the
-//   segments [a, exit(a)]) is emitted; each (G_j, X_j) is a new item.
+//   is projective and A_j avoids its horizon). If d ∈ A (A holds the critical point z(σ)), the
+//   rays are those through the facets of A that miss d. The swept piece conv(A ∪ ⋃ X_j) (the
+//   union of the segments [a, exit(a)]) is emitted, and each X_j of the largest dimension among
+//   them is a new item (G_j, X_j).
 //   The root of Um(c): the piece σ itself, and an item (F, F) for each facet F of σ.
-// Items are deduplicated (the flow is a function, so an item met twice has the same image), and h
-// increases along the flow (WrapFlow's precedence is acyclic), so the sweep ends; a work limit
-// guards it and is reported. Every coordinate is an exact rational and every decision a sign of
-// one; pieces in faces are pruned to their exact extreme points (a planar convex hull in
-// barycentric coordinates), the swept pieces of tetrahedra keep the points they are the hull of.
+// Boundaries are not followed separately: the flow is continuous (Thm 2.11), so the flow of a
+// limit of points is the limit of their flows, and Um, being closed, is the closure of the flow of
+// the relative interiors (the exit sets of lower dimension lie in the closure of the others).
+// Items are deduplicated (the flow is a function, so an item met twice has the same image); an
+// item driven into a simplex already swept whole adds nothing and is dropped. h increases along
+// the flow (WrapFlow's precedence is acyclic), so the sweep ends; a work limit guards it and is
+// reported. Every coordinate is an exact rational and every decision a sign of one; pieces in
+// faces are pruned to their exact extreme points (a planar convex hull in barycentric
+// coordinates), the swept pieces of tetrahedra keep the points they are the hull of.
 // A zero coordinate of a driver that decides an exit or an entry (Assumption 2.17: the flow of a
 // simplex runs on a face of it) is reported, and the sweep goes on with WrapFlow's stated choice.
+//
+// Cost: in the plane the pieces stay few. In space the exit sets fragment: a tetrahedron entered
+// through two facets splits its exit facets along the images of the entry edges, and the
+// fragments multiply downstream, while their exact coordinates grow by thousands of bits. The
+// union of Um over the surface and inner critical points of a 1509-point sphere sample passed
+// 40 000 items (5 minutes) without ending.
 #pragma once
 
 #include "algorithms/wrap_flow.h"
@@ -53,7 +64,7 @@ struct WrapUnstablePiece {
 };
 
 struct WrapUnstableOptions {
-  std::size_t max_items = 1000000;  ///< work items per sweep before it gives up (reported)
+  std::size_t max_items = 100000;  ///< work items per sweep before it gives up (reported)
 };
 
 struct WrapUnstableResult {

@@ -13,10 +13,15 @@
 // nerve of its closed convex pieces (regions, edge pieces, flow-line segments, points; exact,
 // algorithms/topology/convex_nerve_2.h), and are compared with those of S (S ∪ Σ_δ retracts onto
 // cl S, Lemma 6.12, whatever δ in the range). Homotopy equivalent sets have equal Betti numbers, so
-// unequal ones refute the statement on the sample; equal ones are evidence. In R³, E needs Outflow
-// of weighted sites in R³, which is not implemented: hypothesis-unmet, with that reason.
+// unequal ones refute the statement on the sample; equal ones are evidence.
+// In R³, E comes from the exact forward sweep of h_Q1 through Del P1 (Vor Q1 = Del P1;
+// algorithms/wrap_unstable.h): a centred simplex σ of P is V_Q1(z(σ)), and the sweep carries it
+// through the Delaunay simplices of P1. β₀, β₁, β₂ of E come from the exact nerve of its pieces
+// (Helly in R³: up to quadruples; `WrapUnstableSweep::union_betti`), compared with S's. A nerve
+// beyond its budget makes the verdict inconclusive.
 #include "algorithms/topology/convex_nerve_2.h"
 #include "algorithms/unstable_manifold_2.h"
+#include "algorithms/wrap_unstable.h"
 #include "proofs/checks/wrap_common.h"
 
 namespace flowcert::checks {
@@ -26,18 +31,91 @@ std::function<void(std::vector<std::vector<ExactPoint>>&)>& pieces_doctor() {
   static std::function<void(std::vector<std::vector<ExactPoint>>&)> d;
   return d;
 }
+std::function<void(std::vector<WrapUnstablePiece>&)>& space_pieces_doctor() {
+  static std::function<void(std::vector<WrapUnstablePiece>&)> d;
+  return d;
+}
 }  // namespace
 
 void tamper_lemma_6_13_pieces(std::function<void(std::vector<std::vector<ExactPoint>>& pieces)> doctor) {
   pieces_doctor() = std::move(doctor);
 }
 
+void tamper_lemma_6_13_space_pieces(std::function<void(std::vector<WrapUnstablePiece>& pieces)> doctor) {
+  space_pieces_doctor() = std::move(doctor);
+}
+
+/// R³: E by the exact forward sweep of h_Q1 through Del P1 (Vor Q1 = Del P1: a centred simplex σ
+/// of P is V_Q1(z(σ)) itself; algorithms/wrap_unstable.h), β₀, β₁, β₂ by the exact nerve of its
+/// pieces (Helly in R³: quadruples).
+static Verdict run_lemma_6_13_in_space(Verdict& v, InstanceTally& tally, SampleContext& sample, const InfinitySimulation& sim) {
+  const auto& points = sample.critical_points();
+  const auto& truth = sample.critical_truth();
+  const DelaunayComplex complex1(sim.points);
+  const Kernel kernel1(sim.points);
+  const WrapFlow flow1(kernel1, complex1);
+  v.hypotheses.push_back({"Del P1 in general position for the flow of h_Q1 (Assumptions 1.3, 2.2)", "0 degeneracies",
+                          std::to_string(flow1.degeneracies().size()) + " degeneracies", flow1.general_position()});
+  std::vector<WrapSimplexId> critical;
+  std::size_t missing = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (truth[i].kind != CriticalClass::Surface && truth[i].kind != CriticalClass::InnerMedial) continue;
+    const std::optional<WrapSimplexId> id = flow1.find(points[i].simplex);
+    if (id && flow1.type(*id) == WrapFlowType::Centred) critical.push_back(*id);
+    else ++missing;
+  }
+  v.hypotheses.push_back({"every surface and inner medial-axis critical simplex of P centred in Del P1", "0 missing",
+                          std::to_string(missing) + " missing", missing == 0});
+  if (!v.hypotheses_met()) {
+    finish_verdict(v, tally, sample);
+    return v;
+  }
+  WrapUnstableSweep sweep(kernel1, flow1);
+  WrapUnstableOptions options;
+  options.max_items = 20000;  // a few CPU minutes; samples within the hypotheses need far more (wrap_unstable.h, "Cost")
+  const WrapUnstableResult e = sweep.unstable_union(critical, options);
+  v.measured["unstable_manifolds"] = critical.size();
+  v.measured["sweep_items"] = e.items;
+  v.measured["pieces"] = e.pieces.size();
+  v.measured["sweep_degeneracies"] = e.degeneracies.size();
+  v.measured["sphere_points"] = sim.points.size() - sim.original;
+  if (e.work_limit) {
+    finish_verdict(v, tally, sample);
+    v.status = Status::Inconclusive;
+    v.detail = "the exact sweep of E stopped at its work limit (" + std::to_string(options.max_items) +
+               " items): β(E) not computed";
+    return v;
+  }
+  std::vector<WrapUnstablePiece> pieces = e.pieces;
+  if (space_pieces_doctor()) space_pieces_doctor()(pieces);
+  const WrapUnionBetti betti = sweep.union_betti(pieces);
+  v.measured["pieces_kept"] = betti.kept;
+  v.measured["nerve"] = {{"pairs", betti.nerve_simplices[0]}, {"triples", betti.nerve_simplices[1]},
+                         {"quadruples", betti.nerve_simplices[2]}};
+  if (betti.exceeded) {
+    finish_verdict(v, tally, sample);
+    v.status = Status::Inconclusive;
+    v.detail = "the nerve of E's pieces outgrew its budget: β(E) not computed";
+    return v;
+  }
+  const surfaces::Betti s = sample.surface()->betti_inner_shape();
+  const std::vector<int> expected{s[0], s[1], s[2]};
+  for (const auto& [field, got] : {std::make_pair(std::string("Z/2"), betti.betti_z2), std::make_pair(std::string("Z/3"), betti.betti_z3)}) {
+    const bool equal = got == expected;
+    tally.record_decided(equal, equal ? 0 : 1, [&, field = field, got = got] {
+      return nlohmann::json{{"field", field}, {"betti_E", got}, {"betti_S", expected}, {"pieces", betti.kept}};
+    });
+  }
+  v.measured["betti_E"] = {{"Z/2", betti.betti_z2}, {"Z/3", betti.betti_z3}};
+  v.measured["betti_S"] = expected;
+  finish_verdict(v, tally, sample);
+  return v;
+}
+
 static Verdict run_lemma_6_13(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
   if (missing_surface(v, sample)) return v;
   const int n = sample.points().dimension();
-  v.hypotheses.push_back({"E computable: planar sites (Outflow of the weighted Q1; in R³ weighted Outflow is not implemented)",
-                          "n = 2", "n = " + std::to_string(n), n == 2});
   // the proof's Cor. 6.6 needs ε ≤ 1/10, and then 9ε² < 3/10 − 2ε: the range of δ is not empty
   v.hypotheses.push_back(sample.epsilon_at_most(Rational(1, 10), "1/10"));
   v.hypotheses.push_back(sample.samples_on_surface());
@@ -60,6 +138,7 @@ static Verdict run_lemma_6_13(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back({"every critical point classed (surface / inner / outer medial axis)", "0 undecided",
                           std::to_string(undecided) + " undecided", undecided == 0});
   const InfinitySimulation sim = sphere_extension(sample);
+  if (n == 3) return run_lemma_6_13_in_space(v, tally, sample, sim);
   const DelaunayComplex complex1(sim.points);
   const PointSet q1 = dual_weighted_sites(sim.points, complex1);
   const DelaunayComplex q_complex(q1);
@@ -157,8 +236,9 @@ Check lemma_6_13() {
   c.reference = "Lemma 6.13";
   c.lines = "8018-8035";
   c.statement = "E = ∪ Um(c) over the surface and inner medial-axis critical points of h_Q ⇒ S ∪ Σ_δ ≃ E for 9ε² < δ < 3/10 − 2ε";
-  c.measures = "planar: E by exact Outflow of h_Q1 (Q1 from P ∪ sphere, ground-truth classes); (β₀, β₁) of E by the nerve of "
-               "its convex pieces (Z/2, Z/3) = those of S";
+  c.measures = "E = the exact unstable manifolds of h_Q1 (Q1 from P ∪ sphere, ground-truth classes): planar Outflow on Q1 "
+               "in R², the forward sweep through Del P1 in R³; β of E (β₀, β₁; in R³ β₂ too) by the exact nerve of its convex "
+               "pieces (Z/2, Z/3) = those of S";
   c.run = [c](SampleContext& s) { return run_lemma_6_13(c, s); };
   return c;
 }

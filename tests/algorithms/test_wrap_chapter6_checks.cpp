@@ -158,7 +158,7 @@ TEST_CASE("lem-6.13: E has the Betti numbers of S on an ellipse — violated whe
   tamper_lemma_6_13_pieces({});
   REQUIRE(doctored.status == Status::Violated);
   CHECK(doctored.measured["betti_E"]["Z/2"] == nlohmann::json::array({2, 1}));
-  // outside the hypotheses: ε > 1/10 in the plane, and R³ (no weighted Outflow in space)
+  // outside the hypotheses: ε > 1/10
   auto coarse = ellipse(0.2);
   CHECK(run("lem-6.13", *coarse).status == Status::HypothesisUnmet);
 }

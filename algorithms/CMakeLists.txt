@@ -21,6 +21,7 @@ add_library(flowcert_algorithms
   medial_core.cpp
   wrap_flow.cpp
   wrap_flow_trace.cpp
+  exact_convex.cpp
   wrap_unstable.cpp
   wrap_unstable_nerve.cpp
   wrap.cpp

@@ -40,6 +40,7 @@
 // 40 000 items (5 minutes) without ending.
 #pragma once
 
+#include "algorithms/exact_convex.h"
 #include "algorithms/wrap_flow.h"
 #include "kernel/power_kernel.h"
 
@@ -122,15 +123,5 @@ class WrapUnstableSweep {
   std::map<std::uint32_t, std::vector<Rational>> driver_coordinates_;
 };
 
-/// The extreme points of a finite set of exact points (barycentric or Cartesian coordinates)
-/// whose affine hull has dimension ≤ 2, in cyclic order (a planar convex hull on two coordinates
-/// independent on that plane; collinear points are not extreme; two ends for a segment). A set
-/// of dimension 3 is returned sorted and deduplicated, unpruned.
-std::vector<std::vector<Rational>> planar_extreme_points(std::vector<std::vector<Rational>> points);
-
-/// Whether the exact point x lies in the closed convex hull of `points` (any dimension ≤ 3; exact:
-/// x lies in a simplex spanned by at most n + 1 of them, Carathéodory). For tests and checks on
-/// small pieces: O(m^(n+1)) in the number of points m.
-bool convex_hull_contains(const std::vector<ExactPoint>& points, const ExactPoint& x);
 
 }  // namespace flowcert

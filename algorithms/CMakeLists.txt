@@ -15,6 +15,7 @@ add_library(flowcert_algorithms
   flow_complex_3.cpp
   saddle_poset_3.cpp
   unstable_manifold_3.cpp
+  unstable_weighted_3.cpp
   unstable_flow_complex.cpp
   medial_separation.cpp
   reconstruct.cpp

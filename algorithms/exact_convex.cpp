@@ -131,8 +131,18 @@ int affine_dimension(const std::vector<ExactPoint>& pts) {
 }
 
 bool convex_hull_contains(const std::vector<ExactPoint>& points, const ExactPoint& x) {
+  if (points.empty()) return false;
+  for (std::size_t a = 0; a < x.size(); ++a) {  // outside the bounding box: no
+    bool below = true, above = true;
+    for (const ExactPoint& p : points) {
+      if (!(p[a] < x[a])) below = false;
+      if (!(p[a] > x[a])) above = false;
+    }
+    if (below || above) return false;
+  }
   const std::size_t m = points.size();
-  const std::size_t most = std::min(m, x.size() + 1);
+  // Carathéodory in the affine hull: simplices of at most dim + 1 points
+  const std::size_t most = std::min(m, static_cast<std::size_t>(affine_dimension(points)) + 1);
   std::vector<std::size_t> pick;
   // every subset of size 1..most, in lexicographic order
   for (std::size_t size = 1; size <= most; ++size) {

@@ -20,7 +20,8 @@ std::vector<ExactPoint> planar_extreme_points(std::vector<ExactPoint> points);
 int affine_dimension(const std::vector<ExactPoint>& points);
 
 /// Whether the exact point x lies in the closed convex hull of `points` (x lies in a simplex
-/// spanned by at most n + 1 of them, Carathéodory). For small sets: O(m^(n+1)) in their number m.
+/// spanned by at most d + 1 of them, d the dimension of their hull: Carathéodory). For small sets:
+/// O(m^(d+1)) in their number m.
 bool convex_hull_contains(const std::vector<ExactPoint>& points, const ExactPoint& x);
 
 /// conv(points) ∩ {f ≥ 0} for an affine f, by its values at the points: the points with f ≥ 0 and

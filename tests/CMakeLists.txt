@@ -22,6 +22,7 @@ add_executable(flowcert_tests
   algorithms/test_stable_manifold_3.cpp
   algorithms/test_flow_complex_3.cpp
   algorithms/test_unstable_manifold_3.cpp
+  algorithms/test_unstable_weighted_3.cpp
   algorithms/test_medial_core_3.cpp
   apps/test_cli.cpp
   apps/test_flow_complex_command.cpp

@@ -98,9 +98,13 @@ WeightedOutflow3::WeightedOutflow3(const Kernel& kernel, const DelaunayComplex& 
     }
     extent = std::max(extent, Rational(hi_[a] - lo_[a]));
   }
-  for (std::size_t a = 0; a < 3; ++a) {
-    lo_[a] -= extent + 1;
-    hi_[a] += extent + 1;
+  for (std::size_t a = 0; a < 3; ++a) {  // widened to integers: the box only has to hold them
+    const Rational low = lo_[a] - extent - 1, high = hi_[a] + extent + 1;
+    mpz_class l, h;
+    mpz_fdiv_q(l.get_mpz_t(), low.get_num_mpz_t(), low.get_den_mpz_t());
+    mpz_cdiv_q(h.get_mpz_t(), high.get_num_mpz_t(), high.get_den_mpz_t());
+    lo_[a] = Rational(l);
+    hi_[a] = Rational(h);
   }
 }
 

@@ -337,11 +337,11 @@ Command register_complex(CLI::App& app) {
 
 Command register_unstable(CLI::App& app) {
   auto args = std::make_shared<ComplexArguments>();
-  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: exact flow closures of Voronoi faces (Prop. 2.19; 2D weighted or not, 3D unweighted)");
+  CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: exact flow closures of Voronoi faces (Prop. 2.19; 2D and 3D, weighted or not)");
   sub->add_option("FILE", args->file, "sites in R^2 or R^3 (the format of flowcert critical)")->required();
   auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
   sub->add_option("--index", args->index, "all critical points of this index (default 1: the saddles)")->excludes(id);
-  sub->add_flag("--weighted", args->weighted, "last column is the weight (planar: Outflow across transversal power edges; 3D: not implemented)");
+  sub->add_flag("--weighted", args->weighted, "last column is the weight (Outflow across transversal power faces, planar and 3D)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
   sub->add_option("-o,--output", args->out,
                   "2D: OUT.svg or OUT.json; 3D: OUT.json (exact), OUT.ply / OUT.off (meshes for viewers); '-' = JSON on stdout")

@@ -1,11 +1,13 @@
 // flowcert unstable FILE(3D) [--critical ID | --index K] -o OUT.(json|ply|off): Outflow's exact
-// unstable manifolds (thesis Prop. 2.19). JSON carries exact rational coordinates (directions for
+// unstable manifolds (thesis Prop. 2.19); weighted sites by the sweep of unstable_weighted_3.h. JSON carries exact rational coordinates (directions for
 // unbounded pieces); PLY/OFF are for viewers: doubles, unbounded pieces cut at a display radius,
 // per-face `manifold` (position in the output) and `index` in PLY.
 #include "apps/unstable_3_command.h"
 
 #include "algorithms/critical_points.h"
+#include "algorithms/exact_convex.h"
 #include "algorithms/unstable_manifold_3.h"
+#include "algorithms/unstable_weighted_3.h"
 #include "apps/output.h"
 #include "kernel/point_io.h"
 
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <set>
 
 namespace flowcert::app {
 
@@ -131,6 +134,67 @@ void add_manifold(Mesh& mesh, const UnstableManifold3& um, int m, double radius)
   if (um.index == 3) vertex(approx(um.location));
 }
 
+nlohmann::json weighted_manifold_json(const WeightedUnstableManifold3& um) {
+  nlohmann::json j{{"critical_simplex", sites_json(um.critical)}, {"index", um.index}, {"location", exact_json(um.location)}};
+  j["pieces"] = nlohmann::json::array();
+  for (const WeightedUnstablePiece& p : um.pieces) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const ExactPoint& x : p.points) points.push_back(exact_json(x));
+    j["pieces"].push_back({{"power_face_of", sites_json(p.face)}, {"convex_hull_of", points}});
+  }
+  j["leaves_box"] = um.unbounded;
+  j["events"] = um.degeneracies;
+  if (um.work_limit) j["incomplete"] = "Outflow work limit reached";
+  return j;
+}
+
+/// The boundary polygons of conv(points) in R³ (exact supporting planes over all triples; for the
+/// small pieces of the weighted sweep), each in cyclic order; a planar set gives itself.
+std::vector<std::vector<ExactPoint>> hull_faces(const std::vector<ExactPoint>& points) {
+  if (affine_dimension(points) <= 2) return {planar_extreme_points(points)};
+  std::set<std::vector<std::size_t>> seen;
+  std::vector<std::vector<ExactPoint>> faces;
+  const std::size_t m = points.size();
+  auto sub = [](const ExactPoint& a, const ExactPoint& b) { return ExactPoint{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j)
+      for (std::size_t k = j + 1; k < m; ++k) {
+        const ExactPoint u = sub(points[j], points[i]), v = sub(points[k], points[i]);
+        const ExactPoint n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+        if (sgn(n[0]) == 0 && sgn(n[1]) == 0 && sgn(n[2]) == 0) continue;
+        int side = 0;
+        bool supporting = true;
+        std::vector<std::size_t> on;
+        for (std::size_t l = 0; l < m && supporting; ++l) {
+          const ExactPoint w = sub(points[l], points[i]);
+          const int s = sgn(n[0] * w[0] + n[1] * w[1] + n[2] * w[2]);
+          if (s == 0) on.push_back(l);
+          else if (side == 0) side = s;
+          else if (s != side) supporting = false;
+        }
+        if (!supporting || !seen.insert(on).second) continue;
+        std::vector<ExactPoint> face;
+        for (std::size_t l : on) face.push_back(points[l]);
+        faces.push_back(planar_extreme_points(face));
+      }
+  return faces;
+}
+
+void add_weighted_manifold(Mesh& mesh, const WeightedUnstableManifold3& um, int m) {
+  auto vertex = [&](const ExactPoint& p) {
+    mesh.vertices.push_back({p[0].get_d(), p[1].get_d(), p[2].get_d()});
+    return static_cast<int>(mesh.vertices.size() - 1);
+  };
+  for (const WeightedUnstablePiece& piece : um.pieces)
+    for (const std::vector<ExactPoint>& face : hull_faces(piece.points)) {
+      std::vector<int> ids;
+      for (const ExactPoint& x : face) ids.push_back(vertex(x));
+      if (ids.size() >= 3) mesh.faces.push_back({ids, {m, um.index}});
+      else if (ids.size() == 2) mesh.edges.push_back({ids[0], ids[1], m, um.index});
+    }
+  if (um.index == 3) vertex(um.location);
+}
+
 void write_mesh(std::ostream& out, const Mesh& mesh, bool ply) {
   char buffer[128];
   if (ply) {
@@ -159,13 +223,43 @@ void write_mesh(std::ostream& out, const Mesh& mesh, bool ply) {
     for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
 }
 
+/// Weighted sites: the exact sweep of algorithms/unstable_weighted_3.h; the box it cuts at is
+/// stated in the JSON, and the mesh shows each piece's hull.
+int write_weighted(const PointSet& sites, const std::string& file, const std::string& out, bool mesh,
+                   const DelaunayComplex& complex, const Kernel& kernel, const std::vector<Simplex>& chosen) {
+  WeightedOutflow3 outflow(kernel, complex);
+  std::vector<WeightedUnstableManifold3> manifolds;
+  for (const Simplex& s : chosen) manifolds.push_back(outflow.manifold(s));
+  if (mesh) {
+    Mesh m;
+    for (std::size_t i = 0; i < manifolds.size(); ++i) add_weighted_manifold(m, manifolds[i], static_cast<int>(i));
+    write_output(out, [&](std::ostream& os) { write_mesh(os, m, ends_with(out, ".ply")); });
+  } else {
+    nlohmann::json doc;
+    doc["input"] = file;
+    doc["arithmetic"] = to_string(sites.mode());
+    doc["dimension"] = 3;
+    doc["weighted"] = true;
+    doc["box"] = {{"lo", nlohmann::json::array()}, {"hi", nlohmann::json::array()}};
+    for (std::size_t a = 0; a < 3; ++a) {
+      doc["box"]["lo"].push_back(to_exact_string(outflow.box_lo()[a]));
+      doc["box"]["hi"].push_back(to_exact_string(outflow.box_hi()[a]));
+    }
+    doc["unstable_manifolds"] = nlohmann::json::array();
+    for (const WeightedUnstableManifold3& um : manifolds) doc["unstable_manifolds"].push_back(weighted_manifold_json(um));
+    write_output(out, [&](std::ostream& os) { os << doc.dump(2) << "\n"; });
+  }
+  if (out != "-")
+    std::cout << "flowcert unstable: " << manifolds.size() << " unstable manifolds of weighted " << file << " -> " << out << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int run_unstable_3(const PointSet& sites, const std::string& file, const std::string& out, long critical_id, int index) {
   const bool mesh = ends_with(out, ".ply") || ends_with(out, ".off");
   if (!mesh && !ends_with(out, ".json") && out != "-")
     throw InputError("-o: for 3D sites the output must end in .json, .ply or .off (or be '-' for JSON on stdout)");
-  if (sites.weighted()) throw InputError("flowcert unstable: weighted sites in 3D: unstable manifolds are not implemented for them yet (planar weighted sites are)");
   if (affine_rank(sites) < 3) throw InputError(file + ": the points do not span R^3");
   if (index > 3) throw InputError("--index must be 0, 1, 2 or 3 in R^3");
   const CriticalAnalysis critical = find_critical_points(sites);
@@ -185,6 +279,7 @@ int run_unstable_3(const PointSet& sites, const std::string& file, const std::st
   }
   const DelaunayComplex complex(sites);
   const Kernel kernel(sites);
+  if (sites.weighted()) return write_weighted(sites, file, out, mesh, complex, kernel, chosen);
   VoronoiGeometry3 geometry(kernel, complex);
   std::vector<UnstableManifold3> manifolds;
   for (const Simplex& s : chosen) manifolds.push_back(unstable_manifold_3(geometry, s, critical.critical));

@@ -119,9 +119,22 @@ TEST_CASE("unstable: the saddles' exact polylines, SVG, weighted planar Outflow,
   REQUIRE(drawn.find("<polygon") != std::string::npos);
   REQUIRE(std::count(drawn.begin(), drawn.end(), '<') == std::count(drawn.begin(), drawn.end(), '>'));
   const fs::path weighted_3d = write_file("unstable-weighted-3d.xyzw", "0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0.1\n");
-  run = run_flowcert("unstable " + weighted_3d.string() + " --weighted -o -");
-  REQUIRE(run.status == 2);
-  REQUIRE(run.err.find("weighted sites in 3D") != std::string::npos);
+  run = run_flowcert("unstable " + weighted_3d.string() + " --weighted --exact-input --index 1 -o -");
+  REQUIRE(run.status == 0);  // weighted Outflow in R³ (algorithms/unstable_weighted_3.h)
+  {
+    const nlohmann::json doc = nlohmann::json::parse(run.out);
+    REQUIRE(doc["weighted"] == true);
+    REQUIRE(!doc["unstable_manifolds"].empty());
+    for (const auto& um : doc["unstable_manifolds"]) {
+      REQUIRE(um["index"] == 1);
+      REQUIRE(!um["pieces"].empty());
+      for (const auto& piece : um["pieces"])
+        for (const auto& x : piece["convex_hull_of"]) REQUIRE(x.size() == 3);
+    }
+  }
+  const fs::path weighted_ply = scratch_dir() / "unstable-weighted-3d.ply";
+  REQUIRE(run_flowcert("unstable " + weighted_3d.string() + " --weighted --exact-input --index 0 -o " + weighted_ply.string()).status == 0);
+  REQUIRE(slurp(weighted_ply).rfind("ply\n", 0) == 0);
   REQUIRE(run_flowcert("unstable " + file.string() + " -o out.txt").status == 2);
   REQUIRE(run_flowcert("unstable " + file.string() + " --index 3 -o -").status == 2);
   REQUIRE(run_flowcert("unstable " + file.string() + " --critical 99 -o -").status == 2);

@@ -3,7 +3,8 @@
 // topology of Rⁿ." With the remark of Sec. 2.4.2 (lines 3198-3204): for unweighted P, Um(c) lies
 // on the (n−1)-skeleton of Vor P once the cell V_p of a site is set aside.
 //
-// Measured for weighted planar sites on the planar Outflow's manifolds (below), and for unweighted sites in R³ on Outflow's manifolds (SampleContext::unstable_manifold_3,
+// Measured for weighted planar sites on the planar Outflow's manifolds (below), for weighted sites
+// in R³ on the weighted Outflow's (unstable_weighted_3.h, below), and for unweighted sites in R³ on Outflow's manifolds (SampleContext::unstable_manifold_3,
 // tamperable): (a) φ(V(c)) ⊆ Um(c): exact points of V(c), read off the Voronoi diagram (vertices
 // and rational convex combinations), are traced exactly and every breakpoint of their flow line
 // must lie in the computed Um(c) (exact closed point-in-piece tests); (b) for index ≥ 1 every
@@ -14,6 +15,8 @@
 
 #include "algorithms/power_cells_2.h"
 #include "algorithms/unstable_manifold_2.h"
+#include "algorithms/unstable_weighted_3.h"
+#include "proofs/checks/wrap_common.h"
 
 namespace flowcert::checks {
 
@@ -110,10 +113,101 @@ static Verdict run_weighted_planar(Verdict v, SampleContext& sample) {
   return v;
 }
 
+/// Weighted sites in R³: Um(c) by the weighted Outflow (algorithms/unstable_weighted_3.h); the
+/// points of V(c) are the vertices of its root piece V(c) ∩ box and the midpoints between them and
+/// c. A breakpoint is in Um(c) if a piece holds it (exact hull test; the cell V(p) of a site by its
+/// powers); outside the box Um(c) must be flagged as leaving it.
+namespace {
+std::function<void(WeightedUnstableManifold3&)>& spatial_doctor() {
+  static std::function<void(WeightedUnstableManifold3&)> d;
+  return d;
+}
+}  // namespace
+
+void tamper_proposition_2_19_weighted_3(std::function<void(WeightedUnstableManifold3& manifold)> doctor) {
+  spatial_doctor() = std::move(doctor);
+}
+
+static Verdict run_weighted_space(Verdict v, SampleContext& sample) {
+  v.hypotheses.push_back({"unstable manifolds implemented for Q", "weighted sites in R³: the exact sweep of unstable_weighted_3.h",
+                          "3D, weighted, " + std::to_string(sample.points().size()) + " sites", true});
+  InstanceTally tally(Bound::AtMost);
+  const Kernel& kernel = sample.kernel();
+  WeightedOutflow3 outflow(kernel, sample.complex());
+  const auto &lo = outflow.box_lo(), &hi = outflow.box_hi();
+  auto in_box = [&](const ExactPoint& y) {
+    for (std::size_t a = 0; a < 3; ++a)
+      if (y[a] < lo[a] || y[a] > hi[a]) return false;
+    return true;
+  };
+  auto contains = [&](const WeightedUnstableManifold3& um, const ExactPoint& x) {
+    for (std::size_t k = 0; k < um.pieces.size(); ++k) {
+      if (k == 0 && um.index == 0) {  // V(p) ∩ box: no site of smaller power
+        bool in_cell = true;
+        for (std::uint32_t s = 0; s < sample.points().size() && in_cell; ++s)
+          in_cell = kernel.power(um.critical[0], x) <= kernel.power(SiteId(s), x);
+        if (in_cell) return true;
+        continue;
+      }
+      if (weighted_piece_contains(um.pieces[k], x)) return true;
+    }
+    return false;
+  };
+  std::size_t traced = 0, skipped = 0, pieces = 0;
+  for (std::size_t i : examined_critical_points(sample, sample.options().traced_lines)) {
+    const CriticalPoint& c = sample.critical_points()[i];
+    WeightedUnstableManifold3 um = outflow.manifold(c.simplex);
+    const std::vector<ExactPoint> root = um.pieces.front().points;  // V(c) ∩ box, before any doctoring
+    if (spatial_doctor()) spatial_doctor()(um);
+    pieces += um.pieces.size();
+    if (um.work_limit) {
+      tally.skip("Outflow's work limit");
+      continue;
+    }
+    std::vector<ExactPoint> seeds;
+    for (const ExactPoint& r : root) {
+      if (c.index != 0 && !in_box(r)) continue;
+      seeds.push_back({(r[0] + c.location[0]) / 2, (r[1] + c.location[1]) / 2, (r[2] + c.location[2]) / 2});
+    }
+    if (c.index == 3) seeds = {c.location};
+    for (const ExactPoint& x : seeds) {
+      bool truncated = false;
+      const std::optional<FlowLine> line = trace_flow_within_limits(kernel, sample.complex(), x, 2000, &truncated);
+      if (!line) {
+        ++skipped;
+        continue;
+      }
+      ++traced;
+      std::vector<ExactPoint> breakpoints{x};
+      for (const FlowPiece& piece : line->pieces)
+        if (!piece.end.empty()) breakpoints.push_back(piece.end);
+      for (std::size_t k = 0; k < breakpoints.size(); ++k) {
+        const bool inside = in_box(breakpoints[k]);
+        const bool in = inside ? contains(um, breakpoints[k]) : um.unbounded;
+        tally.record_decided(in, in ? 0 : 1, [&] {
+          return nlohmann::json{{"critical_point", critical_witness(sample, i)},
+                                {"start", point_json(x)},
+                                {"breakpoint", k},
+                                {"point", point_json(breakpoints[k])},
+                                {inside ? "in_computed_unstable_manifold" : "outside_the_box_but_um_inside", !inside}};
+        });
+        if (!inside) break;
+      }
+    }
+  }
+  v.measured["flow_lines_traced"] = traced;
+  v.measured["flow_lines_beyond_the_tracer"] = skipped;
+  v.measured["pieces"] = pieces;
+  v.bound = 0;
+  finish_verdict(v, tally, sample);
+  return v;
+}
+
 static Verdict run_proposition_2_19(const Check& check, SampleContext& sample) {
   Verdict v = chapter2_verdict(check, sample, true);
   v.quantity = "breakpoints of flow lines from V(c) outside Um(c), and piece vertices off their Voronoi face (must be 0)";
   if (sample.points().dimension() == 2 && sample.points().weighted()) return run_weighted_planar(std::move(v), sample);
+  if (sample.points().dimension() == 3 && sample.points().weighted()) return run_weighted_space(std::move(v), sample);
   v.hypotheses.push_back(unstable_manifolds_implemented(sample));
   InstanceTally tally(Bound::AtMost);
   if (!unstable_supported(sample)) {
@@ -202,7 +296,7 @@ Check proposition_2_19() {
   c.reference = "Proposition 2.19";
   c.lines = "3078-3084";
   c.statement = "Um(c) = φ_Q(V_Q(c)), and Um(c) is closed; unweighted, Um(c) lies on the (n−1)-skeleton of Vor P (index ≥ 1)";
-  c.measures = "unweighted 2D and 3D, weighted 2D: flow lines traced from exact points of V(c) stay in Outflow's Um(c) at every breakpoint; "
+  c.measures = "unweighted 2D and 3D, weighted 2D and 3D: flow lines traced from exact points of V(c) stay in Outflow's Um(c) at every breakpoint; "
                "every piece vertex lies on its closed Voronoi face";
   c.needs_surface = false;
   c.run = [c](SampleContext& s) { return run_proposition_2_19(c, s); };

@@ -8,6 +8,10 @@
 
 #include <functional>
 
+namespace flowcert {
+struct WeightedUnstableManifold3;
+}
+
 namespace flowcert::checks {
 
 /// Unweighted sites in R² or R³: the unstable manifolds are implemented there.
@@ -19,6 +23,8 @@ constexpr std::size_t kSpatialUnstableBudget = 400;
 /// Tests: doctors every planar Outflow manifold `prop-2.19` computes on weighted planar sites
 /// (an empty function restores Outflow's own).
 void tamper_proposition_2_19_planar(std::function<void(PlanarUnstableManifold& manifold)> doctor);
+/// Tests: the same for the weighted Outflow in R³ (unstable_weighted_3.h).
+void tamper_proposition_2_19_weighted_3(std::function<void(WeightedUnstableManifold3& manifold)> doctor);
 
 inline bool unstable_supported(SampleContext& sample) {
   return !sample.points().weighted() &&

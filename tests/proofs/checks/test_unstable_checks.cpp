@@ -2,6 +2,7 @@
 // the plane and in a cube and on a torus sample, and say `violated` when Outflow's output is
 // tampered with (SampleContext::tamper_unstable_manifold).
 #include "algorithms/random_samples.h"
+#include "algorithms/unstable_weighted_3.h"
 #include "proofs/checks/check.h"
 #include "proofs/checks/unstable_common.h"
 #include "proofs/surfaces/samplers.h"
@@ -63,7 +64,7 @@ TEST_CASE("Prop. 2.19, Lemma 2.21 and Cor. 2.22 hold on random points in a cube 
   CHECK(run("prop-2.19", *square).status == Status::Holds);
   CHECK(run("cor-2.22", *square).status == Status::Holds);
   auto weighted = SampleContext::from_points("weighted cube", random_cube_points(30, 3, 1, 0.01), nullptr, options());
-  CHECK(run("prop-2.19", *weighted).status == Status::HypothesisUnmet);  // weighted Outflow in R³: not done
+  CHECK(run("lem-2.21", *weighted).status == Status::HypothesisUnmet);  // the unstable poset: unweighted only
 }
 
 TEST_CASE("Prop. 2.19 on weighted planar sites by the planar Outflow — violated when Um keeps its regions only",
@@ -82,6 +83,20 @@ TEST_CASE("Prop. 2.19 on weighted planar sites by the planar Outflow — violate
   });
   const Verdict doctored = run("prop-2.19", *s);
   tamper_proposition_2_19_planar({});
+  CHECK(doctored.status == Status::Violated);
+}
+
+TEST_CASE("Prop. 2.19 on weighted sites in R³ by the weighted Outflow — violated when Um keeps its root only",
+          "[checks][unstable][weighted][violated]") {
+  auto s = SampleContext::from_points("weighted cube", random_cube_points(30, 3, 62, 0.5), nullptr, options());
+  const Verdict v = run("prop-2.19", *s);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.status == Status::Holds);
+  REQUIRE(v.measured.at("flow_lines_traced").get<std::size_t>() >= 50);
+  // V(c) alone: the lines from V(c) leave it
+  tamper_proposition_2_19_weighted_3([](WeightedUnstableManifold3& um) { um.pieces.resize(1); });
+  const Verdict doctored = run("prop-2.19", *s);
+  tamper_proposition_2_19_weighted_3({});
   CHECK(doctored.status == Status::Violated);
 }
 

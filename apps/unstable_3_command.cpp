@@ -223,6 +223,22 @@ void write_mesh(std::ostream& out, const Mesh& mesh, bool ply) {
     for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
 }
 
+/// The output both kinds of sites share: the mesh, or the JSON document (`doc` with its
+/// manifolds filled in), and the summary line.
+int finish_output(const PointSet& sites, const std::string& file, const std::string& out, const Mesh* mesh, nlohmann::json doc,
+                  std::size_t count, const std::string& kind) {
+  if (mesh) {
+    write_output(out, [&](std::ostream& os) { write_mesh(os, *mesh, ends_with(out, ".ply")); });
+  } else {
+    doc["input"] = file;
+    doc["arithmetic"] = to_string(sites.mode());
+    doc["dimension"] = 3;
+    write_output(out, [&](std::ostream& os) { os << doc.dump(2) << "\n"; });
+  }
+  if (out != "-") std::cout << "flowcert unstable: " << count << " unstable manifolds of " << kind << file << " -> " << out << "\n";
+  return 0;
+}
+
 /// Weighted sites: the exact sweep of algorithms/unstable_weighted_3.h; the box it cuts at is
 /// stated in the JSON, and the mesh shows each piece's hull.
 int write_weighted(const PointSet& sites, const std::string& file, const std::string& out, bool mesh,
@@ -230,15 +246,11 @@ int write_weighted(const PointSet& sites, const std::string& file, const std::st
   WeightedOutflow3 outflow(kernel, complex);
   std::vector<WeightedUnstableManifold3> manifolds;
   for (const Simplex& s : chosen) manifolds.push_back(outflow.manifold(s));
+  Mesh m;
+  nlohmann::json doc;
   if (mesh) {
-    Mesh m;
     for (std::size_t i = 0; i < manifolds.size(); ++i) add_weighted_manifold(m, manifolds[i], static_cast<int>(i));
-    write_output(out, [&](std::ostream& os) { write_mesh(os, m, ends_with(out, ".ply")); });
   } else {
-    nlohmann::json doc;
-    doc["input"] = file;
-    doc["arithmetic"] = to_string(sites.mode());
-    doc["dimension"] = 3;
     doc["weighted"] = true;
     doc["box"] = {{"lo", nlohmann::json::array()}, {"hi", nlohmann::json::array()}};
     for (std::size_t a = 0; a < 3; ++a) {
@@ -247,11 +259,8 @@ int write_weighted(const PointSet& sites, const std::string& file, const std::st
     }
     doc["unstable_manifolds"] = nlohmann::json::array();
     for (const WeightedUnstableManifold3& um : manifolds) doc["unstable_manifolds"].push_back(weighted_manifold_json(um));
-    write_output(out, [&](std::ostream& os) { os << doc.dump(2) << "\n"; });
   }
-  if (out != "-")
-    std::cout << "flowcert unstable: " << manifolds.size() << " unstable manifolds of weighted " << file << " -> " << out << "\n";
-  return 0;
+  return finish_output(sites, file, out, mesh ? &m : nullptr, std::move(doc), manifolds.size(), "weighted ");
 }
 
 }  // namespace
@@ -295,19 +304,12 @@ int run_unstable_3(const PointSet& sites, const std::string& file, const std::st
         2 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
     Mesh m;
     for (std::size_t i = 0; i < manifolds.size(); ++i) add_manifold(m, manifolds[i], static_cast<int>(i), radius);
-    write_output(out, [&](std::ostream& os) { write_mesh(os, m, ends_with(out, ".ply")); });
-  } else {
-    nlohmann::json doc;
-    doc["input"] = file;
-    doc["arithmetic"] = to_string(sites.mode());
-    doc["dimension"] = 3;
-    doc["unstable_manifolds"] = nlohmann::json::array();
-    for (const UnstableManifold3& um : manifolds) doc["unstable_manifolds"].push_back(manifold_json(um));
-    write_output(out, [&](std::ostream& os) { os << doc.dump(2) << "\n"; });
+    return finish_output(sites, file, out, &m, nlohmann::json(), manifolds.size(), "");
   }
-  if (out != "-")
-    std::cout << "flowcert unstable: " << manifolds.size() << " unstable manifolds of " << file << " -> " << out << "\n";
-  return 0;
+  nlohmann::json doc;
+  doc["unstable_manifolds"] = nlohmann::json::array();
+  for (const UnstableManifold3& um : manifolds) doc["unstable_manifolds"].push_back(manifold_json(um));
+  return finish_output(sites, file, out, nullptr, std::move(doc), manifolds.size(), "");
 }
 
 }  // namespace flowcert::app

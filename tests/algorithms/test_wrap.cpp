@@ -549,6 +549,19 @@ ExactPoint centroid_of(const std::vector<ExactPoint>& points) {
   return c;
 }
 
+// Del P of random cube points with its WrapFlow (in general position) and a sweep over it.
+struct SweepOnCube {
+  SweepOnCube(std::size_t n, int dimension, std::uint64_t seed)
+      : sites(random_cube_points(n, dimension, seed)), complex(sites), kernel(sites), flow(kernel, complex), sweep(kernel, flow) {
+    REQUIRE(flow.general_position());
+  }
+  const PointSet sites;
+  const DelaunayComplex complex;
+  const Kernel kernel;
+  const WrapFlow flow;
+  WrapUnstableSweep sweep;
+};
+
 bool in_union(const std::vector<WrapUnstablePiece>& pieces, const ExactPoint& x) {
   return std::any_of(pieces.begin(), pieces.end(), [&](const WrapUnstablePiece& p) { return convex_hull_contains(p.points, x); });
 }
@@ -662,12 +675,11 @@ TEST_CASE("wrap unstable manifolds in R³: forward-invariant under the exact flo
   // it: every breakpoint of trace_wrap_flow from the centroid of a piece lies in the union of the
   // pieces. (The 2D test above compares with an independent algorithm; in R³ there is none for
   // the weighted Q, and this is the property that fails when a sweep step is missed.)
-  const PointSet sites = random_cube_points(40, 3, 23);
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
-  const WrapFlow flow(kernel, complex);
-  REQUIRE(flow.general_position());
-  WrapUnstableSweep sweep(kernel, flow);
+  SweepOnCube cube(40, 3, 23);
+  const DelaunayComplex& complex = cube.complex;
+  const Kernel& kernel = cube.kernel;
+  const WrapFlow& flow = cube.flow;
+  WrapUnstableSweep& sweep = cube.sweep;
   std::size_t manifolds = 0, lines = 0, breakpoints = 0, beyond_own_simplex = 0;
   for (WrapSimplexId c : flow.centred()) {
     if (flow.simplex(c).size() == 1) continue;
@@ -717,12 +729,9 @@ bool hulls_meet_brute_force(const std::vector<ExactPoint>& a, const std::vector<
 TEST_CASE("wrap unstable nerve: planar meets and Betti numbers agree with the generic planar nerve", "[wrap][unstable]") {
   std::size_t unions = 0, with_topology = 0, pairs_compared = 0, triples_compared = 0;
   for (std::uint64_t seed : {41u, 42u, 43u}) {
-    const PointSet sites = random_cube_points(50, 2, seed);
-    const DelaunayComplex complex(sites);
-    const Kernel kernel(sites);
-    const WrapFlow flow(kernel, complex);
-    REQUIRE(flow.general_position());
-    WrapUnstableSweep sweep(kernel, flow);
+    SweepOnCube square(50, 2, seed);
+    const WrapFlow& flow = square.flow;
+    WrapUnstableSweep& sweep = square.sweep;
     SampleRandom random(seed);
     std::vector<WrapSimplexId> centred;
     for (WrapSimplexId c : flow.centred())
@@ -763,12 +772,10 @@ TEST_CASE("wrap unstable nerve: planar meets and Betti numbers agree with the ge
 }
 
 TEST_CASE("wrap unstable nerve in R³: meets by brute force, whole simplices by simplicial homology", "[wrap][unstable]") {
-  const PointSet sites = random_cube_points(40, 3, 29);
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
-  const WrapFlow flow(kernel, complex);
-  REQUIRE(flow.general_position());
-  WrapUnstableSweep sweep(kernel, flow);
+  SweepOnCube cube(40, 3, 29);
+  const PointSet& sites = cube.sites;
+  const WrapFlow& flow = cube.flow;
+  WrapUnstableSweep& sweep = cube.sweep;
   SampleRandom random(5);
   // (1) pairs of swept pieces (same tetrahedron included) against 0 ∈ conv(A − B)
   std::vector<WrapSimplexId> centred;

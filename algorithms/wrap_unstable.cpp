@@ -95,6 +95,9 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
     if (!id) throw std::logic_error("wrap_unstable: a facet of a Delaunay simplex is missing");
     return *id;
   };
+  // Per face, the sets queued so far: a set inside one of them adds nothing (the flow of a subset
+  // is a subset of the flow).
+  std::map<std::uint32_t, std::vector<std::vector<Bary>>> queued;
   auto push = [&](WrapSimplexId face, std::vector<Bary> pts) {
     if (pts.empty()) return;
     std::sort(pts.begin(), pts.end());
@@ -102,7 +105,12 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       result.work_limit = true;
       return;
     }
-    if (seen.emplace(face.value(), pts).second) work.emplace_back(face, std::move(pts));
+    if (!seen.emplace(face.value(), pts).second) return;
+    std::vector<std::vector<Bary>>& before = queued[face.value()];
+    for (const std::vector<Bary>& earlier : before)
+      if (std::all_of(pts.begin(), pts.end(), [&](const Bary& p) { return convex_hull_contains(earlier, p); })) return;
+    before.push_back(pts);
+    work.emplace_back(face, std::move(pts));
   };
   auto restrict_to_facet = [](const std::vector<Bary>& pts, std::size_t drop) {
     std::vector<Bary> out;

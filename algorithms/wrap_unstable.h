@@ -24,8 +24,9 @@
 // Boundaries are not followed separately: the flow is continuous (Thm 2.11), so the flow of a
 // limit of points is the limit of their flows, and Um, being closed, is the closure of the flow of
 // the relative interiors (the exit sets of lower dimension lie in the closure of the others).
-// Items are deduplicated (the flow is a function, so an item met twice has the same image); an
-// item driven into a simplex already swept whole adds nothing and is dropped. h increases along
+// Items are deduplicated (the flow is a function, so an item met twice has the same image, and a
+// set inside one already queued on its face has a flow inside that one's); an item driven into a
+// simplex already swept whole adds nothing and is dropped. h increases along
 // the flow (WrapFlow's precedence is acyclic), so the sweep ends; a work limit guards it and is
 // reported. Every coordinate is an exact rational and every decision a sign of one; pieces in
 // faces are pruned to their exact extreme points (a planar convex hull in barycentric
@@ -37,7 +38,7 @@
 // through two facets splits its exit facets along the images of the entry edges, and the
 // fragments multiply downstream, while their exact coordinates grow by thousands of bits. The
 // union of Um over the surface and inner critical points of a 1509-point sphere sample passed
-// 40 000 items (5 minutes) without ending.
+// 40 000 items (5 minutes) without ending; the containment test above drops only 5 % of them.
 #pragma once
 
 #include "algorithms/exact_convex.h"

@@ -1,31 +1,95 @@
 // bench_unstable: 3D unstable manifolds by Outflow (algorithms/unstable_manifold_3.h) of a torus
 // sample against CGAL's Delaunay_triangulation_3 of the same points, in the same process.
 //
-//   bench_unstable [N [MAX_MANIFOLDS]]   defaults: 20000 points on the torus R = 2, r = 0.7; all
-// critical points (MAX_MANIFOLDS > 0: the first that many of each index, and the
-// total is extrapolated per index from their mean). Thread CPU seconds; peak RSS.
+//   bench_unstable [--weighted W] [N [MAX_MANIFOLDS]]   defaults: 20000 points on the torus R = 2,
+// r = 0.7; all critical points (MAX_MANIFOLDS > 0: the first that many of each index, and the
+// total is extrapolated per index from their mean). --weighted W: the sites get weights in
+// [0, W] (a fixed sequence; W = 0: the same points as weighted sites of weight 0, the same
+// manifolds as Outflow's) and the manifolds come from the weighted Outflow
+// (algorithms/unstable_weighted_3.h). Thread CPU seconds; peak RSS.
 #include "algorithms/critical_points.h"
 #include "algorithms/delaunay_complex.h"
 #include "algorithms/random_samples.h"
 #include "algorithms/unstable_manifold_3.h"
+#include "algorithms/unstable_weighted_3.h"
 #include "bench/bench_clock.h"
 #include "kernel/triangulations.h"
 
 #include <cstdio>
 #include <cstdlib>
-#include <cstdlib>
+#include <string>
 #include <vector>
 
 using namespace flowcert;
 using flowcert::bench::cpu_seconds;
 using flowcert::bench::peak_memory_mib;
 
+/// The weighted Outflow over every index (or the first `cap` of each), extrapolated like below.
+int run_weighted(const Kernel& kernel, const DelaunayComplex& complex, const CriticalAnalysis& analysis, std::size_t cap,
+                 double baseline) {
+  WeightedOutflow3 outflow(kernel, complex);
+  double total_estimate = 0;
+  for (int index = 0; index <= 3; ++index) {
+    std::size_t all = 0, done = 0, pieces = 0, leave = 0, limits = 0, events = 0, off_skeleton = 0;
+    const double t = cpu_seconds();
+    for (const Simplex& c : analysis.critical) {
+      if (c.dimension() != index) continue;
+      ++all;
+      if (cap && done >= cap) continue;
+      const WeightedUnstableManifold3 um = outflow.manifold(c);
+      ++done;
+      pieces += um.pieces.size();
+      leave += um.unbounded;
+      limits += um.work_limit;
+      events += um.degeneracies.size();
+      for (const WeightedUnstablePiece& p : um.pieces)
+        if (index >= 1 && p.face.size() == 1 && p.points.size() >= 2) ++off_skeleton;
+    }
+    const double elapsed = cpu_seconds() - t;
+    const double estimate = done ? elapsed * double(all) / double(done) : 0;
+    total_estimate += estimate;
+    std::printf("  index %d: %zu of %zu manifolds, %zu pieces (%zu in 3-cells), %zu leave the box, %zu events, %zu work limits: "
+                "%.3f s CPU (%.2f ms each); all %zu: %.1f s%s = %.2f x Delaunay\n",
+                index, done, all, pieces, off_skeleton, leave, events, limits, elapsed, done ? 1e3 * elapsed / double(done) : 0.0,
+                all, estimate, done < all ? " (extrapolated)" : "", estimate / baseline);
+  }
+  std::printf("  all weighted unstable manifolds (index 0..3): %.1f s CPU, ratio to the Delaunay construction %.1f; peak memory %.0f MiB\n",
+              total_estimate, total_estimate / baseline, peak_memory_mib());
+  return 0;
+}
+
 int main(int argc, char** argv) {
-  const char* usage = "bench_unstable [N [CAP]]";
-  const std::size_t n = argc > 1 ? flowcert::bench::count_argument(argv[1], usage) : 20000;
-  const std::size_t cap = argc > 2 ? flowcert::bench::count_argument(argv[2], usage, 0) : 0;
+  const char* usage = "bench_unstable [--weighted W] [N [CAP]]";
+  double max_weight = 0;
+  bool weighted = false;
+  int first = 1;
+  if (argc > 2 && std::string(argv[1]) == "--weighted") {
+    char* end = nullptr;
+    max_weight = std::strtod(argv[2], &end);
+    if (end == argv[2] || *end != '\0' || !(max_weight >= 0) || max_weight > 1) {
+      std::fprintf(stderr, "%s: --weighted wants a weight bound in [0, 1]\n", usage);
+      return 2;
+    }
+    weighted = true;
+    first = 3;
+  }
+  const std::size_t n = argc > first ? flowcert::bench::count_argument(argv[first], usage) : 20000;
+  const std::size_t cap = argc > first + 1 ? flowcert::bench::count_argument(argv[first + 1], usage, 0) : 0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // line-buffered: partial results survive a timeout
-  const PointSet sites = random_torus_points(n, 2.0, 0.7, 9);
+  const PointSet torus = random_torus_points(n, 2.0, 0.7, 9);
+  PointSet sites = torus;
+  if (weighted) {
+    sites = PointSet(3, true, torus.mode());
+    std::uint64_t state = 88172645463325252ull;  // xorshift64: the same weights on every run
+    for (std::uint32_t i = 0; i < torus.size(); ++i) {
+      state ^= state << 13;
+      state ^= state >> 7;
+      state ^= state << 17;
+      const double w = max_weight * double(state >> 11) / double(1ull << 53);
+      std::vector<double> x{torus.approx(SiteId(i), 0), torus.approx(SiteId(i), 1), torus.approx(SiteId(i), 2)};
+      sites.add_double(x, w);
+    }
+  }
   double baseline = 0;
   {
     using K = triangulation::DoubleKernel;
@@ -42,8 +106,10 @@ int main(int argc, char** argv) {
   const DelaunayComplex complex(sites);
   const CriticalAnalysis analysis = find_critical_points(sites);
   const double setup = cpu_seconds() - t0;
-  std::printf("torus N=%zu: CGAL Delaunay_3 %.3f s; complex + critical points %.3f s (ratio %.2f); %zu critical points\n", n,
-              baseline, setup, setup / baseline, analysis.critical.size());
+  std::printf("torus N=%zu%s: CGAL Delaunay_3 %.3f s; complex + critical points %.3f s (ratio %.2f); %zu critical points\n", n,
+              weighted ? (", weights in [0, " + std::to_string(max_weight) + "]").c_str() : "", baseline, setup,
+              setup / baseline, analysis.critical.size());
+  if (weighted) return run_weighted(kernel, complex, analysis, cap, baseline);
   VoronoiGeometry3 geometry(kernel, complex);
   double total_estimate = 0;
   for (int index = 0; index <= 3; ++index) {

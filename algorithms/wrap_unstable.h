@@ -77,7 +77,7 @@ struct WrapUnstableResult {
   std::vector<std::string> degeneracies;
 };
 
-/// The Betti numbers of a union of pieces (wrap_unstable_union_betti).
+/// The Betti numbers of a union of pieces (WrapUnstableSweep::union_betti).
 struct WrapUnionBetti {
   std::vector<int> betti_z2, betti_z3;  ///< β₀ … β_{n−1} over Z/2 and Z/3 (n = 2, 3)
   std::size_t pieces = 0;               ///< pieces given

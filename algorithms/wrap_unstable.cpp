@@ -5,8 +5,11 @@
 #include "algorithms/wrap_flow_trace.h"
 
 #include <algorithm>
+#include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
+#include <utility>
 
 namespace flowcert {
 

@@ -41,16 +41,13 @@
 // 40 000 items (5 minutes) without ending; the containment test above drops only 5 % of them.
 #pragma once
 
-#include "algorithms/exact_convex.h"
 #include "algorithms/wrap_flow.h"
 #include "kernel/power_kernel.h"
 
 #include <cstddef>
 #include <cstdint>
 #include <map>
-#include <set>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace flowcert {

@@ -2,6 +2,7 @@
 // manifold pieces by their exact nerve.
 #include "algorithms/topology/betti_numbers.h"
 #include "algorithms/topology/convex_nerve_2.h"
+#include "algorithms/exact_convex.h"
 #include "algorithms/wrap_unstable.h"
 
 #include <algorithm>

@@ -2,6 +2,7 @@
 // relation against exact flow-line tracing of h_Q (Q = Voronoi vertices weighted by R²), critical
 // simplices of h_Q = those of h_P, and Edelsbrunner's theorem for original Wrap (homology).
 #include "algorithms/critical_points.h"
+#include "algorithms/exact_convex.h"
 #include "algorithms/flow.h"
 #include "algorithms/random_samples.h"
 #include "algorithms/topology/betti_numbers.h"

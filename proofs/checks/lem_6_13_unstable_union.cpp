@@ -31,18 +31,10 @@ std::function<void(std::vector<std::vector<ExactPoint>>&)>& pieces_doctor() {
   static std::function<void(std::vector<std::vector<ExactPoint>>&)> d;
   return d;
 }
-std::function<void(std::vector<WrapUnstablePiece>&)>& space_pieces_doctor() {
-  static std::function<void(std::vector<WrapUnstablePiece>&)> d;
-  return d;
-}
 }  // namespace
 
 void tamper_lemma_6_13_pieces(std::function<void(std::vector<std::vector<ExactPoint>>& pieces)> doctor) {
   pieces_doctor() = std::move(doctor);
-}
-
-void tamper_lemma_6_13_space_pieces(std::function<void(std::vector<WrapUnstablePiece>& pieces)> doctor) {
-  space_pieces_doctor() = std::move(doctor);
 }
 
 /// R³: E by the exact forward sweep of h_Q1 through Del P1 (Vor Q1 = Del P1: a centred simplex σ
@@ -86,9 +78,7 @@ static Verdict run_lemma_6_13_in_space(Verdict& v, InstanceTally& tally, SampleC
                " items): β(E) not computed";
     return v;
   }
-  std::vector<WrapUnstablePiece> pieces = e.pieces;
-  if (space_pieces_doctor()) space_pieces_doctor()(pieces);
-  const WrapUnionBetti betti = sweep.union_betti(pieces);
+  const WrapUnionBetti betti = sweep.union_betti(e.pieces);
   v.measured["pieces_kept"] = betti.kept;
   v.measured["nerve"] = {{"pairs", betti.nerve_simplices[0]}, {"triples", betti.nerve_simplices[1]},
                          {"quadruples", betti.nerve_simplices[2]}};

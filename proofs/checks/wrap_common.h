@@ -16,10 +16,6 @@
 #include <optional>
 #include <string>
 
-namespace flowcert {
-struct WrapUnstablePiece;
-}
-
 namespace flowcert::checks {
 
 struct WrapRun {
@@ -76,8 +72,6 @@ void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor)
 
 /// Tests: lem-6.13 passes E's convex pieces through doctor before their nerve (a counterexample).
 void tamper_lemma_6_13_pieces(std::function<void(std::vector<std::vector<ExactPoint>>& pieces)> doctor);
-/// Tests: lem-6.13 in R³ passes E's pieces (algorithms/wrap_unstable.h) through doctor before their nerve.
-void tamper_lemma_6_13_space_pieces(std::function<void(std::vector<WrapUnstablePiece>& pieces)> doctor);
 
 /// Tests: cor-6.6 passes each traced flow line through doctor(line, x, x̂) (a counterexample).
 void tamper_corollary_6_6_line(std::function<void(FlowLine& line, const ExactPoint& x, const ExactPoint& xhat)> doctor);

@@ -163,4 +163,33 @@ bool convex_hull_contains(const std::vector<ExactPoint>& points, const ExactPoin
   return false;
 }
 
+std::vector<ExactPoint> clip_candidates(const std::vector<ExactPoint>& points, const std::vector<Rational>& value) {
+  std::vector<ExactPoint> out;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (sgn(value[i]) >= 0) out.push_back(points[i]);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (sgn(value[i]) <= 0) continue;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (sgn(value[k]) >= 0) continue;
+      const Rational denominator = value[i] - value[k];
+      ExactPoint q(points[i].size());
+      for (std::size_t a = 0; a < q.size(); ++a) q[a] = (value[i] * points[k][a] - value[k] * points[i][a]) / denominator;
+      out.push_back(std::move(q));
+    }
+  }
+  return out;
+}
+
+std::vector<ExactPoint> points_on_facet(const std::vector<ExactPoint>& points, std::size_t drop) {
+  std::vector<ExactPoint> out;
+  for (const ExactPoint& p : points) {
+    if (sgn(p[drop]) != 0) continue;
+    ExactPoint q;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (i != drop) q.push_back(p[i]);
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
 }  // namespace flowcert

@@ -24,33 +24,28 @@ int affine_dimension(const std::vector<ExactPoint>& points);
 /// O(m^(d+1)) in their number m.
 bool convex_hull_contains(const std::vector<ExactPoint>& points, const ExactPoint& x);
 
-/// conv(points) ∩ {f ≥ 0} for an affine f, by its values at the points: the points with f ≥ 0 and
-/// the zero of f on every segment between points of opposite signs (a superset of the new
-/// vertices), pruned by planar_extreme_points (so for sets of dimension ≤ 2).
+/// The points of the segments between points of `points` whose values (`value`, one per point,
+/// of an affine f) have strictly opposite signs, at f = 0, and the points with f ≥ 0: a superset
+/// of the vertices of conv(points) ∩ {f ≥ 0}, unpruned.
+std::vector<ExactPoint> clip_candidates(const std::vector<ExactPoint>& points, const std::vector<Rational>& value);
+
+/// conv(points) ∩ {f ≥ 0} for an affine f: clip_candidates pruned by planar_extreme_points (so for
+/// sets of dimension ≤ 2).
 template <class Affine>
-std::vector<ExactPoint> clip_convex(const std::vector<ExactPoint>& pts, const Affine& f) {
+std::vector<ExactPoint> clip_convex(const std::vector<ExactPoint>& points, const Affine& f) {
   std::vector<Rational> value;
-  value.reserve(pts.size());
+  value.reserve(points.size());
   bool all_in = true;
-  for (const ExactPoint& p : pts) {
+  for (const ExactPoint& p : points) {
     value.push_back(f(p));
     if (sgn(value.back()) < 0) all_in = false;
   }
-  if (all_in) return pts;
-  std::vector<ExactPoint> out;
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    if (sgn(value[i]) >= 0) out.push_back(pts[i]);
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (sgn(value[i]) <= 0) continue;
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      if (sgn(value[k]) >= 0) continue;
-      const Rational denominator = value[i] - value[k];
-      ExactPoint q(pts[i].size());
-      for (std::size_t a = 0; a < q.size(); ++a) q[a] = (value[i] * pts[k][a] - value[k] * pts[i][a]) / denominator;
-      out.push_back(std::move(q));
-    }
-  }
-  return planar_extreme_points(std::move(out));
+  if (all_in) return points;
+  return planar_extreme_points(clip_candidates(points, value));
 }
+
+/// Barycentric points on the facet opposite vertex `drop` (coordinate `drop` zero), in the
+/// facet's coordinates (that coordinate removed).
+std::vector<ExactPoint> points_on_facet(const std::vector<ExactPoint>& points, std::size_t drop);
 
 }  // namespace flowcert

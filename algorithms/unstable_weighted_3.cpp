@@ -55,17 +55,7 @@ std::vector<ExactPoint> clip_polytope(const std::vector<ExactPoint>& vertices, c
   std::vector<Rational> value;
   for (const ExactPoint& v : vertices) value.push_back(f(v));
   std::set<ExactPoint> out;
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-    if (sgn(value[i]) >= 0) out.insert(vertices[i]);
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    if (sgn(value[i]) <= 0) continue;
-    for (std::size_t k = 0; k < vertices.size(); ++k) {
-      if (sgn(value[k]) >= 0) continue;
-      ExactPoint q(3);
-      for (std::size_t a = 0; a < 3; ++a) q[a] = (value[i] * vertices[k][a] - value[k] * vertices[i][a]) / (value[i] - value[k]);
-      out.insert(std::move(q));
-    }
-  }
+  for (ExactPoint& x : clip_candidates(vertices, value)) out.insert(std::move(x));
   std::vector<ExactPoint> kept;
   for (const ExactPoint& x : out)
     if (tight_rank(constraints, x) == 3) kept.push_back(x);
@@ -223,7 +213,7 @@ WeightedUnstableManifold3 WeightedOutflow3::manifold(const Simplex& critical, st
       um.pieces.push_back({sigma, a});
       continue;
     }
-    const std::vector<Facet> exits_of = facets(tau);  // a copy: facets() may rehash the cache
+    const std::vector<Facet>& exits_of = facets(tau);  // std::map: stays valid as the cache grows
     std::vector<std::vector<ExactPoint>> sources;
     if (!convex_hull_contains(a, d)) {
       sources.push_back(a);

@@ -115,17 +115,6 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
     before.push_back(pts);
     work.emplace_back(face, std::move(pts));
   };
-  auto restrict_to_facet = [](const std::vector<Bary>& pts, std::size_t drop) {
-    std::vector<Bary> out;
-    for (const Bary& p : pts) {
-      if (sgn(p[drop]) != 0) continue;
-      Bary q;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (i != drop) q.push_back(p[i]);
-      out.push_back(std::move(q));
-    }
-    return out;
-  };
 
   for (WrapSimplexId c : critical) {
     if (flow_.type(c) != WrapFlowType::Centred)
@@ -140,7 +129,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
     emit(c, whole, true);  // V_Q(c) = σ
     swept_whole[c.value()] = true;
     if (size > 1)
-      for (std::size_t j = 0; j < size; ++j) push(facet(c, j), restrict_to_facet(whole, j));
+      for (std::size_t j = 0; j < size; ++j) push(facet(c, j), points_on_facet(whole, j));
   }
 
   while (!work.empty()) {
@@ -243,7 +232,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
     for (const auto& x : exits)
       if (!x.empty()) top = std::max(top, affine_dimension(x));
     for (std::size_t j = 0; j < k; ++j)
-      if (!exits[j].empty() && affine_dimension(exits[j]) == top) push(facet(sigma_id, j), restrict_to_facet(exits[j], j));
+      if (!exits[j].empty() && affine_dimension(exits[j]) == top) push(facet(sigma_id, j), points_on_facet(exits[j], j));
     std::vector<Bary> piece = extreme_points(std::move(swept));
     if (is_whole(piece, k)) swept_whole[sigma_id.value()] = true;
     emit(sigma_id, piece, holds_driver);

@@ -41,18 +41,6 @@ std::vector<Bary> restrict_to(const WrapUnstablePiece& piece, const Simplex& car
   return out;
 }
 
-std::vector<Bary> drop_coordinate(const std::vector<Bary>& pts, std::size_t j) {
-  std::vector<Bary> out;
-  for (const Bary& p : pts) {
-    if (sgn(p[j]) != 0) continue;
-    Bary q;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (i != j) q.push_back(p[i]);
-    out.push_back(std::move(q));
-  }
-  return out;
-}
-
 }  // namespace
 
 bool WrapUnstableSweep::pieces_meet(const std::vector<const WrapUnstablePiece*>& family) {
@@ -107,7 +95,7 @@ bool WrapUnstableSweep::pieces_meet(const std::vector<const WrapUnstablePiece*>&
       for (int i = 0; i < 4; ++i)
         if (static_cast<std::size_t>(i) != j) g.push_back(f[i]);
       std::vector<std::vector<Bary>> on_exit;
-      for (const auto& set : s) on_exit.push_back(drop_coordinate(set, j));
+      for (const auto& set : s) on_exit.push_back(points_on_facet(set, j));
       if (decide(Simplex(g), on_exit, nullptr)) return true;
     }
     return false;

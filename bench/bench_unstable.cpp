@@ -24,38 +24,58 @@ using namespace flowcert;
 using flowcert::bench::cpu_seconds;
 using flowcert::bench::peak_memory_mib;
 
-/// The weighted Outflow over every index (or the first `cap` of each), extrapolated like below.
-int run_weighted(const Kernel& kernel, const DelaunayComplex& complex, const CriticalAnalysis& analysis, std::size_t cap,
-                 double baseline) {
-  WeightedOutflow3 outflow(kernel, complex);
+/// Times `compute(c)` over the critical points of each index (all, or the first `cap` of each),
+/// extrapolating each index's total from the mean, and prints a line per index (`counts()` says
+/// what the manifolds held, and is then reset) and the total. Returns 0.
+template <class Compute, class Counts>
+int time_by_index(const CriticalAnalysis& analysis, std::size_t cap, double baseline, const char* what, Compute compute,
+                  Counts counts) {
   double total_estimate = 0;
   for (int index = 0; index <= 3; ++index) {
-    std::size_t all = 0, done = 0, pieces = 0, leave = 0, limits = 0, events = 0, off_skeleton = 0;
+    std::size_t all = 0, done = 0;
     const double t = cpu_seconds();
     for (const Simplex& c : analysis.critical) {
       if (c.dimension() != index) continue;
       ++all;
       if (cap && done >= cap) continue;
-      const WeightedUnstableManifold3 um = outflow.manifold(c);
+      compute(c);
       ++done;
-      pieces += um.pieces.size();
-      leave += um.unbounded;
-      limits += um.work_limit;
-      events += um.degeneracies.size();
-      for (const WeightedUnstablePiece& p : um.pieces)
-        if (index >= 1 && p.face.size() == 1 && p.points.size() >= 2) ++off_skeleton;
     }
     const double elapsed = cpu_seconds() - t;
     const double estimate = done ? elapsed * double(all) / double(done) : 0;
     total_estimate += estimate;
-    std::printf("  index %d: %zu of %zu manifolds, %zu pieces (%zu in 3-cells), %zu leave the box, %zu events, %zu work limits: "
-                "%.3f s CPU (%.2f ms each); all %zu: %.1f s%s = %.2f x Delaunay\n",
-                index, done, all, pieces, off_skeleton, leave, events, limits, elapsed, done ? 1e3 * elapsed / double(done) : 0.0,
-                all, estimate, done < all ? " (extrapolated)" : "", estimate / baseline);
+    std::printf("  index %d: %zu of %zu manifolds, %s: %.3f s CPU (%.2f ms each); all %zu: %.1f s%s = %.2f x Delaunay\n", index,
+                done, all, counts().c_str(), elapsed, done ? 1e3 * elapsed / double(done) : 0.0, all, estimate,
+                done < all ? " (extrapolated)" : "", estimate / baseline);
   }
-  std::printf("  all weighted unstable manifolds (index 0..3): %.1f s CPU, ratio to the Delaunay construction %.1f; peak memory %.0f MiB\n",
+  std::printf("  all %s (index 0..3): %.1f s CPU, ratio to the Delaunay construction %.1f; peak memory %.0f MiB\n", what,
               total_estimate, total_estimate / baseline, peak_memory_mib());
   return 0;
+}
+
+/// The weighted Outflow (algorithms/unstable_weighted_3.h).
+int run_weighted(const Kernel& kernel, const DelaunayComplex& complex, const CriticalAnalysis& analysis, std::size_t cap,
+                 double baseline) {
+  WeightedOutflow3 outflow(kernel, complex);
+  std::size_t pieces = 0, leave = 0, limits = 0, events = 0, off_skeleton = 0;
+  return time_by_index(
+      analysis, cap, baseline, "weighted unstable manifolds",
+      [&](const Simplex& c) {
+        const WeightedUnstableManifold3 um = outflow.manifold(c);
+        pieces += um.pieces.size();
+        leave += um.unbounded;
+        limits += um.work_limit;
+        events += um.degeneracies.size();
+        for (const WeightedUnstablePiece& p : um.pieces)
+          if (c.dimension() >= 1 && p.face.size() == 1 && p.points.size() >= 2) ++off_skeleton;
+      },
+      [&] {
+        char line[256];
+        std::snprintf(line, sizeof line, "%zu pieces (%zu in 3-cells), %zu leave the box, %zu events, %zu work limits", pieces,
+                      off_skeleton, leave, events, limits);
+        pieces = leave = limits = events = off_skeleton = 0;
+        return std::string(line);
+      });
 }
 
 int main(int argc, char** argv) {
@@ -111,31 +131,22 @@ int main(int argc, char** argv) {
               setup / baseline, analysis.critical.size());
   if (weighted) return run_weighted(kernel, complex, analysis, cap, baseline);
   VoronoiGeometry3 geometry(kernel, complex);
-  double total_estimate = 0;
-  for (int index = 0; index <= 3; ++index) {
-    std::size_t all = 0, done = 0, polygons = 0, segments = 0, lines = 0, events = 0, limits = 0;
-    const double t = cpu_seconds();
-    for (const Simplex& c : analysis.critical) {
-      if (c.dimension() != index) continue;
-      ++all;
-      if (cap && done >= cap) continue;
-      const UnstableManifold3 um = unstable_manifold_3(geometry, c, analysis.critical);
-      ++done;
-      polygons += um.polygons.size();
-      segments += um.segments.size();
-      lines += um.flow_lines.size();
-      events += um.events.size();
-      limits += um.piece_limit;
-    }
-    const double elapsed = cpu_seconds() - t;
-    const double estimate = done ? elapsed * double(all) / double(done) : 0;
-    total_estimate += estimate;
-    std::printf("  index %d: %zu of %zu manifolds, %zu polygons, %zu segments, %zu traced lines, %zu events, %zu work limits: "
-                "%.3f s CPU (%.2f ms each); all %zu: %.1f s%s = %.2f x Delaunay\n",
-                index, done, all, polygons, segments, lines, events, limits, elapsed, done ? 1e3 * elapsed / double(done) : 0.0,
-                all, estimate, done < all ? " (extrapolated)" : "", estimate / baseline);
-  }
-  std::printf("  all unstable manifolds (index 0..3): %.1f s CPU, ratio to the Delaunay construction %.1f; peak memory %.0f MiB\n",
-              total_estimate, total_estimate / baseline, peak_memory_mib());
-  return 0;
+  std::size_t polygons = 0, segments = 0, lines = 0, events = 0, limits = 0;
+  return time_by_index(
+      analysis, cap, baseline, "unstable manifolds",
+      [&](const Simplex& c) {
+        const UnstableManifold3 um = unstable_manifold_3(geometry, c, analysis.critical);
+        polygons += um.polygons.size();
+        segments += um.segments.size();
+        lines += um.flow_lines.size();
+        events += um.events.size();
+        limits += um.piece_limit;
+      },
+      [&] {
+        char line[256];
+        std::snprintf(line, sizeof line, "%zu polygons, %zu segments, %zu traced lines, %zu events, %zu work limits", polygons,
+                      segments, lines, events, limits);
+        polygons = segments = lines = events = limits = 0;
+        return std::string(line);
+      });
 }

@@ -8,22 +8,16 @@
 #include "algorithms/unstable_manifold_3.h"
 #include "algorithms/unstable_weighted_3.h"
 #include "proofs/checks/wrap_common.h"
+#include "support/point_sets.h"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 
 using namespace flowcert;
+using flowcert::testing::centroid;
 
 namespace {
-
-ExactPoint centroid(const std::vector<ExactPoint>& points) {
-  ExactPoint c(points.front().size(), Rational(0));
-  for (const ExactPoint& p : points)
-    for (std::size_t a = 0; a < c.size(); ++a) c[a] += p[a];
-  for (Rational& x : c) x /= static_cast<long>(points.size());
-  return c;
-}
 
 // x ∈ the union of Um's pieces; the root cell V(p) of a site's Um is tested by powers (x ∈ V(p)
 // iff π_p(x) ≤ π_s(x) for every site s), the other pieces by their hulls.

@@ -25,6 +25,7 @@
 #include <string>
 
 using namespace flowcert;
+using flowcert::testing::centroid;
 using flowcert::testing::exact_points;
 
 namespace {
@@ -542,14 +543,6 @@ TEST_CASE("wrap flow tracer: the same lines as trace_flow on the weighted Q, ins
 
 namespace {
 
-ExactPoint centroid_of(const std::vector<ExactPoint>& points) {
-  ExactPoint c(points.front().size(), Rational(0));
-  for (const ExactPoint& p : points)
-    for (std::size_t a = 0; a < c.size(); ++a) c[a] += p[a];
-  for (Rational& x : c) x /= static_cast<long>(points.size());
-  return c;
-}
-
 // Del P of random cube points with its WrapFlow (in general position) and a sweep over it.
 struct SweepOnCube {
   SweepOnCube(std::size_t n, int dimension, std::uint64_t seed)
@@ -641,15 +634,15 @@ TEST_CASE("wrap unstable manifolds: the same sets as planar Outflow on the weigh
       std::vector<ExactPoint> probes;
       for (const auto& region : theirs.regions) {
         probes.insert(probes.end(), region.begin(), region.end());
-        probes.push_back(centroid_of(region));
+        probes.push_back(centroid(region));
       }
       for (const auto& segment : theirs.segments) {
         probes.insert(probes.end(), segment.begin(), segment.end());
-        probes.push_back(centroid_of({segment[0], segment[1]}));
+        probes.push_back(centroid({segment[0], segment[1]}));
       }
       for (const PlanarFlowPath& line : theirs.lines) {
         if (line.ray) probes.clear();
-        for (std::size_t k = 0; k + 1 < line.points.size(); ++k) probes.push_back(centroid_of({line.points[k], line.points[k + 1]}));
+        for (std::size_t k = 0; k + 1 < line.points.size(); ++k) probes.push_back(centroid({line.points[k], line.points[k + 1]}));
         probes.insert(probes.end(), line.points.begin(), line.points.end());
       }
       if (theirs.unbounded || probes.empty() ||
@@ -661,7 +654,7 @@ TEST_CASE("wrap unstable manifolds: the same sets as planar Outflow on the weigh
       for (const ExactPoint& x : probes) REQUIRE(in_union(mine.pieces, x));
       for (const WrapUnstablePiece& piece : mine.pieces) {
         for (const ExactPoint& x : piece.points) REQUIRE(planar_unstable_contains(theirs, x));
-        REQUIRE(planar_unstable_contains(theirs, centroid_of(piece.points)));
+        REQUIRE(planar_unstable_contains(theirs, centroid(piece.points)));
       }
       ++compared;
       if (theirs.transversal_sweeps > 0) ++with_transversal;
@@ -695,7 +688,7 @@ TEST_CASE("wrap unstable manifolds in R³: forward-invariant under the exact flo
     if (beyond) ++beyond_own_simplex;
     for (std::size_t k = 0; k < um.pieces.size(); k += 3) {
       if (um.pieces[k].points.size() < 2) continue;  // a site or z(c): the line has no piece
-      const FlowLine line = trace_wrap_flow(kernel, complex, flow, centroid_of(um.pieces[k].points), 40);
+      const FlowLine line = trace_wrap_flow(kernel, complex, flow, centroid(um.pieces[k].points), 40);
       ++lines;
       for (const FlowPiece& piece : line.pieces) {
         INFO("critical simplex of " << flow.simplex(c).size() << " vertices, piece " << k);

@@ -16,4 +16,13 @@ inline PointSet exact_points(int dimension, const std::vector<std::vector<Ration
   return sites;
 }
 
+/// The centroid of a non-empty list of exact points (exact).
+inline ExactPoint centroid(const std::vector<ExactPoint>& points) {
+  ExactPoint c(points.front().size(), Rational(0));
+  for (const ExactPoint& p : points)
+    for (std::size_t a = 0; a < c.size(); ++a) c[a] += p[a];
+  for (Rational& x : c) x /= static_cast<long>(points.size());
+  return c;
+}
+
 }  // namespace flowcert::testing

@@ -452,7 +452,17 @@ bool piece_contains_point(const StablePiece3& piece, const Point& x) {
   return piece_contains_point(piece, containment_planes(piece), x);
 }
 
+/// Whether x is one of the piece's vertices (exact equality). A closed convex piece holds its
+/// vertices; the test saves the exact plane evaluations a vertex would need, since it lies on
+/// the support plane and on two edge planes, where the interval filter cannot decide (a site
+/// tested against the patch triangles of its cell, StableComplexBuilder3::locate).
+bool is_piece_vertex(const StablePiece3& piece, const ExactPoint& x) {
+  const std::vector<ExactPoint>& vertices = piece.dimension == 3 ? piece.vertices : piece.polygon;
+  return std::find(vertices.begin(), vertices.end(), x) != vertices.end();
+}
+
 bool piece_contains_point(const StablePiece3& piece, const std::vector<FilteredPlane3>& planes, const Point& x) {
+  if (is_piece_vertex(piece, x.exact)) return true;
   if (piece.dimension == 3) {
     return std::all_of(planes.begin(), planes.end(), [&](const FilteredPlane3& h) { return h.side(x) != CGAL::POSITIVE; });
   }

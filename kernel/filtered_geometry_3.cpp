@@ -17,7 +17,12 @@ std::optional<CGAL::Sign> certified(const Interval& value) {
   return std::nullopt;
 }
 
-/// Decides a sign: `approximate` on the intervals (under upward rounding), `exact` on failure.
+/// An exact stage that returns the sign itself (the integer determinants below).
+CGAL::Sign exact_stage_sign(CGAL::Sign s) { return s; }
+CGAL::Sign exact_stage_sign(const Rational& value) { return sign_of(value); }
+
+/// Decides a sign: `approximate` on the intervals (under upward rounding), `exact` on failure
+/// (a Rational, or the sign itself).
 template <class Approximate, class Exact>
 CGAL::Sign filtered_sign(Approximate&& approximate, Exact&& exact) {
   FilterStats& stats = geometry_3_filter_stats();
@@ -27,7 +32,7 @@ CGAL::Sign filtered_sign(Approximate&& approximate, Exact&& exact) {
     if (const std::optional<CGAL::Sign> s = certified(approximate())) return *s;
   }
   ++stats.failures;
-  return sign_of(exact());
+  return exact_stage_sign(exact());
 }
 
 Interval ival_cross_component(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c, int axis) {
@@ -37,6 +42,46 @@ Interval ival_cross_component(const FilteredPoint3& a, const FilteredPoint3& b, 
 Rational exact_cross_component(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c, int axis) {
   const int i = (axis + 1) % 3, j = (axis + 2) % 3;
   return (b[i] - a[i]) * (c[j] - a[j]) - (b[j] - a[j]) * (c[i] - a[i]);
+}
+
+/// An exact point as integers (X, Y, Z, W), W > 0 the lcm of its coordinates' denominators:
+/// the point is (X, Y, Z) / W. The exact stages below work on these, so GMP multiplies integers
+/// and never normalises a fraction (mpq arithmetic spends most of its time in gcds).
+struct Homogeneous {
+  std::array<mpz_class, 3> x;
+  mpz_class w;
+  explicit Homogeneous(const ExactPoint& p) : w(1) {
+    for (std::size_t axis = 0; axis < 3; ++axis) mpz_lcm(w.get_mpz_t(), w.get_mpz_t(), p[axis].get_den_mpz_t());
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      mpz_divexact(x[axis].get_mpz_t(), w.get_mpz_t(), p[axis].get_den_mpz_t());
+      x[axis] *= p[axis].get_num();
+    }
+  }
+};
+
+/// (q − p) scaled by W_p W_q > 0, as integers.
+std::array<mpz_class, 3> scaled_difference(const Homogeneous& p, const Homogeneous& q) {
+  std::array<mpz_class, 3> d;
+  for (std::size_t axis = 0; axis < 3; ++axis) d[axis] = q.x[axis] * p.w - p.x[axis] * q.w;
+  return d;
+}
+
+std::array<mpz_class, 3> cross(const std::array<mpz_class, 3>& u, const std::array<mpz_class, 3>& v) {
+  return {mpz_class(u[1] * v[2] - u[2] * v[1]), mpz_class(u[2] * v[0] - u[0] * v[2]), mpz_class(u[0] * v[1] - u[1] * v[0])};
+}
+
+CGAL::Sign sign_of_determinant(const std::array<mpz_class, 3>& u, const std::array<mpz_class, 3>& v,
+                               const std::array<mpz_class, 3>& w) {
+  const std::array<mpz_class, 3> n = cross(u, v);
+  const mpz_class d = n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
+  return CGAL::Sign(sgn(d));
+}
+
+/// sign det(b − a, c − a, d − a), exactly: the differences scaled by positive integers (W_a W_b,
+/// W_a W_c, W_a W_d) keep the sign.
+CGAL::Sign exact_orientation(const ExactPoint& a, const ExactPoint& b, const ExactPoint& c, const ExactPoint& d) {
+  const Homogeneous ha(a), hb(b), hc(c), hd(d);
+  return sign_of_determinant(scaled_difference(ha, hb), scaled_difference(ha, hc), scaled_difference(ha, hd));
 }
 
 }  // namespace
@@ -82,11 +127,7 @@ CGAL::Sign orientation(const FilteredPoint3& a, const FilteredPoint3& b, const F
         for (int axis = 0; axis < 3; ++axis) s += ival_cross_component(a, b, c, axis) * (d.box[axis] - a.box[axis]);
         return s;
       },
-      [&] {
-        Rational s = 0;
-        for (int axis = 0; axis < 3; ++axis) s += exact_cross_component(a, b, c, axis) * (d[axis] - a[axis]);
-        return s;
-      });
+      [&] { return exact_orientation(a.exact, b.exact, c.exact, d.exact); });
 }
 
 bool collinear(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c) {
@@ -240,8 +281,22 @@ Interval FilteredPlane3::approximate_value(const FilteredPoint3& x) const {
   return normal_box_[0] * (x.box[0] - a.box[0]) + normal_box_[1] * (x.box[1] - a.box[1]) + normal_box_[2] * (x.box[2] - a.box[2]);
 }
 
+CGAL::Sign FilteredPlane3::exact_unoriented_side(const ExactPoint& x) const {
+  if (points_.empty()) return sign_of(unoriented_value(x));
+  const Homogeneous a(points_[0].exact);
+  const std::array<mpz_class, 3> ax = scaled_difference(a, Homogeneous(x));
+  if (points_.size() == 3)  // det(b − a, c − a, x − a)
+    return sign_of_determinant(scaled_difference(a, Homogeneous(points_[1].exact)),
+                               scaled_difference(a, Homogeneous(points_[2].exact)), ax);
+  // ⟨(b − a) × n, x − a⟩ = det(b − a, n, x − a), n = (q − p) × (r − p) scaled by W_p² W_q W_r
+  const Homogeneous p(points_[2].exact);
+  const std::array<mpz_class, 3> n =
+      cross(scaled_difference(p, Homogeneous(points_[3].exact)), scaled_difference(p, Homogeneous(points_[4].exact)));
+  return sign_of_determinant(scaled_difference(a, Homogeneous(points_[1].exact)), n, ax);
+}
+
 CGAL::Sign FilteredPlane3::side(const FilteredPoint3& x) const {
-  const CGAL::Sign s = filtered_sign([&] { return approximate_value(x); }, [&] { return unoriented_value(x.exact); });
+  const CGAL::Sign s = filtered_sign([&] { return approximate_value(x); }, [&] { return exact_unoriented_side(x.exact); });
   return negated_ ? CGAL::Sign(-static_cast<int>(s)) : s;
 }
 

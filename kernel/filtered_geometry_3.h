@@ -74,6 +74,8 @@ class FilteredPlane3 {
 
  private:
   Rational unoriented_value(const ExactPoint& x) const;  ///< the value before `flipped`
+  /// Its sign, on integers (filtered_geometry_3.cpp, Homogeneous): no fraction is formed.
+  CGAL::Sign exact_unoriented_side(const ExactPoint& x) const;
   Interval approximate_value(const FilteredPoint3& x) const;  ///< its enclosure (rounding set by the caller)
   bool negated_ = false;
   // given by coefficients

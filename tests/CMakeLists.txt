@@ -9,6 +9,7 @@ add_executable(flowcert_tests
   kernel/test_power_kernel.cpp
   kernel/test_point_io.cpp
   kernel/test_nearest_double.cpp
+  kernel/test_filtered_geometry_3.cpp
   algorithms/test_critical_points.cpp
   algorithms/test_flow.cpp
   algorithms/test_wrap.cpp

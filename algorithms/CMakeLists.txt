@@ -25,6 +25,7 @@ add_library(flowcert_algorithms
   exact_convex.cpp
   wrap_unstable.cpp
   wrap_unstable_nerve.cpp
+  triangle_union.cpp
   wrap.cpp
 )
 target_link_libraries(flowcert_algorithms PUBLIC flowcert_kernel Threads::Threads)

@@ -24,21 +24,28 @@
 // Boundaries are not followed separately: the flow is continuous (Thm 2.11), so the flow of a
 // limit of points is the limit of their flows, and Um, being closed, is the closure of the flow of
 // the relative interiors (the exit sets of lower dimension lie in the closure of the others).
-// Items are deduplicated (the flow is a function, so an item met twice has the same image, and a
-// set inside one already queued on its face has a flow inside that one's); an item driven into a
-// simplex already swept whole adds nothing and is dropped. h increases along
-// the flow (WrapFlow's precedence is acyclic), so the sweep ends; a work limit guards it and is
+// What the flow carries onto a face is joined before the face is swept on: faces are swept in a
+// topological order of the precedence ≺ (acyclic; WrapFlow), and the full-dimensional sets every
+// predecessor left on a face are one union (intervals on an edge, an exact polygon set on a
+// triangle: triangle_union.h), of which the part not swept yet goes on as convex pieces (a
+// vertical decomposition); lower-dimensional sets (a flow line's segment across a triangle) go on
+// one by one, unless inside one swept before (the flow of a subset is a subset of the flow). A
+// driver face σ whose entry facets (those the rays from z(σ) cross into σ) all flow into σ and are
+// covered whole is swept whole, and a set driven into a simplex swept whole adds nothing (the flow
+// is a function). h increases along the flow, so the sweep ends; a work limit guards it and is
 // reported. Every coordinate is an exact rational and every decision a sign of one; pieces in
 // faces are pruned to their exact extreme points (a planar convex hull in barycentric
 // coordinates), the swept pieces of tetrahedra keep the points they are the hull of.
 // A zero coordinate of a driver that decides an exit or an entry (Assumption 2.17: the flow of a
 // simplex runs on a face of it) is reported, and the sweep goes on with WrapFlow's stated choice.
 //
-// Cost: in the plane the pieces stay few. In space the exit sets fragment: a tetrahedron entered
-// through two facets splits its exit facets along the images of the entry edges, and the
-// fragments multiply downstream, while their exact coordinates grow by thousands of bits. The
-// union of Um over the surface and inner critical points of a 1509-point sphere sample passed
-// 40 000 items (5 minutes) without ending; the containment test above drops only 5 % of them.
+// Cost: without the joins (WrapUnstableOptions::merge_unions = false, kept for the tests' cross-
+// check) the exit sets fragment in space — a tetrahedron entered through two facets splits its
+// exit facets along the images of the entry edges, the fragments multiply downstream with
+// coordinates of thousands of bits, and E of a 1509-point sphere sample passed 40 000 sets in
+// 5 minutes without ending. Joined, the same sweep ends after 32 739 sets in about 4 s CPU
+// (20 346 pieces).
+
 #pragma once
 
 #include "algorithms/wrap_flow.h"
@@ -63,13 +70,17 @@ struct WrapUnstablePiece {
 };
 
 struct WrapUnstableOptions {
-  std::size_t max_items = 100000;  ///< work items per sweep before it gives up (reported)
+  std::size_t max_items = 100000;  ///< sets carried onto faces per sweep before it gives up (reported)
+  /// Join the full-dimensional sets carried onto a face before sweeping it on (the default); off,
+  /// every convex set is swept on its own, as it arrived (slower, fragmenting; the tests compare
+  /// the two).
+  bool merge_unions = true;
 };
 
 struct WrapUnstableResult {
   std::vector<WrapSimplexId> critical;  ///< the centred simplices whose Um were swept
   std::vector<WrapUnstablePiece> pieces;
-  std::size_t items = 0;                ///< distinct work items
+  std::size_t items = 0;                ///< sets the flow carried onto faces
   bool work_limit = false;              ///< stopped at max_items: the union is incomplete
   std::vector<std::string> degeneracies;
 };

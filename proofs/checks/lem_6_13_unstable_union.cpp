@@ -64,7 +64,7 @@ static Verdict run_lemma_6_13_in_space(Verdict& v, InstanceTally& tally, SampleC
   }
   WrapUnstableSweep sweep(kernel1, flow1);
   WrapUnstableOptions options;
-  options.max_items = 20000;  // a few CPU minutes; samples within the hypotheses need far more (wrap_unstable.h, "Cost")
+  options.max_items = 400000;  // the sweep of a 1509-point sphere sample within the hypotheses ends at 32 739
   const WrapUnstableResult e = sweep.unstable_union(critical, options);
   v.measured["unstable_manifolds"] = critical.size();
   v.measured["sweep_items"] = e.items;

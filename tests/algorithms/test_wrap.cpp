@@ -702,6 +702,61 @@ TEST_CASE("wrap unstable manifolds in R³: forward-invariant under the exact flo
   CHECK(breakpoints >= lines);
 }
 
+TEST_CASE("wrap unstable manifolds in R³: joined and one-by-one sweeps give the same union", "[wrap][unstable]") {
+  // The default sweep joins what arrives on a face (TriangleUnion, intervals) and sweeps the
+  // union's convex pieces; the other sweeps every convex set as it arrived. Same union: random
+  // exact points of each one's pieces lie in the other's, and the Betti numbers agree.
+  SweepOnCube cube(40, 3, 23);
+  const WrapFlow& flow = cube.flow;
+  SampleRandom random(5);
+  std::vector<WrapSimplexId> centred;
+  for (WrapSimplexId c : flow.centred())
+    if (flow.simplex(c).size() > 1) centred.push_back(c);
+  WrapUnstableOptions one_by_one;
+  one_by_one.merge_unions = false;
+  std::size_t unions = 0, points = 0, fewer_sets = 0;
+  auto random_point_of = [&](const WrapUnstablePiece& piece) {
+    ExactPoint x(3, Rational(0));
+    Rational total = 0;
+    for (const ExactPoint& p : piece.points) {
+      const Rational w(static_cast<long>(random.next() % 7 + 1));
+      total += w;
+      for (std::size_t a = 0; a < 3; ++a) x[a] += w * p[a];
+    }
+    for (Rational& v : x) v /= total;
+    return x;
+  };
+  for (int round = 0; round < 6; ++round) {
+    std::vector<WrapSimplexId> chosen;
+    for (WrapSimplexId c : centred)
+      if (round == 0 || random.next() % 4 == 0) chosen.push_back(c);
+    if (chosen.empty()) continue;
+    const WrapUnstableResult joined = cube.sweep.unstable_union(chosen);
+    const WrapUnstableResult separate = cube.sweep.unstable_union(chosen, one_by_one);
+    REQUIRE(!joined.work_limit);
+    REQUIRE(!separate.work_limit);
+    ++unions;
+    if (joined.items < separate.items) ++fewer_sets;
+    for (const auto& [from, into] : {std::make_pair(&joined, &separate), std::make_pair(&separate, &joined)}) {
+      for (const WrapUnstablePiece& piece : from->pieces)
+        for (int k = 0; k < 2; ++k) {
+          const ExactPoint x = random_point_of(piece);
+          INFO("round " << round << ", a piece of " << piece.points.size() << " points");
+          REQUIRE(in_union(into->pieces, x));
+          ++points;
+        }
+    }
+    const WrapUnionBetti a = cube.sweep.union_betti(joined.pieces), b = cube.sweep.union_betti(separate.pieces);
+    REQUIRE(!a.exceeded);
+    REQUIRE(!b.exceeded);
+    CHECK(a.betti_z2 == b.betti_z2);
+    CHECK(a.betti_z3 == b.betti_z3);
+  }
+  CHECK(unions >= 4);
+  CHECK(points >= 200);
+  CHECK(fewer_sets >= 1);
+}
+
 namespace {
 
 std::vector<ExactPoint> planar_hull(const std::vector<ExactPoint>& points) { return planar_extreme_points(points); }

@@ -89,8 +89,9 @@ struct WrapUnstableResult {
 struct WrapUnionBetti {
   std::vector<int> betti_z2, betti_z3;  ///< β₀ … β_{n−1} over Z/2 and Z/3 (n = 2, 3)
   std::size_t pieces = 0;               ///< pieces given
-  std::size_t kept = 0;                 ///< after dropping duplicates and pieces inside a whole simplex piece
-  std::vector<std::size_t> nerve_simplices;  ///< meeting pairs, triples (and quadruples in R³)
+  std::size_t kept = 0;                 ///< cut pieces, after dropping duplicates, pieces inside a whole simplex piece and sites
+  std::size_t corners = 0;              ///< Delaunay vertices in the union (one corner each)
+  std::vector<std::size_t> nerve_simplices;  ///< edges, triangles (and tetrahedra in R³) of the nerve
   bool exceeded = false;                ///< the nerve outgrew its budget: no Betti numbers
 };
 
@@ -107,12 +108,25 @@ class WrapUnstableSweep {
   WrapUnstableResult unstable_manifold(WrapSimplexId critical, const WrapUnstableOptions& options = {}) {
     return unstable_union({critical}, options);
   }
-  /// β of the union of `pieces` (from this sweep), exactly, by the nerve of the pieces (Borsuk's
-  /// nerve theorem for finitely many closed convex sets; by Helly's theorem in Rⁿ the subfamilies
-  /// of at most n + 1 pieces decide the nerve's n-skeleton, hence β₀ … β_{n−1}).
-  ///   - A piece inside another is dropped first (the union and the homotopy type of the nerve are
-  ///     kept: a strong collapse): duplicates, and pieces whose carrier is a face of the carrier
-  ///     of a piece that is the whole closed simplex.
+  /// β of the union of `pieces` (from this sweep), exactly, by the nerve of a closed cover of it
+  /// (Borsuk's nerve theorem: every nonempty intersection below is convex or star-shaped; the
+  /// nerve's 3-skeleton decides β₀ … β₂).
+  ///   - A piece inside another is dropped first (the union is kept): duplicates, and pieces whose
+  ///     carrier is a face of the carrier of a piece that is the whole closed simplex.
+  ///   - The cover: each piece P cut away from the Delaunay vertices, P ∩ {β_u ≤ 1 − t for every
+  ///     vertex u of its carrier}, and for each Delaunay vertex v in the union its corner D_v, the
+  ///     union of P ∩ {β_v ≥ 1 − t} over the pieces P holding v (star-shaped about v; corners of
+  ///     distinct vertices are disjoint for t < 1/2). A piece P not holding a vertex u of its
+  ///     carrier stays off u's corner for t small, so the cut pieces and the corners cover the
+  ///     union; a piece that is a site lies in its corner. D_v ∩ P₁ ∩ … ∩ P_k is the convex
+  ///     P₁ ∩ … ∩ P_k ∩ {β_v = 1 − t} (every P_i holds v).
+  ///   - For every t > 0 small enough (finitely many families decide it) the nerve is then
+  ///     combinatorial: cut pieces meet iff the pieces meet in more than one Delaunay vertex
+  ///     (a common point that is no vertex, or two common vertices), and D_v with pieces holding v
+  ///     iff the pieces meet near v in more than v — iff their radial projections from v onto the
+  ///     face of their common carrier face opposite v meet. So no t is computed. Cutting at the
+  ///     vertices matters because every piece at a site meets every other there: on a surface
+  ///     sample the uncut nerve of E holds up to C(100, 4) quadruples at one site.
   ///   - Pieces in closed Delaunay simplices meet only in the common face F of their carriers,
   ///     where each is the hull of its points in F: F a site, an edge (intervals) or a triangle
   ///     (exact planar clipping) decides at once.
@@ -121,8 +135,8 @@ class WrapUnstableSweep {
   ///     facet of τ (each ray's exit point lies in every piece that holds a point of the ray).
   /// Gives up (exceeded) beyond `max_simplices` nerve simplices.
   WrapUnionBetti union_betti(const std::vector<WrapUnstablePiece>& pieces, std::size_t max_simplices = 4000000);
-  /// Whether pieces of this sweep have a common point: the exact test union_betti builds the
-  /// nerve with (see there).
+  /// Whether pieces of this sweep have a common point (exact; union_betti's nerve asks it of the
+  /// uncut pieces, see there).
   bool pieces_meet(const std::vector<const WrapUnstablePiece*>& family);
 
  private:

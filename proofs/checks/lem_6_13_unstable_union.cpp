@@ -16,9 +16,10 @@
 // unequal ones refute the statement on the sample; equal ones are evidence.
 // In R³, E comes from the exact forward sweep of h_Q1 through Del P1 (Vor Q1 = Del P1;
 // algorithms/wrap_unstable.h): a centred simplex σ of P is V_Q1(z(σ)), and the sweep carries it
-// through the Delaunay simplices of P1. β₀, β₁, β₂ of E come from the exact nerve of its pieces
-// (Helly in R³: up to quadruples; `WrapUnstableSweep::union_betti`), compared with S's. A nerve
-// beyond its budget makes the verdict inconclusive.
+// through the Delaunay simplices of P1, joining what arrives on each face. β₀, β₁, β₂ of E come
+// from the exact nerve of a closed cover by its pieces cut away from the Delaunay vertices and a
+// corner at each vertex (`WrapUnstableSweep::union_betti`: its 3-skeleton), compared with S's. A
+// sweep or a nerve beyond its budget makes the verdict inconclusive.
 #include "algorithms/topology/convex_nerve_2.h"
 #include "algorithms/unstable_manifold_2.h"
 #include "algorithms/wrap_unstable.h"
@@ -35,6 +36,17 @@ std::function<void(std::vector<std::vector<ExactPoint>>&)>& pieces_doctor() {
 
 void tamper_lemma_6_13_pieces(std::function<void(std::vector<std::vector<ExactPoint>>& pieces)> doctor) {
   pieces_doctor() = std::move(doctor);
+}
+
+namespace {
+std::function<void(std::vector<WrapUnstablePiece>&)>& space_pieces_doctor() {
+  static std::function<void(std::vector<WrapUnstablePiece>&)> d;
+  return d;
+}
+}  // namespace
+
+void tamper_lemma_6_13_pieces_3(std::function<void(std::vector<WrapUnstablePiece>& pieces)> doctor) {
+  space_pieces_doctor() = std::move(doctor);
 }
 
 /// R³: E by the exact forward sweep of h_Q1 through Del P1 (Vor Q1 = Del P1: a centred simplex σ
@@ -65,7 +77,7 @@ static Verdict run_lemma_6_13_in_space(Verdict& v, InstanceTally& tally, SampleC
   WrapUnstableSweep sweep(kernel1, flow1);
   WrapUnstableOptions options;
   options.max_items = 400000;  // the sweep of a 1509-point sphere sample within the hypotheses ends at 32 739
-  const WrapUnstableResult e = sweep.unstable_union(critical, options);
+  WrapUnstableResult e = sweep.unstable_union(critical, options);
   v.measured["unstable_manifolds"] = critical.size();
   v.measured["sweep_items"] = e.items;
   v.measured["pieces"] = e.pieces.size();
@@ -78,10 +90,13 @@ static Verdict run_lemma_6_13_in_space(Verdict& v, InstanceTally& tally, SampleC
                " items): β(E) not computed";
     return v;
   }
+  if (space_pieces_doctor()) space_pieces_doctor()(e.pieces);
   const WrapUnionBetti betti = sweep.union_betti(e.pieces);
   v.measured["pieces_kept"] = betti.kept;
-  v.measured["nerve"] = {{"pairs", betti.nerve_simplices[0]}, {"triples", betti.nerve_simplices[1]},
-                         {"quadruples", betti.nerve_simplices[2]}};
+  v.measured["nerve"] = {{"corners", betti.corners},
+                         {"edges", betti.nerve_simplices[0]},
+                         {"triangles", betti.nerve_simplices[1]},
+                         {"tetrahedra", betti.nerve_simplices[2]}};
   if (betti.exceeded) {
     finish_verdict(v, tally, sample);
     v.status = Status::Inconclusive;

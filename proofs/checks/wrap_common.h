@@ -16,6 +16,10 @@
 #include <optional>
 #include <string>
 
+namespace flowcert {
+struct WrapUnstablePiece;  // algorithms/wrap_unstable.h
+}
+
 namespace flowcert::checks {
 
 struct WrapRun {
@@ -69,6 +73,9 @@ void tamper_lemma_6_7_simplex(std::function<Simplex(const Simplex&)> doctor);
 
 /// Tests: prop-6.1 passes h_Q1's critical simplices through doctor (a constructed counterexample).
 void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor);
+
+/// Tests: lem-6.13 in R³ passes E's pieces from the sweep through doctor before their nerve.
+void tamper_lemma_6_13_pieces_3(std::function<void(std::vector<WrapUnstablePiece>& pieces)> doctor);
 
 /// Tests: lem-6.13 passes E's convex pieces through doctor before their nerve (a counterexample).
 void tamper_lemma_6_13_pieces(std::function<void(std::vector<std::vector<ExactPoint>>& pieces)> doctor);

@@ -1,6 +1,7 @@
 // The Chapter 6 checks beyond Wrap's output (prop-6.1, lem-6.3, lem-6.7, lem-6.14): each holds
 // (or is honestly refuted) on a certified sample and says `violated` on a constructed
 // counterexample (a tamper hook, as for lem-6.4 in test_wrap_surfaces.cpp).
+#include "algorithms/wrap_unstable.h"
 #include "proofs/checks/wrap_common.h"
 #include "proofs/surfaces/samplers.h"
 #include "support/doctored_surface.h"
@@ -161,6 +162,32 @@ TEST_CASE("lem-6.13: E has the Betti numbers of S on an ellipse — violated whe
   // outside the hypotheses: ε > 1/10
   auto coarse = ellipse(0.2);
   CHECK(run("lem-6.13", *coarse).status == Status::HypothesisUnmet);
+}
+
+TEST_CASE("lem-6.13 in R³: E has the Betti numbers of the ball on a sphere sample — violated when doctored", "[wrap]") {
+  // ε ≤ 0.09 < 1/10: the 1509-point sphere sample, within the hypotheses
+  auto sample = SampleContext::sample_surface(surfaces::make_surface("sphere:r=1"), 0.09, 0, options());
+  const Verdict v = run("lem-6.13", *sample);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.status == Status::Holds);
+  CHECK(v.measured["betti_E"]["Z/2"] == nlohmann::json::array({1, 0, 0}));
+  CHECK(v.measured["betti_E"]["Z/3"] == nlohmann::json::array({1, 0, 0}));
+  CHECK(v.measured["nerve"]["corners"].get<std::size_t>() > 0);
+  // without the pieces that reach the slab |x| < 1/4 (whose hulls meet it), E falls into two caps
+  tamper_lemma_6_13_pieces_3([](std::vector<WrapUnstablePiece>& pieces) {
+    pieces.erase(std::remove_if(pieces.begin(), pieces.end(),
+                                [](const WrapUnstablePiece& p) {
+                                  const auto [lo, hi] = std::minmax_element(
+                                      p.points.begin(), p.points.end(),
+                                      [](const ExactPoint& a, const ExactPoint& b) { return a[0] < b[0]; });
+                                  return (*lo)[0] < Rational(1, 4) && (*hi)[0] > Rational(-1, 4);
+                                }),
+                 pieces.end());
+  });
+  const Verdict doctored = run("lem-6.13", *sample);
+  tamper_lemma_6_13_pieces_3({});
+  REQUIRE(doctored.status == Status::Violated);
+  CHECK(doctored.measured["betti_E"]["Z/2"][0].get<int>() >= 2);
 }
 
 namespace {

@@ -12,6 +12,7 @@ add_executable(flowcert_tests
   kernel/test_filtered_geometry_3.cpp
   algorithms/test_critical_points.cpp
   algorithms/test_flow.cpp
+  algorithms/test_triangle_union.cpp
   algorithms/test_wrap.cpp
   algorithms/test_wrap_surfaces.cpp
   algorithms/test_wrap_chapter6_checks.cpp

@@ -76,7 +76,7 @@ static Verdict run_lemma_6_13_in_space(Verdict& v, InstanceTally& tally, SampleC
   }
   WrapUnstableSweep sweep(kernel1, flow1);
   WrapUnstableOptions options;
-  options.max_items = 400000;  // the sweep of a 1509-point sphere sample within the hypotheses ends at 32 739
+  options.max_items = 3000000;  // E of a 1509-point sphere sample within the hypotheses: 32 739
   WrapUnstableResult e = sweep.unstable_union(critical, options);
   v.measured["unstable_manifolds"] = critical.size();
   v.measured["sweep_items"] = e.items;
@@ -91,7 +91,7 @@ static Verdict run_lemma_6_13_in_space(Verdict& v, InstanceTally& tally, SampleC
     return v;
   }
   if (space_pieces_doctor()) space_pieces_doctor()(e.pieces);
-  const WrapUnionBetti betti = sweep.union_betti(e.pieces);
+  const WrapUnionBetti betti = sweep.union_betti(e.pieces, 16000000);  // the torus at ε ≤ 0.1: about 5 million
   v.measured["pieces_kept"] = betti.kept;
   v.measured["nerve"] = {{"corners", betti.corners},
                          {"edges", betti.nerve_simplices[0]},

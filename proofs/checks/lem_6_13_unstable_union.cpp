@@ -125,7 +125,7 @@ static Verdict run_lemma_6_13(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(sample.epsilon_at_most(Rational(1, 10), "1/10"));
   v.hypotheses.push_back(sample.samples_on_surface());
   v.hypotheses.push_back(sample.general_position());
-  v.quantity = "fields over which (β₀, β₁) of E differ from those of S (must be 0)";
+  v.quantity = "fields over which β₀ … β_{n−1} of E differ from those of S (must be 0)";
   v.bound = 0;
   InstanceTally tally(Bound::AtMost);
   if (!v.hypotheses_met()) {
@@ -242,8 +242,8 @@ Check lemma_6_13() {
   c.lines = "8018-8035";
   c.statement = "E = ∪ Um(c) over the surface and inner medial-axis critical points of h_Q ⇒ S ∪ Σ_δ ≃ E for 9ε² < δ < 3/10 − 2ε";
   c.measures = "E = the exact unstable manifolds of h_Q1 (Q1 from P ∪ sphere, ground-truth classes): planar Outflow on Q1 "
-               "in R², the forward sweep through Del P1 in R³; β of E (β₀, β₁; in R³ β₂ too) by the exact nerve of its convex "
-               "pieces (Z/2, Z/3) = those of S";
+               "in R², the joined forward sweep through Del P1 in R³; β of E (β₀, β₁; in R³ β₂ too) by the exact nerve of its "
+               "convex pieces (in R³ cut at the Delaunay vertices, with a corner at each) (Z/2, Z/3) = those of S";
   c.run = [c](SampleContext& s) { return run_lemma_6_13(c, s); };
   return c;
 }

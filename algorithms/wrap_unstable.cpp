@@ -150,6 +150,7 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
     bool pending_point = false, swept_point = false;                                 // sites
     std::vector<std::vector<Bary>> pending_low, swept_low;
     bool queued = false;
+    bool swept_whole_face = false;  // the swept part is the whole closed face (it only grows: kept once true)
   };
   std::map<std::uint32_t, Content> content;
   using Entry = std::pair<std::uint32_t, std::uint32_t>;  // (rank, face)
@@ -301,7 +302,10 @@ WrapUnstableResult WrapUnstableSweep::unstable_union(const std::vector<WrapSimpl
       const auto& iv = it->second.swept_intervals;
       return iv.size() == 1 && sgn(iv[0].first) == 0 && iv[0].second == 1;
     }
-    if (size == 3) return it->second.swept_area.whole();
+    if (size == 3) {
+      if (!it->second.swept_whole_face) it->second.swept_whole_face = it->second.swept_area.whole();
+      return it->second.swept_whole_face;
+    }
     return false;
   };
   auto check_entered_whole = [&](WrapSimplexId sigma_id) {

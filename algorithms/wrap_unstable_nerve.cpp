@@ -71,15 +71,21 @@ bool hulls_meet_in_face(std::size_t face_size, const std::vector<std::vector<Bar
   throw std::logic_error("hulls_meet_in_face: a face of more than 3 vertices");
 }
 
+/// The vertices the carriers of all pieces of a family share (their common face), sorted.
+std::vector<SiteId> common_carrier_vertices(const WrapFlow& flow, const std::vector<const WrapUnstablePiece*>& family) {
+  std::vector<SiteId> common = flow.simplex(family.front()->carrier).vertices();
+  for (std::size_t f = 1; f < family.size() && !common.empty(); ++f) {
+    const Simplex& c = flow.simplex(family[f]->carrier);
+    common.erase(std::remove_if(common.begin(), common.end(), [&](SiteId v) { return !c.contains(v); }), common.end());
+  }
+  return common;
+}
+
 }  // namespace
 
 bool WrapUnstableSweep::pieces_meet(const std::vector<const WrapUnstablePiece*>& family) {
   if (family.empty()) return true;
-  std::vector<SiteId> common = flow_.simplex(family[0]->carrier).vertices();
-  for (std::size_t f = 1; f < family.size() && !common.empty(); ++f) {
-    const Simplex& c = flow_.simplex(family[f]->carrier);
-    common.erase(std::remove_if(common.begin(), common.end(), [&](SiteId v) { return !c.contains(v); }), common.end());
-  }
+  const std::vector<SiteId> common = common_carrier_vertices(flow_, family);
   if (common.empty()) return false;
   const Simplex face(common);
   std::vector<std::vector<Bary>> sets;
@@ -191,11 +197,9 @@ WrapUnionBetti WrapUnstableSweep::union_betti(const std::vector<WrapUnstablePiec
   // onto the face of the common carrier face G opposite v meet (near v each piece is the cone at
   // v over its points, p ↦ (β_w(p) / (1 − β_v(p)))_{w ≠ v}).
   auto link_meets = [&](SiteId v, const std::vector<std::size_t>& family) {
-    std::vector<SiteId> common = flow_.simplex(pieces[family[0]]->carrier).vertices();
-    for (std::size_t f = 1; f < family.size(); ++f) {
-      const Simplex& c = flow_.simplex(pieces[family[f]]->carrier);
-      common.erase(std::remove_if(common.begin(), common.end(), [&](SiteId u) { return !c.contains(u); }), common.end());
-    }
+    std::vector<const WrapUnstablePiece*> members;
+    for (std::size_t i : family) members.push_back(pieces[i]);
+    const std::vector<SiteId> common = common_carrier_vertices(flow_, members);
     if (common.size() < 2 || std::find(common.begin(), common.end(), v) == common.end()) return false;
     const Simplex g(common);
     const std::size_t at_v = static_cast<std::size_t>(std::find(common.begin(), common.end(), v) - common.begin());

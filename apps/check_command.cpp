@@ -67,6 +67,7 @@ int run_check(const CheckArguments& args) {
   if (args.inflow_budget > 0) suite.options.inflow_budget = args.inflow_budget;
   suite.options.threads = args.threads;
   ProgressLine progress(args.quiet);
+  if (progress.enabled()) suite.options.activity = [&progress](const std::string& stage) { progress.detail(stage); };
   std::vector<Verdict> verdicts;
   const auto start = std::chrono::steady_clock::now();
   if (!args.points.empty()) {

@@ -22,6 +22,8 @@ class ProgressLine {
   ProgressLine& operator=(const ProgressLine&) = delete;
 
   void update(const std::string& what, std::size_t done, std::size_t total);
+  /// Shows the stage within the current step ("what: stage"), at most a few times a second.
+  void detail(const std::string& stage);
   Callback callback() {
     return [this](const std::string& what, std::size_t done, std::size_t total) { update(what, done, total); };
   }
@@ -38,8 +40,12 @@ class ProgressLine {
 
  private:
   using Clock = std::chrono::steady_clock;
+  void show(const std::string& text, std::size_t done, std::size_t total);
+
   bool enabled_, shown_ = false;
-  Clock::time_point start_;
+  Clock::time_point start_, last_detail_;
+  std::string what_;
+  std::size_t done_ = 0, total_ = 0;
 };
 
 }  // namespace flowcert::app

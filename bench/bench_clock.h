@@ -38,4 +38,17 @@ inline std::size_t count_argument(const char* text, const char* usage, double mi
   return static_cast<std::size_t>(value);
 }
 
+/// A fraction from the command line ("0.01"): a number in (0, 1], or the usage line on stderr
+/// and exit status 2.
+inline double fraction_argument(const char* text, const char* usage) {
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno != 0 || !(value > 0.0) || !(value <= 1.0)) {
+    std::fprintf(stderr, "'%s' is not a fraction in (0, 1]\nusage: %s\n", text, usage);
+    std::exit(2);
+  }
+  return value;
+}
+
 }  // namespace flowcert::bench

@@ -41,7 +41,10 @@ InflowSweep3 sweep(SampleContext& sample) {
   std::map<SiteId, std::vector<std::size_t>> probes_in_cell;
   out.probe_cell.resize(probes.size());
   out.holders.resize(probes.size());
+  const auto& activity = sample.options().activity;
   for (std::size_t i = 0; i < probes.size(); ++i) {
+    if (activity && i % 100 == 0)
+      activity("Inflow sweep: flow line " + std::to_string(i) + "/" + std::to_string(probes.size()) + " of the probes");
     out.probe_ends.push_back(ends.end_of(probes[i].x));
     const FlowLineEnd& e = out.probe_ends.back();
     if (e.end == FlowEnd::Infinity) out.probe_cell[i] = critical.size();
@@ -114,7 +117,10 @@ InflowSweep3 sweep(SampleContext& sample) {
           std::vector<std::size_t>().swap(held_by[k]);
           located[k] = {};
         },
-        {},
+        [&](std::size_t done) {
+          if (activity)
+            activity("Inflow sweep: " + std::to_string(done) + "/" + std::to_string(positive.size()) + " stable manifolds");
+        },
         [&](std::size_t k, const StableManifold3& sm) {
           held_by[k] = probes_held(sm);
           located[k] = builder.locate(position[k], sm);

@@ -101,6 +101,9 @@ struct SampleOptions {
   std::size_t inflow_budget = 400;
   unsigned threads = 0;        ///< workers of the streamed Inflow sweep (0: the hardware's count)
   bool stream_inflow = false;  ///< stream even within the in-memory budget (tests compare both)
+  /// Optional: told the stage of a long computation shared by checks (the Inflow sweep's count of
+  /// manifolds), for the CLI's progress line; called from one thread at a time.
+  std::function<void(const std::string& stage)> activity;
 };
 
 

@@ -110,9 +110,15 @@ TEST_CASE("the streamed Inflow sweep gives the in-memory sweep's result", "[chec
     auto in_memory = SampleContext::from_points("cube", random_cube_points(22, 3, 21, weight), nullptr, o);
     o.stream_inflow = true;
     o.threads = 2;
+    std::vector<std::string> stages;  // the sweep's reports for the progress line
+    o.activity = [&stages](const std::string& stage) { stages.push_back(stage); };
     auto streamed = SampleContext::from_points("cube", random_cube_points(22, 3, 21, weight), nullptr, o);
     const InflowSweep3& a = inflow_sweep_3(*in_memory);
     const InflowSweep3& b = inflow_sweep_3(*streamed);
+    // one report per 100 probes, then one per manifold visited, ending at all of them
+    REQUIRE(stages.size() == 4 + b.manifolds);
+    CHECK(stages.front() == "Inflow sweep: flow line 0/400 of the probes");
+    CHECK(stages.back() == "Inflow sweep: " + std::to_string(b.manifolds) + "/" + std::to_string(b.manifolds) + " stable manifolds");
     CHECK_FALSE(a.streamed);
     CHECK(b.streamed);
     CHECK(b.threads == 2);

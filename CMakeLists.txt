@@ -50,7 +50,27 @@ target_compile_options(flowcert_settings INTERFACE -Wall -Wextra
   $<$<BOOL:${FLOWCERT_WERROR}>:-Werror>)
 # CGAL's interval filters need the FPU to honour rounding modes.
 target_compile_options(flowcert_settings INTERFACE -frounding-math)
-target_include_directories(flowcert_settings INTERFACE ${PROJECT_SOURCE_DIR})
+# The layers, bottom up: kernel <- topology <- io, algorithms <- surfaces, claims <- checks <- apps.
+# Each library sees the headers of its own layer and the layers it links, and nothing above: its
+# include root (flowcert_layer_headers) holds only flowcert/<its folder>, so an upward include
+# (say "flowcert/proofs/..." from algorithms/) fails to compile. Installed, all headers sit under
+# include/flowcert/ and the same #include lines work.
+include(GNUInstallDirs)
+function(flowcert_layer_headers target)
+  set(root ${PROJECT_BINARY_DIR}/layers/${target})
+  foreach(folder IN LISTS ARGN)
+    get_filename_component(parent ${root}/flowcert/${folder} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    if(NOT EXISTS ${root}/flowcert/${folder})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/flowcert/${folder} SYMBOLIC)
+    endif()
+    # public headers only: internal/ (a room's own) and testing/ (test seams) are not installed
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/flowcert/${folder}
+            FILES_MATCHING PATTERN "*.h" PATTERN "internal" EXCLUDE PATTERN "testing" EXCLUDE)
+  endforeach()
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()
 if(FLOWCERT_SANITIZE)
   target_compile_options(flowcert_settings INTERFACE -fsanitize=${FLOWCERT_SANITIZE}
     -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -69,8 +89,10 @@ endif()
 
 add_subdirectory(kernel)
 add_subdirectory(algorithms)
+add_subdirectory(io)
 add_subdirectory(proofs)
 add_subdirectory(apps)
+include(cmake/install.cmake)
 
 if(FLOWCERT_BUILD_TESTS)
   enable_testing()

@@ -25,7 +25,8 @@ add_library(flowcert_apps
 )
 # the version the program and its reports print
 target_compile_definitions(flowcert_apps PUBLIC FLOWCERT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(flowcert_apps PUBLIC flowcert_algorithms flowcert_proofs flowcert_checks nlohmann_json::nlohmann_json CLI11::CLI11)
+flowcert_layer_headers(flowcert_apps apps)
+target_link_libraries(flowcert_apps PUBLIC flowcert_checks flowcert_claims flowcert_io nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(flowcert main.cpp)
 target_link_libraries(flowcert PRIVATE flowcert_apps)

@@ -6,14 +6,15 @@
 //
 // The theorem-check registry (proofs/checks/, issue [ch3-checks]) on surface samples or point
 // files; verdicts per DESIGN.md "Verdicts". Violated statements are results: exit 0.
-#include "apps/commands.h"
-#include "apps/output.h"
-#include "apps/progress.h"
-#include "apps/sample_input.h"
-#include "kernel/point_io.h"
-#include "proofs/checks/bound_sweep.h"
-#include "proofs/checks/pole_classifier.h"
-#include "proofs/checks/suite.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/progress.h"
+#include "flowcert/apps/sample_input.h"
+#include "flowcert/io/point_io.h"
+#include "flowcert/proofs/checks/bound_sweep.h"
+#include "flowcert/proofs/checks/pole_classifier.h"
+#include "flowcert/proofs/checks/suite.h"
 
 #include <nlohmann/json.hpp>
 
@@ -94,6 +95,9 @@ int run_check(const CheckArguments& args) {
     json doc{{"suite", suite.name}, {"seconds", seconds}, {"verdicts", json::array()}};
     for (const Verdict& v : verdicts) doc["verdicts"].push_back(to_json(v));
     doc["status_counts"] = status_counts(verdicts);
+    // The one-triangulation pipeline, measured: site sets triangulated in this run (the sample's,
+    // and P1 = P ∪ P0 or the weighted dual sites where a Chapter 6 check needs them).
+    doc["triangulations_built"] = DelaunayComplex::triangulations_built();
     write_output(args.json, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.json != "-") {

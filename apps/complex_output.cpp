@@ -1,8 +1,8 @@
-#include "apps/complex_output.h"
+#include "flowcert/apps/complex_output.h"
 
-#include "apps/output.h"
-#include "apps/svg_canvas.h"
-#include "kernel/point_io.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/svg_canvas.h"
+#include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
 

@@ -8,7 +8,7 @@
 // Written all-or-nothing (apps/output.h). An unknown extension is an InputError.
 #pragma once
 
-#include "algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
 
 #include <string>
 

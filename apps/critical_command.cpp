@@ -1,11 +1,11 @@
 // flowcert critical FILE [--dim 2|3] [--weighted] [--exact-input] [--dedupe] [--json FILE]
 //                       [--list FILE] | --builtin NAME
-#include "algorithms/critical_points.h"
-#include "algorithms/random_samples.h"
-#include "apps/commands.h"
-#include "apps/critical_report.h"
-#include "apps/output.h"
-#include "kernel/point_io.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/critical_report.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/io/point_io.h"
 
 #include <iostream>
 #include <memory>
@@ -47,7 +47,8 @@ int run_critical(const CriticalArguments& args) {
     options.dedupe = args.dedupe;
     return read_points(args.file, options);
   }();
-  const PointSet& sites = input.sites;
+  SiteAnalysis pipeline(std::move(input.sites));
+  const PointSet& sites = pipeline.sites();
   const std::string name = args.builtin.empty() ? args.file : "builtin:" + args.builtin;
   const int rank = affine_rank(sites);
   if (rank < sites.dimension())
@@ -56,10 +57,10 @@ int run_critical(const CriticalArguments& args) {
                      std::to_string(sites.dimension()) + " needs at least " +
                      std::to_string(sites.dimension() + 1) + " affinely independent points");
 
-  const CriticalAnalysis analysis = find_critical_points(sites);
+  const CriticalAnalysis& analysis = pipeline.critical();
   // All outputs are produced only after the analysis succeeded.
   if (!args.list.empty()) {
-    const Kernel kernel(sites);
+    const Kernel& kernel = pipeline.kernel();
     write_output(args.list, [&](std::ostream& out) { write_critical_list(out, kernel, analysis); });
   }
   if (!args.json.empty())

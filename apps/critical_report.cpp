@@ -1,4 +1,4 @@
-#include "apps/critical_report.h"
+#include "flowcert/apps/critical_report.h"
 
 #include <iomanip>
 
@@ -28,7 +28,7 @@ nlohmann::json critical_to_json(const CriticalAnalysis& a, const std::string& in
   nlohmann::json degeneracies = nlohmann::json::array();
   for (const Degeneracy& d : a.degeneracies)
   {
-    nlohmann::json entry{{"assumption", d.assumption}, {"simplex", ids(d.simplex)}, {"detail", d.detail}};
+    nlohmann::json entry{{"assumption", to_string(d.assumption)}, {"simplex", ids(d.simplex)}, {"detail", d.detail}};
     if (d.witness) entry["witness"] = d.witness->value();
     degeneracies.push_back(entry);
   }
@@ -57,7 +57,7 @@ void print_critical_summary(std::ostream& out, const CriticalAnalysis& a, const 
   const std::size_t shown = std::min<std::size_t>(a.degeneracies.size(), 10);
   for (std::size_t i = 0; i < shown; ++i) {
     const Degeneracy& d = a.degeneracies[i];
-    out << "    Assumption " << d.assumption << " at {";
+    out << "    Assumption " << to_string(d.assumption) << " at {";
     for (std::size_t j = 0; j < d.simplex.size(); ++j) out << (j ? "," : "") << d.simplex[j];
     out << "}: " << d.detail;
     if (d.witness) out << " (witness site " << *d.witness << ")";

@@ -1,8 +1,8 @@
 // Presentation of a critical-point analysis: human summary, JSON document, exact listing.
 #pragma once
 
-#include "algorithms/critical_points.h"
-#include "kernel/power_kernel.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/kernel/power_kernel.h"
 
 #include <nlohmann/json.hpp>
 

@@ -6,11 +6,11 @@
 // Pictures of real computations (issue 11): planar figures as SVG (apps/figures.h), and the
 // critical points of planar or spatial samples as ASCII PLY / legacy VTK point sets with index
 // and class attributes, for ParaView and MeshLab.
-#include "apps/commands.h"
-#include "apps/figures.h"
-#include "apps/output.h"
-#include "apps/sample_input.h"
-#include "kernel/point_io.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/figures.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/sample_input.h"
+#include "flowcert/io/point_io.h"
 
 #include <cstdio>
 #include <iostream>

@@ -1,10 +1,10 @@
-#include "apps/figures.h"
+#include "flowcert/apps/figures.h"
 
-#include "algorithms/flow.h"
-#include "algorithms/stable_manifold_2.h"
-#include "apps/svg_canvas.h"
-#include "kernel/point_io.h"
-#include "proofs/checks/pole_classifier.h"
+#include "flowcert/algorithms/flow/flow.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_2.h"
+#include "flowcert/apps/svg_canvas.h"
+#include "flowcert/io/point_io.h"
+#include "flowcert/proofs/checks/pole_classifier.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 //             and its entry in figure_kinds().
 #pragma once
 
-#include "proofs/checks/sample_context.h"
+#include "flowcert/proofs/checks/sample_context.h"
 
 #include <cstdint>
 #include <functional>

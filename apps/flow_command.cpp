@@ -1,8 +1,9 @@
 // flowcert flow FILE --from x,y[,z] [--weighted] [--exact-input] [--dim 2|3] [--json FILE]
-#include "algorithms/flow.h"
-#include "apps/commands.h"
-#include "apps/output.h"
-#include "kernel/point_io.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/flow/flow.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
 
@@ -63,8 +64,9 @@ int run_flow(const FlowArguments& args) {
   if (static_cast<int>(start.size()) != sites.dimension())
     throw InputError("--from needs " + std::to_string(sites.dimension()) + " coordinates, got " +
                      std::to_string(start.size()));
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
+  SiteAnalysis pipeline(sites);
+  const DelaunayComplex& complex = pipeline.complex();
+  const Kernel& kernel = pipeline.kernel();
   const FlowLine line = trace_flow(kernel, complex, start, args.max_pieces);
 
   const char* end_name = line.end == FlowEnd::CriticalPoint ? "critical-point"

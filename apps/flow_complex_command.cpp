@@ -3,15 +3,16 @@
 // complex: planar sites (flow_complex_2.h) and 3D sites (flow_complex_3.h), weighted or not;
 // unstable: planar sites (weighted: the planar Outflow, unstable_manifold_2.h) and, on 3D files,
 // Outflow (apps/unstable_3_command.h). Weighted input in 3D to unstable exits 2.
-#include "algorithms/critical_points.h"
-#include "algorithms/flow_complex_2.h"
-#include "algorithms/flow_complex_3.h"
-#include "algorithms/unstable_manifold_2.h"
-#include "apps/commands.h"
-#include "apps/output.h"
-#include "apps/svg_frame.h"
-#include "apps/unstable_3_command.h"
-#include "kernel/point_io.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/complex/flow_complex_2.h"
+#include "flowcert/algorithms/complex/flow_complex_3.h"
+#include "flowcert/algorithms/manifolds/unstable_manifold_2.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/svg_frame.h"
+#include "flowcert/apps/unstable_3_command.h"
+#include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
 
@@ -88,10 +89,11 @@ PointSet read_for_complex(const ComplexArguments& args) {
 
 int run_complex(const ComplexArguments& args) {
   const PointSet sites = read_for_complex(args);
-  const CriticalAnalysis critical = find_critical_points(sites);
+  SiteAnalysis pipeline(sites);
+  const CriticalAnalysis& critical = pipeline.critical();
   warn_degenerate("complex", critical);
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
+  const DelaunayComplex& complex = pipeline.complex();
+  const Kernel& kernel = pipeline.kernel();
   const FlowComplex fc = sites.dimension() == 3 ? stable_flow_complex_3(kernel, complex, critical.critical)
                                                 : stable_flow_complex_2(kernel, complex, critical.critical);
   nlohmann::json doc;
@@ -259,7 +261,8 @@ int run_unstable(const ComplexArguments& args) {
     throw InputError("-o: the output must end in .svg or .json (or be '-' for JSON on stdout)");
   const PointSet sites = read_planar("unstable", args);
   if (args.index > 2) throw InputError("--index must be 0, 1 or 2 in the plane");
-  const CriticalAnalysis critical = find_critical_points(sites);
+  SiteAnalysis pipeline(sites);
+  const CriticalAnalysis& critical = pipeline.critical();
   warn_degenerate("unstable", critical);
   std::vector<Simplex> chosen;
   if (args.critical_id >= 0) {
@@ -272,8 +275,8 @@ int run_unstable(const ComplexArguments& args) {
     for (const Simplex& s : critical.critical)
       if (s.dimension() == index) chosen.push_back(s);
   }
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
+  const DelaunayComplex& complex = pipeline.complex();
+  const Kernel& kernel = pipeline.kernel();
   if (sites.weighted()) return write_weighted_unstable(args, sites, kernel, complex, chosen);
   std::vector<UnstableManifold2> manifolds;
   std::vector<SiteUnstableManifold2> site_manifolds;

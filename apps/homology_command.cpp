@@ -1,9 +1,9 @@
 // flowcert homology FILE.(off|ply|json) [--json FILE] [--quiet]
-#include "algorithms/topology/mesh_io.h"
-#include "algorithms/topology/topology_summary.h"
-#include "apps/commands.h"
-#include "apps/homology_report.h"
-#include "apps/output.h"
+#include "flowcert/io/mesh_io.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/homology_report.h"
+#include "flowcert/apps/output.h"
 
 #include <iostream>
 #include <memory>

@@ -1,4 +1,4 @@
-#include "apps/homology_report.h"
+#include "flowcert/apps/homology_report.h"
 
 namespace flowcert::app {
 

@@ -2,8 +2,8 @@
 // `flowcert homology` (keys documented in docs/cli-homology.md).
 #pragma once
 
-#include "algorithms/topology/mesh_io.h"
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/io/mesh_io.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
 // flowcert: the one program (DESIGN.md, "Command-line conventions").
-#include "apps/commands.h"
-#include "kernel/point_io.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/io/point_io.h"
 
 #include <iostream>
 

@@ -1,4 +1,4 @@
-#include "apps/output.h"
+#include "flowcert/apps/output.h"
 
 #include <cstdio>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "apps/progress.h"
+#include "flowcert/apps/progress.h"
 
 #include <cstdio>
 #include <unistd.h>

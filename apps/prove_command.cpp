@@ -3,12 +3,12 @@
 // flowcert prove --recheck FILE...
 //
 // Certified interval branch and bound on the thesis's numeric claims (proofs/claims/).
-#include "apps/commands.h"
-#include "apps/output.h"
-#include "apps/progress.h"
-#include "kernel/point_io.h"
-#include "proofs/claims/prover.h"
-#include "proofs/claims/thesis_claims.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/progress.h"
+#include "flowcert/io/point_io.h"
+#include "flowcert/proofs/claims/prover.h"
+#include "flowcert/proofs/claims/thesis_claims.h"
 
 #include <filesystem>
 #include <fstream>
@@ -21,6 +21,7 @@ namespace flowcert::app {
 
 namespace {
 
+using namespace flowcert::certified;
 using namespace flowcert::claims;
 
 struct ProveArguments {

@@ -6,19 +6,19 @@
 //     flow closure of Dey–Zhao-filtered Voronoi edges (R²) or facets (R³) (Thm 5.4, Sec. 5.4)
 // reconstruct: unweighted samples in R² and R³ (in R³ Σ̃ only: the maxima's cones are not
 // triangulated); core: R² and R³ (R³: the refined union of Outflow's unstable manifolds).
-#include "algorithms/medial_core.h"
-#include "algorithms/medial_core_3.h"
-#include "algorithms/reconstruct.h"
-#include "algorithms/saddle_poset_3.h"
-#include "algorithms/topology/surface_topology.h"
-#include "algorithms/topology/topology_summary.h"
-#include "apps/commands.h"
-#include "apps/complex_output.h"
-#include "apps/output.h"
-#include "apps/sample_input.h"
-#include "kernel/point_io.h"
-#include "proofs/claims/interval.h"
-#include "proofs/checks/separate.h"
+#include "flowcert/algorithms/reconstruct/medial_core.h"
+#include "flowcert/algorithms/reconstruct/medial_core_3.h"
+#include "flowcert/algorithms/reconstruct/reconstruct.h"
+#include "flowcert/algorithms/complex/saddle_poset_3.h"
+#include "flowcert/algorithms/topology/surface_topology.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/complex_output.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/sample_input.h"
+#include "flowcert/io/point_io.h"
+#include "flowcert/kernel/certified/interval.h"
+#include "flowcert/proofs/checks/separate.h"
 
 #include <nlohmann/json.hpp>
 
@@ -211,7 +211,7 @@ CoreExtension parse_extension(const std::string& text) {
       e.ratio = q;
     } else if (key == "angle") {
       if (q <= 0 || q >= 180) throw InputError("--extend angle must lie in (0, 180) degrees");
-      const claims::Ival c = claims::cos(claims::degrees(q));
+      const certified::Ival c = certified::cos(certified::degrees(q));
       e.angle_cosine = std::make_pair(c.enclosure_lower(), c.enclosure_upper());
     } else {
       throw InputError("--extend " + key + ": unknown condition (ratio, angle)");
@@ -223,7 +223,7 @@ CoreExtension parse_extension(const std::string& text) {
 
 /// The core in R³: Separate (saddle poset), then the union of the inner unstable manifolds.
 /// With --extend: the flow closures of the selected bounded Voronoi facets are added
-/// (algorithms/medial_core_3.h).
+/// (algorithms/reconstruct/medial_core_3.h).
 int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, const std::optional<CoreExtension>& extension) {
   if (is_svg(args.out))
     throw InputError(args.out + ": SVG output is for planar complexes; write .off, .ply or .json");

@@ -6,13 +6,13 @@
 // proofs/checks/suite.h for the verdicts, the bound sweep of proofs/checks/bound_sweep.h for the
 // plots, the `critical` figure of apps/figures.h. Writes DIR/index.html and DIR/verdicts.json
 // (the document of `flowcert check --json`).
-#include "apps/commands.h"
-#include "apps/figures.h"
-#include "apps/output.h"
-#include "apps/progress.h"
-#include "apps/report_html.h"
-#include "apps/sample_input.h"
-#include "kernel/point_io.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/figures.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/progress.h"
+#include "flowcert/apps/report_html.h"
+#include "flowcert/apps/sample_input.h"
+#include "flowcert/io/point_io.h"
 
 #include <chrono>
 #include <cstdio>

@@ -1,6 +1,6 @@
-#include "apps/report_html.h"
+#include "flowcert/apps/report_html.h"
 
-#include "apps/svg_canvas.h"
+#include "flowcert/apps/svg_canvas.h"
 
 #include <CGAL/version.h>
 #include <gmp.h>

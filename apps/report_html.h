@@ -6,7 +6,7 @@
 // figure, and the run's environment.
 #pragma once
 
-#include "proofs/checks/bound_sweep.h"
+#include "flowcert/proofs/checks/bound_sweep.h"
 
 #include <string>
 #include <utility>

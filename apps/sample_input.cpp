@@ -1,6 +1,6 @@
-#include "apps/sample_input.h"
+#include "flowcert/apps/sample_input.h"
 
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 #include <sstream>
 

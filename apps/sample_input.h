@@ -2,7 +2,7 @@
 // certified ε-sample of a named surface, or a point file with or without a surface.
 #pragma once
 
-#include "proofs/checks/check.h"
+#include "flowcert/proofs/checks/check.h"
 
 #include <memory>
 #include <string>

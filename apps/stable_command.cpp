@@ -1,12 +1,13 @@
 // flowcert stable FILE [--critical ID | --index K] [--weighted] -o OUT.(svg|json|ply|off)
 // Planar sites (SVG, JSON, PLY/OFF at z = 0) and 3D sites (JSON, PLY/OFF), weighted or not.
-#include "algorithms/critical_points.h"
-#include "algorithms/stable_manifold_2.h"
-#include "algorithms/stable_manifold_3.h"
-#include "apps/commands.h"
-#include "apps/output.h"
-#include "apps/svg_frame.h"
-#include "kernel/point_io.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_2.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_3.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/svg_frame.h"
+#include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
 
@@ -184,13 +185,14 @@ int run_stable_3(const StableArguments& args, const PointSet& sites) {
   if (!ends_with(args.out, ".json") && !ends_with(args.out, ".ply") && !ends_with(args.out, ".off") && args.out != "-")
     throw InputError("-o: in 3D the output must end in .json, .ply or .off (or be '-' for JSON on stdout)");
   if (args.index > 3) throw InputError("--index must be 0, 1, 2 or 3 in R^3");
-  const CriticalAnalysis critical = find_critical_points(sites);
+  SiteAnalysis pipeline(sites);
+  const CriticalAnalysis& critical = pipeline.critical();
   if (!critical.general_position())
     std::cerr << "flowcert stable: warning: the sites are not in general position (" << critical.degeneracies.size()
               << " degeneracies; see flowcert critical)\n";
   const std::vector<Simplex> chosen = choose(args, critical, 3);
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
+  const DelaunayComplex& complex = pipeline.complex();
+  const Kernel& kernel = pipeline.kernel();
   std::vector<StableManifold3> manifolds;
   for (const Simplex& s : chosen) manifolds.push_back(stable_manifold_3(kernel, complex, s));
   if (ends_with(args.out, ".ply") || ends_with(args.out, ".off")) {
@@ -244,7 +246,7 @@ int run_stable_3(const StableArguments& args, const PointSet& sites) {
       for (const Degeneracy& d : sm.degeneracies) {
         nlohmann::json a = nlohmann::json::array();
         for (SiteId v : d.simplex) a.push_back(v.value());
-        degeneracies.push_back({{"assumption", d.assumption}, {"sites", a}, {"detail", d.detail}});
+        degeneracies.push_back({{"assumption", to_string(d.assumption)}, {"sites", a}, {"detail", d.detail}});
       }
       j["degeneracies"] = degeneracies;
       j["patch_violations"] = sm.patch_violations;
@@ -277,13 +279,14 @@ int run_stable(const StableArguments& args) {
       !ends_with(args.out, ".off") && args.out != "-")
     throw InputError("-o: the output must end in .svg, .json, .ply or .off (or be '-' for JSON on stdout)");
   if (args.index > 2) throw InputError("--index must be 0, 1 or 2 in the plane");
-  const CriticalAnalysis critical = find_critical_points(sites);
+  SiteAnalysis pipeline(sites);
+  const CriticalAnalysis& critical = pipeline.critical();
   if (!critical.general_position())
     std::cerr << "flowcert stable: warning: the sites are not in general position (" << critical.degeneracies.size()
               << " degeneracies; see flowcert critical)\n";
   const std::vector<Simplex> chosen = choose(args, critical, 2);
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
+  const DelaunayComplex& complex = pipeline.complex();
+  const Kernel& kernel = pipeline.kernel();
   std::vector<StableManifold2> manifolds;
   for (const Simplex& s : chosen) manifolds.push_back(stable_manifold_2(kernel, complex, s));
   if (ends_with(args.out, ".svg")) {

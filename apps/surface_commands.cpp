@@ -5,14 +5,14 @@
 //
 // Analytic surfaces with certified ground truth, samplers, and certified ε/δ bounds
 // (proofs/surfaces/; thesis Sec. 1.6).
-#include "apps/commands.h"
-#include "apps/output.h"
-#include "apps/progress.h"
-#include "kernel/point_io.h"
-#include "proofs/surfaces/epsilon_certificate.h"
-#include "proofs/surfaces/samplers.h"
-#include "proofs/surfaces/ellipsoid.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/progress.h"
+#include "flowcert/io/point_io.h"
+#include "flowcert/proofs/surfaces/epsilon_certificate.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/ellipsoid.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <nlohmann/json.hpp>
 

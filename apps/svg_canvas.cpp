@@ -1,4 +1,4 @@
-#include "apps/svg_canvas.h"
+#include "flowcert/apps/svg_canvas.h"
 
 #include <algorithm>
 #include <cmath>

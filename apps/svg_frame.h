@@ -2,7 +2,7 @@
 // square with a 5% margin, y up. Drawing only: the geometry is exact, its picture is in doubles.
 #pragma once
 
-#include "kernel/point_set.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <algorithm>
 #include <ostream>

@@ -2,14 +2,15 @@
 // unstable manifolds (thesis Prop. 2.19); weighted sites by the sweep of unstable_weighted_3.h. JSON carries exact rational coordinates (directions for
 // unbounded pieces); PLY/OFF are for viewers: doubles, unbounded pieces cut at a display radius,
 // per-face `manifold` (position in the output) and `index` in PLY.
-#include "apps/unstable_3_command.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/apps/unstable_3_command.h"
 
-#include "algorithms/critical_points.h"
-#include "algorithms/exact_convex.h"
-#include "algorithms/unstable_manifold_3.h"
-#include "algorithms/unstable_weighted_3.h"
-#include "apps/output.h"
-#include "kernel/point_io.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/geometry/exact_convex.h"
+#include "flowcert/algorithms/manifolds/unstable_manifold_3.h"
+#include "flowcert/algorithms/manifolds/unstable_weighted_3.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
 
@@ -76,7 +77,7 @@ nlohmann::json manifold_json(const UnstableManifold3& um) {
   for (const Degeneracy& d : um.events) {
     nlohmann::json sites = nlohmann::json::array();
     for (SiteId s : d.simplex) sites.push_back(s.value());
-    j["events"].push_back({{"assumption", d.assumption}, {"sites", sites}, {"detail", d.detail}});
+    j["events"].push_back({{"assumption", to_string(d.assumption)}, {"sites", sites}, {"detail", d.detail}});
   }
   if (um.piece_limit) j["incomplete"] = "Outflow work limit reached";
   return j;
@@ -239,7 +240,7 @@ int finish_output(const PointSet& sites, const std::string& file, const std::str
   return 0;
 }
 
-/// Weighted sites: the exact sweep of algorithms/unstable_weighted_3.h; the box it cuts at is
+/// Weighted sites: the exact sweep of algorithms/manifolds/unstable_weighted_3.h; the box it cuts at is
 /// stated in the JSON, and the mesh shows each piece's hull.
 int write_weighted(const PointSet& sites, const std::string& file, const std::string& out, bool mesh,
                    const DelaunayComplex& complex, const Kernel& kernel, const std::vector<Simplex>& chosen) {
@@ -271,7 +272,8 @@ int run_unstable_3(const PointSet& sites, const std::string& file, const std::st
     throw InputError("-o: for 3D sites the output must end in .json, .ply or .off (or be '-' for JSON on stdout)");
   if (affine_rank(sites) < 3) throw InputError(file + ": the points do not span R^3");
   if (index > 3) throw InputError("--index must be 0, 1, 2 or 3 in R^3");
-  const CriticalAnalysis critical = find_critical_points(sites);
+  SiteAnalysis pipeline(sites);
+  const CriticalAnalysis& critical = pipeline.critical();
   if (!critical.general_position())
     std::cerr << "flowcert unstable: warning: the sites are not in general position (" << critical.degeneracies.size()
               << " degeneracies; see flowcert critical)\n";
@@ -286,8 +288,8 @@ int run_unstable_3(const PointSet& sites, const std::string& file, const std::st
     for (const Simplex& s : critical.critical)
       if (s.dimension() == k) chosen.push_back(s);
   }
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
+  const DelaunayComplex& complex = pipeline.complex();
+  const Kernel& kernel = pipeline.kernel();
   if (sites.weighted()) return write_weighted(sites, file, out, mesh, complex, kernel, chosen);
   VoronoiGeometry3 geometry(kernel, complex);
   std::vector<UnstableManifold3> manifolds;

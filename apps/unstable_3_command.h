@@ -1,7 +1,7 @@
-// flowcert unstable on 3D files: Outflow's unstable manifolds (algorithms/unstable_manifold_3.h).
+// flowcert unstable on 3D files: Outflow's unstable manifolds (algorithms/manifolds/unstable_manifold_3.h).
 #pragma once
 
-#include "kernel/point_set.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <string>
 

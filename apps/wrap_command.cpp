@@ -5,13 +5,13 @@
 // needs Separate's outer medial-axis critical points: Separate on the sample alone, or with
 // --surface SPEC the certified ground truth (docs/wrap.md). --simulate-infinity adds a sampled enclosing
 // sphere (Sec. 6.2) and reports I ∩ Del P.
-#include "algorithms/topology/topology_summary.h"
-#include "algorithms/wrap.h"
-#include "apps/commands.h"
-#include "apps/output.h"
-#include "apps/sample_input.h"
-#include "kernel/point_io.h"
-#include "proofs/checks/wrap_common.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/wrap/wrap.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
+#include "flowcert/apps/sample_input.h"
+#include "flowcert/io/point_io.h"
+#include "flowcert/proofs/checks/wrap_common.h"
 
 #include <nlohmann/json.hpp>
 
@@ -135,18 +135,15 @@ int run_wrap(const WrapArguments& args) {
   if (svg && n != 2) throw InputError("-o " + args.out + ": SVG output is for planar sites; use .off or .ply");
 
   std::optional<InfinitySimulation> simulation;
-  std::unique_ptr<DelaunayComplex> extended_complex;
-  std::unique_ptr<Kernel> extended_kernel;
-  const PointSet* analysed = &sites;
+  std::unique_ptr<SiteAnalysis> extended;  // P ∪ the sphere: a site set of its own, its own pipeline
   if (args.simulate) {
     const std::size_t count = args.sphere_points > 0 ? args.sphere_points : (n == 2 ? 128 : 600);
     simulation = simulate_infinity(sites, sample->complex(), count);
-    analysed = &simulation->points;
-    extended_complex = std::make_unique<DelaunayComplex>(*analysed);
-    extended_kernel = std::make_unique<Kernel>(*analysed);
+    extended = std::make_unique<SiteAnalysis>(simulation->points);
   }
-  const DelaunayComplex& complex = extended_complex ? *extended_complex : sample->complex();
-  const Kernel& kernel = extended_kernel ? *extended_kernel : sample->kernel();
+  const DelaunayComplex& complex = extended ? extended->complex() : sample->complex();
+  const Kernel& kernel = extended ? extended->kernel() : sample->kernel();
+  const PointSet* analysed = extended ? &extended->sites() : &sites;
   const WrapFlow flow(kernel, complex);
   std::size_t undecided = 0;
   std::vector<WrapSimplexId> outer;
@@ -228,7 +225,7 @@ int run_wrap(const WrapArguments& args) {
     const WrapDegeneracy& g = flow.degeneracies()[i];
     nlohmann::json simplices = nlohmann::json::array();
     for (const Simplex& s : g.simplices) simplices.push_back(checks::site_list(s));
-    degeneracies.push_back({{"assumption", g.assumption}, {"simplices", simplices}, {"detail", g.detail}});
+    degeneracies.push_back({{"assumption", to_string(g.assumption)}, {"simplices", simplices}, {"detail", g.detail}});
   }
   doc["degeneracies"] = {{"count", flow.degeneracies().size()}, {"first", degeneracies}};
   doc["general_position_h_P"] = sample->analysis().general_position();

@@ -5,10 +5,10 @@
 // For each N and each input (torus R = 2, r = 0.7; uniform in a cube) it prints the baseline
 // time (Delaunay_triangulation_3 construction alone), the analysis time (construction
 // included), their ratio, the per-phase split, the filter-failure rate and peak memory.
-#include "algorithms/critical_points.h"
-#include "algorithms/random_samples.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
 #include "bench/bench_clock.h"
-#include "kernel/triangulations.h"
+#include "flowcert/kernel/triangulations.h"
 
 #include <time.h>
 #include <cstdio>

@@ -6,13 +6,14 @@
 // TRACES exact flow lines from random start points. Torus (R = 2, r = 0.7): TRACES exact flow
 // lines from points near the surface. Times are thread CPU seconds (robust on a shared machine),
 // ratios are against CGAL's Delaunay_triangulation_2/3 construction of the same points.
-#include "algorithms/critical_points.h"
-#include "algorithms/delaunay_complex.h"
-#include "algorithms/flow.h"
-#include "algorithms/random_samples.h"
-#include "algorithms/stable_manifold_2.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/algorithms/flow/flow.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_2.h"
 #include "bench/bench_clock.h"
-#include "kernel/triangulations.h"
+#include "flowcert/kernel/triangulations.h"
 
 #include <time.h>
 #include <cmath>
@@ -89,9 +90,10 @@ int main(int argc, char** argv) {
     const PointSet sites = random_cube_points(n2, 2, 7);
     const double baseline = baseline_delaunay_seconds(sites);
     const double t0 = cpu_seconds();
-    const Kernel kernel(sites);
-    const DelaunayComplex complex(sites);
-    const CriticalAnalysis analysis = find_critical_points(sites);
+    SiteAnalysis pipeline(sites);
+    const Kernel& kernel = pipeline.kernel();
+    const DelaunayComplex& complex = pipeline.complex();
+    const CriticalAnalysis& analysis = pipeline.critical();
     const double setup = cpu_seconds() - t0;
     std::printf("plane N=%zu: CGAL Delaunay_2 %.3f s; complex + critical points %.3f s (ratio %.2f)\n", n2, baseline,
                 setup, setup / baseline);
@@ -114,8 +116,9 @@ int main(int argc, char** argv) {
     const PointSet sites = random_torus_points(n3, 2.0, 0.7, 9);
     const double baseline = baseline_delaunay_seconds(sites);
     const double t0 = cpu_seconds();
-    const Kernel kernel(sites);
-    const DelaunayComplex complex(sites);
+    SiteAnalysis pipeline(sites);
+    const Kernel& kernel = pipeline.kernel();
+    const DelaunayComplex& complex = pipeline.complex();
     const double setup = cpu_seconds() - t0;
     std::printf("torus N=%zu: CGAL Delaunay_3 %.3f s; complex %.3f s\n", n3, baseline, setup);
     trace_many("flow", kernel, complex, start_points(sites, traces / 10, 0.2), baseline);

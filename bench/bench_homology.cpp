@@ -7,7 +7,7 @@
 // characteristic, components, Betti numbers over Z/2 and Z/3, surface tests). Baseline: GUDHI's
 // Simplex_tree built from the same facets (insert_simplex_and_subfaces), and that plus one
 // persistent cohomology pass over Z/2. Prints times, ratios and peak memory (getrusage).
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 
 #include <gudhi/Persistent_cohomology.h>
 #include <gudhi/Simplex_tree.h>

@@ -9,15 +9,15 @@
 // Phases (thread CPU seconds): the sample context (triangulation, critical points), Separate
 // (pole classifier + the stable flow complex with its poset: Inflow for every maximum),
 // Reconstruct (poset rule + complexes), the core, their Betti numbers.
-#include "algorithms/medial_core.h"
-#include "algorithms/random_samples.h"
-#include "algorithms/reconstruct.h"
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/reconstruct/medial_core.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/algorithms/reconstruct/reconstruct.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 #include "bench/bench_clock.h"
-#include "kernel/triangulations.h"
-#include "proofs/checks/separate.h"
-#include "proofs/surfaces/samplers.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/kernel/triangulations.h"
+#include "flowcert/proofs/checks/separate.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,14 +12,15 @@
 // pieces' bounding planes (those serve point location, which the bench does not do). Baseline:
 // CGAL's Delaunay_triangulation_3 with the double kernel of the same points. CPU seconds of this
 // thread (bench/bench_clock.h), and the peak resident memory of the process.
-#include "algorithms/critical_points.h"
-#include "algorithms/delaunay_complex.h"
-#include "algorithms/stable_manifold_3.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_3.h"
 #include "bench/bench_clock.h"
-#include "kernel/filtered_geometry_3.h"
-#include "kernel/triangulations.h"
-#include "proofs/surfaces/samplers.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/kernel/filtered_geometry_3.h"
+#include "flowcert/kernel/triangulations.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <cstdio>
 #include <algorithm>
@@ -55,9 +56,10 @@ int main(int argc, char** argv) {
   std::printf("  CGAL Delaunay_triangulation_3 (double kernel): %.3f s CPU\n", t_delaunay);
 
   t = cpu_seconds();
-  const CriticalAnalysis critical = find_critical_points(sites);
-  const DelaunayComplex complex(sites);
-  const Kernel kernel(sites);
+  SiteAnalysis pipeline(sites);
+  const CriticalAnalysis& critical = pipeline.critical();
+  const DelaunayComplex& complex = pipeline.complex();
+  const Kernel& kernel = pipeline.kernel();
   const double t_critical = cpu_seconds() - t;
   std::printf("  critical points (exact) + Delaunay complex: %.3f s CPU; c = %llu %llu %llu %llu; %zu degeneracies\n", t_critical,
               static_cast<unsigned long long>(critical.critical_counts[0]), static_cast<unsigned long long>(critical.critical_counts[1]),

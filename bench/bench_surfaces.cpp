@@ -7,10 +7,10 @@
 // Baseline: an uncertified double estimate of ε — nearest sample point (same grid index) at as
 // many parameter-grid points as the certificate evaluated boxes. Queries: Surface::ground_truth
 // on 10⁴ random rational points (torus, ellipsoid); baseline: the torus closest point in doubles.
-#include "proofs/surfaces/epsilon_certificate.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/epsilon_certificate.h"
+#include "flowcert/proofs/surfaces/samplers.h"
 
-#include "algorithms/random_samples.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
 
 #include <chrono>
 #include <cmath>

@@ -1,4 +1,4 @@
-// bench_unstable: 3D unstable manifolds by Outflow (algorithms/unstable_manifold_3.h) of a torus
+// bench_unstable: 3D unstable manifolds by Outflow (algorithms/manifolds/unstable_manifold_3.h) of a torus
 // sample against CGAL's Delaunay_triangulation_3 of the same points, in the same process.
 //
 //   bench_unstable [--weighted W] [N [MAX_MANIFOLDS]]   defaults: 20000 points on the torus R = 2,
@@ -6,14 +6,15 @@
 // total is extrapolated per index from their mean). --weighted W: the sites get weights in
 // [0, W] (a fixed sequence; W = 0: the same points as weighted sites of weight 0, the same
 // manifolds as Outflow's) and the manifolds come from the weighted Outflow
-// (algorithms/unstable_weighted_3.h). Thread CPU seconds; peak RSS.
-#include "algorithms/critical_points.h"
-#include "algorithms/delaunay_complex.h"
-#include "algorithms/random_samples.h"
-#include "algorithms/unstable_manifold_3.h"
-#include "algorithms/unstable_weighted_3.h"
+// (algorithms/manifolds/unstable_weighted_3.h). Thread CPU seconds; peak RSS.
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/algorithms/manifolds/unstable_manifold_3.h"
+#include "flowcert/algorithms/manifolds/unstable_weighted_3.h"
 #include "bench/bench_clock.h"
-#include "kernel/triangulations.h"
+#include "flowcert/kernel/triangulations.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -53,7 +54,7 @@ int time_by_index(const CriticalAnalysis& analysis, std::size_t cap, double base
   return 0;
 }
 
-/// The weighted Outflow (algorithms/unstable_weighted_3.h).
+/// The weighted Outflow (algorithms/manifolds/unstable_weighted_3.h).
 int run_weighted(const Kernel& kernel, const DelaunayComplex& complex, const CriticalAnalysis& analysis, std::size_t cap,
                  double baseline) {
   WeightedOutflow3 outflow(kernel, complex);
@@ -122,9 +123,10 @@ int main(int argc, char** argv) {
     if (tr.number_of_vertices() != sites.size()) std::abort();
   }
   const double t0 = cpu_seconds();
-  const Kernel kernel(sites);
-  const DelaunayComplex complex(sites);
-  const CriticalAnalysis analysis = find_critical_points(sites);
+  SiteAnalysis pipeline(sites);
+  const Kernel& kernel = pipeline.kernel();
+  const DelaunayComplex& complex = pipeline.complex();
+  const CriticalAnalysis& analysis = pipeline.critical();
   const double setup = cpu_seconds() - t0;
   std::printf("torus N=%zu%s: CGAL Delaunay_3 %.3f s; complex + critical points %.3f s (ratio %.2f); %zu critical points\n", n,
               weighted ? (", weights in [0, " + std::to_string(max_weight) + "]").c_str() : "", baseline, setup,

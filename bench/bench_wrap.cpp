@@ -13,8 +13,9 @@
 // child's maximum resident set, which includes the points it inherits) and Wrap's is not
 // inflated by it. --no-alpha-shape skips it (at 10⁶ points it needs more memory than the
 // machine has: 2.1 GB of its own at 10⁵); the output says so.
-#include "algorithms/random_samples.h"
-#include "algorithms/wrap.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/algorithms/wrap/wrap.h"
 #include "bench/bench_clock.h"
 
 #include <CGAL/Alpha_shape_3.h>
@@ -117,12 +118,13 @@ int main(int argc, char** argv) {
     const double mem_delaunay = peak_memory_mib();
     const AlphaShapeRun alpha = alpha_shape ? alpha_shape_in_child(points) : AlphaShapeRun{};
 
+    SiteAnalysis pipeline(sites);
     double t0 = cpu_seconds();
-    const DelaunayComplex complex(sites);
+    const DelaunayComplex& complex = pipeline.complex();
     const double t_triangulate = cpu_seconds() - t0;
     const double mem_triangulate = peak_memory_mib();
     t0 = cpu_seconds();
-    const Kernel kernel(sites);
+    const Kernel& kernel = pipeline.kernel();
     const WrapFlow flow(kernel, complex);
     const double t_flow = cpu_seconds() - t0;
     const double mem_flow = peak_memory_mib();

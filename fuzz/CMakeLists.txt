@@ -10,8 +10,8 @@ add_library(flowcert_fuzz_support STATIC
   critical_invariants.cpp
   mesh_invariants.cpp
 )
-target_link_libraries(flowcert_fuzz_support PUBLIC flowcert_algorithms)
-target_include_directories(flowcert_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(flowcert_fuzz_support PUBLIC flowcert_algorithms flowcert_surfaces flowcert_io)
+target_include_directories(flowcert_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 
 foreach(name IN LISTS FLOWCERT_FUZZ_TARGETS)
   if(FLOWCERT_FUZZ)

@@ -1,12 +1,14 @@
 #include "fuzz/critical_invariants.h"
 
-#include "algorithms/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/algorithms/critical/critical_points.h"
 #include "fuzz/degenerate_sites.h"
 #include "fuzz/fuzz_check.h"
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 #include "support/brute_force.h"
 
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -14,7 +16,7 @@ namespace flowcert::fuzz {
 
 namespace {
 
-using DegeneracyKey = std::tuple<std::string, std::vector<SiteId>, bool, std::uint32_t>;
+using DegeneracyKey = std::tuple<Assumption, std::vector<SiteId>, bool, std::uint32_t>;
 
 std::vector<DegeneracyKey> keys(const CriticalAnalysis& a) {
   std::vector<DegeneracyKey> out;
@@ -33,9 +35,10 @@ void fail(const char* what, const PointSet& sites) {
 void check_critical_points(const PointSet& sites, std::size_t complete_up_to) {
   const int n = sites.dimension();
   if (affine_rank(sites) < n) return;
-  CriticalAnalysis filtered, exact;
+  // One triangulation, both evaluations on it (the pipeline's way: algorithms/analysis/).
+  std::optional<DelaunayComplex> complex;
   try {
-    filtered = find_critical_points(sites, {Evaluation::Filtered});
+    complex.emplace(sites);
   } catch (const std::invalid_argument& error) {
     // Documented limitation, not a finding: weighted sites that span R^n while the non-hidden
     // ones do not (their power diagram has no vertex) are rejected.
@@ -43,7 +46,8 @@ void check_critical_points(const PointSet& sites, std::size_t complete_up_to) {
                "find_critical_points rejects only weighted sets whose non-hidden sites are flat");
     return;
   }
-  exact = find_critical_points(sites, {Evaluation::ExactOnly});
+  const CriticalAnalysis filtered = find_critical_points(sites, *complex, {Evaluation::Filtered});
+  const CriticalAnalysis exact = find_critical_points(sites, *complex, {Evaluation::ExactOnly});
 
   const bool agree = filtered.critical_counts == exact.critical_counts && filtered.critical == exact.critical &&
                      keys(filtered) == keys(exact) && filtered.hidden_sites == exact.hidden_sites &&
@@ -78,10 +82,10 @@ void check_critical_points(const PointSet& sites, std::size_t complete_up_to) {
   }
 
   for (const Degeneracy& d : filtered.degeneracies) {
-    FUZZ_CHECK(d.assumption == "1.3" || d.assumption == "2.2", "degeneracies name Assumption 1.3 or 2.2");
+    FUZZ_CHECK(d.assumption == Assumption::VoronoiGeneralPosition || d.assumption == Assumption::CriticalGeneralPosition, "degeneracies name Assumption 1.3 or 2.2");
     FUZZ_CHECK(!d.simplex.empty(), "a degeneracy names its sites");
     for (SiteId s : d.simplex) FUZZ_CHECK(s.value() < sites.size(), "degeneracy sites are site ids");
-    if (d.assumption == "2.2" && d.witness) {
+    if (d.assumption == Assumption::CriticalGeneralPosition && d.witness) {
       FUZZ_CHECK(d.simplex.size() <= static_cast<std::size_t>(n + 1), "a 2.2 degeneracy names a simplex");
       const Simplex sigma(d.simplex);
       const bool on = !kernel.is_flat(sigma) && kernel.side_of_orthogonal_sphere(sigma, *d.witness) == CGAL::ON_BOUNDARY;

@@ -1,7 +1,7 @@
 // The invariants the critical-point targets assert on one site set (fuzz_critical_2d/3d).
 #pragma once
 
-#include "kernel/point_set.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <cstddef>
 

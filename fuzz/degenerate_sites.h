@@ -5,10 +5,10 @@
 // set (possibly empty); the layout is in degenerate_sites.cpp.
 #pragma once
 
-#include "kernel/arithmetic.h"
+#include "flowcert/kernel/arithmetic.h"
 
 #include "fuzz/byte_reader.h"
-#include "kernel/point_set.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <optional>
 #include <string>

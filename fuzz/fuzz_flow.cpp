@@ -7,11 +7,11 @@
 //  - inside each piece (s = (1 + s*)/2, or s = 2 when unbounded) A_Q is the piece's Voronoi face
 //    and d_Q is the piece's driver (checked against all sites, not the tracer's link);
 //  - a line ending at a critical point ends where v_Q = 0; PieceLimit only at the limit.
-#include "algorithms/delaunay_complex.h"
-#include "algorithms/flow.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/algorithms/flow/flow.h"
 #include "fuzz/degenerate_sites.h"
 #include "fuzz/fuzz_check.h"
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 #include <cmath>
 #include <iostream>

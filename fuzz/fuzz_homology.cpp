@@ -3,11 +3,11 @@
 // rejected with flowcert::InputError, and for an accepted complex: χ = Σ(−1)^k f_k =
 // Σ(−1)^k β_k over each field, 0 ≤ β_k ≤ f_k, β_0 = the number of components, and the
 // Betti numbers of Z/2 and Z/3 agree unless betti_differ() says so.
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 #include "fuzz/byte_reader.h"
 #include "fuzz/fuzz_check.h"
 #include "fuzz/mesh_invariants.h"
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 using namespace flowcert;
 

@@ -12,7 +12,7 @@
 //    v_Q(x) = 2(x − d_Q(x)), and at x = z(σ) with an empty orthogonal sphere d_Q(x) = d(σ).
 #include "fuzz/degenerate_sites.h"
 #include "fuzz/fuzz_check.h"
-#include "kernel/power_kernel.h"
+#include "flowcert/kernel/power_kernel.h"
 
 #include <cmath>
 #include <iostream>

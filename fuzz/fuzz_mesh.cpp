@@ -4,7 +4,7 @@
 #include "fuzz/byte_reader.h"
 #include "fuzz/fuzz_check.h"
 #include "fuzz/mesh_invariants.h"
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 using namespace flowcert;
 

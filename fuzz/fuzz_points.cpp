@@ -11,7 +11,7 @@
 #include "fuzz/byte_reader.h"
 #include "fuzz/degenerate_sites.h"
 #include "fuzz/fuzz_check.h"
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 #include <cmath>
 #include <cstdio>

@@ -15,13 +15,14 @@
 //  - Prop. 2.14, Inflow against the flow tracer: the centroid of every triangle of Sm(c) flows
 //    to c; a probe point (decoded from the input) flowing to c lies in the closure of Sm(c) and
 //    in the interior of no triangle of another manifold (one flowing to infinity: of none).
-#include "algorithms/critical_points.h"
-#include "algorithms/delaunay_complex.h"
-#include "algorithms/flow.h"
-#include "algorithms/stable_manifold_2.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/algorithms/flow/flow.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_2.h"
 #include "fuzz/degenerate_sites.h"
 #include "fuzz/fuzz_check.h"
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 #include <CGAL/mpq_class.h>
 
@@ -91,9 +92,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::ByteReader in(data, size);
   const PointSet sites = fuzz::decode_sites(in, 2, 12, /*weighted=*/false);
   if (sites.size() < 3 || affine_rank(sites) < 2) return 0;
-  const DelaunayComplex complex(sites);
+  SiteAnalysis pipeline(sites);
+  const DelaunayComplex& complex = pipeline.complex();
   const Kernel filtered(sites, Evaluation::Filtered), exact(sites, Evaluation::ExactOnly);
-  const CriticalAnalysis critical = find_critical_points(sites);
+  const CriticalAnalysis& critical = pipeline.critical();
   const bool general = critical.general_position();
 
   std::vector<StableManifold2> manifolds;

@@ -1,7 +1,7 @@
 // Structural invariants of a mesh read by the topology front end (fuzz_mesh, fuzz_homology).
 #pragma once
 
-#include "algorithms/topology/mesh_io.h"
+#include "flowcert/io/mesh_io.h"
 
 namespace flowcert::fuzz {
 

@@ -1,4 +1,4 @@
-#include "kernel/filtered_geometry_3.h"
+#include "flowcert/kernel/filtered_geometry_3.h"
 
 #include <cfloat>
 #include <cmath>

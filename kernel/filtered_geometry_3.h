@@ -10,8 +10,8 @@
 // the bisector it was clipped by, the vertices of a planar polygon — still go to the rationals.
 #pragma once
 
-#include "kernel/arithmetic.h"
-#include "kernel/point_set.h"
+#include "flowcert/kernel/arithmetic.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <array>
 

@@ -1,4 +1,4 @@
-#include "kernel/point_set.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <CGAL/Gmpq.h>
 

@@ -5,8 +5,8 @@
 // rationals written in the input, in double-input mode the doubles nearest to them.
 #pragma once
 
-#include "kernel/arithmetic.h"
-#include "kernel/ids.h"
+#include "flowcert/kernel/arithmetic.h"
+#include "flowcert/kernel/ids.h"
 
 #include <array>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "kernel/power_kernel.h"
+#include "flowcert/kernel/power_kernel.h"
 
-#include "kernel/error_bounded_double.h"
+#include "flowcert/kernel/error_bounded_double.h"
 
 #include <CGAL/Gmpq.h>
 

@@ -11,9 +11,9 @@
 // Every sign is evaluated on intervals first, on exact rationals when the interval straddles 0.
 #pragma once
 
-#include "kernel/arithmetic.h"
-#include "kernel/point_set.h"
-#include "kernel/simplex.h"
+#include "flowcert/kernel/arithmetic.h"
+#include "flowcert/kernel/point_set.h"
+#include "flowcert/kernel/simplex.h"
 
 #include <vector>
 

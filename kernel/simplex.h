@@ -1,8 +1,8 @@
 // A simplex of the (weighted) Delaunay complex, named by its sorted vertex ids.
 #pragma once
 
-#include "kernel/ids.h"
-#include "kernel/point_set.h"
+#include "flowcert/kernel/ids.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <CGAL/enum.h>
 

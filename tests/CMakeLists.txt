@@ -7,29 +7,29 @@ add_executable(flowcert_tests
   main.cpp
   kernel/test_arithmetic.cpp
   kernel/test_power_kernel.cpp
-  kernel/test_point_io.cpp
+  io/test_point_io.cpp
   kernel/test_nearest_double.cpp
   kernel/test_filtered_geometry_3.cpp
-  algorithms/test_critical_points.cpp
-  algorithms/test_flow.cpp
-  algorithms/test_triangle_union.cpp
-  algorithms/test_wrap.cpp
-  algorithms/test_wrap_surfaces.cpp
-  algorithms/test_wrap_chapter6_checks.cpp
-  algorithms/test_wrap_cli.cpp
-  algorithms/test_stable_manifold_2.cpp
-  algorithms/test_unstable_manifold_2.cpp
-  algorithms/test_flow_complex_2.cpp
-  algorithms/test_reconstruct.cpp
-  algorithms/test_stable_manifold_3.cpp
-  algorithms/test_flow_complex_3.cpp
-  algorithms/test_unstable_manifold_3.cpp
-  algorithms/test_unstable_weighted_3.cpp
-  algorithms/test_medial_core_3.cpp
+  algorithms/critical/test_critical_points.cpp
+  algorithms/flow/test_flow.cpp
+  algorithms/geometry/test_triangle_union.cpp
+  algorithms/wrap/test_wrap.cpp
+  algorithms/wrap/test_wrap_surfaces.cpp
+  proofs/checks/test_wrap_chapter6_checks.cpp
+  apps/test_wrap_cli.cpp
+  algorithms/manifolds/test_stable_manifold_2.cpp
+  algorithms/manifolds/test_unstable_manifold_2.cpp
+  algorithms/complex/test_flow_complex_2.cpp
+  algorithms/reconstruct/test_reconstruct.cpp
+  algorithms/manifolds/test_stable_manifold_3.cpp
+  algorithms/complex/test_flow_complex_3.cpp
+  algorithms/manifolds/test_unstable_manifold_3.cpp
+  algorithms/manifolds/test_unstable_weighted_3.cpp
+  algorithms/reconstruct/test_medial_core_3.cpp
   apps/test_cli.cpp
   apps/test_flow_complex_command.cpp
   apps/test_reconstruct_command.cpp
-  proofs/claims/test_interval.cpp
+  kernel/certified/test_interval.cpp
   proofs/claims/test_prover.cpp
   proofs/claims/test_thesis_claims.cpp
   algorithms/topology/standard_complexes.cpp
@@ -37,7 +37,7 @@ add_executable(flowcert_tests
   algorithms/topology/test_surfaces.cpp
   algorithms/topology/test_complexes.cpp
   algorithms/topology/test_integer_homology.cpp
-  algorithms/topology/test_mesh_io.cpp
+  io/test_mesh_io.cpp
   algorithms/topology/test_convex_nerve_2.cpp
   apps/test_homology_command.cpp
   proofs/surfaces/test_ground_truth.cpp
@@ -54,7 +54,7 @@ add_executable(flowcert_tests
   apps/test_figure_command.cpp
   apps/test_report_command.cpp
 )
-target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2 LibXml2::LibXml2 PNG::PNG)
 # The CLI tests run the real program; the homology tests also read the small meshes in data/.
 target_compile_definitions(flowcert_tests PRIVATE FLOWCERT_BINARY="$<TARGET_FILE:flowcert>"
@@ -67,3 +67,4 @@ set_tests_properties(report_chromium_render PROPERTIES SKIP_REGULAR_EXPRESSION "
 # A test name with ';' is split by catch_discover_tests and silently never run: fail instead.
 add_test(NAME test_names_are_ctest_safe
          COMMAND ${CMAKE_COMMAND} -DTESTS=$<TARGET_FILE:flowcert_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+add_subdirectory(install)

@@ -7,9 +7,9 @@ add_library(flowcert_topology
   betti_numbers.cpp
   surface_topology.cpp
   topology_summary.cpp
-  mesh_io.cpp
   convex_nerve_2.cpp
 )
+flowcert_layer_headers(flowcert_topology algorithms/topology)
 target_link_libraries(flowcert_topology PUBLIC flowcert_kernel PRIVATE nlohmann_json::nlohmann_json)
 # GUDHI (header-only, Debian ships no CMake config) is included by betti_numbers.cpp only, to
 # keep its heavy headers out of every other translation unit.

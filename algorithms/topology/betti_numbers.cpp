@@ -1,5 +1,5 @@
 // The only translation unit that includes GUDHI (its headers are heavy to compile).
-#include "algorithms/topology/betti_numbers.h"
+#include "flowcert/algorithms/topology/betti_numbers.h"
 
 #include <gudhi/Persistent_cohomology.h>
 #include <gudhi/Simplex_tree.h>

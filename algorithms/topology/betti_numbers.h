@@ -6,7 +6,7 @@
 // coefficient theorem): RP² has β(Z/2) = (1, 1, 1) but β(Z/3) = (1, 0, 0).
 #pragma once
 
-#include "algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "algorithms/topology/connected_components.h"
+#include "flowcert/algorithms/topology/connected_components.h"
 
 #include <numeric>
 

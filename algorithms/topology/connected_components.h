@@ -1,7 +1,7 @@
 // Connected components of a simplicial complex (those of its 1-skeleton), by union-find.
 #pragma once
 
-#include "algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
 
 #include <cstdint>
 #include <vector>

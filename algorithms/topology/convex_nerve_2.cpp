@@ -1,7 +1,7 @@
 // See convex_nerve_2.h.
-#include "algorithms/topology/convex_nerve_2.h"
+#include "flowcert/algorithms/topology/convex_nerve_2.h"
 
-#include "algorithms/topology/betti_numbers.h"
+#include "flowcert/algorithms/topology/betti_numbers.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -10,7 +10,7 @@
 // point. β₂ and higher of the 2-skeleton say nothing about the union and are not reported.
 #pragma once
 
-#include "kernel/point_set.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <cstddef>
 #include <vector>

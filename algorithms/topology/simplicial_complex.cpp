@@ -1,4 +1,4 @@
-#include "algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
 
 #include <algorithm>
 #include <array>

@@ -6,8 +6,8 @@
 // coordinates: two input vertices with equal coordinates are one vertex (no tolerance).
 #pragma once
 
-#include "kernel/ids.h"
-#include "kernel/point_set.h"
+#include "flowcert/kernel/ids.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <cstddef>
 #include <map>

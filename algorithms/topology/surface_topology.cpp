@@ -1,6 +1,6 @@
-#include "algorithms/topology/surface_topology.h"
+#include "flowcert/algorithms/topology/surface_topology.h"
 
-#include "algorithms/topology/connected_components.h"
+#include "flowcert/algorithms/topology/connected_components.h"
 
 #include <algorithm>
 #include <array>

@@ -7,7 +7,7 @@
 // Everything here is combinatorial: no coordinates are looked at.
 #pragma once
 
-#include "algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
 
 #include <optional>
 #include <string>

@@ -1,6 +1,6 @@
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 
-#include "algorithms/topology/connected_components.h"
+#include "flowcert/algorithms/topology/connected_components.h"
 
 #include <stdexcept>
 #include <string>

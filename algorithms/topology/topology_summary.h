@@ -3,9 +3,9 @@
 // thesis's homeomorphism and homotopy-equivalence claims (Thms 4.19, 4.23, 5.3, 5.4, 6.15).
 #pragma once
 
-#include "algorithms/topology/betti_numbers.h"
-#include "algorithms/topology/simplicial_complex.h"
-#include "algorithms/topology/surface_topology.h"
+#include "flowcert/algorithms/topology/betti_numbers.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/surface_topology.h"
 
 #include <optional>
 #include <vector>

@@ -1,76 +1,29 @@
-# flowcert_checks: the theorem-check registry (issue [ch3-checks]); one file per statement.
+# flowcert_checks: the theorem checks, one file per thesis statement in the chapter folders
+# ch2/ ... ch6/; the shared measuring machinery (SampleContext, verdicts, suites, the Chapter 4-6
+# helpers) at this folder's root. The registry's table is generated from the chapter folders
+# (cmake/check_table.cmake): a new check is its file and nothing else.
+file(GLOB statement_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ch[0-9]/*.cpp)
+list(SORT statement_sources)
+set(check_table ${CMAKE_CURRENT_BINARY_DIR}/check_table.cpp)
+add_custom_command(OUTPUT ${check_table}
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${check_table}" "-DSOURCES=${statement_sources}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_table.cmake
+  DEPENDS ${statement_sources} ${PROJECT_SOURCE_DIR}/cmake/check_table.cmake
+  COMMENT "Generating the table of theorem checks" VERBATIM)
 add_library(flowcert_checks
   verdict.cpp
   sample_context.cpp
   registry.cpp
   suite.cpp
-  prop_2_1_driver_constant.cpp
-  thm_2_3_steepest_ascent.cpp
-  lem_2_6_flow_formula.cpp
-  lem_2_7_semi_lipschitz.cpp
-  lem_2_8_speed_bound.cpp
-  cor_2_10_energy.cpp
-  thm_2_11_continuity.cpp
   inflow_sweep.cpp
-  prop_2_14_inflow.cpp
-  lem_2_15_boundary_index.cpp
-  lem_2_18_boundary_flow.cpp
-  prop_2_20_flow_complex.cpp
-  lem_2_21_unstable_poset.cpp
-  prop_2_19_unstable_manifold.cpp
-  cor_2_22_unstable_neighbourhood.cpp
   bound_sweep.cpp
-  lem_3_1_infinite_medial_ball.cpp
-  lem_3_2_sample_region.cpp
-  thm_3_3_separation.cpp
-  cor_3_4_separation.cpp
-  lem_3_5_voronoi_normal.cpp
-  cor_3_6_pole_normal.cpp
-  lem_3_7_pole_ball.cpp
-  lem_3_8_surface_critical_distance.cpp
-  cor_3_9_surface_angles.cpp
-  lem_3_10_medial_distance.cpp
-  cor_3_11_medial_angles.cpp
-  thm_3_12_classification.cpp
-  lem_3_16_boundary_angle.cpp
-  lem_3_17_flow_tight.cpp
-  lem_3_20_poset_separation.cpp
-  lem_3_21_medial_components.cpp
   pole_classifier.cpp
   separate.cpp
-  lem_4_2_sink_cones.cpp
-  lem_4_3_normal_ray.cpp
-  lem_4_4_cone_distance.cpp
   cone_envelope.cpp
-  lem_4_5_cone_envelopes.cpp
-  thm_4_6_cone_neighbourhood.cpp
-  cor_4_7_sample_distance.cpp
-  lem_4_8_segment_normal.cpp
-  lem_4_9_triangle_normal.cpp
-  lem_4_10_patch_normal.cpp
   reconstruction_guarantees.cpp
-  thm_4_1_reconstruct.cpp
-  thm_4_19_homeomorphism.cpp
-  thm_4_23_homotopy.cpp
-  lem_5_1_core_in_reduced_shape.cpp
-  lem_5_2_speed_bound.cpp
-  thm_5_3_core_homotopy.cpp
-  thm_5_4_extended_core.cpp
-  lem_5_6_driving_angle.cpp
-  cor_5_11_flow_medial_distance.cpp
   wrap_common.cpp
-  prop_6_1_surface_critical_points.cpp
-  prop_6_2_power_minimality.cpp
-  lem_6_3_circumcentre_angle.cpp
-  lem_6_4_circumcentre_side.cpp
-  cor_6_6_tubular_flow_tight.cpp
-  lem_6_7_dual_near_surface.cpp
-  lem_6_8_outer_cover.cpp
-  lem_6_9_boundary_triangles.cpp
-  lem_6_10_no_entry_into_d.cpp
-  thm_6_11_wrap_geometry.cpp
-  lem_6_13_unstable_union.cpp
-  lem_6_14_wrap_flow_tight.cpp
-  thm_6_15_wrap_homotopy.cpp
+  ${statement_sources}
+  ${check_table}
 )
-target_link_libraries(flowcert_checks PUBLIC flowcert_proofs)
+flowcert_layer_headers(flowcert_checks proofs/checks)
+target_link_libraries(flowcert_checks PUBLIC flowcert_algorithms flowcert_surfaces flowcert_claims flowcert_io)

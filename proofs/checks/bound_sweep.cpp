@@ -1,4 +1,4 @@
-#include "proofs/checks/bound_sweep.h"
+#include "flowcert/proofs/checks/bound_sweep.h"
 
 #include <algorithm>
 

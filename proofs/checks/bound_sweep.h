@@ -5,7 +5,7 @@
 // medial-axis critical points against 2ε² (thesis.txt lines 3597-3752).
 #pragma once
 
-#include "proofs/checks/suite.h"
+#include "flowcert/proofs/checks/suite.h"
 
 #include <optional>
 

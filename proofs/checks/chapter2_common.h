@@ -2,8 +2,8 @@
 // flow φ_Q of any finite point set, measured on the sample's own points with no ground truth.
 #pragma once
 
-#include "algorithms/flow.h"
-#include "proofs/checks/check.h"
+#include "flowcert/algorithms/flow/flow.h"
+#include "flowcert/proofs/checks/check.h"
 
 namespace flowcert::checks {
 

@@ -4,10 +4,10 @@
 // is compared with them in `measured`). Planar unweighted samples (the flow complex is planar so far).
 #pragma once
 
-#include "algorithms/medial_core.h"
-#include "algorithms/reconstruct.h"
-#include "algorithms/topology/topology_summary.h"
-#include "proofs/checks/flow_complex_common.h"
+#include "flowcert/algorithms/reconstruct/medial_core.h"
+#include "flowcert/algorithms/reconstruct/reconstruct.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
+#include "flowcert/proofs/checks/flow_complex_common.h"
 
 #include <map>
 #include <optional>
@@ -44,7 +44,7 @@ inline Hypothesis core_implemented(SampleContext& sample) {
 }
 
 /// `spatial_too`: the statement is measured in R³ as well (the core: union of Outflow's unstable
-/// manifolds, algorithms/medial_core.h), not only on the planar flow complex.
+/// manifolds, algorithms/reconstruct/medial_core.h), not only on the planar flow complex.
 inline bool chapter45_hypotheses(Verdict& v, SampleContext& sample, bool spatial_too = false) {
   v.hypotheses = {sample.has_surface(), spatial_too ? core_implemented(sample) : flow_complex_implemented(sample)};
   if (!sample.surface() || !v.hypotheses.back().met) {

@@ -3,7 +3,7 @@
 // sink cones O_p, M_p of Lemma 4.2 with the fixed angle θ(ε) = π/2 − 1.1ε (line 4630).
 #pragma once
 
-#include "proofs/checks/chapter2_common.h"
+#include "flowcert/proofs/checks/chapter2_common.h"
 
 #include <cmath>
 #include <map>
@@ -11,8 +11,8 @@
 
 namespace flowcert::checks {
 
-using claims::pi;
-using claims::q;
+using certified::pi;
+using certified::q;
 
 /// The k-simplices (k + 1 vertices) of the finite Delaunay cells of the sample, sorted.
 inline std::vector<Simplex> delaunay_faces(SampleContext& sample, int k) {

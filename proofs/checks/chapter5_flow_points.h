@@ -3,11 +3,11 @@
 // (x on a Voronoi face of dimension < n: the pieces after the first one).
 #pragma once
 
-#include "proofs/checks/chapter2_common.h"
+#include "flowcert/proofs/checks/chapter2_common.h"
 
 namespace flowcert::checks {
 
-using claims::q;
+using certified::q;
 
 /// The rational points of a flow line used as instances, in flow order: every piece's start
 /// (a breakpoint) and midpoint, and the last piece's end; an unbounded piece gives its start only.

@@ -3,8 +3,8 @@
 // Verdict (DESIGN.md "Verdicts").
 #pragma once
 
-#include "proofs/checks/sample_context.h"
-#include "proofs/checks/verdict.h"
+#include "flowcert/proofs/checks/sample_context.h"
+#include "flowcert/proofs/checks/verdict.h"
 
 #include <functional>
 #include <string>
@@ -22,7 +22,9 @@ struct Check {
   std::function<Verdict(SampleContext&)> run;
 };
 
-/// Every implemented check, in thesis order.
+/// Every implemented check, in thesis order. A check is a function `Check name()` defined at the
+/// start of a line in its own file of proofs/checks/ch<chapter>/: the build generates the table
+/// from those files (cmake/check_table.cmake), so adding a check touches nothing else.
 const std::vector<Check>& registry();
 /// nullptr if unknown.
 const Check* find_check(const std::string& id);
@@ -40,56 +42,5 @@ bool missing_surface(Verdict& verdict, SampleContext& sample);
 /// Witness of one critical point: its simplex (site ids), index, exact location, ground truth.
 nlohmann::json critical_witness(SampleContext& sample, std::size_t critical);
 nlohmann::json site_list(const Simplex& sigma);
-
-// The checks (one file each, proofs/checks/<id>_*.cpp).
-Check proposition_2_1();
-Check theorem_2_3();
-Check lemma_2_6();
-Check lemma_2_7();
-Check lemma_2_8();
-Check corollary_2_10();
-Check theorem_2_11();
-Check proposition_2_14();
-Check lemma_2_15();
-Check lemma_2_18();
-Check proposition_2_19();
-Check proposition_2_20();
-Check lemma_2_21();
-Check corollary_2_22();
-Check lemma_3_1();
-Check lemma_3_2_part1();
-Check lemma_3_2_part2();
-Check lemma_3_2_part3();
-Check theorem_3_3();
-Check corollary_3_4();
-Check lemma_3_5();
-Check corollary_3_6();
-Check lemma_3_7();
-Check lemma_3_8();
-Check corollary_3_9();
-Check lemma_3_10();
-Check corollary_3_11();
-Check theorem_3_12();
-Check lemma_3_16();
-Check lemma_3_17();
-Check lemma_3_20();
-Check proposition_6_2();
-Check theorem_6_11();
-Check theorem_6_15();
-Check lemma_3_21();
-Check lemma_4_2();
-Check lemma_4_3();
-Check lemma_4_4();
-Check corollary_4_7();
-Check lemma_4_8();
-Check lemma_4_9();
-Check lemma_4_10();
-Check theorem_4_23();
-Check lemma_5_1();
-Check lemma_5_2();
-Check theorem_5_3();
-Check theorem_5_4();
-Check lemma_5_6();
-Check corollary_5_11();
 
 }  // namespace flowcert::checks

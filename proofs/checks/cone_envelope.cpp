@@ -1,5 +1,6 @@
 // The cone envelopes of Sec. 4.1.1 (thesis.txt lines 4568-4766): see cone_envelope.h.
-#include "proofs/checks/cone_envelope.h"
+#include "flowcert/proofs/checks/cone_envelope.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 
 #include <algorithm>
 #include <chrono>
@@ -24,7 +25,7 @@ Rational positive_part(const Rational& x) { return x < 0 ? Rational(0) : x; }
 
 }  // namespace
 
-void tamper_lemma_4_5_line(std::function<void(FlowLine& line, const ExactPoint& x)> doctor) {
+void testing::tamper_lemma_4_5_line(std::function<void(FlowLine& line, const ExactPoint& x)> doctor) {
   line_doctor() = std::move(doctor);
 }
 

@@ -30,9 +30,9 @@
 // query, padded far beyond the doubles' rounding: a filter that only discards).
 #pragma once
 
-#include "algorithms/flow.h"
-#include "algorithms/topology/simplicial_complex.h"
-#include "proofs/checks/chapter4_local.h"
+#include "flowcert/algorithms/flow/flow.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
+#include "flowcert/proofs/checks/chapter4_local.h"
 
 #include <functional>
 #include <optional>
@@ -134,14 +134,7 @@ const EnvelopeFibres& sample_envelope_fibres(SampleContext& sample);
 void judge_output_in_cone_neighbourhood(const topology::SimplicialComplex& output, const ConeEnvelope& envelope,
                                         InstanceTally& tally);
 
-/// Tests only: doctors each flow line lem-4.5 traces from a probe x (a constructed
-/// counterexample to flow-tightness); {} restores the exact lines.
-void tamper_lemma_4_5_line(std::function<void(FlowLine& line, const ExactPoint& x)> doctor);
 /// lem-4.5: applies the doctor set by tamper_lemma_4_5_line, if any.
 void apply_lemma_4_5_doctor(FlowLine& line, const ExactPoint& x);
-
-// The checks (declared here, not in check.h, so that adding them recompiles only their files).
-Check lemma_4_5();
-Check theorem_4_6();
 
 }  // namespace flowcert::checks

@@ -2,8 +2,8 @@
 // built from the sample's (tamperable) stable manifolds: planar sites (weighted or not), and R³.
 #pragma once
 
-#include "algorithms/flow_complex_2.h"
-#include "proofs/checks/chapter2_common.h"
+#include "flowcert/algorithms/complex/flow_complex_2.h"
+#include "flowcert/proofs/checks/chapter2_common.h"
 
 namespace flowcert::checks {
 

@@ -1,8 +1,8 @@
 // See inflow_sweep.h.
-#include "proofs/checks/inflow_sweep.h"
+#include "flowcert/proofs/checks/inflow_sweep.h"
 
-#include "algorithms/stable_manifold_stream_3.h"
-#include "proofs/checks/flow_complex_common.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_stream_3.h"
+#include "flowcert/proofs/checks/flow_complex_common.h"
 
 #include <algorithm>
 #include <chrono>

@@ -4,7 +4,7 @@
 // Within the in-memory budget (kSpatialFlowComplexBudget, flow_complex_common.h) and unless
 // options().stream_inflow, the sweep reads the sample's cached — tamperable — manifolds and its
 // flow complex. Past it, up to options().inflow_budget sites, the manifolds are computed on
-// options().threads workers and dropped after their visit (algorithms/stable_manifold_stream_3.h),
+// options().threads workers and dropped after their visit (algorithms/manifolds/stable_manifold_stream_3.h),
 // which keeps a 20k-point torus sample's tens of millions of exact cones out of memory. Either
 // way the sweep keeps, exactly:
 //   • the stable flow complex with its poset, ∞ included (StableComplexBuilder3);
@@ -14,8 +14,8 @@
 //     Prop. 2.14 (a) to trace.
 #pragma once
 
-#include "algorithms/flow_end_cache.h"
-#include "proofs/checks/sample_context.h"
+#include "flowcert/algorithms/flow/flow_end_cache.h"
+#include "flowcert/proofs/checks/sample_context.h"
 
 #include <optional>
 #include <string>

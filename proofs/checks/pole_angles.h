@@ -2,7 +2,7 @@
 // critical point c and a sample point p ∈ A_P(c), certified.
 #pragma once
 
-#include "proofs/checks/check.h"
+#include "flowcert/proofs/checks/check.h"
 
 namespace flowcert::checks {
 

@@ -1,4 +1,4 @@
-#include "proofs/checks/pole_classifier.h"
+#include "flowcert/proofs/checks/pole_classifier.h"
 
 namespace flowcert::checks {
 

@@ -6,7 +6,7 @@
 // cannot separate from 70° gives `undecided`.
 #pragma once
 
-#include "proofs/checks/sample_context.h"
+#include "flowcert/proofs/checks/sample_context.h"
 
 namespace flowcert::checks {
 

@@ -1,9 +1,9 @@
-#include "proofs/checks/reconstruction_guarantees.h"
+#include "flowcert/proofs/checks/reconstruction_guarantees.h"
 
-#include "algorithms/saddle_poset_3.h"
-#include "kernel/filtered_geometry_3.h"
-#include "proofs/checks/chapter45_common.h"
-#include "proofs/surfaces/rational_fibres.h"
+#include "flowcert/algorithms/complex/saddle_poset_3.h"
+#include "flowcert/kernel/filtered_geometry_3.h"
+#include "flowcert/proofs/checks/chapter45_common.h"
+#include "flowcert/proofs/surfaces/rational_fibres.h"
 
 #include <map>
 
@@ -11,7 +11,7 @@ namespace flowcert::checks {
 
 namespace {
 
-using claims::pi;
+using certified::pi;
 using topology::SimplicialComplex;
 
 FinishVerdict or_default(const FinishVerdict& finish) {
@@ -208,7 +208,7 @@ bool judge_closest_point_fibres(const SimplicialComplex& surface, const surfaces
     if (hits == 0) {
       // onto fails only if no point of Σ̃ over y lies beyond the segment: by (1), s ≤ 3ε² f(y)
       const Ival half_length2 = Ival(lambda * lambda * n2);
-      if (compare(half_length2, Bound::Above, claims::sqr(three_eps2 * f)) != std::optional<bool>(true)) {
+      if (compare(half_length2, Bound::Above, certified::sqr(three_eps2 * f)) != std::optional<bool>(true)) {
         tally.skip("no crossing, but the segment is not certified longer than 3ε² f(y)");
         continue;
       }

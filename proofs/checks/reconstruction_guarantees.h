@@ -31,10 +31,10 @@
 //    reported (lem-4.10 decides the thesis's explicit bound on patch triangles).
 #pragma once
 
-#include "algorithms/saddle_poset_3.h"
-#include "algorithms/topology/topology_summary.h"
-#include "proofs/checks/check.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/algorithms/complex/saddle_poset_3.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <functional>
 #include <optional>
@@ -93,7 +93,7 @@ nlohmann::json measure_triangle_normals(const topology::SimplicialComplex& surfa
                                         const Rational& eps);
 
 /// Σ̃ of a sample in R³ from the ground-truth inner medial axis critical points (as thm-5.3 takes
-/// the core's): the saddle poset (algorithms/saddle_poset_3.h, cofaces of every non-surface
+/// the core's): the saddle poset (algorithms/complex/saddle_poset_3.h, cofaces of every non-surface
 /// 1-saddle), then reconstruct_3. nullopt with `why` when the classes are undecided or Outflow
 /// stopped at its work limit (Σ̃ not determined).
 struct SampleSigmaTilde {
@@ -104,7 +104,7 @@ struct SampleSigmaTilde {
 };
 /// Computed once per sample (SampleContext::shared_result), shared by thm-4.1 and thm-4.19.
 const SampleSigmaTilde& sample_sigma_tilde_3(SampleContext& sample);
-/// The sample's saddle poset (algorithms/saddle_poset_3.h) with the cofaces of every non-surface
+/// The sample's saddle poset (algorithms/complex/saddle_poset_3.h) with the cofaces of every non-surface
 /// 1-saddle (ground-truth classes), computed once; Σ̃ and thm-4.23 in R³ read it.
 const SaddlePoset3& sample_saddle_poset_3(SampleContext& sample);
 
@@ -120,9 +120,5 @@ std::vector<SiteNormal> site_normals(SampleContext& sample);
 /// Runs `judge` on the sample's Σ̃ (or finishes v without measuring when it cannot be built).
 Verdict run_reconstruction_check(const Check& check, SampleContext& sample,
                                  Verdict (*judge)(Verdict, const ReconstructionEvidence&, const FinishVerdict&));
-
-// The checks (declared here, not in check.h, so that adding them recompiles only their files).
-Check theorem_4_1();
-Check theorem_4_19();
 
 }  // namespace flowcert::checks

@@ -1,25 +1,42 @@
-#include "proofs/checks/check.h"
-#include "proofs/checks/cone_envelope.h"
-#include "proofs/checks/reconstruction_guarantees.h"
-#include "proofs/checks/wrap_common.h"
+#include "flowcert/proofs/checks/check.h"
+
+#include <algorithm>
+#include <stdexcept>
 
 namespace flowcert::checks {
 
+std::vector<Check> generated_check_table();  // check_table.cpp, generated from ch*/ (CMakeLists.txt)
+
+namespace {
+
+/// The numbers of a check id in order: "lem-3.2-1" -> {3, 2, 1}, "thm-4.19" -> {4, 19}.
+std::vector<int> thesis_number(const std::string& id) {
+  std::vector<int> numbers;
+  int current = -1;
+  for (char ch : id) {
+    if (ch >= '0' && ch <= '9') {
+      current = (current < 0 ? 0 : current * 10) + (ch - '0');
+    } else if (current >= 0) {
+      numbers.push_back(current);
+      current = -1;
+    }
+  }
+  if (current >= 0) numbers.push_back(current);
+  return numbers;
+}
+
+}  // namespace
+
 const std::vector<Check>& registry() {
-  static const std::vector<Check> checks{
-      proposition_2_1(), theorem_2_3(), lemma_2_6(), lemma_2_7(), lemma_2_8(), corollary_2_10(),
-      theorem_2_11(), proposition_2_14(), lemma_2_15(), lemma_2_18(), proposition_2_19(), proposition_2_20(),
-      lemma_2_21(), corollary_2_22(),
-      lemma_3_1(),     lemma_3_2_part1(), lemma_3_2_part2(), lemma_3_2_part3(), theorem_3_3(),
-      corollary_3_4(), lemma_3_5(),       corollary_3_6(),   lemma_3_7(),       lemma_3_8(),
-      corollary_3_9(), lemma_3_10(),      corollary_3_11(),  theorem_3_12(),    lemma_3_16(),
-      lemma_3_17(),     lemma_3_20(),      lemma_3_21(),
-      theorem_4_1(),    lemma_4_2(),       lemma_4_3(),       lemma_4_4(),       lemma_4_5(),       theorem_4_6(),     corollary_4_7(),   lemma_4_8(),
-      lemma_4_9(),      lemma_4_10(),      theorem_4_19(),    theorem_4_23(),    lemma_5_1(),       lemma_5_2(),
-      theorem_5_3(),    theorem_5_4(),     lemma_5_6(),       corollary_5_11(),
-      proposition_6_1(), proposition_6_2(), lemma_6_3(),        lemma_6_4(),       corollary_6_6(),
-      lemma_6_7(),       lemma_6_8(),       lemma_6_9(),       lemma_6_10(),
-      theorem_6_11(),    lemma_6_13(),      lemma_6_14(),      theorem_6_15()};
+  static const std::vector<Check> checks = [] {
+    std::vector<Check> table = generated_check_table();
+    std::stable_sort(table.begin(), table.end(), [](const Check& a, const Check& b) {
+      return thesis_number(a.id) < thesis_number(b.id);
+    });
+    for (std::size_t i = 1; i < table.size(); ++i)
+      if (table[i].id == table[i - 1].id) throw std::logic_error("two checks with the id " + table[i].id);
+    return table;
+  }();
   return checks;
 }
 
@@ -65,7 +82,7 @@ nlohmann::json site_list(const Simplex& sigma) {
 void finish_verdict(Verdict& verdict, const InstanceTally& tally, SampleContext& sample) {
   tally.finish(verdict);
   for (const Hypothesis& h : verdict.hypotheses) {
-    if (h.met || h.name.rfind("general position", 0) != 0) continue;
+    if (h.met || h.kind != HypothesisKind::GeneralPosition) continue;
     bool others_met = true;
     for (const Hypothesis& o : verdict.hypotheses)
       if (&o != &h && !o.met) others_met = false;
@@ -76,7 +93,7 @@ void finish_verdict(Verdict& verdict, const InstanceTally& tally, SampleContext&
     for (std::size_t i = 0; i < degeneracies.size() && i < 10; ++i) {
       nlohmann::json sites = nlohmann::json::array();  // a cospherical group may exceed n + 1 sites
       for (SiteId s : degeneracies[i].simplex) sites.push_back(s.value());
-      list.push_back({{"assumption", degeneracies[i].assumption}, {"simplex", sites}, {"detail", degeneracies[i].detail}});
+      list.push_back({{"assumption", to_string(degeneracies[i].assumption)}, {"simplex", sites}, {"detail", degeneracies[i].detail}});
     }
     verdict.witness = {{"degeneracies", degeneracies.size()}, {"first", list}};
     verdict.detail = "general position fails (" + std::to_string(degeneracies.size()) +

@@ -1,7 +1,7 @@
-#include "proofs/checks/sample_context.h"
+#include "flowcert/proofs/checks/sample_context.h"
 
-#include "kernel/point_io.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/io/point_io.h"
+#include "flowcert/proofs/surfaces/samplers.h"
 
 #include <CGAL/Gmpq.h>
 #include <CGAL/Interval_nt.h>
@@ -36,7 +36,7 @@ Ival rational_ival(const Rational& q) {
   // an outward enclosure without the exact-rational tag: arithmetic on it stays in MPFI (the
   // tagged Ival would also carry every product exactly, at the cost of big rationals)
   Ival r;
-  claims::IvalAccess::clear_exact(r);
+  certified::IvalAccess::clear_exact(r);
   mpfi_set_q(r.get(), q.get_mpq_t());
   return r;
 }
@@ -109,7 +109,7 @@ static Ival clamp_cosine(const Ival& c) {
 
 Ival angle_degrees(const std::vector<Ival>& u, const std::vector<Ival>& v) {
   const Ival c = clamp_cosine(dot(u, v) / sqrt(squared_norm(u) * squared_norm(v)));
-  return acos(c) * Ival(180) / claims::pi();
+  return acos(c) * Ival(180) / certified::pi();
 }
 
 Ival line_angle_degrees(const std::vector<Ival>& u, const std::vector<Ival>& v) {
@@ -120,9 +120,9 @@ Ival line_angle_degrees(const std::vector<Ival>& u, const std::vector<Ival>& v) 
 
 std::vector<Ival> surface_normal(const Surface& surface, const std::vector<Ival>& y) {
   const std::size_t n = y.size();
-  std::vector<claims::Ad> x;
-  for (std::size_t i = 0; i < n; ++i) x.push_back(claims::Ad::variable(y[i], i, n));
-  const claims::Ad F = surface.implicit_ad(x);
+  std::vector<certified::Ad> x;
+  for (std::size_t i = 0; i < n; ++i) x.push_back(certified::Ad::variable(y[i], i, n));
+  const certified::Ad F = surface.implicit_ad(x);
   std::vector<Ival> g = F.gradient;
   g.resize(n, Ival(0));
   const Ival length = sqrt(squared_norm(g));
@@ -150,7 +150,7 @@ nlohmann::json point_json(const std::vector<Ival>& x) {
 
 SampleContext::SampleContext(std::string label, PointSet points, std::shared_ptr<const Surface> surface,
                              const SampleOptions& options)
-    : label_(std::move(label)), points_(std::move(points)), surface_(std::move(surface)), options_(options) {}
+    : label_(std::move(label)), pipeline_(std::move(points)), surface_(std::move(surface)), options_(options) {}
 
 static PointSet to_point_set(const std::vector<surfaces::SamplePoint>& sample, int n) {
   PointSet points(n, false, ArithmeticMode::DoubleInput);
@@ -191,11 +191,11 @@ std::unique_ptr<SampleContext> SampleContext::from_points(std::string label, Poi
                                                           const SampleOptions& options) {
   std::unique_ptr<SampleContext> context(new SampleContext(std::move(label), std::move(points), surface, options));
   if (surface) {
-    if (context->points_.dimension() != surface->dimension())
-      throw InputError("the points are " + std::to_string(context->points_.dimension()) +
+    if (context->points().dimension() != surface->dimension())
+      throw InputError("the points are " + std::to_string(context->points().dimension()) +
                        "-dimensional but surface " + surface->spec() + " lives in R^" +
                        std::to_string(surface->dimension()));
-    const auto sample = to_samples(context->points_);
+    const auto sample = to_samples(context->points());
     context->epsilon_ = surfaces::certify_epsilon(*surface, sample);
     context->spacing_ = surfaces::certify_delta(*surface, sample);
   }
@@ -208,18 +208,15 @@ Rational SampleContext::epsilon_rational() const {
 }
 
 const Kernel& SampleContext::kernel() {
-  if (!kernel_) kernel_ = std::make_unique<Kernel>(points_);
-  return *kernel_;
+  return pipeline_.kernel();
 }
 
 const DelaunayComplex& SampleContext::complex() {
-  if (!complex_) complex_ = std::make_unique<DelaunayComplex>(points_);
-  return *complex_;
+  return pipeline_.complex();
 }
 
 const CriticalAnalysis& SampleContext::analysis() {
-  if (!analysis_) analysis_ = find_critical_points(points_);
-  return *analysis_;
+  return pipeline_.critical();
 }
 
 const std::vector<CriticalPoint>& SampleContext::critical_points() {
@@ -230,7 +227,7 @@ const std::vector<CriticalPoint>& SampleContext::critical_points() {
       CriticalPoint c;
       c.simplex = sigma;
       c.index = sigma.dimension();
-      c.location = c.index == 0 ? points_.exact_point(sigma[0]) : k.weighted_circumcenter(sigma);
+      c.location = c.index == 0 ? points().exact_point(sigma[0]) : k.weighted_circumcenter(sigma);
       critical_->push_back(std::move(c));
     }
   }
@@ -272,26 +269,26 @@ void SampleContext::tamper_critical_points(std::vector<CriticalPoint> tampered) 
   critical_ = std::move(tampered);
   truth_.reset();
   flow_complex_.reset();
-  shared_results_.clear();
+  pipeline_.drop_derived();
 }
 
 void SampleContext::tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored) {
   doctored_gradient_ = std::move(doctored);
   probes_.reset();
-  shared_results_.clear();
+  pipeline_.drop_derived();
   boundary_probes_.reset();
 }
 
 void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold2 doctored) {
   stable_manifolds_[critical] = std::move(doctored);
   flow_complex_.reset();
-  shared_results_.clear();
+  pipeline_.drop_derived();
 }
 
 void SampleContext::tamper_stable_manifold(const Simplex& critical, StableManifold3 doctored) {
   stable_manifolds_3_[critical] = std::move(doctored);
   flow_complex_.reset();
-  shared_results_.clear();
+  pipeline_.drop_derived();
 }
 
 const StableManifold3& SampleContext::stable_manifold_3(const Simplex& critical) {
@@ -303,7 +300,7 @@ const StableManifold3& SampleContext::stable_manifold_3(const Simplex& critical)
 
 void SampleContext::tamper_unstable_manifold(const Simplex& critical, UnstableManifold3 doctored) {
   unstable_manifolds_3_[critical] = std::move(doctored);
-  shared_results_.clear();
+  pipeline_.drop_derived();
 }
 
 const UnstableManifold3& SampleContext::unstable_manifold(const Simplex& critical) {
@@ -331,7 +328,7 @@ const FlowComplex& SampleContext::flow_complex() {
   if (!flow_complex_) {
     std::vector<Simplex> critical;
     for (const CriticalPoint& c : critical_points()) critical.push_back(c.simplex);
-    if (points_.dimension() == 3) {
+    if (points().dimension() == 3) {
       flow_complex_ = stable_flow_complex_3(kernel(), complex(), critical,
                                             [this](const Simplex& s) -> const StableManifold3& { return stable_manifold_3(s); });
       return *flow_complex_;
@@ -363,20 +360,20 @@ const Poles& SampleContext::poles(SiteId p) {
 void SampleContext::compute_poles() {
   const DelaunayComplex& del = complex();
   const Kernel& k = kernel();
-  const int n = points_.dimension();
+  const int n = points().dimension();
   const auto& cells = del.finite_cells();
   std::vector<ExactPoint> vertex(cells.size());
-  std::vector<std::vector<std::uint32_t>> star(points_.size());
+  std::vector<std::vector<std::uint32_t>> star(points().size());
   for (std::size_t i = 0; i < cells.size(); ++i) {
     std::vector<SiteId> ids;
     for (int a = 0; a <= n; ++a) ids.emplace_back(cells[i][a]);
     vertex[i] = k.weighted_circumcenter(Simplex(ids));
     for (int a = 0; a <= n; ++a) star[cells[i][a]].push_back(static_cast<std::uint32_t>(i));
   }
-  poles_.emplace(points_.size());
-  for (std::uint32_t site = 0; site < points_.size(); ++site) {
+  poles_.emplace(points().size());
+  for (std::uint32_t site = 0; site < points().size(); ++site) {
     Poles& pole = (*poles_)[site];
-    const ExactPoint p = points_.exact_point(SiteId(site));
+    const ExactPoint p = points().exact_point(SiteId(site));
     const std::vector<Ival> pi = to_ival(p);
     // hull facets through p: facets of p's star cells that contain p and bound one cell only
     std::map<std::vector<std::uint32_t>, std::pair<int, std::uint32_t>> facets;  // → (count, opposite)
@@ -397,8 +394,8 @@ void SampleContext::compute_poles() {
       if (e.first != 1) continue;
       // outward normal of the hull facet f, oriented away from the opposite vertex
       std::vector<ExactPoint> fp;
-      for (std::uint32_t v : f) fp.push_back(points_.exact_point(SiteId(v)));
-      const ExactPoint o = points_.exact_point(SiteId(e.second));
+      for (std::uint32_t v : f) fp.push_back(points().exact_point(SiteId(v)));
+      const ExactPoint o = points().exact_point(SiteId(e.second));
       ExactPoint normal(n);
       if (n == 2) {
         normal = {-(fp[1][1] - fp[0][1]), fp[1][0] - fp[0][0]};
@@ -460,10 +457,10 @@ const SiteTruth& SampleContext::site_truth(SiteId p) {
   if (!site_truth_) {
     if (!surface_) throw std::logic_error("site_truth: no surface");
     site_truth_.emplace();
-    site_truth_->reserve(points_.size());
-    for (std::uint32_t i = 0; i < points_.size(); ++i) {
+    site_truth_->reserve(points().size());
+    for (std::uint32_t i = 0; i < points().size(); ++i) {
       SiteTruth t;
-      t.truth = surface_->ground_truth(points_.exact_point(SiteId(i)));
+      t.truth = surface_->ground_truth(points().exact_point(SiteId(i)));
       t.normal = surface_normal(*surface_, t.truth.closest);
       site_truth_->push_back(std::move(t));
     }
@@ -476,12 +473,12 @@ const SiteTruth& SampleContext::site_truth(SiteId p) {
 const std::vector<Probe>& SampleContext::probes() {
   if (!probes_) {
     probes_.emplace();
-    const int n = points_.dimension();
+    const int n = points().dimension();
     std::vector<double> lo(n, INFINITY), hi(n, -INFINITY);
-    for (std::uint32_t i = 0; i < points_.size(); ++i)
+    for (std::uint32_t i = 0; i < points().size(); ++i)
       for (int a = 0; a < n; ++a) {
-        lo[a] = std::min(lo[a], points_.approx(SiteId(i), a));
-        hi[a] = std::max(hi[a], points_.approx(SiteId(i), a));
+        lo[a] = std::min(lo[a], points().approx(SiteId(i), a));
+        hi[a] = std::max(hi[a], points().approx(SiteId(i), a));
       }
     std::mt19937_64 random(options_.seed * 0x9E3779B97F4A7C15ULL + 17);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -513,7 +510,7 @@ const std::vector<BoundaryProbe>& SampleContext::boundary_probes() {
   if (!boundary_probes_) {
     if (!surface_) throw std::logic_error("boundary_probes: no surface");
     boundary_probes_.emplace();
-    const int n = points_.dimension();
+    const int n = points().dimension();
     const auto domain = surface_->parameter_domain();
     const double eps = epsilon_->upper;
     std::mt19937_64 random(options_.seed * 0xD1B54A32D192ED03ULL + 29);
@@ -594,7 +591,8 @@ Hypothesis SampleContext::samples_on_surface() const {
 Hypothesis SampleContext::general_position() {
   const CriticalAnalysis& a = analysis();
   Hypothesis h{"general position (Assumptions 1.3, 2.2)", "no degeneracy reported",
-               std::to_string(a.degeneracies.size()) + " degeneracies", a.general_position()};
+               std::to_string(a.degeneracies.size()) + " degeneracies", a.general_position(),
+               HypothesisKind::GeneralPosition};
   return h;
 }
 

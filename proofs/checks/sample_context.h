@@ -5,18 +5,19 @@
 // points on ∂S_δ (thesis Sec. 3.3).
 #pragma once
 
-#include "algorithms/critical_points.h"
-#include "algorithms/delaunay_complex.h"
-#include "algorithms/flow.h"
-#include "algorithms/flow_complex_2.h"
-#include "algorithms/flow_complex_3.h"
-#include "algorithms/stable_manifold_2.h"
-#include "algorithms/stable_manifold_3.h"
-#include "algorithms/unstable_manifold_3.h"
-#include "kernel/power_kernel.h"
-#include "proofs/checks/verdict.h"
-#include "proofs/surfaces/epsilon_certificate.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/algorithms/analysis/site_analysis.h"
+#include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/algorithms/flow/flow.h"
+#include "flowcert/algorithms/complex/flow_complex_2.h"
+#include "flowcert/algorithms/complex/flow_complex_3.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_2.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_3.h"
+#include "flowcert/algorithms/manifolds/unstable_manifold_3.h"
+#include "flowcert/kernel/power_kernel.h"
+#include "flowcert/proofs/checks/verdict.h"
+#include "flowcert/proofs/surfaces/epsilon_certificate.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <cstdint>
 #include <functional>
@@ -27,6 +28,10 @@
 #include <vector>
 
 namespace flowcert::checks {
+
+namespace testing {
+struct SampleDoctor;
+}
 
 using surfaces::GroundTruth;
 using surfaces::Surface;
@@ -119,7 +124,7 @@ class SampleContext {
                                                     const SampleOptions& options);
 
   const std::string& label() const { return label_; }
-  const PointSet& points() const { return points_; }
+  const PointSet& points() const { return pipeline_.sites(); }
   const Surface* surface() const { return surface_.get(); }
   const SampleOptions& options() const { return options_; }
   /// Certified bounds (only with a surface).
@@ -151,13 +156,14 @@ class SampleContext {
   const FlowComplex& flow_complex();
   /// A result derived from the sample that several checks share (the Inflow sweep, a saddle
   /// poset, Σ̃, ...): computed once by `make` under `key`, dropped after any tampering.
+  /// Typed: a key asked for as another type than it was made with is a std::logic_error.
   template <class T>
   const T& shared_result(const std::string& key, const std::function<T()>& make) {
-    auto it = shared_results_.find(key);
-    if (it == shared_results_.end()) it = shared_results_.emplace(key, std::make_shared<const T>(make())).first;
-    return *static_cast<const T*>(it->second.get());
+    return pipeline_.derived<T>(key, make);
   }
-  /// Um(c) of unweighted sites (cached): in R³ by Outflow (algorithms/unstable_manifold_3.h), in
+  /// The sample's analysis pipeline (sites -> kernel -> triangulation -> critical points).
+  SiteAnalysis& pipeline() { return pipeline_; }
+  /// Um(c) of unweighted sites (cached): in R³ by Outflow (algorithms/manifolds/unstable_manifold_3.h), in
   /// the plane the traced manifolds of flow_complex_2.h embedded at z = 0.
   const UnstableManifold3& unstable_manifold(const Simplex& critical);
 
@@ -170,8 +176,15 @@ class SampleContext {
   std::vector<Hypothesis> surface_sample_hypotheses(const Rational& eps_bound, const std::string& bound_text,
                                                     bool strict = false);
 
-  /// Replaces the critical points by a tampered list (tests: a check must say `violated` on a
-  /// constructed counterexample). Ground truth is recomputed for the new list.
+
+  /// Ground truth of an arbitrary rational point (needs a surface).
+  GroundTruth truth_at(const ExactPoint& x) const { return surface_->ground_truth(x); }
+
+ private:
+  // The test seams (testing/doctors.h: SampleDoctor), so that a test can make a check say
+  // `violated` on a constructed counterexample.
+  friend struct testing::SampleDoctor;
+  /// Replaces the critical points by a tampered list; ground truth is recomputed for the new list.
   void tamper_critical_points(std::vector<CriticalPoint> tampered);
   /// Replaces the generalized gradient every check evaluates by a doctored field (tests).
   void tamper_gradient(std::function<GeneralizedGradient(const ExactPoint&)> doctored);
@@ -182,23 +195,16 @@ class SampleContext {
   /// Replaces the unstable manifold unstable_manifold() returns for `critical` (tests).
   void tamper_unstable_manifold(const Simplex& critical, UnstableManifold3 doctored);
 
-  /// Ground truth of an arbitrary rational point (needs a surface).
-  GroundTruth truth_at(const ExactPoint& x) const { return surface_->ground_truth(x); }
-
- private:
   SampleContext(std::string label, PointSet points, std::shared_ptr<const Surface> surface,
                 const SampleOptions& options);
   void compute_poles();
 
   std::string label_;
-  PointSet points_;
+  SiteAnalysis pipeline_;
   std::shared_ptr<const Surface> surface_;
   SampleOptions options_;
   std::optional<surfaces::EpsilonBounds> epsilon_;
   std::optional<surfaces::SampleBounds> spacing_;
-  std::unique_ptr<Kernel> kernel_;
-  std::unique_ptr<DelaunayComplex> complex_;
-  std::optional<CriticalAnalysis> analysis_;
   std::optional<std::vector<CriticalPoint>> critical_;
   std::optional<std::vector<CriticalTruth>> truth_;
   std::optional<std::vector<Poles>> poles_;
@@ -210,7 +216,6 @@ class SampleContext {
   std::map<Simplex, StableManifold2> stable_manifolds_;
   std::map<Simplex, StableManifold3> stable_manifolds_3_;
   std::optional<FlowComplex> flow_complex_;
-  std::map<std::string, std::shared_ptr<const void>> shared_results_;  ///< see shared_result
   std::unique_ptr<VoronoiGeometry3> voronoi3_;
   std::map<Simplex, UnstableManifold3> unstable_manifolds_3_;
 };

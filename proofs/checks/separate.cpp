@@ -1,6 +1,6 @@
-#include "proofs/checks/separate.h"
+#include "flowcert/proofs/checks/separate.h"
 
-#include "algorithms/saddle_poset_3.h"
+#include "flowcert/algorithms/complex/saddle_poset_3.h"
 
 #include <stdexcept>
 

@@ -4,13 +4,13 @@
 // the incidence poset of the stable flow complex splits the medial axis ones into inner and outer
 // (Sec. 3.4, Lemmas 3.20 and 3.21: the component containing ∞ is the outer one). Unweighted
 // samples in R² and R³. In R² the poset is the whole stable flow complex's; in R³ it is the
-// saddle poset (algorithms/saddle_poset_3.h: 2-saddles' cofaces traced, the non-surface
+// saddle poset (algorithms/complex/saddle_poset_3.h: 2-saddles' cofaces traced, the non-surface
 // 1-saddles' by Outflow and Lemma 2.21), which holds every incidence between non-surface
 // critical points and needs no maximum's stable manifold.
 #pragma once
 
-#include "algorithms/medial_separation.h"
-#include "proofs/checks/pole_classifier.h"
+#include "flowcert/algorithms/reconstruct/medial_separation.h"
+#include "flowcert/proofs/checks/pole_classifier.h"
 
 namespace flowcert::checks {
 

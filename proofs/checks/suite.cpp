@@ -1,6 +1,6 @@
-#include "proofs/checks/suite.h"
+#include "flowcert/proofs/checks/suite.h"
 
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 #include <chrono>
 #include <cstdio>

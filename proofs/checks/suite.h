@@ -1,7 +1,7 @@
 // Running checks: on one sample, or as a suite of surface samples (`flowcert check --suite`).
 #pragma once
 
-#include "proofs/checks/check.h"
+#include "flowcert/proofs/checks/check.h"
 
 #include <functional>
 #include <iosfwd>

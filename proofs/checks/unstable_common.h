@@ -2,9 +2,9 @@
 // samples they run on, which critical points they examine, exact points of V(c).
 #pragma once
 
-#include "algorithms/unstable_manifold_2.h"
-#include "algorithms/unstable_manifold_3.h"
-#include "proofs/checks/chapter2_common.h"
+#include "flowcert/algorithms/manifolds/unstable_manifold_2.h"
+#include "flowcert/algorithms/manifolds/unstable_manifold_3.h"
+#include "flowcert/proofs/checks/chapter2_common.h"
 
 #include <functional>
 
@@ -20,11 +20,6 @@ namespace flowcert::checks {
 /// larger 3D sample gets `hypothesis-unmet` naming this budget.
 constexpr std::size_t kSpatialUnstableBudget = 400;
 
-/// Tests: doctors every planar Outflow manifold `prop-2.19` computes on weighted planar sites
-/// (an empty function restores Outflow's own).
-void tamper_proposition_2_19_planar(std::function<void(PlanarUnstableManifold& manifold)> doctor);
-/// Tests: the same for the weighted Outflow in R³ (unstable_weighted_3.h).
-void tamper_proposition_2_19_weighted_3(std::function<void(WeightedUnstableManifold3& manifold)> doctor);
 
 inline bool unstable_supported(SampleContext& sample) {
   return !sample.points().weighted() &&

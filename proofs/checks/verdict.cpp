@@ -1,6 +1,6 @@
-#include "proofs/checks/verdict.h"
+#include "flowcert/proofs/checks/verdict.h"
 
-#include "proofs/surfaces/surface.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 namespace flowcert::checks {
 

@@ -8,7 +8,7 @@
 // bound makes it `inconclusive`; otherwise it `holds`.
 #pragma once
 
-#include "proofs/claims/interval.h"
+#include "flowcert/kernel/certified/interval.h"
 
 #include <nlohmann/json.hpp>
 
@@ -19,16 +19,21 @@
 
 namespace flowcert::checks {
 
-using claims::Ival;
+using certified::Ival;
 
 enum class Status { Holds, Violated, HypothesisUnmet, Degenerate, Inconclusive };
 std::string to_string(Status status);
+
+/// What a hypothesis is about: a general-position assumption (Assumptions 1.3, 2.2, 2.17, or the
+/// flow's ties of Sec. 6.1), whose failure alone makes a verdict `degenerate`, or any other premise.
+enum class HypothesisKind { Premise, GeneralPosition };
 
 struct Hypothesis {
   std::string name;      ///< "ε ≤ 1/5"
   std::string required;  ///< "epsilon_upper <= 0.2"
   std::string actual;    ///< "0.0948"
   bool met = false;
+  HypothesisKind kind = HypothesisKind::Premise;
 };
 
 /// Which side of the bound a measured value must lie on.

@@ -1,6 +1,7 @@
-#include "proofs/checks/wrap_common.h"
+#include "flowcert/proofs/checks/wrap_common.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 
-#include "proofs/checks/separate.h"
+#include "flowcert/proofs/checks/separate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +53,7 @@ std::function<void(WrapRun&)>& doctor() {
 }
 }  // namespace
 
-void tamper_wrap(std::function<void(WrapRun&)> d) { doctor() = std::move(d); }
+void testing::tamper_wrap(std::function<void(WrapRun&)> d) { doctor() = std::move(d); }
 
 WrapRun run_modified_wrap(SampleContext& sample) {
   WrapRun run;
@@ -74,7 +75,8 @@ void push_wrap_hypotheses(Verdict& v, SampleContext& sample, const Rational& eps
 
 void push_flow_hypotheses(Verdict& v, const WrapFlow& flow, const std::size_t* undecided) {
   v.hypotheses.push_back({"general position of the flow of h_Q (Sec. 6.1)", "no tie reported by WrapFlow",
-                          std::to_string(flow.degeneracies().size()) + " ties", flow.general_position()});
+                          std::to_string(flow.degeneracies().size()) + " ties", flow.general_position(),
+                          HypothesisKind::GeneralPosition});
   if (undecided)
     v.hypotheses.push_back({"Separate decided every critical point (ground-truth classes)", "0 undecided",
                             std::to_string(*undecided) + " undecided", *undecided == 0});
@@ -91,14 +93,14 @@ std::map<std::string, CentreDoctor>& centre_doctors() {
 }
 }  // namespace
 
-void tamper_centre(const std::string& id, CentreDoctor doctor) {
+void testing::tamper_centre(const std::string& id, CentreDoctor doctor) {
   if (doctor) centre_doctors()[id] = std::move(doctor);
   else centre_doctors().erase(id);
 }
 
 ExactPoint probe_circumcentre(SampleContext& sample, const NormalProbe& probe, const std::string& id,
                               const ExtendedComplex* extended) {
-  const Kernel& kernel = probe.in_extension ? extended->kernel : sample.kernel();
+  const Kernel& kernel = probe.in_extension ? extended->kernel() : sample.kernel();
   const ExactPoint c = kernel.weighted_circumcenter(*probe.cell);
   const auto it = centre_doctors().find(id);
   return it == centre_doctors().end() ? c : it->second(c, probe.x, midpoint(probe.truth.closest));
@@ -219,8 +221,13 @@ ExactPoint point_in_simplex(const PointSet& points, const Simplex& sigma, Sample
   return y;
 }
 
-ExtendedComplex::ExtendedComplex(SampleContext& sample)
-    : sim(sphere_extension(sample)), kernel(sim.points), complex(sim.points) {}
+const ExtendedComplex& extended_complex(SampleContext& sample) {
+  return sample.shared_result<ExtendedComplex>("P1 = P ∪ P0 (Sec. 6.2)", [&sample] {
+    ExtendedComplex p1{sphere_extension(sample), nullptr};
+    p1.pipeline = std::make_shared<SiteAnalysis>(p1.sim.points);
+    return p1;
+  });
+}
 
 std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed, std::size_t sites,
                                        const std::vector<double>& offsets, bool ring, const ExtendedComplex* extended) {
@@ -272,7 +279,7 @@ std::vector<NormalProbe> normal_probes(SampleContext& sample, std::uint64_t seed
       probe.delta = relative_distance(probe.truth);
       probe.cell = locate(kernel, complex, p, probe.x);
       if (!probe.cell && extended) {
-        probe.cell = locate(extended->kernel, extended->complex, p, probe.x);
+        probe.cell = locate(extended->kernel(), extended->complex(), p, probe.x);
         probe.in_extension = probe.cell.has_value();
       }
       out.push_back(std::move(probe));

@@ -4,10 +4,10 @@
 // classification is an input; docs/wrap.md), and the modified Wrap's output.
 #pragma once
 
-#include "algorithms/random_samples.h"
-#include "algorithms/topology/topology_summary.h"
-#include "algorithms/wrap.h"
-#include "proofs/checks/check.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/wrap/wrap.h"
+#include "flowcert/proofs/checks/check.h"
 
 #include <functional>
 #include <map>
@@ -17,7 +17,7 @@
 #include <string>
 
 namespace flowcert {
-struct WrapUnstablePiece;  // algorithms/wrap_unstable.h
+struct WrapUnstablePiece;  // algorithms/wrap/wrap_unstable.h
 }
 
 namespace flowcert::checks {
@@ -35,9 +35,6 @@ struct WrapRun {
 /// installed by tamper_wrap, if any.
 WrapRun run_modified_wrap(SampleContext& sample);
 
-/// Tests: a doctored Wrap output (e.g. simplices put back into O), so that a check can be shown to
-/// say `violated` on a constructed counterexample. Empty function = no tampering.
-void tamper_wrap(std::function<void(WrapRun&)> doctor);
 
 /// Outer medial-axis critical simplices of `flow` by ground truth: the centred simplices whose
 /// critical point has CriticalClass::OuterMedial. `undecided` counts those left Undecided.
@@ -48,47 +45,6 @@ std::vector<WrapSimplexId> outer_by_ground_truth(SampleContext& sample, const Wr
 /// `undecided` counts the pole labels and incomplete Outflows that left a class undecided.
 std::vector<WrapSimplexId> outer_by_separate(SampleContext& sample, const WrapFlow& flow, std::size_t& undecided);
 
-/// Tests: prop-6.2 takes B as the circumball of doctor(τ) instead of τ's (a constructed
-/// counterexample). Empty function = no tampering.
-void tamper_prop_6_2_ball(std::function<Simplex(const Simplex&)> doctor);
-
-
-/// The Chapter 6 checks beyond Chapter 3 (declared here, not in check.h, to keep the shared
-/// header stable; registry.cpp includes this file).
-Check lemma_6_4();
-
-Check lemma_6_3();
-Check lemma_6_7();
-Check lemma_6_13();
-Check lemma_6_14();
-Check proposition_6_1();
-Check corollary_6_6();
-Check lemma_6_8();
-Check lemma_6_9();
-Check lemma_6_10();
-
-
-/// Tests: lem-6.7 measures doctor(τ) in place of each instance τ (a constructed counterexample).
-void tamper_lemma_6_7_simplex(std::function<Simplex(const Simplex&)> doctor);
-
-/// Tests: prop-6.1 passes h_Q1's critical simplices through doctor (a constructed counterexample).
-void tamper_prop_6_1_critical(std::function<void(std::vector<Simplex>&)> doctor);
-
-/// Tests: lem-6.13 in R³ passes E's pieces from the sweep through doctor before their nerve.
-void tamper_lemma_6_13_pieces_3(std::function<void(std::vector<WrapUnstablePiece>& pieces)> doctor);
-
-/// Tests: lem-6.13 passes E's convex pieces through doctor before their nerve (a counterexample).
-void tamper_lemma_6_13_pieces(std::function<void(std::vector<std::vector<ExactPoint>>& pieces)> doctor);
-
-/// Tests: cor-6.6 passes each traced flow line through doctor(line, x, x̂) (a counterexample).
-void tamper_corollary_6_6_line(std::function<void(FlowLine& line, const ExactPoint& x, const ExactPoint& xhat)> doctor);
-
-/// Tests: lem-6.10 passes the membership of the cells in D (indexed by WrapFlow id; entries of
-/// dimension n only) through doctor (a constructed counterexample).
-void tamper_lemma_6_10_cells(std::function<void(const WrapFlow& flow, std::vector<std::optional<bool>>& in_d)> doctor);
-
-/// Tests: lem-6.9 uses doctor(x, g) for each end of the bracket of x (g the centroid of τ).
-void tamper_lemma_6_9_point(std::function<ExactPoint(const ExactPoint& x, const ExactPoint& centroid)> doctor);
 
 /// y ∈ S*_λ = S* ∖ Σ_λ (outside S ∪ Σ with s(y) ≥ λ f(ŷ); Lemma 6.8's reduced outer shape), decided
 /// on the enclosures: nullopt when s(y)/f(ŷ) straddles λ.
@@ -97,11 +53,6 @@ std::optional<bool> in_outer_reduced_shape(const GroundTruth& t, const Ival& lam
 /// A doctored circumcentre (tests): doctor(c, x, x̂) replaces the circumcentre c of x's cell, x̂ the
 /// midpoint of the closest point's enclosure (a constructed counterexample).
 using CentreDoctor = std::function<ExactPoint(const ExactPoint& c, const ExactPoint& x, const ExactPoint& xhat)>;
-/// Installs `doctor` for the check `id` (lem-6.3, lem-6.4, lem-6.8); an empty function removes it.
-void tamper_centre(const std::string& id, CentreDoctor doctor);
-inline void tamper_lemma_6_3_centre(CentreDoctor d) { tamper_centre("lem-6.3", std::move(d)); }
-inline void tamper_lemma_6_4_centre(CentreDoctor d) { tamper_centre("lem-6.4", std::move(d)); }
-inline void tamper_lemma_6_8_centre(CentreDoctor d) { tamper_centre("lem-6.8", std::move(d)); }
 
 /// A rational point x near the normal line of Σ at a sample point p: x = p + k·f(p)·n_p with n_p
 /// rounded to doubles, so x lies on ∂Σ_{δ_x} for δ_x = s(x)/f(x̂), certified (Lemmas 6.3, 6.4).
@@ -114,13 +65,17 @@ struct NormalProbe {
   bool in_extension = false;    ///< `cell` is a cell of Del P1 (x outside the cells of Del P searched)
   std::string skip;             ///< non-empty: why x is no instance ("x on Σ or on the medial axis")
 };
-/// Del P1 for P1 = sphere_extension(sample) (Sec. 6.2) with its kernel; P's site ids are P1's.
+/// P1 = sphere_extension(sample) (Sec. 6.2) with its one analysis pipeline (Del P1, its kernel,
+/// the critical points of h_P1); P's site ids are P1's. Built once per sample and shared by the
+/// Chapter 6 checks (extended_complex).
 struct ExtendedComplex {
-  explicit ExtendedComplex(SampleContext& sample);
   InfinitySimulation sim;
-  Kernel kernel;
-  DelaunayComplex complex;
+  std::shared_ptr<SiteAnalysis> pipeline;  ///< of sim.points
+  const Kernel& kernel() const { return pipeline->kernel(); }
+  const DelaunayComplex& complex() const { return pipeline->complex(); }
 };
+/// The sample's P1 and its pipeline (cached in the sample).
+const ExtendedComplex& extended_complex(SampleContext& sample);
 
 /// Up to `sites` random sample points p (seeded), each with the offsets k ∈ `offsets` (signed, in
 /// units of f(p)). The cell holding x is searched among the cells of p's star, then (`ring`) of

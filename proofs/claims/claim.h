@@ -8,13 +8,17 @@
 // only `sufficient` (g_form ≥ 0 implies the claim) can prove boxes but never refute.
 #pragma once
 
-#include "proofs/claims/ad.h"
+#include "flowcert/kernel/certified/ad.h"
 
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace flowcert::claims {
+
+// The claims are stated in certified interval arithmetic (kernel/certified/): its names, unqualified.
+using namespace flowcert::certified;
+
 
 /// A closed box: one exact rational interval per variable.
 struct Box {

@@ -1,4 +1,4 @@
-#include "proofs/claims/prover.h"
+#include "flowcert/proofs/claims/prover.h"
 
 #include <algorithm>
 #include <chrono>

@@ -7,7 +7,7 @@
 // undecided boxes are reported. Nothing is decided by a floating-point comparison.
 #pragma once
 
-#include "proofs/claims/claim.h"
+#include "flowcert/proofs/claims/claim.h"
 
 #include <nlohmann/json.hpp>
 

@@ -7,7 +7,7 @@
 // by an exact algebraic identity whose derivation is given at the claim (mostly: dividing out the
 // power of ε that vanishes at ε = 0, where no box can be certified otherwise); `sufficient` forms
 // only imply the claim and are never used to refute.
-#include "proofs/claims/thesis_claims.h"
+#include "flowcert/proofs/claims/thesis_claims.h"
 
 namespace flowcert::claims {
 

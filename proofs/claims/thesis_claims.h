@@ -1,7 +1,7 @@
 // The thesis's numeric claims, each encoded as the text states it (docs/claims.md lists them).
 #pragma once
 
-#include "proofs/claims/claim.h"
+#include "flowcert/proofs/claims/claim.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "proofs/surfaces/ellipsoid.h"
+#include "flowcert/proofs/surfaces/ellipsoid.h"
 
 #include <algorithm>
 #include <cmath>

@@ -25,7 +25,7 @@
 // equality at the ends of the longest axis, and min_y dist(y, M) = min_{m∈M} dist(m, Σ).
 #pragma once
 
-#include "proofs/surfaces/surface_impl.h"
+#include "flowcert/proofs/surfaces/surface_impl.h"
 
 namespace flowcert::surfaces {
 

@@ -1,6 +1,6 @@
-#include "proofs/surfaces/epsilon_certificate.h"
+#include "flowcert/proofs/surfaces/epsilon_certificate.h"
 
-#include "kernel/arithmetic.h"
+#include "flowcert/kernel/arithmetic.h"
 
 #include <algorithm>
 #include <queue>
@@ -61,7 +61,7 @@ Node evaluate(const Surface& s, const SampleIndex& index, const ParamBox& box) {
     const Ival D = sqrt(d2);
     const Ival F = s.feature_size_over(box);
     if (sgn(F.lower()) > 0) node.U = upper_double(D / F);
-  } catch (const claims::IntervalDomainError&) {
+  } catch (const certified::IntervalDomainError&) {
     node.U = kInf;
   }
   return node;

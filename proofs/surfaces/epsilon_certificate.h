@@ -11,8 +11,8 @@
 // The points are the doubles given; they need not lie exactly on Σ.
 #pragma once
 
-#include "proofs/surfaces/sample_index.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/proofs/surfaces/sample_index.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <vector>
 

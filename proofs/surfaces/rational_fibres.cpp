@@ -1,8 +1,8 @@
-#include "proofs/surfaces/rational_fibres.h"
+#include "flowcert/proofs/surfaces/rational_fibres.h"
 
-#include "proofs/surfaces/ellipsoid.h"
-#include "proofs/surfaces/torus.h"
-#include "proofs/surfaces/torus_in_sphere.h"
+#include "flowcert/proofs/surfaces/ellipsoid.h"
+#include "flowcert/proofs/surfaces/torus.h"
+#include "flowcert/proofs/surfaces/torus_in_sphere.h"
 
 #include <cmath>
 

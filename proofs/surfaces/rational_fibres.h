@@ -17,7 +17,7 @@
 // not all meet the symmetric positions of a sample). Each y satisfies F(y) = 0 exactly.
 #pragma once
 
-#include "proofs/surfaces/surface.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <array>
 #include <cstddef>

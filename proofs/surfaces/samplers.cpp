@@ -1,6 +1,6 @@
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/samplers.h"
 
-#include "algorithms/random_samples.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,8 +4,8 @@
 // bound (epsilon_certificate.h) meets the target.
 #pragma once
 
-#include "kernel/point_set.h"
-#include "proofs/surfaces/epsilon_certificate.h"
+#include "flowcert/kernel/point_set.h"
+#include "flowcert/proofs/surfaces/epsilon_certificate.h"
 
 #include <cstdint>
 

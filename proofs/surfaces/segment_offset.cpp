@@ -1,4 +1,4 @@
-#include "proofs/surfaces/segment_offset.h"
+#include "flowcert/proofs/surfaces/segment_offset.h"
 
 namespace flowcert::surfaces {
 

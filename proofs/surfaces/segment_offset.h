@@ -24,7 +24,7 @@
 // Every y ∈ Σ has dist(y, K) = r, so f ≡ r and f₀ = r.
 #pragma once
 
-#include "proofs/surfaces/surface_impl.h"
+#include "flowcert/proofs/surfaces/surface_impl.h"
 
 namespace flowcert::surfaces {
 
@@ -92,7 +92,7 @@ class SegmentOffset : public ParametricSurface<SegmentOffset> {
   static double positive_part_squared(double v) { return v > 0 ? v * v : 0.0; }
   static Ival positive_part_squared(const Ival& v) { return sqr(ival_max(v, Ival(0))); }
   static Ad positive_part_squared(const Ad& v) {
-    return claims::ad_detail::chain(sqr(ival_max(v.value, Ival(0))), v,
+    return certified::ad_detail::chain(sqr(ival_max(v.value, Ival(0))), v,
                                     [](const Ival& w) { return Ival(2) * ival_max(w, Ival(0)); });
   }
 

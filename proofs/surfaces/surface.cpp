@@ -1,10 +1,10 @@
-#include "proofs/surfaces/surface.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
-#include "kernel/point_io.h"
-#include "proofs/surfaces/ellipsoid.h"
-#include "proofs/surfaces/segment_offset.h"
-#include "proofs/surfaces/torus.h"
-#include "proofs/surfaces/torus_in_sphere.h"
+#include "flowcert/io/input_error.h"
+#include "flowcert/proofs/surfaces/ellipsoid.h"
+#include "flowcert/proofs/surfaces/segment_offset.h"
+#include "flowcert/proofs/surfaces/torus.h"
+#include "flowcert/proofs/surfaces/torus_in_sphere.h"
 
 #include <mpfr.h>
 
@@ -38,7 +38,7 @@ Ival combine_endpoints(const Ival& a, const Ival& b, bool take_min) {
     mpfr_max(r.v, ar.v, br.v, MPFR_RNDU);
   }
   Ival out;
-  claims::IvalAccess::clear_exact(out);
+  certified::IvalAccess::clear_exact(out);
   mpfi_set_prec(out.get(), p);
   mpfi_interv_fr(out.get(), l.v, r.v);
   return out;
@@ -59,7 +59,7 @@ double upper_double(const Ival& x) {
 Ival ival(double value) {
   // Exact when the precision holds a double's 53 bits; otherwise rounded outward by MPFI.
   Ival r;
-  claims::IvalAccess::clear_exact(r);
+  certified::IvalAccess::clear_exact(r);
   mpfi_set_d(r.get(), value);
   return r;
 }
@@ -67,7 +67,7 @@ Ival ival(double value) {
 Ival ival(double lo, double hi) {
   if (lo == hi) return ival(lo);
   Ival r;
-  claims::IvalAccess::clear_exact(r);
+  certified::IvalAccess::clear_exact(r);
   mpfi_interv_d(r.get(), lo, hi);
   return r;
 }
@@ -129,7 +129,7 @@ CGAL::Oriented_side Surface::side(const std::vector<Rational>& x) const {
     const Ival f = implicit_ad(enclosure).value;
     if (f.is_bounded() && sgn(f.upper()) < 0) return CGAL::ON_NEGATIVE_SIDE;
     if (f.is_bounded() && sgn(f.lower()) > 0) return CGAL::ON_POSITIVE_SIDE;
-  } catch (const claims::IntervalDomainError&) {
+  } catch (const certified::IntervalDomainError&) {
     // an enclosure the interval evaluation cannot handle: decide exactly
   }
   const int s = sgn(implicit(x));
@@ -142,7 +142,7 @@ std::vector<Ival> Surface::normal(const ParamBox& box) const {
   std::vector<Ad> x;
   for (std::size_t i = 0; i < n; ++i) x.push_back(Ad::variable(y[i], i, n));
   const Ad F = implicit_ad(x);
-  if (!F.has_gradient) throw claims::IntervalDomainError("implicit gradient not enclosed");
+  if (!F.has_gradient) throw certified::IntervalDomainError("implicit gradient not enclosed");
   std::vector<Ival> g(n);
   for (std::size_t i = 0; i < n; ++i) g[i] = i < F.gradient.size() ? F.gradient[i] : Ival(0);
   const Ival len = norm(g);

@@ -4,7 +4,7 @@
 // A `Surface` is a closed curve in R² or a closed surface in R³, Σ = ∂S for a bounded inner
 // shape S, given both implicitly (F < 0 on int S, F > 0 outside) and by a parametrisation over
 // rational parameter boxes. Every quantity is a certified enclosure (MPFI, outward rounding,
-// proofs/claims/interval.h):
+// kernel/certified/interval.h):
 //   x̂ closest point, s(x) = ‖x − x̂‖, side, x̌ the centre of the medial ball tangent at x̂ on x's
 //   side (or at infinity), µ(x) = ‖x̂ − x̌‖, m(x) = ‖x − x̌‖, f(y) = dist(y, M) the local feature
 //   size (M = inner ∪ outer medial axis), f₀ = min_Σ f, the outward normal, the area (length)
@@ -14,8 +14,8 @@
 // expressions of the rational query point; no tolerance decides anything.
 #pragma once
 
-#include "proofs/claims/ad.h"
-#include "proofs/claims/interval.h"
+#include "flowcert/kernel/certified/ad.h"
+#include "flowcert/kernel/certified/interval.h"
 
 #include <CGAL/enum.h>
 
@@ -26,8 +26,8 @@
 
 namespace flowcert::surfaces {
 
-using claims::Ad;
-using claims::Ival;
+using certified::Ad;
+using certified::Ival;
 
 /// An axis-aligned box in the parameter domain of one patch of the parametrisation. A patch is
 /// one smooth formula X_patch(u) (a piece of a piecewise surface such as the stadium's sides and

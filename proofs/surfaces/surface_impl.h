@@ -2,7 +2,7 @@
 // intervals and interval derivatives (CRTP), so the parametrisation is written once.
 #pragma once
 
-#include "proofs/surfaces/surface.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <cmath>
 

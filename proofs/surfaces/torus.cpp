@@ -1,4 +1,4 @@
-#include "proofs/surfaces/torus.h"
+#include "flowcert/proofs/surfaces/torus.h"
 
 namespace flowcert::surfaces {
 

@@ -16,7 +16,7 @@
 // separates x from Σ and x̌ is at infinity.
 #pragma once
 
-#include "proofs/surfaces/surface_impl.h"
+#include "flowcert/proofs/surfaces/surface_impl.h"
 
 namespace flowcert::surfaces {
 

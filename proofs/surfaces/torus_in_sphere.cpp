@@ -1,4 +1,4 @@
-#include "proofs/surfaces/torus_in_sphere.h"
+#include "flowcert/proofs/surfaces/torus_in_sphere.h"
 
 #include <algorithm>
 #include <cmath>
@@ -84,7 +84,7 @@ Ival TorusInSphere::ellipse_distance(const Ival& X, const Rational& Z) const {
   // those is ≤ 1 for λ ≥ a|X| + b|Z|); the bound is checked below, not trusted.
   double hi_d = b2_.get_d() + 1 + a_.get_d() * (std::sqrt(x2) + std::abs(Z.get_d())) * 1.01;
   for (int i = 0; i < 64 && !(sgn(G(hi_d).upper()) < 0); ++i) hi_d *= 2;
-  if (!(sgn(G(hi_d).upper()) < 0)) throw claims::IntervalDomainError("ellipse distance: no upper bracket");
+  if (!(sgn(G(hi_d).upper()) < 0)) throw certified::IntervalDomainError("ellipse distance: no upper bracket");
   const double hi0 = hi_d;
   double lo_d = 0;
   // Plain bisection: while lo = 0 it halves hi, reaching a small root geometrically.
@@ -222,7 +222,7 @@ GroundTruth TorusInSphere::torus_side(const std::vector<Rational>& x, GroundTrut
     } else if ((R / Ival(-cos_phi.lower())).lower() < w.upper()) {
       // |cos φ| is below the enclosure's resolution, so w_axis = R/|cos φ| is huge; give up
       // rather than guess which of the two is smaller.
-      throw claims::IntervalDomainError("torus-in-sphere: cos φ not separated from 0");
+      throw certified::IntervalDomainError("torus-in-sphere: cos φ not separated from 0");
     }
   }
   const Ival rho_c = R + w * cos_phi;

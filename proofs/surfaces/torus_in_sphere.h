@@ -46,7 +46,7 @@
 // ≥ R − r on the segment (at its midpoint), and Rs − ‖m‖ ≥ Rs − (R/2 + a) on 𝓔 (the far vertex).
 #pragma once
 
-#include "proofs/surfaces/torus.h"
+#include "flowcert/proofs/surfaces/torus.h"
 
 namespace flowcert::surfaces {
 

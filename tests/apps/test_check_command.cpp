@@ -1,6 +1,6 @@
 // `flowcert check`, `classify` and `bounds` end to end: the registry listing, verdict JSON,
 // running on a point file, the classifier against ground truth, the bound table, exit codes.
-#include "proofs/checks/check.h"
+#include "flowcert/proofs/checks/check.h"
 #include "support/cli_run.h"
 
 #include <catch2/catch.hpp>

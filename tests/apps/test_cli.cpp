@@ -1,6 +1,6 @@
 // The `flowcert critical` program end to end: outputs, exact listing re-verified, every
 // bad-input case (exit 2, one message naming the line, nothing written).
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 #include "support/brute_force.h"
 #include "support/cli_run.h"
 

@@ -120,7 +120,7 @@ TEST_CASE("unstable: the saddles' exact polylines, SVG, weighted planar Outflow,
   REQUIRE(std::count(drawn.begin(), drawn.end(), '<') == std::count(drawn.begin(), drawn.end(), '>'));
   const fs::path weighted_3d = write_file("unstable-weighted-3d.xyzw", "0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0.1\n");
   run = run_flowcert("unstable " + weighted_3d.string() + " --weighted --exact-input --index 1 -o -");
-  REQUIRE(run.status == 0);  // weighted Outflow in R³ (algorithms/unstable_weighted_3.h)
+  REQUIRE(run.status == 0);  // weighted Outflow in R³ (algorithms/manifolds/unstable_weighted_3.h)
   {
     const nlohmann::json doc = nlohmann::json::parse(run.out);
     REQUIRE(doc["weighted"] == true);

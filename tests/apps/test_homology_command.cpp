@@ -1,7 +1,7 @@
 // `flowcert homology`: through the command's callback and through the installed binary
 // (exit codes, messages, the JSON document, nothing written on failure).
-#include "apps/commands.h"
-#include "kernel/point_io.h"
+#include "flowcert/apps/commands.h"
+#include "flowcert/io/point_io.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 // `flowcert sample`, `certify` and `surface` end to end: certificate keys, certify agreeing with
 // sample on the same file, a query's ground truth against the torus's closed form, exit codes.
-#include "proofs/claims/interval.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/kernel/certified/interval.h"
+#include "flowcert/proofs/surfaces/surface.h"
 #include "support/cli_run.h"
 
 #include <catch2/catch.hpp>
@@ -65,7 +65,7 @@ TEST_CASE("tight and exact samples", "[apps][surfaces]") {
 }
 
 TEST_CASE("surface --query matches the torus closed form", "[apps][surfaces]") {
-  using claims::Ival;
+  using certified::Ival;
   const Run r = run("surface torus:R=2,r=0.7 --query 1,0.5,0.3 --json -");
   REQUIRE(r.status == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -90,7 +90,7 @@ TEST_CASE("surface --query matches the torus closed form", "[apps][surfaces]") {
 
 TEST_CASE("surface --query on the stadium, capsule and torus-in-sphere matches their closed forms",
           "[apps][surfaces]") {
-  using claims::Ival;
+  using certified::Ival;
   auto inside = [](const nlohmann::json& pair, const Ival& v) {
     return Rational(pair[0].get<double>()) <= v.upper() && v.lower() <= Rational(pair[1].get<double>());
   };

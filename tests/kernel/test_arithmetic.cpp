@@ -1,4 +1,4 @@
-#include "kernel/arithmetic.h"
+#include "flowcert/kernel/arithmetic.h"
 
 #include <catch2/catch.hpp>
 

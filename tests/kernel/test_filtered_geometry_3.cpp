@@ -1,7 +1,7 @@
 // The exact stage of the filtered 3D signs (kernel/filtered_geometry_3.h): integer determinants on
 // the points' homogeneous forms, checked against the same determinants in rationals, formed
 // here, on points the intervals cannot decide (exactly coplanar ones, and ones 10⁻⁶⁰ off).
-#include "kernel/filtered_geometry_3.h"
+#include "flowcert/kernel/filtered_geometry_3.h"
 
 #include <catch2/catch.hpp>
 

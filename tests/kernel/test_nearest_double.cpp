@@ -1,5 +1,5 @@
 // Regressions found by fuzz/fuzz_points (issue 8): the doubles standing for exact inputs.
-#include "kernel/point_io.h"
+#include "flowcert/io/point_io.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // Kernel predicates and constructions against hand-derived values (DESIGN.md, thesis 2.1).
-#include "kernel/power_kernel.h"
+#include "flowcert/kernel/power_kernel.h"
 
 #include "support/point_sets.h"
 

@@ -1,7 +1,7 @@
 // Independent reference computations for tests: no triangulation, exact rationals only.
 #pragma once
 
-#include "kernel/power_kernel.h"
+#include "flowcert/kernel/power_kernel.h"
 
 #include <set>
 #include <vector>

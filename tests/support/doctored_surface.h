@@ -3,7 +3,7 @@
 // item 4). Everything not doctored is delegated to the real surface.
 #pragma once
 
-#include "proofs/surfaces/surface.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <memory>
 #include <optional>

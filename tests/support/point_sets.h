@@ -1,7 +1,7 @@
 // Small exact point sets written inline in tests.
 #pragma once
 
-#include "kernel/point_set.h"
+#include "flowcert/kernel/point_set.h"
 
 #include <vector>
 

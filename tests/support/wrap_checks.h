@@ -2,7 +2,7 @@
 // sample options without the Chapter 3 probes, and running one registry check with a log line.
 #pragma once
 
-#include "proofs/checks/check.h"
+#include "flowcert/proofs/checks/check.h"
 
 #include <catch2/catch.hpp>
 

@@ -6,7 +6,7 @@
 // rank_p ∂_{k+1}, where rank_p ∂ counts the invariant factors of ∂ not divisible by p.
 #pragma once
 
-#include "algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
 
 #include <gmpxx.h>
 

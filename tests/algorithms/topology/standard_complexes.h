@@ -2,7 +2,7 @@
 // from mathematics (not from running the code under test): see each function's comment.
 #pragma once
 
-#include "algorithms/topology/simplicial_complex.h"
+#include "flowcert/algorithms/topology/simplicial_complex.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,6 +1,6 @@
 // Complexes beyond closed surfaces: solids, disjoint unions, graphs, point sets, the empty
 // complex, complexes from exact geometry, and random complexes (Euler–Poincaré formula).
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 #include "tests/algorithms/topology/standard_complexes.h"
 
 #include <catch2/catch.hpp>

@@ -1,6 +1,6 @@
 // β₀, β₁ of unions of closed convex sets in the plane by the exact nerve (convex_nerve_2.h), on
 // configurations whose topology is known by construction.
-#include "algorithms/topology/convex_nerve_2.h"
+#include "flowcert/algorithms/topology/convex_nerve_2.h"
 
 #include <catch2/catch.hpp>
 

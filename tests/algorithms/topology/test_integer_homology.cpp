@@ -1,6 +1,6 @@
 // Cross-check: GUDHI's Betti numbers over Z/2 and Z/3 against an independent Smith-normal-form
 // computation of integral homology (universal coefficient theorem), on small complexes.
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 #include "tests/algorithms/topology/integer_homology.h"
 #include "tests/algorithms/topology/standard_complexes.h"
 

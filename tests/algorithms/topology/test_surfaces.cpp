@@ -1,6 +1,6 @@
 // Surfaces whose topology is known from mathematics: the classification of compact surfaces
 // gives χ, the Betti numbers over Z/2 and Z/3, orientability, boundary circles and genus.
-#include "algorithms/topology/topology_summary.h"
+#include "flowcert/algorithms/topology/topology_summary.h"
 #include "tests/algorithms/topology/standard_complexes.h"
 
 #include <catch2/catch.hpp>

@@ -5,15 +5,17 @@
 // The checks on local structures (Lemmas 4.2-4.4, 4.8-4.10, Cor. 4.7, Lemma 5.6, Cor. 5.11) hold
 // on the ellipse samples (ε ≤ 0.1, 0.05) and a sparse torus sample and say `violated` on doctored
 // f, normals' field, medial distance and patch triangles.
-#include "proofs/checks/chapter45_common.h"
-#include "proofs/checks/check.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/proofs/checks/chapter45_common.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 #include "support/doctored_surface.h"
 
 #include <catch2/catch.hpp>
 
 using namespace flowcert;
 using namespace flowcert::checks;
+using namespace flowcert::checks::testing;
 
 namespace {
 
@@ -93,7 +95,7 @@ TEST_CASE("Thm 4.23's inclusion says violated when the inner maxima are dropped"
   for (std::size_t i = 0; i < truth.size(); ++i)
     if (!(s->critical_points()[i].index == 2 && truth[i].kind == CriticalClass::InnerMedial)) kept.push_back(s->critical_points()[i]);
   REQUIRE(kept.size() < truth.size());
-  s->tamper_critical_points(kept);
+  SampleDoctor::tamper_critical_points(*s, kept);
   const Verdict tilde = run("thm-4.23", *s);
   CHECK(tilde.status == Status::Violated);
   CHECK(tilde.measured["S_eps2_in_S_tilde"]["instances_violated"].get<int>() > 0);
@@ -116,7 +118,7 @@ TEST_CASE("Lemma 5.2 holds on probes once no inner medial axis critical point is
   std::vector<CriticalPoint> kept;
   for (const CriticalPoint& c : s->critical_points())
     if (c.index == 0) kept.push_back(c);  // the minima: no medial axis critical point remains
-  s->tamper_critical_points(kept);
+  SampleDoctor::tamper_critical_points(*s, kept);
   const Verdict v = run("lem-5.2", *s);
   CHECK(v.status == Status::Holds);
   CHECK(v.measured["inner_critical_points_in_cl_S_2eps2"] == 0);
@@ -151,7 +153,7 @@ TEST_CASE("Thms 5.3 and 4.23 in R³: the core and S̃ of a torus sample have the
   for (std::size_t i = 0; i < truth.size(); ++i)
     if (!(s->critical_points()[i].index == 3 && truth[i].kind == CriticalClass::InnerMedial)) kept.push_back(s->critical_points()[i]);
   REQUIRE(kept.size() < truth.size());
-  s->tamper_critical_points(kept);
+  SampleDoctor::tamper_critical_points(*s, kept);
   const Verdict dropped = run("thm-4.23", *s);
   CHECK(dropped.status == Status::Violated);
   CHECK(dropped.measured["S_eps2_in_S_tilde"]["instances_violated"].get<int>() > 0);
@@ -196,7 +198,7 @@ TEST_CASE("Thm 5.4 in R³: C_P ∪ φ_P(W) of a torus sample has the solid torus
   branch.line.end = FlowEnd::CriticalPoint;
   branch.line.critical = *maximum;
   loop.flow_lines.push_back(branch);
-  s->tamper_unstable_manifold(*maximum, loop);
+  SampleDoctor::tamper_unstable_manifold(*s, *maximum, loop);
   const Verdict doctored = run("thm-5.4", *s);
   CHECK(doctored.status == Status::Violated);
   CHECK(doctored.measured["extended_core"]["Z/2"] == nlohmann::json::array({1, 2}));
@@ -272,7 +274,7 @@ TEST_CASE("Lemma 4.3 and Cor. 4.7 say violated when f is claimed ten times small
 
 TEST_CASE("Lemma 4.2's sink part says violated for a field with a constant drift", "[checks][chapter45][violated]") {
   auto s = sample_of(ellipse(), 0.1);
-  s->tamper_gradient([&s](const ExactPoint& x) {
+  SampleDoctor::tamper_gradient(*s, [&s](const ExactPoint& x) {
     GeneralizedGradient g = s->kernel().generalized_gradient(x);
     g.vector[0] += 1;  // no longer tangential on the cones of V_p
     return g;
@@ -285,7 +287,7 @@ TEST_CASE("Lemma 4.2's sink part says violated for a field with a constant drift
 TEST_CASE("Lemma 5.6 says violated for a field whose driving angle is always π/2", "[checks][chapter45][violated]") {
   // −v ⊥ p − x: cos θ = 0, so min{s, m} ≤ 2εµ fails between Σ and the medial axis
   auto s = traced_sample_of(ellipse(), 0.1);
-  s->tamper_gradient([&s](const ExactPoint& x) {
+  SampleDoctor::tamper_gradient(*s, [&s](const ExactPoint& x) {
     GeneralizedGradient g = s->kernel().generalized_gradient(x);
     const ExactPoint p = s->points().exact_point(g.closest_sites[0]);
     g.driver = {x[0] - (p[1] - x[1]), x[1] + (p[0] - x[0])};
@@ -318,7 +320,7 @@ TEST_CASE("Lemmas 4.9, 4.10 say violated on a doctored torus sample", "[checks][
       if (piece.dimension == 2)
         for (ExactPoint& x : piece.polygon)
           if (x == t->points().exact_point(piece.face[0])) x[0] += Rational(1, 1 << 20);
-    t->tamper_stable_manifold(t->critical_points()[i].simplex, sm);
+    SampleDoctor::tamper_stable_manifold(*t, t->critical_points()[i].simplex, sm);
     break;
   }
   const Verdict v = run("lem-4.10", *t);

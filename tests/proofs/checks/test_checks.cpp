@@ -2,11 +2,12 @@
 // claims it, says `violated` on a constructed counterexample (tampered critical points or a
 // doctored ground truth), `hypothesis-unmet` on a sample too sparse or off Σ, and `degenerate`
 // on cocircular input.
-#include "algorithms/random_samples.h"
-#include "proofs/checks/check.h"
-#include "proofs/checks/flow_complex_common.h"
-#include "proofs/checks/pole_classifier.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/flow_complex_common.h"
+#include "flowcert/proofs/checks/pole_classifier.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 #include "support/doctored_surface.h"
 
 #include <catch2/catch.hpp>
@@ -17,6 +18,7 @@
 
 using namespace flowcert;
 using namespace flowcert::checks;
+using namespace flowcert::checks::testing;
 using flowcert::test::Doctoring;
 
 namespace {
@@ -90,7 +92,7 @@ void add_tampered(SampleContext& s, const ExactPoint& location, std::vector<Site
   c.index = c.simplex.dimension();
   c.location = location;
   list.push_back(c);
-  s.tamper_critical_points(std::move(list));
+  SampleDoctor::tamper_critical_points(s, std::move(list));
 }
 
 std::unique_ptr<SampleContext> doctored(const Doctoring& d, double eps = 0.1) {
@@ -335,7 +337,7 @@ TEST_CASE("Chapter 2 checks say violated on a doctored vector field", "[checks][
   auto s = sample_of(ellipse(), 0.2);
   auto expect_violated = [&](const char* id, std::function<void(GeneralizedGradient&, const ExactPoint&)> edit) {
     auto fresh = SampleContext::from_points("doctored field", s->points(), nullptr, test_options());
-    fresh->tamper_gradient(doctored_field(*fresh, edit));
+    SampleDoctor::tamper_gradient(*fresh, doctored_field(*fresh, edit));
     CHECK(status_of(id, *fresh) == Status::Violated);
   };
   // the driver drifts with x inside one Voronoi face
@@ -362,7 +364,7 @@ TEST_CASE("Proposition 2.14 says violated when Inflow's output is swapped betwee
   StableManifold2 other = s->stable_manifold(maxima[1]);
   REQUIRE(!other.triangles.empty());
   other.critical = maxima[0];
-  s->tamper_stable_manifold(maxima[0], other);
+  SampleDoctor::tamper_stable_manifold(*s, maxima[0], other);
   REQUIRE(status_of("prop-2.14", *s) == Status::Violated);
 }
 

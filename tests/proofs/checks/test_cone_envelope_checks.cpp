@@ -5,10 +5,11 @@
 // fibres and 3ε²f shrinks). The first-hit routine itself is tested against the geometry it
 // encodes: the apex of a cone is on the fibre's line only for its own sample point, and λ* of a
 // fibre is a point of some cone.
-#include "proofs/checks/chapter45_common.h"
-#include "proofs/checks/check.h"
-#include "proofs/checks/cone_envelope.h"
-#include "proofs/surfaces/rational_fibres.h"
+#include "flowcert/proofs/checks/chapter45_common.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/cone_envelope.h"
+#include "flowcert/proofs/surfaces/rational_fibres.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 #include "support/doctored_surface.h"
 
 #include <catch2/catch.hpp>
@@ -17,6 +18,7 @@
 
 using namespace flowcert;
 using namespace flowcert::checks;
+using namespace flowcert::checks::testing;
 
 namespace {
 
@@ -181,7 +183,7 @@ TEST_CASE("Cor. 4.7's cone part says violated when A_P(x) names a far sample poi
   // closest sites are replaced by the sites N/2 further on in the sample's order
   auto s = sample_of(ellipse(), 0.05);
   const std::uint32_t n = s->points().size();
-  s->tamper_gradient([&s, n](const ExactPoint& x) {
+  SampleDoctor::tamper_gradient(*s, [&s, n](const ExactPoint& x) {
     GeneralizedGradient g = s->kernel().generalized_gradient(x);
     for (SiteId& p : g.closest_sites) p = SiteId((p.value() + n / 2) % n);
     return g;

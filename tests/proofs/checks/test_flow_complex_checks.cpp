@@ -2,12 +2,13 @@
 // certified ellipse sample, say `violated` when Inflow's output is tampered with, and
 // `hypothesis-unmet` in 3D and for weighted sites (not implemented there); Sec. 3.4's separation
 // of inner and outer medial axis critical points and Lemma 3.20 on an ellipse sample.
-#include "algorithms/medial_separation.h"
-#include "algorithms/random_samples.h"
-#include "proofs/checks/check.h"
-#include "proofs/checks/flow_complex_common.h"
-#include "proofs/checks/pole_classifier.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/algorithms/reconstruct/medial_separation.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/flow_complex_common.h"
+#include "flowcert/proofs/checks/pole_classifier.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 
 #include <catch2/catch.hpp>
 
@@ -16,6 +17,7 @@
 
 using namespace flowcert;
 using namespace flowcert::checks;
+using namespace flowcert::checks::testing;
 
 namespace {
 
@@ -68,7 +70,7 @@ TEST_CASE("Prop. 2.20 and Lemma 2.21 say violated when Inflow's output is swappe
   REQUIRE(max.size() >= 2);
   StableManifold2 other = s->stable_manifold(max[1]);
   other.critical = max[0];
-  s->tamper_stable_manifold(max[0], other);  // now max[1] ∈ "cl Sm(max[0])": two maxima incident
+  SampleDoctor::tamper_stable_manifold(*s, max[0], other);  // now max[1] ∈ "cl Sm(max[0])": two maxima incident
   CHECK(status_of("prop-2.20", *s) == Status::Violated);
   CHECK(status_of("lem-2.21", *s) == Status::Violated);
 }
@@ -92,7 +94,7 @@ TEST_CASE("Lemma 2.21 says violated when a maximum's triangles at one saddle are
                            doctored.triangles.end());
   REQUIRE(doctored.triangles.size() + 2 == before);
   REQUIRE_FALSE(stable_manifold_contains(doctored, saddle));
-  s->tamper_stable_manifold(max, doctored);
+  SampleDoctor::tamper_stable_manifold(*s, max, doctored);
   CHECK(status_of("lem-2.21", *s) == Status::Violated);
   CHECK(status_of("prop-2.20", *s) == Status::Holds);  // the doctored poset still respects the index
 }
@@ -102,7 +104,7 @@ TEST_CASE("flow-complex checks on weighted planar sites: prop-2.14, prop-2.20, l
   CHECK(status_of("prop-2.20", *cube) == Status::Holds);  // the 3D stable flow complex is built
   CHECK(status_of("lem-2.21", *cube) == Status::Holds);   // 3D: Outflow against radial witnesses
   auto weighted = SampleContext::from_points("weighted square", random_cube_points(40, 2, 1, 0.01), nullptr, options());
-  // weighted planar Inflow (algorithms/stable_manifold_2.h) and Outflow (unstable_manifold_2.h):
+  // weighted planar Inflow (algorithms/manifolds/stable_manifold_2.h) and Outflow (unstable_manifold_2.h):
   // the tiling, the index order and the two sides of Lemma 2.21 agree; swapping a maximum's
   // manifold for another's breaks prop-2.14 and Lemma 2.21
   CHECK(status_of("prop-2.20", *weighted) == Status::Holds);
@@ -114,7 +116,7 @@ TEST_CASE("flow-complex checks on weighted planar sites: prop-2.14, prop-2.20, l
   REQUIRE(maxima.size() >= 2);
   StableManifold2 other = weighted->stable_manifold(maxima[1]);
   other.critical = maxima[0];
-  weighted->tamper_stable_manifold(maxima[0], other);
+  SampleDoctor::tamper_stable_manifold(*weighted, maxima[0], other);
   CHECK(status_of("prop-2.14", *weighted) == Status::Violated);
   CHECK(status_of("lem-2.21", *weighted) == Status::Violated);
 }
@@ -174,7 +176,7 @@ TEST_CASE("Lemma 3.20 holds on an ellipse sample and is violated when an inner s
                                             return t[0] == saddle || t[1] == saddle || t[2] == saddle;
                                           }),
                            doctored.triangles.end());
-  s->tamper_stable_manifold(max, doctored);
+  SampleDoctor::tamper_stable_manifold(*s, max, doctored);
   REQUIRE(status_of("lem-3.20", *s) == Status::Violated);
 }
 
@@ -204,6 +206,6 @@ TEST_CASE("Lemma 3.21 holds on an ellipse sample and is violated when an inner s
       ++relabelled;
     }
   REQUIRE(relabelled > 0);
-  s->tamper_critical_points(std::move(list));
+  SampleDoctor::tamper_critical_points(*s, std::move(list));
   REQUIRE(status_of("lem-3.21", *s) == Status::Violated);
 }

@@ -4,11 +4,11 @@
 // never; a vertex moved off: Σ̃ ⊄ Σ_{3ε²}); on a torus sample at ε ≤ 0.3 the conclusions are
 // measured and hold (every fibre crossed once, genus 1) while the verdict is hypothesis-unmet
 // (ε < 0.01 is not feasible), and the same Σ̃ judged against a sphere is `violated`.
-#include "proofs/checks/chapter45_common.h"
-#include "proofs/checks/check.h"
-#include "proofs/checks/reconstruction_guarantees.h"
-#include "proofs/surfaces/ellipsoid.h"
-#include "proofs/surfaces/rational_fibres.h"
+#include "flowcert/proofs/checks/chapter45_common.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/reconstruction_guarantees.h"
+#include "flowcert/proofs/surfaces/ellipsoid.h"
+#include "flowcert/proofs/surfaces/rational_fibres.h"
 
 #include <catch2/catch.hpp>
 

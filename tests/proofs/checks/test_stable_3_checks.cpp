@@ -2,11 +2,12 @@
 // hold on random and weighted points and on a torus surface sample, and say `violated` when
 // Inflow's 3D output is tampered with (SampleContext::tamper_stable_manifold). The streamed Inflow
 // sweep (worker threads, manifolds dropped after their visit) gives the in-memory sweep's result.
-#include "algorithms/random_samples.h"
-#include "proofs/checks/check.h"
-#include "proofs/checks/flow_complex_common.h"
-#include "proofs/checks/inflow_sweep.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/flow_complex_common.h"
+#include "flowcert/proofs/checks/inflow_sweep.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 
 #include <catch2/catch.hpp>
 
@@ -14,6 +15,7 @@
 
 using namespace flowcert;
 using namespace flowcert::checks;
+using namespace flowcert::checks::testing;
 
 namespace {
 
@@ -71,7 +73,7 @@ TEST_CASE("stable-manifold checks say violated on tampered 3D manifolds", "[chec
   SECTION("prop-2.14 and prop-2.20: a maximum's manifold swapped for another's") {
     StableManifold3 other = s->stable_manifold_3(maxima[1]);
     other.critical = maxima[0];
-    s->tamper_stable_manifold(maxima[0], other);
+    SampleDoctor::tamper_stable_manifold(*s, maxima[0], other);
     CHECK(status_of("prop-2.14", *s) == Status::Violated);
     CHECK(status_of("prop-2.20", *s) == Status::Violated);  // probes in two closures / in the wrong one
   }
@@ -79,7 +81,7 @@ TEST_CASE("stable-manifold checks say violated on tampered 3D manifolds", "[chec
     StableManifold3 big = s->stable_manifold_3(maxima[0]);  // closure holds 2-saddles
     big.critical = saddles[0];
     big.index = 2;
-    s->tamper_stable_manifold(saddles[0], big);
+    SampleDoctor::tamper_stable_manifold(*s, saddles[0], big);
     CHECK(status_of("lem-2.15", *s) == Status::Violated);
   }
   SECTION("lem-2.18: a piece whose boundary flows to a critical point outside the closure") {
@@ -97,7 +99,7 @@ TEST_CASE("stable-manifold checks say violated on tampered 3D manifolds", "[chec
     }
     REQUIRE(grafted);
     index_pieces(sm);
-    s->tamper_stable_manifold(maxima[0], sm);
+    SampleDoctor::tamper_stable_manifold(*s, maxima[0], sm);
     CHECK(status_of("lem-2.18", *s) == Status::Violated);
   }
 }
@@ -150,7 +152,7 @@ TEST_CASE("streamed sweep: prop-2.14 and prop-2.20 say violated when A(x) names 
   const std::uint32_t n = static_cast<std::uint32_t>(s->points().size());
   // a doctored generalized gradient: A(x) is the next site, whose cell does not hold x, so no
   // closure is found holding a probe that flows to a finite maximum
-  s->tamper_gradient([&kernel, n](const ExactPoint& x) {
+  SampleDoctor::tamper_gradient(*s, [&kernel, n](const ExactPoint& x) {
     GeneralizedGradient g = kernel.generalized_gradient(x);
     g.closest_sites = {SiteId((g.closest_sites.front().value() + 1) % n)};
     return g;

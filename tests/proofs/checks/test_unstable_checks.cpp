@@ -1,11 +1,12 @@
 // Unstable-manifold checks (Prop. 2.19, Lemma 2.21 in 3D, Cor. 2.22): hold on random points in
 // the plane and in a cube and on a torus sample, and say `violated` when Outflow's output is
 // tampered with (SampleContext::tamper_unstable_manifold).
-#include "algorithms/random_samples.h"
-#include "algorithms/unstable_weighted_3.h"
-#include "proofs/checks/check.h"
-#include "proofs/checks/unstable_common.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/algorithms/manifolds/unstable_weighted_3.h"
+#include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/unstable_common.h"
+#include "flowcert/proofs/surfaces/samplers.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 
 #include <catch2/catch.hpp>
 
@@ -15,6 +16,7 @@
 
 using namespace flowcert;
 using namespace flowcert::checks;
+using namespace flowcert::checks::testing;
 
 namespace {
 
@@ -114,7 +116,7 @@ TEST_CASE("Prop. 2.19 and Lemma 2.21 say violated when a 1-saddle's outflow is d
   doctored.segment_step.clear();
   doctored.contains = {saddle.simplex};
   doctored.contains_infinity = false;
-  s->tamper_unstable_manifold(saddle.simplex, doctored);
+  SampleDoctor::tamper_unstable_manifold(*s, saddle.simplex, doctored);
   CHECK(run("prop-2.19", *s).status == Status::Violated);
   CHECK(run("lem-2.21", *s).status == Status::Violated);
 }
@@ -145,7 +147,7 @@ TEST_CASE("Cor. 2.22 says violated when a 2-saddle's manifold is given a spuriou
       {edge, {{m, true}, {ExactPoint{(m[0] + a[0]) / 2, (m[1] + a[1]) / 2, (m[2] + a[2]) / 2}, true}, {z, true}}});
   doctored.polygon_step.push_back(-1);
   doctored.polygon_driver.push_back(m);
-  s->tamper_unstable_manifold(triangle, doctored);
+  SampleDoctor::tamper_unstable_manifold(*s, triangle, doctored);
   // the examined set must include the tampered 2-saddle: examine everything
   const Verdict v = run("cor-2.22", *s);
   CHECK(v.status == Status::Violated);

@@ -1,8 +1,9 @@
-#include "proofs/claims/prover.h"
+#include "flowcert/proofs/claims/prover.h"
 
 #include <catch2/catch.hpp>
 #include <mpfr.h>
 
+using namespace flowcert::certified;
 using namespace flowcert::claims;
 using flowcert::Rational;
 

@@ -2,14 +2,15 @@
 // found by hand analysis of the text (docs/claims.md, docs/errata.md); refuted claims carry a
 // counterexample inside the domain, re-checked at higher precision and, where the expression is
 // rational, exactly.
-#include "proofs/claims/prover.h"
-#include "proofs/claims/thesis_claims.h"
+#include "flowcert/proofs/claims/prover.h"
+#include "flowcert/proofs/claims/thesis_claims.h"
 
 #include <catch2/catch.hpp>
 #include <mpfr.h>
 
 #include <map>
 
+using namespace flowcert::certified;
 using namespace flowcert::claims;
 using flowcert::Rational;
 

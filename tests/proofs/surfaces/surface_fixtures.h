@@ -3,8 +3,8 @@
 // points of M, and the coordinate whose sign separates the two closest points of a medial point.
 #pragma once
 
-#include "kernel/arithmetic.h"
-#include "proofs/surfaces/surface.h"
+#include "flowcert/kernel/arithmetic.h"
+#include "flowcert/proofs/surfaces/surface.h"
 
 #include <algorithm>
 #include <array>

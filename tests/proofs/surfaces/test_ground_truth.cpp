@@ -7,15 +7,15 @@
 // Δ = Σ sup|∂X/∂uᵢ|·hᵢ/2 of a grid point (hand-derived speed bounds in surface_fixtures.h); the
 // extra 1e-12 covers the double rounding of *choosing* the best grid point, whose distance is
 // then evaluated with certified intervals.
-#include "proofs/surfaces/ellipsoid.h"
-#include "proofs/surfaces/sample_index.h"
-#include "proofs/surfaces/segment_offset.h"
-#include "proofs/surfaces/torus.h"
-#include "proofs/surfaces/torus_in_sphere.h"
+#include "flowcert/proofs/surfaces/ellipsoid.h"
+#include "flowcert/proofs/surfaces/sample_index.h"
+#include "flowcert/proofs/surfaces/segment_offset.h"
+#include "flowcert/proofs/surfaces/torus.h"
+#include "flowcert/proofs/surfaces/torus_in_sphere.h"
 #include "surface_fixtures.h"
 
-#include "algorithms/random_samples.h"
-#include "kernel/point_io.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
+#include "flowcert/io/point_io.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,11 +1,11 @@
 // Samplers and certificates (issue [surfaces], items 3, 4, 6): the certified ε(P) bounds against
 // a dense brute-force estimate, every sampler reaching the requested ε on every family, δ(P)
 // against brute force, and the exact degenerate families.
-#include "proofs/surfaces/epsilon_certificate.h"
-#include "proofs/surfaces/samplers.h"
+#include "flowcert/proofs/surfaces/epsilon_certificate.h"
+#include "flowcert/proofs/surfaces/samplers.h"
 #include "surface_fixtures.h"
 
-#include "algorithms/random_samples.h"
+#include "flowcert/proofs/surfaces/random_samples.h"
 
 #include <catch2/catch.hpp>
 

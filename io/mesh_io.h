@@ -1,0 +1,44 @@
+// Reading meshes and complexes into a SimplicialComplex, with every coordinate read exactly.
+//
+// Formats (chosen by file extension; see docs/cli-homology.md):
+//   .off   OFF / COFF / NOFF / CNOFF, ASCII (colours and normals are skipped)
+//   .ply   ASCII PLY (binary PLY is rejected); vertex x, y, z; face list vertex_indices
+//   .json  {"vertices": [[x, y, ...], ...], "simplices": [[i, j, ...], ...]}
+// Coordinates are the rationals their text denotes (decimal or p/q); vertices with exactly equal
+// coordinates are merged. Faces with more than three vertices are triangulated by a fan from
+// their first vertex (counted in `polygons_fanned`). Malformed input throws InputError naming
+// the file and line (for JSON: the line of a syntax error, or the element path).
+#pragma once
+
+#include "flowcert/algorithms/topology/simplicial_complex.h"
+
+#include <string>
+#include <vector>
+
+namespace flowcert::topology {
+
+enum class MeshFormat { Off, Ply, Json };
+
+std::string to_string(MeshFormat format);  // "off" | "ply" | "json"
+
+struct MeshReadResult {
+  SimplicialComplex complex;
+  MeshFormat format = MeshFormat::Off;
+  std::size_t file_vertices = 0;  ///< vertices listed in the file
+  std::size_t file_faces = 0;     ///< faces (OFF, PLY) or simplices (JSON) listed in the file
+  std::size_t duplicate_vertices_merged = 0;  ///< file vertices equal to an earlier one, exactly
+  std::size_t polygons_fanned = 0;            ///< faces with > 3 vertices, fan-triangulated
+  std::size_t duplicate_faces_merged = 0;     ///< faces with the same vertex set as an earlier one
+  /// For each vertex of the complex, the 0-based index in the file of its first occurrence.
+  std::vector<std::size_t> vertex_source;
+};
+
+/// The format named by the extension of `path` (InputError for an unknown one).
+MeshFormat mesh_format_of(const std::string& path);
+
+/// Reads `path` (format from its extension). Throws InputError on malformed input.
+MeshReadResult read_mesh(const std::string& path);
+/// Same, from text in memory; `name` is used in messages.
+MeshReadResult parse_mesh(const std::string& text, const std::string& name, MeshFormat format);
+
+}  // namespace flowcert::topology

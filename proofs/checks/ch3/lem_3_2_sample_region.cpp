@@ -1,0 +1,203 @@
+// Lemma 3.2 (thesis.txt lines 3478-3596). For x ∈ Rⁿ ∖ (Σ ∪ M) with ‖x − x̂‖ = λf(x̂), B_µ the
+// medial ball tangent at x̂ on x's side, B_f the ball of radius f(x̂) tangent at x̂ on the other
+// side, µ₀ = µ(x)/f(x̂), L(x) = B(x, ℓ(ε,λ)f(x̂)) ∖ (B_µ ∪ B_f), ℓ(ε,λ) = √(λ² + ε²(1+λ)):
+//   1. A_P(x) ⊂ L(x);
+//   2. L(x) ⊂ B(x, r_µ₀(ε,λ)f(x̂)) ⊆ B(x, r(ε,λ)f(x̂)), r_µ₀ = ε√((1+λ)/(1−λ/µ₀)),
+//      r = ε√((1+λ)/(1−λ));
+//   3. L(x) lies in the cone with apex x, axis x̂ − x, half-angle ψ = arcsin(r(ε,λ)/ℓ(ε,λ)).
+// Measured at every critical point of index ≥ 1 and at random probes (µ(x) < ∞, x ∉ Σ ∪ M), on
+// the points a ∈ A_P(x) (exact), which lie in L(x) whenever part 1 holds. Bµ and B_f are taken
+// open (they avoid Σ; their boundaries touch it at x̂). Part 2 as stated centres the ball at x;
+// the proof computes r as the distance from x̂ of the farthest point of L(x): that reading is
+// reported as measured.proof_reading (docs/errata.md).
+#include "flowcert/proofs/checks/check.h"
+
+namespace flowcert::checks {
+
+namespace {
+
+struct Site {
+  ExactPoint x;
+  std::vector<SiteId> closest;
+  const GroundTruth* truth;
+  Witness witness;
+};
+
+/// The points the lemma is measured at: critical points of index ≥ 1 and random probes.
+std::vector<Site> lemma_points(SampleContext& sample, InstanceTally& tally) {
+  std::vector<Site> out;
+  const auto& critical = sample.critical_points();
+  const auto& truth = sample.critical_truth();
+  auto usable = [&](const GroundTruth& t) {
+    if (t.centre_at_infinity) return tally.skip("µ(x) = ∞"), false;
+    if (t.closest_status != GroundTruth::Closest::Unique || t.centre.empty()) return tally.skip("x ∈ Σ ∪ M"), false;
+    return true;
+  };
+  for (std::size_t i = 0; i < critical.size(); ++i) {
+    if (critical[i].index == 0 || !usable(truth[i].truth)) continue;
+    out.push_back({critical[i].location, critical[i].simplex.vertices(), &truth[i].truth,
+                   [&sample, i] { return critical_witness(sample, i); }});
+  }
+  const auto& probes = sample.probes();
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    if (!usable(probes[i].truth)) continue;
+    out.push_back({probes[i].x, probes[i].gradient.closest_sites, &probes[i].truth,
+                   [&probes, i] { return nlohmann::json{{"probe", i}, {"x", point_json(probes[i].x)}}; }});
+  }
+  return out;
+}
+
+Verdict prepare(const Check& check, SampleContext& sample) {
+  Verdict v = start_verdict(check, sample);
+  v.hypotheses = {sample.has_surface()};
+  if (!sample.surface()) return v;
+  v.hypotheses.push_back(sample.samples_on_surface());
+  v.hypotheses.push_back(sample.general_position());
+  return v;
+}
+
+nlohmann::json with_site(const Witness& witness, SiteId a, SampleContext& sample) {
+  nlohmann::json w = witness();
+  w["a"] = a.value();
+  w["a_point"] = point_json(sample.points().exact_point(a));
+  return w;
+}
+
+Verdict run_part1(const Check& check, SampleContext& sample) {
+  Verdict v = prepare(check, sample);
+  if (!sample.surface()) return v.status = Status::HypothesisUnmet, v.detail = "needs a surface", v;
+  v.quantity = "max ‖a − x‖/(ℓ(ε,λ)f(x̂)) over a ∈ A_P(x)";
+  const Ival eps = Ival(sample.epsilon_rational());
+  InstanceTally radius(Bound::AtMost), medial_ball(Bound::AtLeast), feature_ball(Bound::AtLeast);
+  for (const Site& x : lemma_points(sample, radius)) {
+    const GroundTruth& t = *x.truth;
+    const Ival& f = t.feature_size;
+    const Ival& s = t.distance;
+    const Ival ell_f = sqrt(s * s + eps * eps * f * (f + s));  // ℓ(ε,λ)f(x̂)
+    const auto xi = to_ival(x.x);
+    const auto outward = difference(xi, t.closest);  // x − x̂ = s·n toward x's side
+    std::vector<Ival> centre_f;                        // centre of B_f: x̂ − f·(x − x̂)/s
+    for (std::size_t a = 0; a < xi.size(); ++a) centre_f.push_back(t.closest[a] - f * outward[a] / s);
+    for (SiteId a : x.closest) {
+      const auto ai = to_ival(sample.points().exact_point(a));
+      const Witness w = [&] { return with_site(x.witness, a, sample); };
+      radius.record(sqrt(squared_norm(difference(ai, xi))) / ell_f, Ival(1), w);
+      medial_ball.record(sqrt(squared_norm(difference(ai, t.centre))) / t.mu, Ival(1), w);
+      feature_ball.record(sqrt(squared_norm(difference(ai, centre_f))) / f, Ival(1), w);
+    }
+  }
+  v.bound = 1;
+  finish_verdict(v, radius, sample);
+  medial_ball.finish_secondary(v, "outside_medial_ball", "min ‖a − x̌‖/µ(x) (a ∉ open B_µ: ≥ 1)");
+  feature_ball.finish_secondary(v, "outside_feature_ball", "min ‖a − c_f‖/f(x̂) (a ∉ open B_f: ≥ 1)");
+  return v;
+}
+
+Verdict run_part2(const Check& check, SampleContext& sample) {
+  Verdict v = prepare(check, sample);
+  if (!sample.surface()) return v.status = Status::HypothesisUnmet, v.detail = "needs a surface", v;
+  v.quantity = "max ‖a − x‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)";
+  const Ival eps = Ival(sample.epsilon_rational());
+  InstanceTally inner(Bound::AtMost), nested(Bound::AtMost);
+  double proof_reading = 0;
+  for (const Site& x : lemma_points(sample, inner)) {
+    const GroundTruth& t = *x.truth;
+    const Ival& f = t.feature_size;
+    const Ival lambda = t.distance / f, mu0 = t.mu / f;
+    const Ival r_mu0 = eps * sqrt((Ival(1) + lambda) / (Ival(1) - lambda / mu0));
+    const auto xi = to_ival(x.x);
+    for (SiteId a : x.closest) {
+      const auto ai = to_ival(sample.points().exact_point(a));
+      const Ival distance = sqrt(squared_norm(difference(ai, xi)));
+      inner.record(distance / (r_mu0 * f), Ival(1), [&] {
+        nlohmann::json w = with_site(x.witness, a, sample);
+        w["lambda"] = interval_json(lambda);
+        w["f_hat"] = interval_json(f);
+        w["distance_a_x"] = interval_json(distance);
+        w["r_mu0_f"] = interval_json(r_mu0 * f);
+        return w;
+      });
+      proof_reading = std::max(proof_reading,
+                               surfaces::upper_double(sqrt(squared_norm(difference(ai, t.closest))) / (r_mu0 * f)));
+    }
+    const auto below_one = compare(lambda, Bound::Below, Ival(1));
+    if (!below_one || !*below_one) {
+      nested.skip("λ ≥ 1: r(ε,λ) undefined");
+      continue;
+    }
+    const Ival r = eps * sqrt((Ival(1) + lambda) / (Ival(1) - lambda));
+    nested.record(r_mu0 / r, Ival(1), x.witness);
+  }
+  v.bound = 1;
+  finish_verdict(v, inner, sample);
+  nested.finish_secondary(v, "nested_balls", "r_µ₀(ε,λ)/r(ε,λ) (B(x, r_µ₀f) ⊆ B(x, rf): ≤ 1)");
+  v.measured["proof_reading"] = {
+      {"quantity", "max ‖a − x̂‖/(r_µ₀(ε,λ)f(x̂)): the ball centred at x̂, as the proof computes r"},
+      {"worst", proof_reading}};
+  return v;
+}
+
+Verdict run_part3(const Check& check, SampleContext& sample) {
+  Verdict v = prepare(check, sample);
+  if (!sample.surface()) return v.status = Status::HypothesisUnmet, v.detail = "needs a surface", v;
+  v.quantity = "max over a ∈ A_P(x) of ∠(a − x, x̂ − x) − ψ(ε,λ), degrees";
+  const Ival eps = Ival(sample.epsilon_rational());
+  InstanceTally cone(Bound::AtMost);
+  const Ival to_degrees = Ival(180) / certified::pi();
+  for (const Site& x : lemma_points(sample, cone)) {
+    const GroundTruth& t = *x.truth;
+    const Ival& f = t.feature_size;
+    const Ival lambda = t.distance / f;
+    const auto below_one = compare(lambda, Bound::Below, Ival(1));
+    if (!below_one || !*below_one) {
+      cone.skip("λ ≥ 1: r(ε,λ) undefined");
+      continue;
+    }
+    const Ival r = eps * sqrt((Ival(1) + lambda) / (Ival(1) - lambda));
+    const Ival ell = sqrt(lambda * lambda + eps * eps * (Ival(1) + lambda));
+    const auto in_domain = compare(r / ell, Bound::AtMost, Ival(1));
+    if (!in_domain || !*in_domain) {
+      cone.skip(in_domain ? "r > ℓ: arcsin(r/ℓ) undefined" : "r/ℓ not separated from 1");
+      continue;
+    }
+    const Ival psi = asin(r / ell) * to_degrees;
+    const auto xi = to_ival(x.x);
+    const auto axis = difference(t.closest, xi);
+    for (SiteId a : x.closest) {
+      const auto ai = to_ival(sample.points().exact_point(a));
+      cone.record(angle_degrees(difference(ai, xi), axis) - psi, Ival(0), [&] { return with_site(x.witness, a, sample); });
+    }
+  }
+  v.bound = 0;
+  finish_verdict(v, cone, sample);
+  return v;
+}
+
+Check make(const std::string& part, const std::string& statement, const std::string& measures,
+           Verdict (*run)(const Check&, SampleContext&)) {
+  Check c;
+  c.id = "lem-3.2-" + part;
+  c.reference = "Lemma 3.2 (" + part + ")";
+  c.lines = "3478-3596";
+  c.statement = statement;
+  c.measures = measures;
+  c.run = [c, run](SampleContext& s) { return run(c, s); };
+  return c;
+}
+
+}  // namespace
+
+Check lemma_3_2_part1() {
+  return make("1", "x ∉ Σ∪M, s(x) = λf(x̂) ⇒ A_P(x) ⊂ L(x) = B(x, ℓ(ε,λ)f(x̂)) ∖ (B_µ ∪ B_f)",
+              "‖a − x‖ ≤ ℓf, a ∉ B_µ, a ∉ B_f for a ∈ A_P(x) at critical points and random probes", run_part1);
+}
+Check lemma_3_2_part2() {
+  return make("2", "L(x) ⊂ B(x, r_µ₀(ε,λ)f(x̂)) ⊆ B(x, r(ε,λ)f(x̂))",
+              "‖a − x‖ ≤ r_µ₀f for a ∈ A_P(x) ⊂ L(x); r_µ₀ ≤ r", run_part2);
+}
+Check lemma_3_2_part3() {
+  return make("3", "L(x) lies in the cone with apex x, axis x̂ − x, half-angle ψ = arcsin(r(ε,λ)/ℓ(ε,λ))",
+              "∠(a − x, x̂ − x) ≤ ψ for a ∈ A_P(x) ⊂ L(x)", run_part3);
+}
+
+}  // namespace flowcert::checks

@@ -1,0 +1,87 @@
+// Theorem 3.12 (thesis.txt lines 4000-4010): "Let P be an ε-sample of a surface Σ for ε ≤ 1/5.
+// Let c be a critical point of h_P and let p be any point in A_P(c). Then c is a medial axis
+// critical point if and only if both of the angles ∠(c − p, ν⁺_p) and ∠(c − p, ν⁻_p) are
+// greater than 70 degrees."
+//
+// Encoded as stated. Corollaries 3.9 and 3.11, from which the text derives it, give the
+// opposite pairing (surface critical points have both angles ≥ 70°, medial-axis ones one angle
+// < 60°); that reading is measured too (measured.surface_reading) and is what `flowcert
+// classify` implements. docs/errata.md records the statement as refuted.
+#include "flowcert/proofs/checks/pole_angles.h"
+
+namespace flowcert::checks {
+
+static Verdict run_theorem_3_12(const Check& check, SampleContext& sample) {
+  Verdict v = pole_verdict(check, sample, Rational(1, 5), "1/5");
+  if (!sample.surface()) return needs_surface(v);
+  v.quantity = "instances (c, p) where [c medial] ≠ [both angles > 70°]";
+  InstanceTally tally(Bound::AtMost);
+  std::size_t reading_instances = 0, reading_violations = 0, undecided = 0;
+  nlohmann::json reading_witness;
+  const auto& critical = sample.critical_points();
+  const auto& truth = sample.critical_truth();
+  for (std::size_t ci = 0; ci < critical.size(); ++ci) {
+    if (critical[ci].index == 0) {
+      tally.skip("minimum: c = p, no angle");
+      continue;
+    }
+    const CriticalClass kind = truth[ci].kind;
+    if (kind != CriticalClass::Surface && !is_medial(kind)) {
+      tally.skip("class " + to_string(kind));
+      continue;
+    }
+    for (SiteId p : critical[ci].simplex) {
+      const PoleAngles a = pole_angles(sample, critical[ci], p);
+      if (!a.negative) {
+        tally.skip("no negative pole");
+        continue;
+      }
+      const auto pos = compare(a.positive, Bound::Above, Ival(70));
+      const auto neg = compare(*a.negative, Bound::Above, Ival(70));
+      const Witness w = [&] {
+        nlohmann::json j = pole_witness(sample, ci, p);
+        j["angle_positive"] = interval_json(a.positive);
+        j["angle_negative"] = interval_json(*a.negative);
+        return j;
+      };
+      // both > 70 is decided false as soon as one is certainly ≤ 70
+      std::optional<bool> both;
+      if (pos && neg) both = *pos && *neg;
+      else if ((pos && !*pos) || (neg && !*neg)) both = false;
+      if (!both) {
+        ++undecided;
+        tally.skip("an angle not separated from 70°");
+        continue;
+      }
+      const bool holds = is_medial(kind) == *both;
+      tally.record_decided(holds, holds ? 0 : 1, w);
+      ++reading_instances;
+      if ((kind == CriticalClass::Surface) != *both) {
+        ++reading_violations;
+        if (reading_witness.is_null()) reading_witness = w();
+      }
+    }
+  }
+  v.bound = 0;
+  finish_verdict(v, tally, sample);
+  v.measured["surface_reading"] = {
+      {"statement", "c is a surface critical point iff both angles > 70°"},
+      {"instances", reading_instances},
+      {"violations", reading_violations},
+      {"first_violation", reading_witness}};
+  v.measured["angles_not_separated_from_70"] = undecided;
+  return v;
+}
+
+Check theorem_3_12() {
+  Check c;
+  c.id = "thm-3.12";
+  c.reference = "Theorem 3.12";
+  c.lines = "4000-4010";
+  c.statement = "ε ≤ 1/5, p ∈ A_P(c) ⇒ (c is a medial axis critical point ⇔ ∠(c − p, ν⁺_p) > 70° and ∠(c − p, ν⁻_p) > 70°)";
+  c.measures = "the equivalence at every critical point of index ≥ 1 and p ∈ A_P(c), ground-truth class";
+  c.run = [c](SampleContext& s) { return run_theorem_3_12(c, s); };
+  return c;
+}
+
+}  // namespace flowcert::checks

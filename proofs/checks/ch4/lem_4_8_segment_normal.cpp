@@ -1,0 +1,61 @@
+// Lemma 4.8 (thesis.txt lines 4834-4840, citing [2]): "For any two points p, q ∈ Σ, the angle
+// between segment pq and either of n⁺_p and n⁻_p is greater than π/2 − arcsin(‖p − q‖/(2f(p)))."
+//
+// Measured on every Delaunay edge of the sample, both ways (base p, then base q), at the surface
+// points p̂, q̂ the double samples stand for. The angle to the nearer of n⁺_p, n⁻_p = −n⁺_p is the
+// acute angle α between the line pq and the normal line, and
+//   α > π/2 − arcsin(t), t = ‖p − q‖/(2f(p)) ≤ 1  ⟺  cos α < t  ⟺  2f(p)|⟨q − p, n_p⟩| < ‖q − p‖²,
+// so the certified value is 2f(p)|⟨q − p, n_p⟩|/‖q − p‖², which must be < 1 (no transcendental
+// function involved). Pairs with ‖p − q‖ > 2f(p) are outside the statement (arcsin undefined) and
+// are skipped. No ε hypothesis: the statement has none. Any dimension (the proof of [2] is planar).
+#include "flowcert/proofs/checks/chapter4_local.h"
+
+namespace flowcert::checks {
+
+static Verdict run_lemma_4_8(const Check& check, SampleContext& sample) {
+  Verdict v = start_verdict(check, sample);
+  v.hypotheses = {sample.has_surface()};
+  if (missing_surface(v, sample)) return v;
+  v.hypotheses.push_back(sample.samples_on_surface());
+  v.quantity = "max 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² over Delaunay edges pq (< 1 ⟺ the angle bound holds)";
+  InstanceTally tally(Bound::Below);
+  std::optional<double> min_margin_degrees;
+  for (const Simplex& e : delaunay_faces(sample, 1)) {
+    for (int base = 0; base < 2; ++base) {
+      const SiteId p = e[base], q = e[1 - base];
+      const auto u = difference(on_surface(sample, q), on_surface(sample, p));
+      const Ival length2 = squared_norm(u);
+      const Ival f = sample.site_truth(p).truth.feature_size;
+      const std::optional<bool> in_domain = compare(length2, Bound::AtMost, Ival(4) * f * f);
+      if (in_domain != std::optional<bool>(true)) {
+        tally.skip(in_domain ? "‖p − q‖ > 2f(p): arcsin undefined" : "‖p − q‖ vs 2f(p) undecided");
+        continue;
+      }
+      const Ival cosine = sqrt(sqr(dot(u, sample.site_truth(p).normal)));  // |⟨u, n⟩|
+      const Ival value = Ival(2) * f * cosine / length2;
+      tally.record(value, Ival(1), [&] {
+        nlohmann::json w{{"p", site_witness(sample, p)}, {"q", site_witness(sample, q)}};
+        w["angle_degrees"] = interval_json(line_angle_degrees(u, sample.site_truth(p).normal));
+        const Ival bound = Ival(90) - asin(sqrt(length2) / (Ival(2) * f)) * Ival(180) / pi();
+        w["bound_degrees"] = interval_json(bound);
+        return w;
+      });
+    }
+  }
+  v.bound = 1;
+  finish_verdict(v, tally, sample);
+  return v;
+}
+
+Check lemma_4_8() {
+  Check c;
+  c.id = "lem-4.8";
+  c.reference = "Lemma 4.8";
+  c.lines = "4834-4840";
+  c.statement = "p, q ∈ Σ ⇒ ∠(pq, n±_p) > π/2 − arcsin(‖p − q‖/(2f(p)))";
+  c.measures = "every Delaunay edge pq of the sample, both ways, at p̂, q̂ ∈ Σ: 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² < 1";
+  c.run = [c](SampleContext& s) { return run_lemma_4_8(c, s); };
+  return c;
+}
+
+}  // namespace flowcert::checks

@@ -1,6 +1,7 @@
 #include "flowcert/algorithms/critical/critical_points.h"
 
 #include "flowcert/algorithms/critical/internal/critical_classify.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
 #include "flowcert/kernel/power_kernel.h"
 
 
@@ -72,10 +73,38 @@ void retest_against_cospherical_groups(const PointSet& sites, const CriticalOpti
 
 CriticalAnalysis find_critical_points(const PointSet& sites, const DelaunayComplex& complex,
                                       const CriticalOptions& options) {
-  if (complex.dimension() != sites.dimension() || complex.site_count() != sites.size())
+  const int n = sites.dimension();
+  if (complex.dimension() != n || complex.site_count() != sites.size())
     throw std::invalid_argument("find_critical_points: the DelaunayComplex is not of these sites");
-  CriticalAnalysis a = sites.dimension() == 2 ? detail::find_critical_points_2(sites, complex, options)
-                                              : detail::find_critical_points_3(sites, complex, options);
+  CriticalAnalysis a;
+  a.dimension = n;
+  a.points = sites.size();
+  a.weighted = sites.weighted();
+  a.arithmetic = sites.mode();
+  a.critical_counts.assign(static_cast<std::size_t>(n + 1), 0);
+  a.delaunay_simplices.assign(static_cast<std::size_t>(n + 1), 0);
+  detail::PhaseTimer timer(a);
+  const Kernel kernel(sites, options.evaluation);
+  detail::CriticalCollector collect(kernel, a);
+
+  // Index 0: a site in its own cell. Unweighted always (no duplicates); weighted: its point must
+  // not be in conflict with any neighbour's power.
+  a.hidden_sites = complex.hidden_sites();
+  std::vector<bool> hidden(sites.size(), false);
+  for (SiteId h : a.hidden_sites) hidden[h.value()] = true;
+  std::vector<SiteId> link;
+  for (std::uint32_t v = 0; v < sites.size(); ++v) {
+    if (hidden[v]) continue;
+    if (sites.weighted()) link = complex.adjacent_sites(SiteId(v));
+    collect.classify(Simplex{SiteId(v)}, link, true);
+  }
+  timer.lap("index 0");
+
+  if (n == 2)
+    detail::classify_simplices_2(sites, complex, collect, a, timer);
+  else
+    detail::classify_simplices_3(sites, complex, collect, a, timer);
+  a.filter.merge(kernel.stats());
   retest_against_cospherical_groups(sites, options, a);
   detail::sort_results(a);
   return a;
@@ -120,8 +149,6 @@ void CosphericalGroups::report(CriticalAnalysis& out, const std::string& detail)
                    std::to_string(members.size()) + " " + detail});
   }
 }
-
-void finish_analysis(const Kernel& kernel, CriticalAnalysis& out) { out.filter.merge(kernel.stats()); }
 
 void sort_results(CriticalAnalysis& out) {
   std::sort(out.critical.begin(), out.critical.end());

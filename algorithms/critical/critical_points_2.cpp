@@ -16,21 +16,11 @@ int ccw(int i) { return (i + 1) % 3; }
 int cw(int i) { return (i + 2) % 3; }
 
 template <class K, bool Weighted>
-CriticalAnalysis analyse(const PointSet& sites, const DelaunayComplex& complex, const CriticalOptions& options) {
+void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, const DelaunayComplex& complex,
+             CriticalCollector& collect, CriticalAnalysis& out, PhaseTimer& timer) {
   using Point = std::conditional_t<Weighted, typename K::Weighted_point_2, typename K::Point_2>;
   constexpr std::uint32_t kInfinite = DelaunayComplex::kInfinite;
-  CriticalAnalysis out;
-  PhaseTimer timer(out);
   const std::vector<Point> input = triangulation::cgal_points<K, Weighted, 2>(sites);
-  timer.lap("points");
-  out.dimension = 2;
-  out.points = sites.size();
-  out.weighted = Weighted;
-  out.arithmetic = sites.mode();
-  out.critical_counts.assign(3, 0);
-  out.delaunay_simplices.assign(3, 0);
-  const Kernel kernel(sites, options.evaluation);
-  CriticalCollector collect(kernel, out);
   const std::uint32_t cell_count = static_cast<std::uint32_t>(complex.cell_count());
   auto face_sites = [&](std::uint32_t f) {
     std::vector<SiteId> ids;
@@ -39,20 +29,8 @@ CriticalAnalysis analyse(const PointSet& sites, const DelaunayComplex& complex, 
     return ids;
   };
 
-  // Index 0: a site in its own cell. Unweighted always (no duplicates); weighted: its point
-  // must not be in conflict with any neighbour's power.
-  out.hidden_sites = complex.hidden_sites();
-  std::vector<bool> hidden(sites.size(), false);
-  for (SiteId h : out.hidden_sites) hidden[h.value()] = true;
-  std::vector<SiteId> link;
-  for (std::uint32_t v = 0; v < sites.size(); ++v) {
-    if (hidden[v]) continue;
-    link.clear();
-    if constexpr (Weighted) link = complex.adjacent_sites(SiteId(v));
-    collect.classify(Simplex{SiteId(v)}, link, true);
-  }
-  timer.lap("index 0");
 
+  std::vector<SiteId> link;
   // Index 1: edges, each once (from the triangle of lower index, or the finite one); V(e) is
   // bounded by the bisectors with the two opposite vertices.
   for (std::uint32_t f = 0; f < cell_count; ++f) {
@@ -136,18 +114,13 @@ CriticalAnalysis analyse(const PointSet& sites, const DelaunayComplex& complex, 
                                   : "cocircular sites on an empty circle (a non-simplicial Delaunay cell)");
   collinear_hull.report(out, "collinear sites on the convex hull (a circle through infinity)");
   timer.lap("index 2 + assumption 1.3");
-  finish_analysis(kernel, out);
-  return out;
 }
 
 }  // namespace
 
-CriticalAnalysis find_critical_points_2(const PointSet& sites, const DelaunayComplex& complex,
-                                        const CriticalOptions& options) {
-  return triangulation::with_kernel_of(sites, [&](auto choice) {
-    using Choice = decltype(choice);
-    return analyse<typename Choice::Kernel, Choice::weighted>(sites, complex, options);
-  });
+void classify_simplices_2(const PointSet& sites, const DelaunayComplex& complex, CriticalCollector& collect,
+                         CriticalAnalysis& out, PhaseTimer& timer) {
+  triangulation::with_kernel_of(sites, [&](auto choice) { analyse(choice, sites, complex, collect, out, timer); });
 }
 
 }  // namespace flowcert::detail

@@ -14,33 +14,11 @@ namespace flowcert::detail {
 namespace {
 
 template <class K, bool Weighted>
-CriticalAnalysis analyse(const PointSet& sites, const DelaunayComplex& complex, const CriticalOptions& options) {
+void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, const DelaunayComplex& complex,
+             CriticalCollector& collect, CriticalAnalysis& out, PhaseTimer& timer) {
   using Point = std::conditional_t<Weighted, typename K::Weighted_point_3, typename K::Point_3>;
-  CriticalAnalysis out;
-  PhaseTimer timer(out);
   const std::vector<Point> input = triangulation::cgal_points<K, Weighted, 3>(sites);
-  timer.lap("points");
-  out.dimension = 3;
-  out.points = sites.size();
-  out.weighted = Weighted;
-  out.arithmetic = sites.mode();
-  out.critical_counts.assign(4, 0);
-  out.delaunay_simplices.assign(4, 0);
-  const Kernel kernel(sites, options.evaluation);
-  CriticalCollector collect(kernel, out);
-
-  // Index 0.
-  std::vector<SiteId> link;
-  out.hidden_sites = complex.hidden_sites();
-  std::vector<bool> hidden(sites.size(), false);
-  for (SiteId h : out.hidden_sites) hidden[h.value()] = true;
-  for (std::uint32_t v = 0; v < sites.size(); ++v) {
-    if (hidden[v]) continue;
-    link.clear();
-    if constexpr (Weighted) link = complex.adjacent_sites(SiteId(v));
-    collect.classify(Simplex{SiteId(v)}, link, true);
-  }
-  timer.lap("index 0");
+  const Kernel& kernel = collect.kernel();
 
   // The flat cells of the complex: site ids (kInfinite for the infinite vertex), neighbours.
   constexpr std::uint32_t kInfinite = DelaunayComplex::kInfinite;
@@ -275,19 +253,13 @@ CriticalAnalysis analyse(const PointSet& sites, const DelaunayComplex& complex, 
     }
   }
   timer.lap("index 2");
-
-  finish_analysis(kernel, out);
-  return out;
 }
 
 }  // namespace
 
-CriticalAnalysis find_critical_points_3(const PointSet& sites, const DelaunayComplex& complex,
-                                        const CriticalOptions& options) {
-  return triangulation::with_kernel_of(sites, [&](auto choice) {
-    using Choice = decltype(choice);
-    return analyse<typename Choice::Kernel, Choice::weighted>(sites, complex, options);
-  });
+void classify_simplices_3(const PointSet& sites, const DelaunayComplex& complex, CriticalCollector& collect,
+                         CriticalAnalysis& out, PhaseTimer& timer) {
+  triangulation::with_kernel_of(sites, [&](auto choice) { analyse(choice, sites, complex, collect, out, timer); });
 }
 
 }  // namespace flowcert::detail

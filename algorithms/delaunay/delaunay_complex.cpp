@@ -11,13 +11,8 @@ std::atomic<std::uint64_t> built_triangulations{0};
 }
 
 DelaunayComplex::DelaunayComplex(const PointSet& sites) : dimension_(sites.dimension()) {
-  detail::FlatTriangulation flat;
-  if (dimension_ == 2)
-    flat = detail::triangulate_2(sites);
-  else if (dimension_ == 3)
-    flat = detail::triangulate_3(sites);
-  else
-    throw std::invalid_argument("DelaunayComplex: dimension must be 2 or 3");
+  if (dimension_ != 2 && dimension_ != 3) throw std::invalid_argument("DelaunayComplex: dimension must be 2 or 3");
+  detail::FlatTriangulation flat = detail::triangulate(sites);
   ++built_triangulations;
   cells_ = std::move(flat.finite);
   infinite_cells_ = std::move(flat.infinite);

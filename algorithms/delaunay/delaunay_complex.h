@@ -86,8 +86,7 @@ struct FlatTriangulation {
   std::vector<DelaunayComplex::Cell> finite, infinite, neighbours;
   std::vector<SiteId> hidden;
 };
-FlatTriangulation triangulate_2(const PointSet& sites);
-FlatTriangulation triangulate_3(const PointSet& sites);
+FlatTriangulation triangulate(const PointSet& sites);
 }  // namespace detail
 
 }  // namespace flowcert

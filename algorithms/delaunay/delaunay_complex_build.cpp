@@ -66,21 +66,13 @@ FlatTriangulation build(const PointSet& sites) {
 
 }  // namespace
 
-FlatTriangulation triangulate_2(const PointSet& sites) {
+FlatTriangulation triangulate(const PointSet& sites) {
   return triangulation::with_kernel_of(sites, [&](auto choice) {
     using K = typename decltype(choice)::Kernel;
     constexpr bool weighted = decltype(choice)::weighted;
-    using Tr = std::conditional_t<weighted, triangulation::Regular2<K>, triangulation::Delaunay2<K>>;
-    return build<Tr, K, weighted, 2>(sites);
-  });
-}
-
-FlatTriangulation triangulate_3(const PointSet& sites) {
-  return triangulation::with_kernel_of(sites, [&](auto choice) {
-    using K = typename decltype(choice)::Kernel;
-    constexpr bool weighted = decltype(choice)::weighted;
-    using Tr = std::conditional_t<weighted, triangulation::Regular3<K>, triangulation::Delaunay3<K>>;
-    return build<Tr, K, weighted, 3>(sites);
+    if (sites.dimension() == 2)
+      return build<std::conditional_t<weighted, triangulation::Regular2<K>, triangulation::Delaunay2<K>>, K, weighted, 2>(sites);
+    return build<std::conditional_t<weighted, triangulation::Regular3<K>, triangulation::Delaunay3<K>>, K, weighted, 3>(sites);
   });
 }
 

@@ -14,6 +14,7 @@ namespace flowcert::detail {
 class CriticalCollector {
  public:
   CriticalCollector(const Kernel& kernel, CriticalAnalysis& out) : kernel_(kernel), out_(out) {}
+  const Kernel& kernel() const { return kernel_; }
 
   /// Classifies σ. `for_each_link(visit)` must call visit(p) for the sites p whose bisectors
   /// bound V(σ) (the link of σ; repeats and members of σ are harmless) and stop when visit
@@ -143,11 +144,14 @@ class PhaseTimer {
   double start_;
 };
 
-void finish_analysis(const Kernel& kernel, CriticalAnalysis& out);
 /// Canonical order: critical simplices sorted, degeneracies by assumption then sites.
 void sort_results(CriticalAnalysis& out);
 
-CriticalAnalysis find_critical_points_2(const PointSet& sites, const DelaunayComplex& complex, const CriticalOptions& options);
-CriticalAnalysis find_critical_points_3(const PointSet& sites, const DelaunayComplex& complex, const CriticalOptions& options);
+/// The critical edges and cells of the sites (index 1..n), on their complex; the vertices (index 0)
+/// are classified by the caller, the same in every dimension.
+void classify_simplices_2(const PointSet& sites, const DelaunayComplex& complex, CriticalCollector& collect,
+                          CriticalAnalysis& out, PhaseTimer& timer);
+void classify_simplices_3(const PointSet& sites, const DelaunayComplex& complex, CriticalCollector& collect,
+                          CriticalAnalysis& out, PhaseTimer& timer);
 
 }  // namespace flowcert::detail

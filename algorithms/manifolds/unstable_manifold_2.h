@@ -1,5 +1,5 @@
 // Unstable manifolds of h_Q in the plane by exact forward sweeps — Outflow in R² — for weighted
-// or unweighted sites (thesis Prop. 2.19, lines 3078-3084: Um(c) = φ_Q(V_Q(c)), closed).
+// or unweighted sites (thesis Prop. 2.19, lines 3074-3078: Um(c) = φ_Q(V_Q(c)), closed).
 //
 // The flow inside a power cell V(q) is radial away from q (A_Q(x) = {q}). On a power edge V(qs)
 // the driver is the point of the segment qs nearest to z(qs), where the power bisector crosses the

@@ -1,6 +1,6 @@
 // Unstable manifolds of h_P for weighted (or unweighted) sites in R³, exactly, by a forward sweep
 // through the faces of the power diagram — Outflow for weighted sites (thesis Prop. 2.19, lines
-// 3078-3084: Um(c) = φ(V(c)), closed; Sec. 2.4.1).
+// 3074-3078: Um(c) = φ(V(c)), closed; Sec. 2.4.1).
 //
 // The flow on the relative interior of a power face V(σ) (Prop. 2.1, Lemma 2.6): the driver is
 // d(σ) = z(τ*) (Kernel::driver), the closest point of σ to its weighted circumcentre; τ* ⊆ σ. If

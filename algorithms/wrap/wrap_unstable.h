@@ -1,5 +1,5 @@
 // Unstable manifolds of h_Q on Del P, exactly, by a forward sweep through the Delaunay simplices
-// (thesis Prop. 2.19, lines 3078-3084: Um(c) = φ_Q(V_Q(c)), closed; Sec. 6.1: Vor Q = Del P), in
+// (thesis Prop. 2.19, lines 3074-3078: Um(c) = φ_Q(V_Q(c)), closed; Sec. 6.1: Vor Q = Del P), in
 // R² and R³. Q = the Voronoi vertices of P weighted by their squared circumradius; no
 // triangulation of Q is built (wrap_flow_trace.h says why).
 //

@@ -2,7 +2,7 @@
 // bound plots of `flowcert report`): one certified adapted sample per target ε, the check run
 // on it through the suite runner, and for the separation theorem (Theorem 3.3 / Corollary 3.4)
 // the measured max s(c)/f(ĉ) over surface critical points against ε² and max m(c)/f(ĉ) over
-// medial-axis critical points against 2ε² (thesis.txt lines 3597-3752).
+// medial-axis critical points against 2ε² (thesis.txt lines 3614-3756).
 #pragma once
 
 #include "flowcert/proofs/checks/suite.h"

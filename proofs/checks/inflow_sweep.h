@@ -1,5 +1,5 @@
 // Every stable manifold of a 3D sample visited once, for the checks of Inflow (Prop. 2.14,
-// thesis.txt lines 2887-2889) and of the stable flow complex (Prop. 2.20, lines 3136-3146).
+// thesis.txt lines 2887-2889) and of the stable flow complex (Prop. 2.20, lines 3137-3145).
 //
 // Within the in-memory budget (kSpatialFlowComplexBudget, flow_complex_common.h) and unless
 // options().stream_inflow, the sweep reads the sample's cached — tamperable — manifolds and its

@@ -1,4 +1,4 @@
-// Shared by thm-4.1 and thm-4.19 (thesis.txt lines 4551-4566, 5605-5661): the guarantees of
+// Shared by thm-4.1 and thm-4.19 (thesis.txt lines 4551-4567, 5605-5661): the guarantees of
 // Reconstruct's output Σ̃ in R³, measured on a given complex against a given surface and ε, so
 // that the checks run them on a sample's Σ̃ and the tests on doctored complexes.
 //
@@ -109,7 +109,7 @@ const SampleSigmaTilde& sample_sigma_tilde_3(SampleContext& sample);
 const SaddlePoset3& sample_saddle_poset_3(SampleContext& sample);
 
 /// The hypotheses of Thm 4.1 (and so of Thm 4.19), measured on the sample: Σ known, P unweighted
-/// in R³, ε < 0.01 and δ/ε ≥ 1/3 (the "in particular" of line 4566; ε = certified epsilon_upper,
+/// in R³, ε < 0.01 and δ/ε ≥ 1/3 (the "in particular" of line 4567; ε = certified epsilon_upper,
 /// δ = certified delta_lower, so the certified ratio is a lower bound), P ⊂ Σ, general position,
 /// classes decided. (chapter45_hypotheses' ε ≤ 0.14 is implied by ε < 0.01.)
 void theorem_4_1_hypotheses(Verdict& v, SampleContext& sample);

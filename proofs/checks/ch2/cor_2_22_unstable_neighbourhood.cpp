@@ -1,4 +1,4 @@
-// Corollary 2.22 (thesis.txt lines 3155-3160): "Let c be a critical point of the distance function
+// Corollary 2.22 (thesis.txt lines 3154-3157): "Let c be a critical point of the distance function
 // h_Q induced by a set of (possibly weighted) points Q. Then there exists a constant r_c > 0 such
 // that every point x in the open ball B(c, r_c) is either on the unstable manifold Um(c) of c, or
 // if x ∈ Um(c′) for some c′ ≠ c, then ind c′ < ind c."
@@ -115,7 +115,7 @@ Check corollary_2_22() {
   Check c;
   c.id = "cor-2.22";
   c.reference = "Corollary 2.22";
-  c.lines = "3155-3160";
+  c.lines = "3154-3157";
   c.statement = "there is r_c > 0 such that every x ∈ B(c, r_c) is on Um(c), or x ∈ Um(c′), c′ ≠ c, only if ind c′ < ind c";
   c.measures = "unweighted, 2D and 3D: for each c′ examined and each candidate c with ind c ≤ ind c′: c ∉ Um(c′) (exact), else the "
                "germs of Um(c′) and Um(c) at c compared by exact tangent-cone tests";

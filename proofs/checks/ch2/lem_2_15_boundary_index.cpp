@@ -1,4 +1,4 @@
-// Lemma 2.15 (thesis.txt lines 2976-2998): "Let Q be a set of (possibly weighted) points in Rⁿ
+// Lemma 2.15 (thesis.txt lines 2973-2998): "Let Q be a set of (possibly weighted) points in Rⁿ
 // and let c be a critical point of h_Q of index k. Then every critical point c′ in the boundary
 // of Sm(c) has index less than k, provided that Sm(c) does not intersect the (n − k − 1)-skeleton
 // of Vor Q."
@@ -57,7 +57,7 @@ Check lemma_2_15() {
   Check c;
   c.id = "lem-2.15";
   c.reference = "Lemma 2.15";
-  c.lines = "2976-2998";
+  c.lines = "2973-2998";
   c.statement = "if Sm(c) misses the (n−k−1)-skeleton of Vor Q, every critical point on ∂Sm(c) has index < ind c";
   c.measures = "Inflow's cl Sm(c) ∋ c′ (exact) ⇒ ind c′ < ind c; in 3D c′ is one of Inflow's drivers";
   c.needs_surface = false;

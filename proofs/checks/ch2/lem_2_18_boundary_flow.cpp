@@ -1,4 +1,4 @@
-// Lemma 2.18 (thesis.txt lines 3051-3054): "Let x be a point on the boundary of Sm(c) for a
+// Lemma 2.18 (thesis.txt lines 3045-3047): "Let x be a point on the boundary of Sm(c) for a
 // critical point c of the squared distance function h_Q induced by a set Q of (possibly
 // weighted) points in Rⁿ. If x ∈ Sm(c′) for a critical point c′ other than the maximum at
 // infinity, then c′ ∈ ∂Sm(c)."
@@ -95,7 +95,7 @@ Check lemma_2_18() {
   Check c;
   c.id = "lem-2.18";
   c.reference = "Lemma 2.18";
-  c.lines = "3051-3054";
+  c.lines = "3045-3047";
   c.statement = "x ∈ ∂Sm(c) and x ∈ Sm(c′), c′ finite ⇒ c′ ∈ ∂Sm(c)";
   c.measures = "3D: facet centroids of Inflow's pieces, traced exactly; the critical point reached lies in cl Sm(c)";
   c.needs_surface = false;

@@ -1,4 +1,4 @@
-// Lemma 2.21 (thesis.txt lines 3148-3153): "Let c and c′ be two critical points of the distance
+// Lemma 2.21 (thesis.txt lines 3147-3152): "Let c and c′ be two critical points of the distance
 // function h_Q induced by a weighted set of points Q. Then in Sfc_Q, Sm(c) < Sm(c′) if and only
 // if c′ ∈ Um(c)."
 //
@@ -124,7 +124,7 @@ Check lemma_2_21() {
   Check c;
   c.id = "lem-2.21";
   c.reference = "Lemma 2.21";
-  c.lines = "3148-3153";
+  c.lines = "3147-3152";
   c.statement = "Sm(c) < Sm(c′) in Sfc_Q if and only if c′ ∈ Um(c)";
   c.measures = "planar: the poset from Inflow's stable manifolds equals the one from traced unstable flow lines (weighted: "
                "from Outflow's Um(c), algorithms/manifolds/unstable_manifold_2.h); "

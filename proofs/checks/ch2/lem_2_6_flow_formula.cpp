@@ -1,4 +1,4 @@
-// Lemma 2.6 (thesis.txt lines 2321-2325): "Let x ∈ Rⁿ and T ∈ R⁺ be such that the flow path
+// Lemma 2.6 (thesis.txt lines 2321-2334): "Let x ∈ Rⁿ and T ∈ R⁺ be such that the flow path
 // φ_Q([0, T], x) consists of a single line segment. Then for all t ∈ [0, T],
 // φ_Q(t, x) = x + ½ v_Q(x)(e^{2t} − 1)."
 //
@@ -48,7 +48,7 @@ Check lemma_2_6() {
   Check c;
   c.id = "lem-2.6";
   c.reference = "Lemma 2.6";
-  c.lines = "2321-2325";
+  c.lines = "2321-2334";
   c.statement = "φ_Q([0,T], x) one segment ⇒ φ_Q(t, x) = x + ½v_Q(x)(e^{2t} − 1) on [0, T]";
   c.measures = "exact ends of traced pieces against the formula with v_Q recomputed";
   c.needs_surface = false;

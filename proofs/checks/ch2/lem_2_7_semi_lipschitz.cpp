@@ -1,4 +1,4 @@
-// Lemma 2.7 (thesis.txt lines 2401-2403): "Let Q be a set of weighted points in Rⁿ. Then the
+// Lemma 2.7 (thesis.txt lines 2401-2404): "Let Q be a set of weighted points in Rⁿ. Then the
 // vector field v_Q is 2-semi-Lipschitz, i.e. for any x, y ∈ Rⁿ,
 // ⟨x − y, v_Q(x) − v_Q(y)⟩ ≤ 2‖x − y‖²."
 //
@@ -44,7 +44,7 @@ Check lemma_2_7() {
   Check c;
   c.id = "lem-2.7";
   c.reference = "Lemma 2.7";
-  c.lines = "2401-2403";
+  c.lines = "2401-2404";
   c.statement = "⟨x − y, v_Q(x) − v_Q(y)⟩ ≤ 2‖x − y‖² for all x, y";
   c.measures = "exact rationals on random, close and flow-piece pairs";
   c.needs_surface = false;

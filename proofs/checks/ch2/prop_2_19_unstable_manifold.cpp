@@ -1,4 +1,4 @@
-// Proposition 2.19 (thesis.txt lines 3078-3084): "Let c be a critical point of h_Q for a set of
+// Proposition 2.19 (thesis.txt lines 3074-3078): "Let c be a critical point of h_Q for a set of
 // weighted points Q. Then Um(c) = φ_Q(V), where V = V_Q(c). Moreover, Um(c) is closed in the
 // topology of Rⁿ." With the remark of Sec. 2.4.2 (lines 3198-3204): for unweighted P, Um(c) lies
 // on the (n−1)-skeleton of Vor P once the cell V_p of a site is set aside.
@@ -295,7 +295,7 @@ Check proposition_2_19() {
   Check c;
   c.id = "prop-2.19";
   c.reference = "Proposition 2.19";
-  c.lines = "3078-3084";
+  c.lines = "3074-3078";
   c.statement = "Um(c) = φ_Q(V_Q(c)), and Um(c) is closed; unweighted, Um(c) lies on the (n−1)-skeleton of Vor P (index ≥ 1)";
   c.measures = "unweighted 2D and 3D, weighted 2D and 3D: flow lines traced from exact points of V(c) stay in Outflow's Um(c) at every breakpoint; "
                "every piece vertex lies on its closed Voronoi face";

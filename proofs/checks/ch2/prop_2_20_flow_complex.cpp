@@ -1,4 +1,4 @@
-// Proposition 2.20 (2) (thesis.txt lines 3136-3146): "If Sm(c) < Sm(c′) where “<” denotes the
+// Proposition 2.20 (2) (thesis.txt lines 3137-3145): "If Sm(c) < Sm(c′) where “<” denotes the
 // face/coface relation in Sfc_Q, then ind c < ind c′. In other words, the boundary of stable
 // manifold of a critical point of index i is made of stable manifolds of critical points of
 // index less than i."
@@ -147,7 +147,7 @@ Check proposition_2_20() {
   Check c;
   c.id = "prop-2.20";
   c.reference = "Proposition 2.20 (2)";
-  c.lines = "3136-3146";
+  c.lines = "3137-3145";
   c.statement = "if Sm(c) < Sm(c′) in the stable flow complex then ind c < ind c′";
   c.measures = "planar (weighted or not) and 3D: the tiling by probes, and the poset from Inflow's cl Sm(c′) ∋ c (exact, ∞ included) has ind c < ind c′";
   c.needs_surface = false;

@@ -1,4 +1,4 @@
-// Corollary 3.11 (thesis.txt lines 3970-3998): "Let c be a medial axis critical point and let
+// Corollary 3.11 (thesis.txt lines 4006-4057): "Let c be a medial axis critical point and let
 // p ∈ A_P(c) be a sample point. If ε ≤ 1/5 then the angle between the vector c − p and exactly
 // one of the vectors ν⁻_p and ν⁺_p is less than 60 degrees."
 //
@@ -41,7 +41,7 @@ Check corollary_3_11() {
   Check c;
   c.id = "cor-3.11";
   c.reference = "Corollary 3.11";
-  c.lines = "3970-3998";
+  c.lines = "4006-4057";
   c.statement = "ε ≤ 1/5, c a medial axis critical point, p ∈ A_P(c) ⇒ exactly one of ∠(c − p, ν±_p) < 60°";
   c.measures = "the smaller angle < 60° and the larger ≥ 60° at every medial-axis critical point";
   c.run = [c](SampleContext& s) { return run_corollary_3_11(c, s); };

@@ -1,4 +1,4 @@
-// Corollary 3.4 (thesis.txt lines 3741-3752), the separation of critical points: "Let P be an
+// Corollary 3.4 (thesis.txt lines 3747-3756), the separation of critical points: "Let P be an
 // ε-sample of a smooth surface Σ in Rⁿ for ε ≤ 1/√3. Then for every critical point c of h_P,
 // either c ∈ Σ_{ε²}, i.e. s(c) = ‖c − ĉ‖ ≤ ε²f(ĉ), or m(c) = ‖c − č‖ ≤ 2ε²f(ĉ)."
 //
@@ -45,7 +45,7 @@ Check corollary_3_4() {
   Check c;
   c.id = "cor-3.4";
   c.reference = "Corollary 3.4";
-  c.lines = "3741-3752";
+  c.lines = "3747-3756";
   c.statement = "ε ≤ 1/√3 ⇒ every critical point c has s(c) ≤ ε²f(ĉ) or m(c) ≤ 2ε²f(ĉ)";
   c.measures = "min(s/(ε²f), m/(2ε²f)) ≤ 1 at every exact critical point; worst ratio per class";
   c.run = [c](SampleContext& s) { return run_corollary_3_4(c, s); };

@@ -1,4 +1,4 @@
-// Corollary 3.6 (thesis.txt lines 3843-3845): "For any point p of an ε-sampling P of a surface
+// Corollary 3.6 (thesis.txt lines 3847-3850): "For any point p of an ε-sampling P of a surface
 // Σ, the acute angle between the normal to surface at p, n_p, and either of ν⁺_p and ν⁻_p is at
 // most 2 arcsin(ε/(1 − ε))."
 //
@@ -40,7 +40,7 @@ Check corollary_3_6() {
   Check c;
   c.id = "cor-3.6";
   c.reference = "Corollary 3.6";
-  c.lines = "3843-3845";
+  c.lines = "3847-3850";
   c.statement = "acute ∠(n_p, ν⁺_p), ∠(n_p, ν⁻_p) ≤ 2 arcsin(ε/(1−ε)) for every p ∈ P";
   c.measures = "both pole vectors of every sample point against the normal at p̂";
   c.run = [c](SampleContext& s) { return run_corollary_3_6(c, s); };

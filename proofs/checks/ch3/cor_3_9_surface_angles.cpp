@@ -1,4 +1,4 @@
-// Corollary 3.9 (thesis.txt lines 3922-3936): "Let c be a surface critical point and let p be a
+// Corollary 3.9 (thesis.txt lines 3938-3955): "Let c be a surface critical point and let p be a
 // sample point in A_P(c). If ε ≤ 1/5 then the angle between the vector c − p and each of the
 // vectors ν⁻_p and ν⁺_p is at least 70 degrees."
 //
@@ -47,7 +47,7 @@ Check corollary_3_9() {
   Check c;
   c.id = "cor-3.9";
   c.reference = "Corollary 3.9";
-  c.lines = "3922-3936";
+  c.lines = "3938-3955";
   c.statement = "ε ≤ 1/5, c a surface critical point, p ∈ A_P(c) ⇒ ∠(c − p, ν⁺_p), ∠(c − p, ν⁻_p) ≥ 70°";
   c.measures = "both angles at every surface critical point of index ≥ 1 and p ∈ A_P(c)";
   c.run = [c](SampleContext& s) { return run_corollary_3_9(c, s); };

@@ -1,4 +1,4 @@
-// Lemma 3.10 (thesis.txt lines 3938-3968): "Let c be a medial axis critical point and let p be
+// Lemma 3.10 (thesis.txt lines 3960-4004): "Let c be a medial axis critical point and let p be
 // a sample point in A_P(c). Then for any ε < 1/√3, ‖c − p‖ ≥ (1 − 2ε²)f(p)."
 //
 // Measured at every medial-axis critical point (ground truth: m(c) ≤ 2ε²f(ĉ)) and p ∈ A_P(c);
@@ -41,7 +41,7 @@ Check lemma_3_10() {
   Check c;
   c.id = "lem-3.10";
   c.reference = "Lemma 3.10";
-  c.lines = "3938-3968";
+  c.lines = "3960-4004";
   c.statement = "c a medial axis critical point, p ∈ A_P(c), ε < 1/√3 ⇒ ‖c − p‖ ≥ (1 − 2ε²)f(p)";
   c.measures = "at every medial-axis critical point (ground truth) and p ∈ A_P(c)";
   c.run = [c](SampleContext& s) { return run_lemma_3_10(c, s); };

@@ -1,4 +1,4 @@
-// Lemma 3.16 (thesis.txt lines 4290-4340): "Let x be a point on the boundary of S_δ. The angle
+// Lemma 3.16 (thesis.txt lines 4282-4321): "Let x be a point on the boundary of S_δ. The angle
 // α that v_P(x) makes with x̌ − x is bounded by arccos((2δ(1−ε−δ) − ε²)/(2(1−δ)(δ+ε))),
 // provided that the argument of the arccos is between 0 and 1."
 //
@@ -44,7 +44,7 @@ Check lemma_3_16() {
   Check c;
   c.id = "lem-3.16";
   c.reference = "Lemma 3.16";
-  c.lines = "4290-4340";
+  c.lines = "4282-4321";
   c.statement = "x ∈ ∂S_δ ⇒ ∠(v_P(x), x̌ − x) ≤ arccos((2δ(1−ε−δ) − ε²)/(2(1−δ)(δ+ε))) when the argument is in [0, 1]";
   c.measures = "exact v_P at probe points on ∂S_{δ_x}, δ_x ∈ [ε², 10ε²] certified";
   c.run = [c](SampleContext& s) { return run_lemma_3_16(c, s); };

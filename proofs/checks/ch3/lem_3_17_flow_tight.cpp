@@ -1,4 +1,4 @@
-// Lemma 3.17 (thesis.txt lines 4342-4350): "The closure of δ-reduced shape cl S_δ is flow-tight
+// Lemma 3.17 (thesis.txt lines 4323-4328): "The closure of δ-reduced shape cl S_δ is flow-tight
 // under the flow φ_P, for any ε² ≤ δ ≤ 10ε² provided that ε ≤ 0.14."
 //
 // Measured: from probe points x ∈ ∂S_{δ_x} (δ_x = s(x)/f(x̂) certified, Lemma 3.14), with δ the
@@ -79,7 +79,7 @@ Check lemma_3_17() {
   Check c;
   c.id = "lem-3.17";
   c.reference = "Lemma 3.17";
-  c.lines = "4342-4350";
+  c.lines = "4323-4328";
   c.statement = "ε ≤ 0.14, ε² ≤ δ ≤ 10ε² ⇒ cl S_δ is flow-tight under φ_P";
   c.measures = "exact flow lines from points of ∂S_δ: breakpoints and piece midpoints stay in cl S_δ";
   c.run = [c](SampleContext& s) { return run_lemma_3_17(c, s); };

@@ -1,4 +1,4 @@
-// Lemma 3.1 (thesis.txt lines 3456-3470): "Let x be a point in Rⁿ ∖ (Σ ∪ M) with µ(x) = ∞.
+// Lemma 3.1 (thesis.txt lines 3463-3469): "Let x be a point in Rⁿ ∖ (Σ ∪ M) with µ(x) = ∞.
 // Then, x is not a critical point of h_P and the angle between the vectors x̌ − x and v_P(x) is
 // strictly less than π/2."
 //
@@ -52,7 +52,7 @@ Check lemma_3_1() {
   Check c;
   c.id = "lem-3.1";
   c.reference = "Lemma 3.1";
-  c.lines = "3456-3470";
+  c.lines = "3463-3469";
   c.statement = "x ∈ Rⁿ∖(Σ∪M), µ(x) = ∞ ⇒ x is not critical and ∠(x̌ − x, v_P(x)) < π/2";
   c.measures = "critical points with µ = ∞ (none allowed); ∠(x − x̂, v_P(x)) < 90° at random probes with µ = ∞";
   c.run = [c](SampleContext& s) { return run_lemma_3_1(c, s); };

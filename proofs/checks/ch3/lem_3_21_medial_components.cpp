@@ -1,4 +1,4 @@
-// Lemma 3.21 (thesis.txt lines 4398-4404): "Let c₁ and c₂ be two inner medial axis critical
+// Lemma 3.21 (thesis.txt lines 4403-4411): "Let c₁ and c₂ be two inner medial axis critical
 // points of the distance function h_P as defined in Lemma 3.20, such that
 // cl Sm(c₁) ∩ cl Sm(c₂) ∩ S_{ε²} ≠ ∅. [...] Then there is an inner medial axis critical point c
 // satisfying c < c₁ and c < c₂. The analogous claim with c₁ and c₂ being outer medial axis points
@@ -103,7 +103,7 @@ Check lemma_3_21() {
   Check c;
   c.id = "lem-3.21";
   c.reference = "Lemma 3.21";
-  c.lines = "4398-4404";
+  c.lines = "4403-4411";
   c.statement = "inner (outer) medial c₁, c₂ with cl Sm(c₁) ∩ cl Sm(c₂) meeting S_{ε²} (S*_{ε²}) have an inner (outer) medial c < c₁, c₂";
   c.measures = "planar unweighted: Inflow poset, ground-truth classes; pairs with a common-face point certified in the reduced shape";
   c.run = [c](SampleContext& s) { return run_lemma_3_21(c, s); };

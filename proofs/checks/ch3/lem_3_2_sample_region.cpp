@@ -1,4 +1,4 @@
-// Lemma 3.2 (thesis.txt lines 3478-3596). For x ∈ Rⁿ ∖ (Σ ∪ M) with ‖x − x̂‖ = λf(x̂), B_µ the
+// Lemma 3.2 (thesis.txt lines 3481-3612). For x ∈ Rⁿ ∖ (Σ ∪ M) with ‖x − x̂‖ = λf(x̂), B_µ the
 // medial ball tangent at x̂ on x's side, B_f the ball of radius f(x̂) tangent at x̂ on the other
 // side, µ₀ = µ(x)/f(x̂), L(x) = B(x, ℓ(ε,λ)f(x̂)) ∖ (B_µ ∪ B_f), ℓ(ε,λ) = √(λ² + ε²(1+λ)):
 //   1. A_P(x) ⊂ L(x);
@@ -178,7 +178,7 @@ Check make(const std::string& part, const std::string& statement, const std::str
   Check c;
   c.id = "lem-3.2-" + part;
   c.reference = "Lemma 3.2 (" + part + ")";
-  c.lines = "3478-3596";
+  c.lines = "3481-3612";
   c.statement = statement;
   c.measures = measures;
   c.run = [c, run](SampleContext& s) { return run(c, s); };

@@ -1,4 +1,4 @@
-// Lemma 3.5 (thesis.txt lines 3835-3841, after Amenta–Bern [2]): "Let p be a sample point in an
+// Lemma 3.5 (thesis.txt lines 3833-3845, after Amenta–Bern [2]): "Let p be a sample point in an
 // ε-sample P of a surface Σ. Let x be any point in V_p with ‖x − p‖ ≥ ξf(p) for ξ > 0. Then
 // ∠(x − p, n_p) ≤ arcsin(ε/(1−ε)) + arcsin(ε/(ξ(1−ε)))."
 //
@@ -60,7 +60,7 @@ Check lemma_3_5() {
   Check c;
   c.id = "lem-3.5";
   c.reference = "Lemma 3.5";
-  c.lines = "3835-3841";
+  c.lines = "3833-3845";
   c.statement = "x ∈ V_p, ‖x − p‖ ≥ ξf(p) ⇒ ∠(x − p, n_p) ≤ arcsin(ε/(1−ε)) + arcsin(ε/(ξ(1−ε)))";
   c.measures = "at the poles and at critical points in V_p, ξ = ‖x − p‖/f(p)";
   c.run = [c](SampleContext& s) { return run_lemma_3_5(c, s); };

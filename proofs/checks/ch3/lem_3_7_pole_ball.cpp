@@ -1,4 +1,4 @@
-// Lemma 3.7 (thesis.txt lines 3851-3870): "For any sample point p ∈ P the ball with diameter
+// Lemma 3.7 (thesis.txt lines 3855-3869): "For any sample point p ∈ P the ball with diameter
 // pp⁺ does not contain any critical point c with p ∈ A_P(c). The analogous statement holds for
 // the negative pole p⁻." (Open ball; for p⁺ at infinity the open half-space {⟨y − p, ν⁺⟩ > 0}.)
 //
@@ -65,7 +65,7 @@ Check lemma_3_7() {
   Check c;
   c.id = "lem-3.7";
   c.reference = "Lemma 3.7";
-  c.lines = "3851-3870";
+  c.lines = "3855-3869";
   c.statement = "the open ball with diameter pp⁺ (and pp⁻) contains no critical point c with p ∈ A_P(c)";
   c.measures = "exact sign of ⟨c − p, c − p±⟩ at every critical point of index ≥ 1 and p ∈ A_P(c)";
   c.needs_surface = false;

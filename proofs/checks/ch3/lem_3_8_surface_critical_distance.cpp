@@ -1,4 +1,4 @@
-// Lemma 3.8 (thesis.txt lines 3872-3920): "For a surface critical point c and a sample point
+// Lemma 3.8 (thesis.txt lines 3886-3934): "For a surface critical point c and a sample point
 // p ∈ A_P(c), ‖c − p‖ ≤ ε(1 + ε)/(1 − ε(1 + 2ε)) · ‖p − p⁻‖."
 //
 // Surface critical points are those in Σ_{ε²} (the definition after Corollary 3.4, which needs
@@ -47,7 +47,7 @@ Check lemma_3_8() {
   Check c;
   c.id = "lem-3.8";
   c.reference = "Lemma 3.8";
-  c.lines = "3872-3920";
+  c.lines = "3886-3934";
   c.statement = "c a surface critical point, p ∈ A_P(c) ⇒ ‖c − p‖ ≤ ε(1+ε)/(1−ε(1+2ε)) · ‖p − p⁻‖";
   c.measures = "at every surface critical point of index ≥ 1 (ground truth), every p ∈ A_P(c)";
   c.run = [c](SampleContext& s) { return run_lemma_3_8(c, s); };

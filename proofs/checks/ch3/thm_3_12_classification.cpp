@@ -1,4 +1,4 @@
-// Theorem 3.12 (thesis.txt lines 4000-4010): "Let P be an ε-sample of a surface Σ for ε ≤ 1/5.
+// Theorem 3.12 (thesis.txt lines 4061-4068): "Let P be an ε-sample of a surface Σ for ε ≤ 1/5.
 // Let c be a critical point of h_P and let p be any point in A_P(c). Then c is a medial axis
 // critical point if and only if both of the angles ∠(c − p, ν⁺_p) and ∠(c − p, ν⁻_p) are
 // greater than 70 degrees."
@@ -77,7 +77,7 @@ Check theorem_3_12() {
   Check c;
   c.id = "thm-3.12";
   c.reference = "Theorem 3.12";
-  c.lines = "4000-4010";
+  c.lines = "4061-4068";
   c.statement = "ε ≤ 1/5, p ∈ A_P(c) ⇒ (c is a medial axis critical point ⇔ ∠(c − p, ν⁺_p) > 70° and ∠(c − p, ν⁻_p) > 70°)";
   c.measures = "the equivalence at every critical point of index ≥ 1 and p ∈ A_P(c), ground-truth class";
   c.run = [c](SampleContext& s) { return run_theorem_3_12(c, s); };

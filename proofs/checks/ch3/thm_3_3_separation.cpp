@@ -1,4 +1,4 @@
-// Theorem 3.3 (thesis.txt lines 3597-3739): "Let ε < 1/√3 and let x be a point in
+// Theorem 3.3 (thesis.txt lines 3614-3745): "Let ε < 1/√3 and let x be a point in
 // Rⁿ ∖ (Σ ∪ M) with µ(x) < ∞. If ε²f(x̂) ≤ s(x) ≤ µ(x) − 2ε²f(x̂), then x is not a critical
 // point. Furthermore, then ∠(x̌ − x, v_P(x)) < π/2."
 //
@@ -70,7 +70,7 @@ Check theorem_3_3() {
   Check c;
   c.id = "thm-3.3";
   c.reference = "Theorem 3.3";
-  c.lines = "3597-3739";
+  c.lines = "3614-3745";
   c.statement = "ε < 1/√3, x ∉ Σ∪M, µ(x) < ∞, ε²f(x̂) ≤ s(x) ≤ µ(x) − 2ε²f(x̂) ⇒ x is not critical and ∠(x̌ − x, v_P(x)) < π/2";
   c.measures = "every critical point lies outside the band (worst min(s/(ε²f), m/(2ε²f)) < 1); "
                "∠(x̌ − x, v_P(x)) < 90° at random probes inside the band";

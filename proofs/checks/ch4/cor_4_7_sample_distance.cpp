@@ -1,4 +1,4 @@
-// Corollary 4.7 (thesis.txt lines 4787-4797): "Let ε < 1/2. For every x ∈ Σ_ξ with
+// Corollary 4.7 (thesis.txt lines 4787-4799): "Let ε < 1/2. For every x ∈ Σ_ξ with
 // 0 ≤ ξ < (1 − ε)/2, i.e., for every x satisfying ‖x − x̂‖ ≤ ξf(x̂), and for every p ∈ A_P(x),
 //   ‖x − p‖ ≤ (ε + ξ)/(1 − ε − 2ξ) f(p).
 // In particular, when ε ≤ 0.05, for every point x ∈ Σ^O_M, and every p ∈ A_P(x),
@@ -123,7 +123,7 @@ Check corollary_4_7() {
   Check c;
   c.id = "cor-4.7";
   c.reference = "Corollary 4.7";
-  c.lines = "4787-4797";
+  c.lines = "4787-4799";
   c.statement = "ε < 1/2, x ∈ Σ_ξ, 0 ≤ ξ < (1 − ε)/2, p ∈ A_P(x) ⇒ ‖x − p‖ ≤ (ε + ξ)/(1 − ε − 2ξ) f(p); "
                 "ε ≤ 0.05, x ∈ Σ^O_M ⇒ ‖x − p‖ ≤ 1.23εf(p); ε ≤ 0.05, c a surface critical point ⇒ ‖c − p‖ ≤ 1.12εf(p)";
   c.measures = "probes, probes near ∂S_δ and critical points with their own ξ = s/f(x̂); the 1.12ε bound at surface critical points and the 1.23ε bound at probes inside Σ^O_M (certified fibres) when ε ≤ 0.05";

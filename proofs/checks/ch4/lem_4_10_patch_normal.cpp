@@ -1,4 +1,4 @@
-// Lemma 4.10 (thesis.txt lines 4875-4885): "For any 0 < ρ < 1, there exists ε0 such that if P is
+// Lemma 4.10 (thesis.txt lines 4875-4892): "For any 0 < ρ < 1, there exists ε0 such that if P is
 // an (ε, δ)-sample of Σ with ε ≤ ε0 and δ = ρε, then for any x ∈ Sm(c), the stable manifold of a
 // surface 2-saddle c, the acute angle between n_p, where p is a closest sample point to x, and
 // n_t, the normal direction of the patch triangle t ⊂ Sm(c) that contains x and has p as a
@@ -118,7 +118,7 @@ Check lemma_4_10() {
   Check c;
   c.id = "lem-4.10";
   c.reference = "Lemma 4.10";
-  c.lines = "4875-4885";
+  c.lines = "4875-4892";
   c.statement = "0 < ρ < 1: ∃ ε0, (ε, ρε)-sample, ε ≤ ε0, c a surface 2-saddle, t ⊂ Sm(c) a patch triangle with vertex p ⇒ "
                 "∠(n_t, n_p) ≤ arcsin(sin(1.23ε)/(2 sin(½ arcsin(ρ/2.46))))";
   c.measures = "R³: Inflow's Sm(c) of every surface 2-saddle; patch structure exact, the angle certified against the formula (reported, ∃ ε0)";

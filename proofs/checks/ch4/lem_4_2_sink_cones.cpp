@@ -1,4 +1,4 @@
-// Lemma 4.2 (thesis.txt lines 4590-4597): "For any point p ∈ P, the two cones
+// Lemma 4.2 (thesis.txt lines 4590-4599): "For any point p ∈ P, the two cones
 // O_p = cone(p, n⁺_p, θ, r) and M_p = cone(p, n⁻_p, θ, r) are sinks for any 0 < θ < π/2 and
 // r = f(p) cos θ. Furthermore, the interior of the convex hulls of O_p and M_p do not contain any
 // critical points." (cone(p, n, θ, r) = {x : ‖x − p‖ ≤ r, ∠(n, x − p) = θ}, line 4577; a sink: at
@@ -203,7 +203,7 @@ Check lemma_4_2() {
   Check c;
   c.id = "lem-4.2";
   c.reference = "Lemma 4.2";
-  c.lines = "4590-4597";
+  c.lines = "4590-4599";
   c.statement = "p ∈ P, 0 < θ < π/2, r = f(p) cos θ: O_p, M_p are sinks; int conv O_p, int conv M_p hold no critical point";
   c.measures = "the union over θ is the open ball with diameter [p, p ± f n_p]: every critical point outside it (certified), "
                "⟨v_P(y), inward cone normal⟩ ≥ 0 at probes and placed points y in it";

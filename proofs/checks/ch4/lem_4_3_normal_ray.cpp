@@ -1,4 +1,4 @@
-// Lemma 4.3 (thesis.txt lines 4638-4640): "For any point x ∈ V_p ∩ Σ, the ray shot in direction
+// Lemma 4.3 (thesis.txt lines 4638-4641): "For any point x ∈ V_p ∩ Σ, the ray shot in direction
 // n⁺_x (n⁻_x) hits O_p (M_p) provided that ε ≤ 0.05." (O_p = cone(p, n⁺_p, θ, f(p) cos θ),
 // θ = π/2 − 1.1ε, lines 4630-4637.)
 //
@@ -102,7 +102,7 @@ Check lemma_4_3() {
   Check c;
   c.id = "lem-4.3";
   c.reference = "Lemma 4.3";
-  c.lines = "4638-4640";
+  c.lines = "4638-4641";
   c.statement = "ε ≤ 0.05, x ∈ V_p ∩ Σ ⇒ the ray from x along n⁺_x (n⁻_x) hits O_p (M_p)";
   c.measures = "a certified parameter grid of Σ, x in the certain V_p: the ray's cone intersection, exact quadratic in enclosures";
   c.run = [c](SampleContext& s) { return run_lemma_4_3(c, s); };

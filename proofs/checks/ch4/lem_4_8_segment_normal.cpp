@@ -1,4 +1,4 @@
-// Lemma 4.8 (thesis.txt lines 4834-4840, citing [2]): "For any two points p, q ∈ Σ, the angle
+// Lemma 4.8 (thesis.txt lines 4834-4846, citing [2]): "For any two points p, q ∈ Σ, the angle
 // between segment pq and either of n⁺_p and n⁻_p is greater than π/2 − arcsin(‖p − q‖/(2f(p)))."
 //
 // Measured on every Delaunay edge of the sample, both ways (base p, then base q), at the surface
@@ -51,7 +51,7 @@ Check lemma_4_8() {
   Check c;
   c.id = "lem-4.8";
   c.reference = "Lemma 4.8";
-  c.lines = "4834-4840";
+  c.lines = "4834-4846";
   c.statement = "p, q ∈ Σ ⇒ ∠(pq, n±_p) > π/2 − arcsin(‖p − q‖/(2f(p)))";
   c.measures = "every Delaunay edge pq of the sample, both ways, at p̂, q̂ ∈ Σ: 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² < 1";
   c.run = [c](SampleContext& s) { return run_lemma_4_8(c, s); };

@@ -1,4 +1,4 @@
-// Lemma 4.9 (thesis.txt lines 4848-4860, citing [2]): "For points p, q, r ∈ Σ, let p be a vertex
+// Lemma 4.9 (thesis.txt lines 4848-4865, citing [2]): "For points p, q, r ∈ Σ, let p be a vertex
 // of the triangle pqr with the largest angle and let r be its circumradius. If r = λf(p), then
 // the acute angle between the normal to pqr and the normal to surface at p is at most β(λ) where
 //   β(λ) = arcsin(λ) + arcsin((2/√3) sin(2 arcsin λ)) ≤ 4λ,  for λ ≤ 1/4."
@@ -90,7 +90,7 @@ Check lemma_4_9() {
   Check c;
   c.id = "lem-4.9";
   c.reference = "Lemma 4.9";
-  c.lines = "4848-4860";
+  c.lines = "4848-4865";
   c.statement = "p, q, r ∈ Σ, p the largest-angle vertex, R = λf(p), λ ≤ 1/4 ⇒ ∠(n_pqr, n_p) ≤ β(λ) ≤ 4λ";
   c.measures = "R³: every Delaunay triangle with λ ≤ 1/4 at p̂, q̂, r̂ ∈ Σ: certified acute angle vs β(λ), and β(λ) ≤ 4λ";
   c.run = [c](SampleContext& s) { return run_lemma_4_9(c, s); };

@@ -3,7 +3,7 @@
 // Its proof (lines 5607-5661) takes Σ̃ = ∂ ⋃ Sm(c) over the inner medial axis critical points and
 // shows that the closest-point map ζ: Σ̃ → Σ, x ↦ x̂, is continuous, one-to-one and onto.
 //
-// Hypotheses (Thm 4.1, lines 4551-4566, "in particular ... ρ ≥ 1/3 and ε0 ≤ 0.01"): ε < 0.01 and
+// Hypotheses (Thm 4.1, lines 4551-4567, "in particular ... ρ ≥ 1/3 and ε0 ≤ 0.01"): ε < 0.01 and
 // δ/ε ≥ 1/3 (certified epsilon_upper and delta_lower), P ⊂ Σ, general position
 // (reconstruction_guarantees.h). No feasible sample meets ε < 0.01 (millions of points on the
 // torus), so on every sample the verdict is hypothesis-unmet, with the conclusions measured:

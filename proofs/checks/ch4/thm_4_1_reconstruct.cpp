@@ -1,4 +1,4 @@
-// Theorem 4.1 (thesis.txt lines 4551-4566): "For any 0 < ρ < 1 there exists ε0 such that given an
+// Theorem 4.1 (thesis.txt lines 4551-4567): "For any 0 < ρ < 1 there exists ε0 such that given an
 // (ε, δ)-sample P from a smooth closed surface Σ, where ε < ε0 and δ/ε ≥ ρ, the algorithm
 // Reconstruct outputs a sub-complex Σ̃ of the flow complex of P with the following properties:
 //   (1) Σ̃ is contained in the tubular neighborhood Σ_{3ε²}.
@@ -27,7 +27,7 @@ Check theorem_4_1() {
   Check c;
   c.id = "thm-4.1";
   c.reference = "Theorem 4.1";
-  c.lines = "4551-4566";
+  c.lines = "4551-4567";
   c.statement = "ε < ε0 = 0.01, δ/ε ≥ ρ = 1/3: Reconstruct's Σ̃ (1) ⊂ Σ_{3ε²}, (2) triangle normals at p ∈ P within O(ε) "
                 "of n_p, (3) homeomorphic to Σ";
   c.measures = "R³ unweighted: Σ̃ from the ground-truth inner critical points; (1) s ≤ 3ε² f at triangles' vertices, edge "

@@ -1,4 +1,4 @@
-// Theorem 4.6 (thesis.txt lines 4764-4766): "The output of the algorithm Reconstruct lies in Σ^O_M
+// Theorem 4.6 (thesis.txt lines 4764-4768): "The output of the algorithm Reconstruct lies in Σ^O_M
 // and the latter itself is contained in Σ_{3ε²}." (Σ^O_M: the closed volume between the cone
 // envelopes Σ_M and Σ_O, lines 4758-4760; the envelopes: lines 4724-4739.)
 //
@@ -94,7 +94,7 @@ Check theorem_4_6() {
   Check c;
   c.id = "thm-4.6";
   c.reference = "Theorem 4.6";
-  c.lines = "4764-4766";
+  c.lines = "4764-4768";
   c.statement = "Reconstruct's output Σ̃ lies in the cone neighbourhood Σ^O_M, and Σ^O_M ⊂ Σ_{3ε²} (proof needs ε ≤ 0.05)";
   c.measures = "Σ̃'s vertices, edge midpoints, centroids: −λ*_M(x̂) ≤ s(x) ≤ λ*_O(x̂); certified normal fibres: λ* ≤ 3ε²f(y)";
   c.run = [c](SampleContext& s) { return run_theorem_4_6(c, s); };

@@ -1,4 +1,4 @@
-// Corollary 5.11 (thesis.txt lines 6775-6786): "Let x be a point in the (n − 1)-skeleton of
+// Corollary 5.11 (thesis.txt lines 6775-6806): "Let x be a point in the (n − 1)-skeleton of
 // Vor P such that ‖x − x̌‖ ≤ 2√ε/(1 − 2√ε) ρ(x), then for every point y on the flow path φ_P(x),
 // there is a medial axis point within distance 2√ε/(1 − 2√ε) ρ(x) (ρ(y)/ρ(x))^ξ from y, where
 // ξ = 1 + O(√ε)." (ρ(x) = √h_P(x) = dist(x, P), line 6283.)
@@ -85,7 +85,7 @@ Check corollary_5_11() {
   Check c;
   c.id = "cor-5.11";
   c.reference = "Corollary 5.11";
-  c.lines = "6775-6786";
+  c.lines = "6775-6806";
   c.statement = "x in the (n−1)-skeleton of Vor P, ‖x − x̌‖ ≤ κρ(x), κ = 2√ε/(1 − 2√ε) ⇒ every y on φ_P(x) is within "
                 "κρ(x)(ρ(y)/ρ(x))^ξ of M, ξ = 1 + O(√ε) (the proof's ξ = (1 + ε(1 − 2√ε)²)/(1 − √ε))";
   c.measures = "traced exact probe lines: from every skeleton breakpoint meeting the hypothesis, all later breakpoints and midpoints";

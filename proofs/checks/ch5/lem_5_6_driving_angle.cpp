@@ -1,4 +1,4 @@
-// Lemma 5.6 (thesis.txt lines 6318-6322): "Let x be a point with driving angle 0 < θ ≤ π/2.
+// Lemma 5.6 (thesis.txt lines 6318-6323): "Let x be a point with driving angle 0 < θ ≤ π/2.
 //   min{‖x − x̂‖, ‖x − x̌‖} ≤ 2ε/(1 − cos θ) · µ(x)."
 // (θ_P(x) = ∠(−v_P(x), p − x) for p ∈ A_P(x); π/2 at a critical point, 0 inside a Voronoi cell,
 // lines 6307-6312.)
@@ -66,7 +66,7 @@ Check lemma_5_6() {
   Check c;
   c.id = "lem-5.6";
   c.reference = "Lemma 5.6";
-  c.lines = "6318-6322";
+  c.lines = "6318-6323";
   c.statement = "x with driving angle 0 < θ ≤ π/2 ⇒ min{‖x − x̂‖, ‖x − x̌‖} ≤ 2ε/(1 − cos θ) · µ(x)";
   c.measures = "critical points (θ = π/2) and the breakpoints and midpoints of the traced exact flow lines with θ > 0";
   c.run = [c](SampleContext& s) { return run_lemma_5_6(c, s); };

@@ -65,7 +65,10 @@ struct ShrinkSpec {
 struct Claim {
   std::string id;         ///< "thm-3.3-disc", "lem-3.17-angle", ...
   std::string reference;  ///< "Theorem 3.3"
-  std::string lines;      ///< thesis.txt line range, "3614-3700"
+  std::string lines;      ///< thesis.txt line ranges, "3614-3700" or "4834-4846, 4939-4941"
+  /// Words of the thesis, one inside each range of `lines` that cites a step of a proof rather
+  /// than the statement's heading (tests/proofs/test_thesis_citations.cpp checks both).
+  std::vector<std::string> quotes;
   std::string statement;  ///< the inequality as the thesis states it
   std::string domain_text;  ///< the statement's domain, in its own words and variables
   std::vector<std::string> variables;  ///< names of the encoded variables

@@ -50,12 +50,13 @@ std::vector<Claim> build() {
   std::vector<Claim> claims;
   auto add = [&](Claim c) { claims.push_back(std::move(c)); };
 
-  // ---- Theorem 3.3 (lines 3614-3700) ---------------------------------------------------------
+  // ---- Theorem 3.3 (lines 3614-3745) ---------------------------------------------------------
   // Variables: e = ε² ∈ [0, 1/3] (ε ≤ 1/√3 exactly), u = 1/µ ∈ (0, 1] (µ ≥ 1, unbounded).
   // a = µ − ε²/2, D = a² − 2ε². In u: u·a = 1 − ue/2 =: A, u²D = A² − 2eu² =: E.
   const std::string thm33_domain = "eps <= 1/sqrt(3), mu >= 1";
   const std::string thm33_sub = "e = eps^2 in [0,1/3], u = 1/mu in (0,1]";
-  add({"thm-3.3-disc", "Theorem 3.3", "3684-3690",
+  add({"thm-3.3-disc", "Theorem 3.3", "3671-3678",
+       {"is sufficient to have (µ− ε2/2)2 − 2ε2 ≥ 0"},
        "(mu - eps^2/2)^2 - 2 eps^2 >= 0", thm33_domain, {"e", "u"}, thm33_sub,
        box({{0, q(1, 3)}, {0, 1}}),
        {component("discriminant >= 0", GE,
@@ -68,8 +69,9 @@ std::vector<Claim> build() {
        {0, true}});
   // λmin = (a − √D)/2 = ε²/(a + √D) (multiply by a + √D: (a² − D)/2 = ε²), so
   // ε² − λmin = ε²(1 − 1/(a + √D)) = ε²(1 − u/(A + √E)).
-  add({"thm-3.3-lmin", "Theorem 3.3", "3666-3706", "lambda_min <= eps^2", thm33_domain,
-       {"e", "u"}, thm33_sub, box({{0, q(1, 3)}, {0, 1}}),
+  add({"thm-3.3-lmin", "Theorem 3.3", "3680-3701",
+       {"The assumption of ε ≤ 1/ √ 3 can be written as 3ε2 ≤ 1", "rearranging results λmin ≤ ε2"},
+       "lambda_min <= eps^2", thm33_domain, {"e", "u"}, thm33_sub, box({{0, q(1, 3)}, {0, 1}}),
        {component("eps^2 - lambda_min >= 0", GE,
                   {make_form("as-stated", "e - (a - sqrt(a^2 - 2e))/2, a = 1/u - e/2", true,
                              [](const auto& x) {
@@ -83,8 +85,9 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
   // λmax − µ + 2ε² = (√D − a)/2 + 7ε²/4 = −ε²/(a + √D) + 3ε²/2 = ε²(3/2 − u/(A + √E)).
-  add({"thm-3.3-lmax", "Theorem 3.3", "3706-3730", "lambda_max >= mu - 2 eps^2", thm33_domain,
-       {"e", "u"}, thm33_sub, box({{0, q(1, 3)}, {0, 1}}),
+  add({"thm-3.3-lmax", "Theorem 3.3", "3702-3742",
+       {"As for λmax, using the inequality", "≥ µ− 2ε2."}, "lambda_max >= mu - 2 eps^2",
+       thm33_domain, {"e", "u"}, thm33_sub, box({{0, q(1, 3)}, {0, 1}}),
        {component("lambda_max - mu + 2eps^2 >= 0", GE,
                   {make_form("as-stated", "(a + sqrt(a^2 - 2e))/2 - 1/u + 2e, a = 1/u - e/2", true,
                              [](const auto& x) {
@@ -98,8 +101,9 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
 
-  // ---- Corollary 3.9 (lines 3938-3953): cos∠ ≤ ε(1+ε)/(1−ε(1+2ε)), angle ≥ 70° for ε ≤ 1/5.
-  add({"cor-3.9", "Corollary 3.9", "3938-3953",
+  // ---- Corollary 3.9 (lines 3938-3955): cos∠ ≤ ε(1+ε)/(1−ε(1+2ε)), angle ≥ 70° for ε ≤ 1/5.
+  add({"cor-3.9", "Corollary 3.9", "3938-3955",
+       {"Thus for ε ≤ 1/5, the resulting angles are both larger than 70 degrees"},
        "arccos(eps(1+eps)/(1-eps(1+2eps))) >= 70 deg", "eps <= 1/5", {"eps"}, "",
        box({{0, q(1, 5)}}),
        {component("angle >= 70 deg", GE,
@@ -112,6 +116,7 @@ std::vector<Claim> build() {
 
   // ---- Corollary 3.11 (lines 4006-4057): 3 asin(ε/(1−ε)) + asin(ε/((1−2ε²)(1−ε))) < 60°.
   add({"cor-3.11", "Corollary 3.11", "4006-4057",
+       {"To complete the proof we simply use ε ≤ 1/5 in the above bound"},
        "3 asin(eps/(1-eps)) + asin(eps/((1-2eps^2)(1-eps))) < 60 deg", "eps <= 1/5", {"eps"}, "",
        box({{0, q(1, 5)}}),
        {component("angle < 60 deg", GT,
@@ -122,7 +127,7 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
 
-  // ---- Lemma 3.17 with 3.15, 3.16 (lines 4211-4328) -------------------------------------------
+  // ---- Lemma 3.17 with 3.15, 3.16 (lines 4211-4222, 4282-4295, 4323-4328) ---------------------
   // Lemma 3.16's bound arccos(A), A = (2δ(1−ε−δ) − ε²)/(2(1−δ)(δ+ε)), must be in [0,1] and below
   // Lemma 3.15's arctan((1−δ)/(2δ)), for ε ≤ 0.14, ε² ≤ δ ≤ 10ε². δ = tε², t ∈ [1, 10].
   // A = ε·Â with Â = (2t(1−ε−tε²) − 1)/(2(1−tε²)(1+tε)). For A ∈ [0,1] and B = (1−δ)/(2δ) > 0,
@@ -137,7 +142,8 @@ std::vector<Claim> build() {
       const auto d = x[1] * sqr(x[0]);
       return (2 * x[1] * (1 - x[0] - d) - 1) / (2 * (1 - d) * (1 + x[1] * x[0]));
     };
-    add({"lem-3.17", "Lemma 3.17", "4211-4328",
+    add({"lem-3.17", "Lemma 3.17 (with 3.15, 3.16)", "4211-4222, 4282-4295, 4323-4328",
+         {"as can be checked by plugging in the values into the bounds provided by these two lemmas"},
          "0 <= A <= 1 and arccos(A) < arctan((1-delta)/(2 delta)), "
          "A = (2delta(1-eps-delta) - eps^2)/(2(1-delta)(delta+eps))",
          "eps <= 0.14, eps^2 <= delta <= 10 eps^2", {"eps", "t"}, "delta = t eps^2, t in [1,10]",
@@ -167,6 +173,7 @@ std::vector<Claim> build() {
 
   // ---- Lemma 4.3 (lines 4638-4687), θ = π/2 − 1.1ε, β ≤ ε/(1−3ε) ------------------------------
   add({"lem-4.3", "Lemma 4.3", "4638-4687",
+       {"which is a contradiction for ε ≤ 0.05"},
        "eps/(1-3eps) < theta and sin(1.1eps) cos(1.1eps + eps/(1-3eps)) >= eps/(1-eps) "
        "(the contradiction)",
        "eps <= 0.05", {"eps"}, "", box({{0, q(1, 20)}}),
@@ -191,8 +198,10 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
 
-  // ---- Lemma 4.4 (lines 4688-4740): 2cos²θ/(1 − 3cos θ) ≤ 3ε², cos θ = sin(1.1ε) ---------------
-  add({"lem-4.4", "Lemma 4.4", "4688-4740", "2 cos^2(theta)/(1 - 3 cos(theta)) <= 3 eps^2, theta = pi/2 - 1.1 eps",
+  // ---- Lemma 4.4 (lines 4688-4722): 2cos²θ/(1 − 3cos θ) ≤ 3ε², cos θ = sin(1.1ε) ---------------
+  add({"lem-4.4", "Lemma 4.4", "4688-4722",
+       {"for ε ≤ 0.05 and θ = π/2− 1.1ε"},
+       "2 cos^2(theta)/(1 - 3 cos(theta)) <= 3 eps^2, theta = pi/2 - 1.1 eps",
        "eps <= 0.05", {"eps"}, "", box({{0, q(1, 20)}}),
        {component("1 - 3 cos(theta) > 0", GT,
                   {make_form("as-stated", "1 - 3 cos(pi/2 - 1.1eps)", true,
@@ -210,9 +219,10 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
 
-  // ---- Corollary 4.7 (lines 4787-4830): (ε+ξ)/(1−ε−2ξ) with ξ = 3ε² (Σ^O_M ⊂ Σ_{3ε²}, Thm 4.6)
+  // ---- Corollary 4.7 (lines 4787-4824): (ε+ξ)/(1−ε−2ξ) with ξ = 3ε² (Σ^O_M ⊂ Σ_{3ε²}, Thm 4.6)
   // and ξ = ε² (surface critical points, Cor 3.4); both need ξ < (1−ε)/2.
-  add({"cor-4.7-1.23", "Corollary 4.7", "4787-4830",
+  add({"cor-4.7-1.23", "Corollary 4.7", "4787-4824",
+       {"Using ε ≤ 0.05 along with Theorem 4.6 implies the bounds"},
        "(eps + 3eps^2)/(1 - eps - 6eps^2) <= 1.23 eps (xi = 3eps^2 < (1-eps)/2)", "eps <= 0.05",
        {"eps"}, "", box({{0, q(1, 20)}}),
        {component("xi < (1-eps)/2", GT,
@@ -229,7 +239,8 @@ std::vector<Claim> build() {
                                return q(123, 100) - (1 + 3 * x[0]) / (1 - x[0] - 6 * sqr(x[0]));
                              })})},
        {0, true}});
-  add({"cor-4.7-1.12", "Corollary 4.7", "4787-4830",
+  add({"cor-4.7-1.12", "Corollary 4.7", "4787-4824",
+       {"we invoke Corollary 3.4, instead"},
        "(eps + eps^2)/(1 - eps - 2eps^2) <= 1.12 eps (xi = eps^2 < (1-eps)/2)", "eps <= 0.05",
        {"eps"}, "", box({{0, q(1, 20)}}),
        {component("xi < (1-eps)/2", GT,
@@ -249,6 +260,7 @@ std::vector<Claim> build() {
 
   // ---- Lemma 4.9 (lines 4848-4866): β(λ) ≤ 4λ for λ ≤ 1/4 --------------------------------------
   add({"lem-4.9", "Lemma 4.9", "4848-4866",
+       {"≤ 4λ, for λ ≤ 1"},
        "beta(lambda) = asin(lambda) + asin(2/sqrt(3) sin(2 asin(lambda))) <= 4 lambda",
        "lambda <= 1/4", {"lambda"}, "", box({{0, q(1, 4)}}),
        {component("beta(lambda) <= 4 lambda", GE,
@@ -261,7 +273,8 @@ std::vector<Claim> build() {
   // ---- Lemma 4.10 (lines 4875-5025) -------------------------------------------------------------
   // Lemma 4.8 with ‖p − q‖ ≤ 2.46εf(p) gives an angle > π/2 − arcsin(1.23ε); the text uses
   // "at least π/2 − 1.23ε", i.e. arcsin(1.23ε) ≤ 1.23ε.
-  add({"lem-4.10-edge-angle", "Lemma 4.10", "4848-4851, 4933-4936",
+  add({"lem-4.10-edge-angle", "Lemma 4.10", "4834-4846, 4939-4941",
+       {"q − p makes an angle of at least π 2 − 1.23ε < θ"},
        "pi/2 - asin(1.23 eps) >= pi/2 - 1.23 eps (Lemma 4.8 read as 'at least pi/2 - 1.23eps')",
        "0 < eps <= 0.05", {"eps"}, "", box({{0, q(1, 20)}}),
        {component("asin(1.23eps) <= 1.23eps", GE,
@@ -274,6 +287,7 @@ std::vector<Claim> build() {
   // general·ρ/ε = 1.23·2.46·sinc(1.23ε)/(asinc(ρ/2.46)·sinc(a/2)), a = asin(ρ/2.46);
   // special·ρ/ε = 2.24·1.12·sinc(1.12ε).
   add({"lem-4.10-compare", "Lemma 4.10", "5005-5025",
+       {"It can be verified that the this bound results a smaller angle than the one obtained above"},
        "asin(cos(pi/2 - 1.12eps)/(2rho/4.48)) <= asin(sin(1.23eps)/(2 sin(asin(rho/2.46)/2))) "
        "where both are defined",
        "0 < eps <= 0.05, 0 < rho < 1", {"eps", "rho"}, "", box({{0, q(1, 20)}, {0, 1}}),
@@ -295,8 +309,9 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
 
-  // ---- Corollary 4.11 (lines 5027-5052) ---------------------------------------------------------
+  // ---- Corollary 4.11 (lines 5027-5046) ---------------------------------------------------------
   add({"cor-4.11-18deg", "Corollary 4.11", "5027-5035",
+       {"gives an upper bound of 18 degrees"},
        "asin(sin(1.23eps)/(2 sin(asin(rho/2.46)/2))) <= 18 deg", "eps <= 0.05, 1/2 <= rho < 1",
        {"eps", "rho"}, "", box({{0, q(1, 20)}, {q(1, 2), 1}}),
        {component("Lemma 4.10 bound <= 18 deg", GE,
@@ -306,7 +321,8 @@ std::vector<Claim> build() {
                                                          (2 * sin(asin(x[1] / q(246, 100)) / 2)));
                              })})},
        {0, true}});
-  add({"cor-4.11-1.3eps", "Corollary 4.11", "5040-5047", "6eps^2 + eps <= 1.3 eps",
+  add({"cor-4.11-1.3eps", "Corollary 4.11", "5040-5042",
+       {"≤ (6ε2 + ε)f(x̂) ≤ 1.3εf(x̂), for ε ≤ 0.05"}, "6eps^2 + eps <= 1.3 eps",
        "eps <= 0.05", {"eps"}, "", box({{0, q(1, 20)}}),
        {component("6eps^2 + eps <= 1.3eps", GE,
                   {make_form("as-stated", "1.3eps - 6eps^2 - eps", true,
@@ -314,7 +330,8 @@ std::vector<Claim> build() {
                    make_form("eps-factored", "0.3 - 6eps", true,
                              [](const auto& x) { return q(3, 10) - 6 * x[0]; })})},
        {0, true}});
-  add({"cor-4.11-5deg", "Corollary 4.11", "5047-5049", "1.3eps/(1 - 3*1.3eps) <= 5 deg",
+  add({"cor-4.11-5deg", "Corollary 4.11", "5042-5046",
+       {"is at most 1.3ε/(1 − 3 · 1.3ε) ≤ 5◦"}, "1.3eps/(1 - 3*1.3eps) <= 5 deg",
        "eps <= 0.05", {"eps"}, "", box({{0, q(1, 20)}}),
        {component("normal angle <= 5 deg", GE,
                   {make_form("as-stated", "5 deg - 1.3eps/(1 - 3.9eps)", true,
@@ -324,7 +341,8 @@ std::vector<Claim> build() {
        {0, true}});
 
   // ---- Lemma 4.15 (lines 5200-5228) -------------------------------------------------------------
-  add({"lem-4.15-beta", "Lemma 4.15", "5211-5217", "beta(1.23 eps) <= 5 eps", "eps <= 0.01",
+  add({"lem-4.15-beta", "Lemma 4.15", "5211-5217",
+       {"is at most β(1.23ε) ≤ 5ε"}, "beta(1.23 eps) <= 5 eps", "eps <= 0.01",
        {"eps"}, "", box({{0, q(1, 100)}}),
        {component("beta(1.23eps) <= 5eps", GE,
                   {make_form("as-stated", "5eps - beta(1.23eps)", true,
@@ -334,7 +352,8 @@ std::vector<Claim> build() {
                                return 5 - q(123, 100) * beta_over_arg(q(123, 100) * x[0]);
                              })})},
        {0, true}});
-  add({"lem-4.15-normals", "Lemma 4.15 (and 4.16)", "5218-5224, 5304-5309",
+  add({"lem-4.15-normals", "Lemma 4.15 (and 4.16)", "5219-5228, 5307-5319",
+       {"1− 3 · 2.46ε ≤ 3ε for ε ≤ 0.01"},
        "2.46eps/(1 - 3*2.46eps) <= 3 eps", "eps <= 0.01", {"eps"}, "", box({{0, q(1, 100)}}),
        {component("2.46eps/(1-7.38eps) <= 3eps", GE,
                   {make_form("as-stated", "3eps - 2.46eps/(1 - 7.38eps)", true,
@@ -348,14 +367,16 @@ std::vector<Claim> build() {
        {0, true}});
 
   // ---- Lemma 4.16 (lines 5273-5540), ρ ≥ 1/3, ε ≤ 0.01 --------------------------------------------
-  add({"lem-4.16-asin", "Lemma 4.16", "5486-5494",
+  add({"lem-4.16-asin", "Lemma 4.16", "5486-5501",
+       {"13ε > arcsin ( ρ 2.46 )", "in particular for ε0 ≤ 0.01 when ρ ≥ 1/3"},
        "13 eps <= asin(rho/2.46) (so that 13eps > asin(rho/2.46) is contradicted)",
        "eps <= 0.01, 1/3 <= rho < 1", {"eps", "rho"}, "", box({{0, q(1, 100)}, {q(1, 3), 1}}),
        {component("asin(rho/2.46) - 13eps >= 0", GE,
                   {make_form("as-stated", "asin(rho/2.46) - 13eps", true,
                              [](const auto& x) { return asin(x[1] / q(246, 100)) - 13 * x[0]; })})},
        {0, true}});
-  add({"lem-4.16-reach", "Lemma 4.16", "5509-5524",
+  add({"lem-4.16-reach", "Lemma 4.16", "5517-5530",
+       {"where the middle inequality holds for ε ≤ 0.01 and ρ ≥ 1/3"},
        "2*1.23eps sin(1.1eps)/cos(9.1eps) < delta/2 = rho eps/2", "eps <= 0.01, 1/3 <= rho < 1",
        {"eps", "rho"}, "delta = rho eps", box({{0, q(1, 100)}, {q(1, 3), 1}}),
        {component("2.46 eps sin(1.1eps)/cos(9.1eps) < rho eps/2", GT,
@@ -370,7 +391,8 @@ std::vector<Claim> build() {
                                       q(246, 100) * sin(q(11, 10) * x[0]) / cos(q(91, 10) * x[0]);
                              })})},
        {0, true}});
-  add({"lem-4.16-cone-angle", "Lemma 4.16", "5509-5512",
+  add({"lem-4.16-cone-angle", "Lemma 4.16", "5510-5513",
+       {"ms makes an angle of at least π 2 − 1.23ε > θ"},
        "pi/2 - 1.23eps > theta = pi/2 - 1.1eps (so that m lies between O_s and M_s)",
        "0 < eps <= 0.01", {"eps"}, "", box({{0, q(1, 100)}}),
        {component("pi/2 - 1.23eps > pi/2 - 1.1eps", GT,
@@ -380,14 +402,16 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
 
-  // ---- Lemma 5.1 (lines 6161-6170), Lemma 5.2 (lines 6171-6215) ---------------------------------
-  add({"lem-5.1", "Lemma 5.1", "6161-6165", "1 - 2eps^2 > 10 eps^2", "eps <= 0.14", {"eps"}, "",
+  // ---- Lemma 5.1 (lines 6161-6168), Lemma 5.2 (lines 6171-6217) ---------------------------------
+  add({"lem-5.1", "Lemma 5.1", "6161-6165",
+       {"1− 2ε2 > 10ε2 implies"}, "1 - 2eps^2 > 10 eps^2", "eps <= 0.14", {"eps"}, "",
        box({{0, q(7, 50)}}),
        {component("1 - 2eps^2 > 10eps^2", GT,
                   {make_form("as-stated", "1 - 2eps^2 - 10eps^2", true,
                              [](const auto& x) { return 1 - 2 * sqr(x[0]) - 10 * sqr(x[0]); })})},
        {0, true}});
-  add({"lem-5.2-xi", "Lemma 5.2", "6196-6210",
+  add({"lem-5.2-xi", "Lemma 5.2", "6194-6210",
+       {"if we use δ = 2ε2 and λ = ε2"},
        "xi/f0 = (1-eps^2)eps^2/(1+3eps^2) > 0 (the ball radius (delta-lambda)(1-lambda)/(1-lambda+2delta) "
        "at delta = 2eps^2, lambda = eps^2)",
        "0 < eps <= 0.14", {"eps"}, "", box({{0, q(7, 50)}}),
@@ -402,12 +426,13 @@ std::vector<Claim> build() {
                              [](const auto& x) { return (1 - sqr(x[0])) / (1 + 3 * sqr(x[0])); })})},
        {0, true}});
 
-  // ---- Lemma 6.3 (lines 7252-7329) ---------------------------------------------------------------
+  // ---- Lemma 6.3 (lines 7252-7328) ---------------------------------------------------------------
   // F(r) = (2r(1−3ε) − 6ε − 2δ² + 9ε²)/(2(1+δ)√(r² + (1−δ)² − 1)) on r² > 2δ − δ²; the proof
   // minimises over r. With r² = 2δ − δ² + t², t = u/(1−u), u ∈ (0,1), the root is t and
   // F(r) ≥ 1 − δ − 6ε ⟺ (× 2(1+δ)t(1−u) > 0)
   // K = 2(1−3ε)√((2δ−δ²)(1−u)² + u²) + (1−u)(9ε² − 6ε − 2δ²) − 2(1+δ)(1−δ−6ε)u ≥ 0.
-  add({"lem-6.3-min", "Lemma 6.3", "7297-7316",
+  add({"lem-6.3-min", "Lemma 6.3", "7301-7314",
+       {"It can be verified that its derivative has a unique root corresponding to a global minimum"},
        "F(r) >= 1 - delta - 6eps for every admissible r (the minimisation over r)",
        "eps <= 1/10, 0 < delta < 1, r^2 > 1 - (1-delta)^2", {"eps", "delta", "u"},
        "r = sqrt(2delta - delta^2 + t^2), t = u/(1-u), u in (0,1)",
@@ -435,7 +460,9 @@ std::vector<Claim> build() {
        {0, true}});
   // Not a thesis statement: the same minimisation on the δ range Corollary 6.6 uses Lemma 6.3 on
   // (9ε² < δ ≤ 3/10 − 2ε, δ = 9ε² + t(3/10 − 2ε − 9ε²)), to decide whether that later use survives.
-  add({"lem-6.3-min-on-cor-6.6", "Lemma 6.3 as used by Corollary 6.6", "7297-7316, 7434-7467",
+  add({"lem-6.3-min-on-cor-6.6", "Lemma 6.3 as used by Corollary 6.6", "7301-7314, 7434-7467",
+       {"It can be verified that its derivative has a unique root corresponding to a global minimum",
+        "the inequality is enforced when 9ε2 < δ ≤ 3/10− 2ε"},
        "F(r) >= 1 - delta - 6eps for every admissible r, on Corollary 6.6's delta range",
        "eps <= 1/10, 9eps^2 < delta <= 3/10 - 2eps, r^2 > 1 - (1-delta)^2", {"eps", "t", "u"},
        "delta = 9eps^2 + t(3/10 - 2eps - 9eps^2), r = sqrt(2delta - delta^2 + t'^2), t' = u/(1-u)",
@@ -451,8 +478,10 @@ std::vector<Claim> build() {
                                       2 * (1 + d) * (1 - d - 6 * e) * u;
                              })})},
        {0, true}});
-  // The value the text gives "at this minimum" (lines 7317-7326) against 1 − δ − 6ε.
-  add({"lem-6.3-final", "Lemma 6.3", "7317-7329",
+  // The value the text gives "at this minimum" (lines 7316-7325) against 1 − δ − 6ε.
+  add({"lem-6.3-final", "Lemma 6.3", "7314-7328",
+       {"Calculating the value of the function at this minimum gives us",
+        "Elementary algebraic simplifications assuming that ε ≤ 1/10 entails the statement"},
        "G(eps,delta) >= 1 - delta - 6eps, G the displayed value at the minimum",
        "eps <= 1/10, 0 < delta < 1", {"eps", "delta"}, "", box({{0, q(1, 10)}, {0, 1}}),
        {component("G - (1 - delta - 6eps) >= 0", GE,
@@ -471,11 +500,12 @@ std::vector<Claim> build() {
                              })})},
        {0, true}});
 
-  // ---- Lemma 6.4 (lines 7330-7363) ----------------------------------------------------------------
+  // ---- Lemma 6.4 (lines 7330-7369) ----------------------------------------------------------------
   // (6.3) R ≤ d − 1 + 3ε and (6.5) R² ≥ d² − 2d(1−δ) + 1 (d ≥ 1) combine to exactly
   // δ ≤ δ*(ε, d) = (9ε² + 6ε(d−1))/(2d) (take R = d − 1 + 3ε); the text concludes δ ≤ 9ε²,
   // i.e. claims δ*(ε, d) ≤ 9ε² for all d ≥ 1. u = 1/d ∈ (0, 1].
-  add({"lem-6.4", "Lemma 6.4", "7330-7363",
+  add({"lem-6.4", "Lemma 6.4", "7330-7369",
+       {"Combining Equations (6.3) and (6.5) plus using the fact that d ≥ f(x̂) implies that δ ≤ 9ε2"},
        "(6.3) and (6.5) with d >= f(x^) imply delta <= 9 eps^2, i.e. (9eps^2 + 6eps(d-1))/(2d) <= 9eps^2",
        "eps < 1/3, d >= 1", {"eps", "u"}, "u = 1/d in (0,1]", box({{0, q(1, 3)}, {0, 1}}),
        {component("delta*(eps,d) <= 9eps^2", GE,
@@ -499,6 +529,7 @@ std::vector<Claim> build() {
       return 9 * sqr(x[0]) + x[1] * (q(3, 10) - 2 * x[0] - 9 * sqr(x[0]));
     };
     add({"cor-6.6", "Corollary 6.6", "7434-7467",
+         {"It can be verified that for ε ≤ 1/10, the inequality is enforced when 9ε2 < δ ≤ 3/10− 2ε"},
          "1/(1-delta-6eps)^2 <= 1 + (1-delta)^2/(4delta^2) (with 1 - delta - 6eps > 0)",
          "eps <= 1/10, 9eps^2 < delta <= 3/10 - 2eps", {"eps", "t"},
          "delta = 9eps^2 + t(3/10 - 2eps - 9eps^2), t in (0,1]", box({{0, q(1, 10)}, {0, 1}}),
@@ -522,8 +553,9 @@ std::vector<Claim> build() {
          {0, true}});
   }
 
-  // ---- Lemma 6.7 (lines 7479-7536), k = (1+λ)/(1−λ) -----------------------------------------------
-  add({"lem-6.7", "Lemma 6.7", "7479-7536",
+  // ---- Lemma 6.7 (lines 7479-7554), k = (1+λ)/(1−λ) -----------------------------------------------
+  add({"lem-6.7", "Lemma 6.7", "7479-7554",
+       {"for λ < 1/2 and ε ≤ 1/10"},
        "eps^2 k/(1 - eps sqrt(k) - eps^2 k) <= (5/2) eps^2, k = (1+lambda)/(1-lambda)",
        "lambda < 1/2, eps <= 1/10", {"eps", "lambda"}, "", box({{0, q(1, 10)}, {0, q(1, 2)}}),
        {component("bound <= 5/2 eps^2", GE,
@@ -540,11 +572,12 @@ std::vector<Claim> build() {
                              })})},
        {1, true}});
 
-  // ---- Lemma 6.9 (lines 7604-7760), δ = λ = ε: r = ε√((1+ε)/(1−ε)), ℓ = ε√(2+ε) (Lemma 3.2) ----
+  // ---- Lemma 6.9 (lines 7604-7823), δ = λ = ε: r = ε√((1+ε)/(1−ε)), ℓ = ε√(2+ε) (Lemma 3.2) ----
   {
     auto r = [](const auto& x) { return x[0] * sqrt((1 + x[0]) / (1 - x[0])); };
     auto l = [](const auto& x) { return x[0] * sqrt(2 + x[0]); };
-    add({"lem-6.9-flat", "Lemma 6.9", "7690-7704", "beta(l/(1-r)) + 2r/(1-3r) <= 13 deg",
+    add({"lem-6.9-flat", "Lemma 6.9", "7686-7706",
+         {"≤ 13◦, for our choices of ε and δ"}, "beta(l/(1-r)) + 2r/(1-3r) <= 13 deg",
          "eps <= 0.03, delta = eps", {"eps"}, "", box({{0, q(3, 100)}}),
          {component("<= 13 deg", GE,
                     {make_form("as-stated", "13 deg - beta(l/(1-r)) - 2r/(1-3r)", true,
@@ -552,7 +585,8 @@ std::vector<Claim> build() {
                                  return degrees(13) - beta(l(x) / (1 - r(x))) - 2 * r(x) / (1 - 3 * r(x));
                                })})},
          {0, true}});
-    add({"lem-6.9-11deg", "Lemma 6.9", "7717-7727", "r/(1-3r) + beta(l/(1-r)) < 11 deg",
+    add({"lem-6.9-11deg", "Lemma 6.9", "7716-7738",
+         {"< 11◦, for δ = ε ≤ 0.03"}, "r/(1-3r) + beta(l/(1-r)) < 11 deg",
          "eps <= 0.03, delta = eps", {"eps"}, "", box({{0, q(3, 100)}}),
          {component("< 11 deg", GT,
                     {make_form("as-stated", "11 deg - r/(1-3r) - beta(l/(1-r))", true,
@@ -560,7 +594,8 @@ std::vector<Claim> build() {
                                  return degrees(11) - r(x) / (1 - 3 * r(x)) - beta(l(x) / (1 - r(x)));
                                })})},
          {0, true}});
-    add({"lem-6.9-acute", "Lemma 6.9", "7728-7745",
+    add({"lem-6.9-acute", "Lemma 6.9", "7738-7782",
+         {"the angle between x− p and n+ τ is less than 90◦"},
          "r/(1-3r) + beta(l/(1-r)) + asin(r/l) < 90 deg (x - p makes an acute angle with n+_tau)",
          "eps <= 0.03, delta = eps", {"eps"}, "", box({{0, q(3, 100)}}),
          {component("< 90 deg", GT,

@@ -32,6 +32,7 @@ add_executable(flowcert_tests
   kernel/certified/test_interval.cpp
   proofs/claims/test_prover.cpp
   proofs/claims/test_thesis_claims.cpp
+  proofs/test_thesis_citations.cpp
   algorithms/topology/standard_complexes.cpp
   algorithms/topology/integer_homology.cpp
   algorithms/topology/test_surfaces.cpp
@@ -59,11 +60,18 @@ target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2 LibXml
 # The CLI tests run the real program; the homology tests also read the small meshes in data/.
 target_compile_definitions(flowcert_tests PRIVATE FLOWCERT_BINARY="$<TARGET_FILE:flowcert>"
   FLOWCERT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# The citation test reads the thesis beside the checkout (it is not part of the repository).
+set_property(SOURCE proofs/test_thesis_citations.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  FLOWCERT_THESIS_PATH="${PROJECT_SOURCE_DIR}/../shared/thesis/thesis.txt")
 add_dependencies(flowcert_tests flowcert)
 catch_discover_tests(flowcert_tests)
 # Hidden [chromium] test: a headless Chromium renders the HTML report; skipped without chromium.
 add_test(NAME report_chromium_render COMMAND flowcert_tests "[chromium]")
 set_tests_properties(report_chromium_render PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: chromium")
+# Hidden [thesis-citations] tests: the cited thesis lines hold the statements; skipped without
+# ../shared/thesis/thesis.txt.
+add_test(NAME thesis_citations COMMAND flowcert_tests "[thesis-citations]")
+set_tests_properties(thesis_citations PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: thesis.txt not found")
 # A test name with ';' is split by catch_discover_tests and silently never run: fail instead.
 add_test(NAME test_names_are_ctest_safe
          COMMAND ${CMAKE_COMMAND} -DTESTS=$<TARGET_FILE:flowcert_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)

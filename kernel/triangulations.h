@@ -1,4 +1,5 @@
-// CGAL triangulation types FlowCert builds on, one place for every kernel choice (STYLE.md 2).
+// CGAL triangulation types FlowCert builds on (the kernels: cgal_kernels.h; STYLE.md 2). The sites
+// are triangulated once, in algorithms/delaunay/; the benches use these types for their baselines.
 //
 // Double-input mode triangulates with Epick (exact predicates on the doubles); exact-rational
 // mode with Epeck (lazy exact rationals). Each vertex carries the SiteId of its input site; each

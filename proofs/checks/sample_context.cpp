@@ -363,13 +363,13 @@ void SampleContext::compute_poles() {
   const int n = points().dimension();
   const auto& cells = del.finite_cells();
   std::vector<ExactPoint> vertex(cells.size());
-  std::vector<std::vector<std::uint32_t>> star(points().size());
   for (std::size_t i = 0; i < cells.size(); ++i) {
     std::vector<SiteId> ids;
     for (int a = 0; a <= n; ++a) ids.emplace_back(cells[i][a]);
     vertex[i] = k.weighted_circumcenter(Simplex(ids));
-    for (int a = 0; a <= n; ++a) star[cells[i][a]].push_back(static_cast<std::uint32_t>(i));
   }
+  // p's star: the complex's own site → cells index (cells in increasing order, as before)
+  auto star = [&del](std::uint32_t site) { return del.star(SiteId(site)); };
   poles_.emplace(points().size());
   for (std::uint32_t site = 0; site < points().size(); ++site) {
     Poles& pole = (*poles_)[site];
@@ -377,7 +377,7 @@ void SampleContext::compute_poles() {
     const std::vector<Ival> pi = to_ival(p);
     // hull facets through p: facets of p's star cells that contain p and bound one cell only
     std::map<std::vector<std::uint32_t>, std::pair<int, std::uint32_t>> facets;  // → (count, opposite)
-    for (std::uint32_t ci : star[site]) {
+    for (std::uint32_t ci : star(site)) {
       for (int drop = 0; drop <= n; ++drop) {
         if (cells[ci][drop] == site) continue;
         std::vector<std::uint32_t> f;
@@ -416,7 +416,7 @@ void SampleContext::compute_poles() {
     pole.bounded = outward.empty();
     if (pole.bounded) {
       std::optional<std::uint32_t> far;
-      for (std::uint32_t ci : star[site])
+      for (std::uint32_t ci : star(site))
         if (!far || distance_order(vertex[ci], vertex[*far], p) == CGAL::POSITIVE) far = ci;
       if (!far) continue;  // a site in no finite cell (cannot happen for spanning input)
       pole.positive_pole = vertex[*far];
@@ -430,7 +430,7 @@ void SampleContext::compute_poles() {
     }
     // p⁻: farthest vertex on the negative side of ν⁺
     std::optional<std::uint32_t> far;
-    for (std::uint32_t ci : star[site]) {
+    for (std::uint32_t ci : star(site)) {
       CGAL::Sign sign;
       if (pole.bounded) {
         sign = inner_product_sign(vertex[ci], p, *pole.positive_pole, p);

@@ -48,9 +48,15 @@ std::string point_text(const Claim& claim, const std::vector<Rational>& p) {
   return out.str();
 }
 
+/// A claim's name in the tables: a corrected statement is indented under the printed one.
+std::string row_name(const Claim& c) { return c.corrects.empty() ? c.id : "  " + c.id; }
+
+constexpr int kIdWidth = 32;
+constexpr int kFindingColumn = kIdWidth + 31;
+
 int run_list() {
   for (const Claim& c : thesis_claims())
-    std::cout << std::left << std::setw(22) << c.id << std::setw(24) << c.reference
+    std::cout << std::left << std::setw(kIdWidth) << row_name(c) << std::setw(24) << c.reference
               << "lines " << std::setw(14) << c.lines << c.statement << "  [" << c.domain_text
               << "]\n";
   return 0;
@@ -103,7 +109,8 @@ int run_prove(const ProveArguments& args) {
   const bool quiet = args.json == "-";
   nlohmann::json doc = {{"claims", nlohmann::json::array()}};
   if (!quiet)
-    std::cout << std::left << std::setw(22) << "claim" << std::setw(14) << "status"
+    std::cout << std::left << std::setw(kIdWidth) << "claim (indented: corrected)"
+              << std::setw(14) << "status"
               << std::setw(8) << "boxes" << std::setw(9) << "time_s" << "domain / finding\n";
   ProgressLine progress(args.quiet);
   for (std::size_t k = 0; k < selected.size(); ++k) {
@@ -124,20 +131,24 @@ int run_prove(const ProveArguments& args) {
     if (quiet) continue;
     std::ostringstream time;
     time << std::fixed << std::setprecision(2) << r.time_s;
-    std::cout << std::left << std::setw(22) << claim->id << std::setw(14) << to_string(r.status)
+    std::cout << std::left << std::setw(kIdWidth) << row_name(*claim) << std::setw(14)
+              << to_string(r.status)
               << std::setw(8) << r.boxes() << std::setw(9) << time.str() << claim->domain_text;
     if (!claim->substitution.empty()) std::cout << " {" << claim->substitution << "}";
     std::cout << "\n";
+    if (!claim->corrects.empty())
+      std::cout << std::setw(kFindingColumn) << "" << "corrects " << claim->corrects << ": "
+                << claim->correction << "\n";
     if (r.refuted_component) {
       const ComponentResult& c = r.components[*r.refuted_component];
-      std::cout << std::setw(53) << "" << "counterexample (" << claim->components[*r.refuted_component].name
+      std::cout << std::setw(kFindingColumn) << "" << "counterexample (" << claim->components[*r.refuted_component].name
                 << "): " << point_text(*claim, *c.counterexample) << ", value in "
                 << c.counterexample_value << "\n";
     }
     if (r.subdomain) {
       const SubdomainResult& s = *r.subdomain;
       const std::string& var = claim->variables[claim->shrink.variable];
-      std::cout << std::setw(53) << "";
+      std::cout << std::setw(kFindingColumn) << "";
       if (s.found)
         std::cout << "holds (certified) for " << var << (claim->shrink.upper ? " <= " : " >= ")
                   << to_exact_string(s.bound) << ": " << box_text(*claim, s.domain);
@@ -149,7 +160,7 @@ int run_prove(const ProveArguments& args) {
     }
     for (std::size_t i = 0; i < r.components.size(); ++i)
       if (r.components[i].status == Status::Inconclusive)
-        std::cout << std::setw(53) << "" << "undecided: '" << claim->components[i].name << "', "
+        std::cout << std::setw(kFindingColumn) << "" << "undecided: '" << claim->components[i].name << "', "
                   << r.components[i].undecided.size() << " boxes, e.g. "
                   << box_text(*claim, r.components[i].undecided.front()) << "\n";
   }

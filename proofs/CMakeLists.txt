@@ -21,6 +21,7 @@ target_link_libraries(flowcert_surfaces PUBLIC flowcert_kernel flowcert_io nlohm
 add_library(flowcert_claims
   claims/prover.cpp
   claims/thesis_claims.cpp
+  claims/corrected_claims.cpp
 )
 flowcert_layer_headers(flowcert_claims proofs/claims)
 target_link_libraries(flowcert_claims PUBLIC flowcert_kernel nlohmann_json::nlohmann_json)

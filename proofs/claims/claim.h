@@ -76,6 +76,11 @@ struct Claim {
   Box domain;               ///< closed box of encoded variables covering the statement's domain
   std::vector<Component> components;
   ShrinkSpec shrink;
+  /// Empty for a statement as the thesis prints it. For a corrected statement: the id of the
+  /// printed claim it repairs (the claim is listed and proved beside it) ...
+  std::string corrects = {};
+  /// ... and the correction written out: what changed in the statement or its proof, and why.
+  std::string correction = {};
 };
 
 }  // namespace flowcert::claims

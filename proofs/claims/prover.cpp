@@ -374,6 +374,10 @@ nlohmann::json result_to_json(const Claim& claim, const ClaimResult& r) {
                       {"boxes", r.boxes()},
                       {"time_s", r.time_s},
                       {"components", components_json(claim, r.components)}};
+  if (!claim.corrects.empty()) {
+    j["corrects"] = claim.corrects;
+    j["correction"] = claim.correction;
+  }
   if (r.refuted_component) {
     const ComponentResult& c = r.components[*r.refuted_component];
     j["counterexample"] = {{"component", claim.components[*r.refuted_component].name},

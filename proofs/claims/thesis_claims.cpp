@@ -8,43 +8,13 @@
 // power of ε that vanishes at ε = 0, where no box can be certified otherwise); `sufficient` forms
 // only imply the claim and are never used to refute.
 #include "flowcert/proofs/claims/thesis_claims.h"
+#include "flowcert/proofs/claims/internal/claim_building.h"
 
 namespace flowcert::claims {
 
 namespace {
 
-Ival two_over_sqrt3() { return Ival(2) / sqrt(Ival(3)); }
-
-/// β(λ) of Lemma 4.9 (lines 4848-4866): arcsin λ + arcsin((2/√3) sin(2 arcsin λ)).
-/// The extraction prints "2√ / 3"; we read 2/√3 as in the cited source [2] (Amenta-Bern).
-template <class T>
-T beta(const T& x) {
-  return asin(x) + asin(two_over_sqrt3() * sin(2 * asin(x)));
-}
-/// β(λ)/λ without the 0/0 at λ = 0: with a = arcsin λ and y = (2/√3) sin 2a,
-/// arcsin(y)/λ = asinc(y)·(2/√3)·2·sinc(2a)·asinc(λ).
-template <class T>
-T beta_over_arg(const T& x) {
-  const T a = asin(x);
-  const T y = two_over_sqrt3() * sin(2 * a);
-  return asinc(x) + asinc(y) * two_over_sqrt3() * 2 * sinc(2 * a) * asinc(x);
-}
-
-Box box(std::vector<std::pair<Rational, Rational>> sides) {
-  Box b;
-  for (auto& [lo, hi] : sides) {
-    b.lo.push_back(lo);
-    b.hi.push_back(hi);
-  }
-  return b;
-}
-
-Component component(std::string name, Relation relation, std::vector<Form> forms) {
-  return Component{std::move(name), relation, std::move(forms)};
-}
-
-const Relation GE = Relation::NonNegative;
-const Relation GT = Relation::Positive;
+using namespace building;
 
 std::vector<Claim> build() {
   std::vector<Claim> claims;
@@ -468,7 +438,17 @@ std::vector<Claim> build() {
        "delta = 9eps^2 + t(3/10 - 2eps - 9eps^2), r = sqrt(2delta - delta^2 + t'^2), t' = u/(1-u)",
        box({{0, q(1, 10)}, {0, 1}, {0, 1}}),
        {component("F(r) - (1 - delta - 6eps) >= 0", GE,
-                  {make_form("cleared", "K (see lem-6.3-min)", true,
+                  {make_form("as-stated", "F(r) - (1 - delta - 6eps)", true,
+                             [](const auto& x) {
+                               const auto& e = x[0];
+                               const auto d = 9 * sqr(e) + x[1] * (q(3, 10) - 2 * e - 9 * sqr(e));
+                               const auto t = x[2] / (1 - x[2]);
+                               const auto r = sqrt(2 * d - sqr(d) + sqr(t));
+                               const auto F = (2 * r * (1 - 3 * e) - 6 * e - 2 * sqr(d) + 9 * sqr(e)) /
+                                              (2 * (1 + d) * sqrt(sqr(r) + sqr(1 - d) - 1));
+                               return F - (1 - d - 6 * e);
+                             }),
+                   make_form("cleared", "K (see lem-6.3-min)", true,
                              [](const auto& x) {
                                const auto& e = x[0];
                                const auto d = 9 * sqr(e) + x[1] * (q(3, 10) - 2 * e - 9 * sqr(e));
@@ -478,6 +458,48 @@ std::vector<Claim> build() {
                                       2 * (1 + d) * (1 - d - 6 * e) * u;
                              })})},
        {0, true}});
+  // Not a thesis statement: certifies that the previous claim fails next to its lower end
+  // δ = 9ε² for *every* ε ∈ (0, 1/10], so that no sub-domain ε ≤ b exists. With a = 2(1−3ε),
+  // b = 6ε + 2δ² − 9ε², s² = 2δ − δ², C = 2(1+δ), F(r) = (a r − b)/(C√(r² − s²)) takes at
+  // r* = a s²/b (admissible: r* > s ⟺ a s > b) the value √(a² − (b/s)²)/C (exact identity:
+  // a r* − b = (a²s² − b²)/b, √(r*² − s²) = s√(a²s² − b²)/b). With δ = 9ε²h, h = 1 + v/100:
+  // b/s = (6 − 9ε + 162ε³h²)/(3√(2h − 9ε²h²)), free of the 0/0 at ε = 0.
+  {
+    auto h = [](const auto& x) { return 1 + x[1] / 100; };
+    auto b_over_s = [h](const auto& x) {
+      const auto& e = x[0];
+      return (6 - 9 * e + 162 * e * sqr(e) * sqr(h(x))) / (3 * sqrt(2 * h(x) - 9 * sqr(e) * sqr(h(x))));
+    };
+    add({"lem-6.3-min-fails-near-9eps2", "Lemma 6.3 as used by Corollary 6.6", "7301-7314, 7434-7467",
+         {"It can be verified that its derivative has a unique root corresponding to a global minimum",
+          "the inequality is enforced when 9ε2 < δ ≤ 3/10− 2ε"},
+         "1 - delta - 6eps > F(r*) at delta = 9eps^2(1 + v/100), r* = a s^2/b (a certified failure of "
+         "lem-6.3-min-on-cor-6.6 for every eps: it has no sub-domain eps <= b)",
+         "0 < eps <= 1/10, 0 < v <= 1 (delta = 9eps^2(1 + v/100) is in 9eps^2 < delta <= 3/10 - 2eps)",
+         {"eps", "v"}, "delta = 9eps^2(1 + v/100)", box({{0, q(1, 10)}, {0, 1}}),
+         {component("r* admissible: a - b/s > 0", GT,
+                    {make_form("as-stated", "2(1-3eps) - b/s", true,
+                               [b_over_s](const auto& x) { return 2 * (1 - 3 * x[0]) - b_over_s(x); })}),
+          component("1 - delta - 6eps - F(r*) > 0", GT,
+                    {make_form("as-stated", "1 - delta - 6eps - F(a s^2/b)", true,
+                               [h](const auto& x) {
+                                 const auto& e = x[0];
+                                 const auto d = 9 * sqr(e) * h(x);
+                                 const auto a = 2 * (1 - 3 * e);
+                                 const auto b = 6 * e + 2 * sqr(d) - 9 * sqr(e);
+                                 const auto s2 = 2 * d - sqr(d);
+                                 const auto r = a * s2 / b;
+                                 return 1 - d - 6 * e - (a * r - b) / (2 * (1 + d) * sqrt(sqr(r) - s2));
+                               }),
+                     make_form("closed-form", "1 - delta - 6eps - sqrt(a^2 - (b/s)^2)/C", true,
+                               [h, b_over_s](const auto& x) {
+                                 const auto& e = x[0];
+                                 const auto d = 9 * sqr(e) * h(x);
+                                 return 1 - d - 6 * e -
+                                        sqrt(sqr(2 * (1 - 3 * e)) - sqr(b_over_s(x))) / (2 * (1 + d));
+                               })})},
+         {0, true}});
+  }
   // The value the text gives "at this minimum" (lines 7316-7325) against 1 − δ − 6ε.
   add({"lem-6.3-final", "Lemma 6.3", "7314-7328",
        {"Calculating the value of the function at this minimum gives us",
@@ -619,7 +641,18 @@ std::vector<Claim> build() {
 }  // namespace
 
 const std::vector<Claim>& thesis_claims() {
-  static const std::vector<Claim> claims = build();
+  static const std::vector<Claim> claims = [] {
+    // Each corrected statement right after the printed one it repairs.
+    const std::vector<Claim> printed = build();
+    const std::vector<Claim> corrected = corrected_claims();
+    std::vector<Claim> all;
+    for (const Claim& p : printed) {
+      all.push_back(p);
+      for (const Claim& c : corrected)
+        if (c.corrects == p.id) all.push_back(c);
+    }
+    return all;
+  }();
   return claims;
 }
 

@@ -7,8 +7,12 @@
 
 namespace flowcert::claims {
 
-/// Every encoded claim, in thesis order.
+/// Every encoded claim, in thesis order: each statement as printed, followed by the corrected
+/// statements that repair it (`Claim::corrects`).
 const std::vector<Claim>& thesis_claims();
+/// The corrected statements alone (proofs/claims/corrected_claims.cpp), each naming the printed
+/// claim it repairs.
+std::vector<Claim> corrected_claims();
 /// The claim with this id, or nullptr.
 const Claim* find_claim(const std::string& id);
 

@@ -37,6 +37,8 @@ const std::map<std::string, Expected>& expectations() {
       {"lem-4.9", {Status::Certified, {{z, Rational(1, 4)}}}},
       {"lem-4.10-edge-angle", {Status::Refuted, {{z, Rational(1, 20)}}}},
       {"lem-4.10-compare", {Status::Certified, {{z, Rational(1, 20)}, {z, one}}}},
+      {"lem-4.10-compare-corrected", {Status::Certified, {{z, Rational(1, 20)}, {z, one}}}},
+      {"cor-4.11-18deg-corrected", {Status::Certified, {{z, Rational(1, 20)}, {Rational(1, 2), one}}}},
       {"cor-4.11-18deg", {Status::Certified, {{z, Rational(1, 20)}, {Rational(1, 2), one}}}},
       {"cor-4.11-1.3eps", {Status::Certified, {{z, Rational(1, 20)}}}},
       {"cor-4.11-5deg", {Status::Certified, {{z, Rational(1, 20)}}}},
@@ -45,14 +47,22 @@ const std::map<std::string, Expected>& expectations() {
       {"lem-4.16-asin", {Status::Certified, {{z, Rational(1, 100)}, {Rational(1, 3), one}}}},
       {"lem-4.16-reach", {Status::Certified, {{z, Rational(1, 100)}, {Rational(1, 3), one}}}},
       {"lem-4.16-cone-angle", {Status::Refuted, {{z, Rational(1, 100)}}}},
+      {"lem-4.16-cone-angle-corrected", {Status::Certified, {{z, Rational(1, 100)}}}},
       {"lem-5.1", {Status::Certified, {{z, Rational(7, 50)}}}},
       {"lem-5.2-xi", {Status::Certified, {{z, Rational(7, 50)}}}},
       {"lem-6.3-min", {Status::Refuted, {{z, Rational(1, 10)}, {z, one}, {z, one}}}},
       {"lem-6.3-min-on-cor-6.6", {Status::Refuted, {{z, Rational(1, 10)}, {z, one}, {z, one}}}},
+      {"lem-6.3-exact-min-low", {Status::Certified, {{z, Rational(3, 10)}, {z, one}, {z, one}}}},
+      {"lem-6.3-exact-min-high", {Status::Certified, {{z, Rational(1, 10)}, {z, one}, {z, one}}}},
+      {"lem-6.3-min-fails-near-9eps2", {Status::Certified, {{z, Rational(1, 10)}, {z, one}}}},
       {"lem-6.3-final", {Status::Refuted, {{z, Rational(1, 10)}, {z, one}}}},
       {"lem-6.4", {Status::Refuted, {{z, Rational(1, 3)}, {z, one}}}},
+      {"lem-6.4-corrected", {Status::Certified, {{z, Rational(1, 3)}, {z, one}}}},
       {"cor-6.6", {Status::Certified, {{z, Rational(1, 10)}, {z, one}}}},
+      {"cor-6.6-corrected", {Status::Certified, {{z, Rational(3, 50)}}}},
       {"lem-6.7", {Status::Refuted, {{z, Rational(1, 10)}, {z, Rational(1, 2)}}}},
+      {"lem-6.7-corrected", {Status::Certified, {{z, Rational(1, 10)}, {z, Rational(1, 2)}}}},
+      {"lem-6.8-step", {Status::Certified, {{z, Rational(1, 10)}, {z, Rational(1, 2)}}}},
       {"lem-6.9-flat", {Status::Certified, {{z, Rational(3, 100)}}}},
       {"lem-6.9-11deg", {Status::Certified, {{z, Rational(3, 100)}}}},
       {"lem-6.9-acute", {Status::Certified, {{z, Rational(3, 100)}}}},
@@ -148,4 +158,76 @@ TEST_CASE("lem-6.7 counterexample checked with MPFR", "[claims][thesis]") {
   mpfr_div(ratio, ratio, den_hi, MPFR_RNDD);  // lower bound of k / true denominator
   REQUIRE(mpfr_cmp_d(ratio, 2.5) > 0);
   mpfr_clears(s, den, den_hi, sk, ratio, (mpfr_ptr)0);
+}
+
+TEST_CASE("every corrected statement sits right after the printed claim it repairs", "[claims][thesis]") {
+  const std::vector<Claim>& all = thesis_claims();
+  std::size_t corrected = 0;
+  std::string last_printed;
+  for (const Claim& c : all) {
+    INFO(c.id);
+    if (c.corrects.empty()) {
+      last_printed = c.id;
+      continue;
+    }
+    ++corrected;
+    REQUIRE(c.corrects == last_printed);
+    REQUIRE(find_claim(c.corrects) != nullptr);
+    REQUIRE(find_claim(c.corrects)->corrects.empty());
+    REQUIRE_FALSE(c.correction.empty());
+  }
+  REQUIRE(corrected == corrected_claims().size());
+  REQUIRE(corrected == 9);
+}
+
+namespace {
+
+/// `id` with its component `k`'s forms replaced by `form`: the same domain, another statement.
+Claim with_form(const std::string& id, std::size_t k, Form form) {
+  Claim claim = *find_claim(id);
+  claim.id += "-tightened";
+  claim.components[k].forms = {std::move(form)};
+  return claim;
+}
+
+}  // namespace
+
+// The corrected constants are certified with little to spare: tightening each one a little makes
+// the prover refute it, so the certificates above are not vacuous.
+TEST_CASE("tightened corrected statements are refuted", "[claims][thesis]") {
+  SECTION("Lemma 6.7: 3.76 instead of 3.77") {
+    const Claim c = with_form("lem-6.7-corrected", 0,
+                              make_form("eps-factored", "3.76 - k/(...)", true, [](const auto& x) {
+                                const auto k = (1 + x[1]) / (1 - x[1]);
+                                return q(376, 100) - k / (1 - x[0] * sqrt(k) - sqr(x[0]) * k);
+                              }));
+    REQUIRE(prove_on(c, c.domain, ProverOptions{}).status == Status::Refuted);
+  }
+  SECTION("Corollary 4.11: 17.5 degrees instead of 18") {
+    const Claim c = with_form("cor-4.11-18deg-corrected", 0,
+                              make_form("as-stated", "17.5 deg - ...", true, [](const auto& x) {
+                                return degrees(q(35, 2)) -
+                                       asin(q(123, 100) * x[0] / (2 * sin(asin(x[1] / q(246, 100)) / 2)));
+                              }));
+    REQUIRE(prove_on(c, c.domain, ProverOptions{}).status == Status::Refuted);
+  }
+  SECTION("Lemma 4.16 case 5 on eps <= 0.03 (it holds only up to about 0.023)") {
+    Claim c = *find_claim("lem-4.16-cone-angle-corrected");
+    c.domain.hi[0] = q(3, 100);
+    REQUIRE(prove_on(c, c.domain, ProverOptions{}).status == Status::Refuted);
+  }
+  SECTION("Lemma 6.3's exact minimum against 1.5 times Corollary 6.6's need") {
+    // At eps = 1/10, delta = 9/100 the margin is about 0.077 of gamma(delta) ~ 0.194.
+    const Claim c = with_form(
+        "lem-6.3-exact-min-high", 0, make_form("as-stated", "F(r) - 1.5 gamma", true, [](const auto& x) {
+          const auto d = q(9, 100) + x[1] * (q(21, 100) - 2 * x[0]);
+          const auto s = sqrt(2 * d - sqr(d));
+          const auto t = x[2] / (1 - x[2]);
+          const auto r = s * sqrt(1 + sqr(t));
+          const auto F = (2 * r * (1 - 3 * x[0]) - 6 * x[0] - 2 * sqr(d) + 9 * sqr(x[0])) /
+                         (2 * (1 + d) * sqrt(sqr(r) - sqr(s)));
+          return F - 3 * d / sqrt(4 * sqr(d) + sqr(1 - d));
+        }));
+    REQUIRE(prove_on(c, c.domain, ProverOptions{}).status == Status::Refuted);
+  }
 }

@@ -104,14 +104,14 @@ static std::string number(const std::optional<double>& x) {
 
 void print_verdict_table(std::ostream& out, const std::vector<Verdict>& verdicts) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-10s %-44s %-4s %11s %4s %-9s %10s  %s\n", "statement", "sample", "hyp",
+  std::snprintf(line, sizeof line, "%-19s %-44s %-4s %11s %4s %-9s %10s  %s\n", "statement", "sample", "hyp",
                 "worst", "rel", "bound", "margin", "status");
   out << line;
   static const char* rel[] = {"<=", "<", ">=", ">"};
   for (const Verdict& v : verdicts) {
     std::string sample = v.sample;
     if (sample.size() > 44) sample = sample.substr(0, 41) + "...";
-    std::snprintf(line, sizeof line, "%-10s %-44s %-4s %11s %4s %-9s %10s  %s\n", v.id.c_str(), sample.c_str(),
+    std::snprintf(line, sizeof line, "%-19s %-44s %-4s %11s %4s %-9s %10s  %s\n", v.id.c_str(), sample.c_str(),
                   v.hypotheses_met() ? "yes" : "no", number(v.worst).c_str(),
                   rel[static_cast<int>(v.direction)], number(v.bound).c_str(), number(v.margin()).c_str(),
                   to_string(v.status).c_str());

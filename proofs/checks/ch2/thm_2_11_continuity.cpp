@@ -8,13 +8,24 @@
 // bound the proof's own differential inequality gives with Lemma 2.7's constant, e^{2t}, is
 // reported as measured.doubled_exponent.
 #include "flowcert/proofs/checks/chapter2_common.h"
+#include "flowcert/proofs/checks/testing/doctors.h"
 
 namespace flowcert::checks {
 
 namespace {
 
+std::function<void(FlowLine&)>& second_line_doctor() {
+  static std::function<void(FlowLine&)> doctor;
+  return doctor;
+}
+
+struct Placed {
+  std::vector<Ival> position;
+  std::size_t piece = 0;  ///< index of the piece t falls on
+};
+
 /// φ(t, x) on a traced line, certified; nullopt when t cannot be placed in one piece.
-std::optional<std::vector<Ival>> position_at(const FlowLine& line, const Ival& t) {
+std::optional<Placed> position_at(const FlowLine& line, const Ival& t) {
   Ival start_time(0);
   for (std::size_t i = 0; i < line.pieces.size(); ++i) {
     const FlowPiece& piece = line.pieces[i];
@@ -29,11 +40,11 @@ std::optional<std::vector<Ival>> position_at(const FlowLine& line, const Ival& t
       std::vector<Ival> p;
       for (std::size_t a = 0; a < piece.start.size(); ++a)
         p.push_back(rational_ival(piece.driver[a]) + grow * rational_ival(piece.start[a] - piece.driver[a]));
-      return p;
+      return Placed{p, i};
     }
     if (!before_end) return std::nullopt;  // t too close to a breakpoint to place
     if (last) {
-      if (line.end == FlowEnd::CriticalPoint) return to_ival(piece.end);  // rests at the critical point
+      if (line.end == FlowEnd::CriticalPoint) return Placed{to_ival(piece.end), i};  // rests at the critical point
       return std::nullopt;
     }
     start_time = end_time;
@@ -41,10 +52,14 @@ std::optional<std::vector<Ival>> position_at(const FlowLine& line, const Ival& t
   return std::nullopt;
 }
 
-Verdict run_theorem_2_11(const Check& check, SampleContext& sample) {
-  Verdict v = chapter2_verdict(check, sample, false);
-  v.quantity = "max ‖φ(t,x) − φ(t,y)‖ / (e^t‖x − y‖) over close pairs and t ≤ 1";
-  InstanceTally modulus(Bound::AtMost), doubled(Bound::AtMost);
+/// Both moduli over the same traced pairs: e^t (the proof's) and e^{2t} (Grönwall with Lemma 2.7's
+/// constant). Shared by thm-2.11 and thm-2.11-corrected (traced once per sample).
+struct Moduli {
+  InstanceTally printed{Bound::AtMost}, doubled{Bound::AtMost};
+};
+
+Moduli measure_moduli(SampleContext& sample) {
+  Moduli m;
   const auto& probes = sample.probes();
   const std::size_t pairs = std::min<std::size_t>(sample.options().traced_lines, probes.size() / 2);
   const Rational tiny(1, 1 << 20);
@@ -53,33 +68,59 @@ Verdict run_theorem_2_11(const Check& check, SampleContext& sample) {
     ExactPoint y = x;
     for (std::size_t a = 0; a < y.size(); ++a) y[a] += tiny * (probes[2 * i + 1].x[a] - x[a]);
     const FlowLine lx = trace_flow(sample.kernel(), sample.complex(), x);
-    const FlowLine ly = trace_flow(sample.kernel(), sample.complex(), y);
+    FlowLine ly = trace_flow(sample.kernel(), sample.complex(), y);
+    if (second_line_doctor()) second_line_doctor()(ly);
     const Ival initial = sqrt(rational_ival(squared_length(minus(x, y))));
     for (int k : {16, 8, 4, 2, 1}) {
       const Ival t = Ival(Rational(1, k));
       const auto px = position_at(lx, t), py = position_at(ly, t);
       if (!px || !py) {
-        modulus.skip("t not placed on a piece");
+        m.printed.skip("t not placed on a piece");
+        m.doubled.skip("t not placed on a piece");
         continue;
       }
-      const Ival gap = sqrt(squared_norm(difference(*px, *py)));
+      const Ival gap = sqrt(squared_norm(difference(px->position, py->position)));
       const auto witness = [&] {
         return nlohmann::json{{"pair", i}, {"x", point_json(x)}, {"y", point_json(y)}, {"t", to_exact_string(Rational(1, k))},
                               {"distance_t", interval_json(gap)}, {"distance_0", interval_json(initial)}};
       };
-      modulus.record(gap / (exp(t) * initial), Ival(1), witness);
-      doubled.record(gap / (exp(Ival(2) * t) * initial), Ival(1), witness);
+      m.printed.record(gap / (exp(t) * initial), Ival(1), witness);
+      // Both still on their first piece with one driver d: φ(t,x) − φ(t,y) = e^{2t}(x − y) exactly
+      // (φ(t,z) = d + e^{2t}(z − d)), so the ratio is exactly 1; intervals alone cannot decide ≤ 1.
+      const bool same_first_piece = px->piece == 0 && py->piece == 0 && !lx.pieces.empty() &&
+                                    !ly.pieces.empty() && lx.pieces[0].driver == ly.pieces[0].driver &&
+                                    lx.pieces[0].start == x && ly.pieces[0].start == y;
+      if (same_first_piece)
+        m.doubled.record_decided(true, 1, witness);
+      else
+        m.doubled.record(gap / (exp(Ival(2) * t) * initial), Ival(1), witness);
     }
   }
+  return m;
+}
+
+Verdict run_theorem_2_11(const Check& check, SampleContext& sample, bool corrected) {
+  Verdict v = chapter2_verdict(check, sample, false);
+  v.quantity = corrected ? "max ‖φ(t,x) − φ(t,y)‖ / (e^{2t}‖x − y‖) over close pairs and t ≤ 1"
+                         : "max ‖φ(t,x) − φ(t,y)‖ / (e^t‖x − y‖) over close pairs and t ≤ 1";
+  const Moduli& m = sample.shared_result<Moduli>("thm-2.11.moduli", [&] { return measure_moduli(sample); });
   v.bound = 1;
-  finish_verdict(v, modulus, sample);
+  if (corrected) {
+    finish_verdict(v, m.doubled, sample);
+    return v;
+  }
+  finish_verdict(v, m.printed, sample);
   Verdict scratch;
-  doubled.finish_secondary(scratch, "e2t", "max ‖φ(t,x) − φ(t,y)‖ / (e^{2t}‖x − y‖) (≤ 1)");
+  m.doubled.finish_secondary(scratch, "e2t", "max ‖φ(t,x) − φ(t,y)‖ / (e^{2t}‖x − y‖) (≤ 1)");
   v.measured["doubled_exponent"] = scratch.measured["e2t"];
   return v;
 }
 
 }  // namespace
+
+void testing::tamper_theorem_2_11_line(std::function<void(FlowLine& line)> doctor) {
+  second_line_doctor() = std::move(doctor);
+}
 
 Check theorem_2_11() {
   Check c;
@@ -89,7 +130,19 @@ Check theorem_2_11() {
   c.statement = "φ_Q is continuous in x, with the proof's modulus ‖φ_Q(t, x) − φ_Q(t, y)‖ ≤ e^t‖x − y‖";
   c.measures = "close pairs traced exactly, compared at t = 1/16 … 1 with certified times";
   c.needs_surface = false;
-  c.run = [c](SampleContext& s) { return run_theorem_2_11(c, s); };
+  c.run = [c](SampleContext& s) { return run_theorem_2_11(c, s, false); };
+  return c;
+}
+
+// The corrected modulus (docs/errata.md, thm-2.11): Lemma 2.7 gives dλ/dτ ≤ 4λ for λ = ‖x − y‖²,
+// so the proof's argument yields ‖φ(t, x) − φ(t, y)‖ ≤ e^{2t}‖x − y‖ and δ ≤ ε/e^{2t}.
+Check theorem_2_11_corrected() {
+  Check c = theorem_2_11();
+  c.id = "thm-2.11-corrected";
+  c.reference = "Theorem 2.11 (corrected modulus)";
+  c.statement = "φ_Q is continuous in x, with the modulus the proof's argument gives: ‖φ_Q(t, x) − φ_Q(t, y)‖ ≤ e^{2t}‖x − y‖";
+  c.measures += "; a pair on the first piece of one driver is decided exactly (ratio 1)";
+  c.run = [c](SampleContext& s) { return run_theorem_2_11(c, s, true); };
   return c;
 }
 

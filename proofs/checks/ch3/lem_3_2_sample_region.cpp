@@ -93,14 +93,16 @@ Verdict run_part1(const Check& check, SampleContext& sample) {
   return v;
 }
 
-Verdict run_part2(const Check& check, SampleContext& sample) {
+/// Part 2 as printed (ball centred at x) or as the proof computes it (centred at x̂: r is the
+/// distance from x̂ of the farthest point of L(x); docs/errata.md, lem-3.2-2).
+Verdict run_part2_reading(const Check& check, SampleContext& sample, bool centred_at_x_hat) {
   Verdict v = prepare(check, sample);
   if (!sample.surface()) return v.status = Status::HypothesisUnmet, v.detail = "needs a surface", v;
-  v.quantity = "max ‖a − x‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)";
+  v.quantity = centred_at_x_hat ? "max ‖a − x̂‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)"
+                                : "max ‖a − x‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)";
   const Ival eps = Ival(sample.epsilon_rational());
-  InstanceTally inner(Bound::AtMost), nested(Bound::AtMost);
-  double proof_reading = 0;
-  for (const Site& x : lemma_points(sample, inner)) {
+  InstanceTally at_x(Bound::AtMost), at_x_hat(Bound::AtMost), nested(Bound::AtMost);
+  for (const Site& x : lemma_points(sample, at_x)) {
     const GroundTruth& t = *x.truth;
     const Ival& f = t.feature_size;
     const Ival lambda = t.distance / f, mu0 = t.mu / f;
@@ -109,16 +111,18 @@ Verdict run_part2(const Check& check, SampleContext& sample) {
     for (SiteId a : x.closest) {
       const auto ai = to_ival(sample.points().exact_point(a));
       const Ival distance = sqrt(squared_norm(difference(ai, xi)));
-      inner.record(distance / (r_mu0 * f), Ival(1), [&] {
+      const Ival distance_x_hat = sqrt(squared_norm(difference(ai, t.closest)));
+      const auto witness = [&] {
         nlohmann::json w = with_site(x.witness, a, sample);
         w["lambda"] = interval_json(lambda);
         w["f_hat"] = interval_json(f);
         w["distance_a_x"] = interval_json(distance);
+        w["distance_a_x_hat"] = interval_json(distance_x_hat);
         w["r_mu0_f"] = interval_json(r_mu0 * f);
         return w;
-      });
-      proof_reading = std::max(proof_reading,
-                               surfaces::upper_double(sqrt(squared_norm(difference(ai, t.closest))) / (r_mu0 * f)));
+      };
+      at_x.record(distance / (r_mu0 * f), Ival(1), witness);
+      at_x_hat.record(distance_x_hat / (r_mu0 * f), Ival(1), witness);
     }
     const auto below_one = compare(lambda, Bound::Below, Ival(1));
     if (!below_one || !*below_one) {
@@ -129,12 +133,20 @@ Verdict run_part2(const Check& check, SampleContext& sample) {
     nested.record(r_mu0 / r, Ival(1), x.witness);
   }
   v.bound = 1;
-  finish_verdict(v, inner, sample);
+  finish_verdict(v, centred_at_x_hat ? at_x_hat : at_x, sample);
   nested.finish_secondary(v, "nested_balls", "r_µ₀(ε,λ)/r(ε,λ) (B(x, r_µ₀f) ⊆ B(x, rf): ≤ 1)");
-  v.measured["proof_reading"] = {
-      {"quantity", "max ‖a − x̂‖/(r_µ₀(ε,λ)f(x̂)): the ball centred at x̂, as the proof computes r"},
-      {"worst", proof_reading}};
+  if (!centred_at_x_hat)
+    v.measured["proof_reading"] = {
+        {"quantity", "max ‖a − x̂‖/(r_µ₀(ε,λ)f(x̂)): the ball centred at x̂, as the proof computes r"},
+        {"worst", at_x_hat.worst() ? nlohmann::json(*at_x_hat.worst()) : nlohmann::json()},
+        {"instances_violated", at_x_hat.violated()},
+        {"check", "lem-3.2-2-corrected"}};
   return v;
+}
+
+Verdict run_part2(const Check& check, SampleContext& sample) { return run_part2_reading(check, sample, false); }
+Verdict run_part2_corrected(const Check& check, SampleContext& sample) {
+  return run_part2_reading(check, sample, true);
 }
 
 Verdict run_part3(const Check& check, SampleContext& sample) {
@@ -194,6 +206,13 @@ Check lemma_3_2_part1() {
 Check lemma_3_2_part2() {
   return make("2", "L(x) ⊂ B(x, r_µ₀(ε,λ)f(x̂)) ⊆ B(x, r(ε,λ)f(x̂))",
               "‖a − x‖ ≤ r_µ₀f for a ∈ A_P(x) ⊂ L(x); r_µ₀ ≤ r", run_part2);
+}
+// The ball centred at x̂, as the proof computes r (docs/errata.md, lem-3.2-2).
+Check lemma_3_2_part2_corrected() {
+  Check c = make("2-corrected", "L(x) ⊂ B(x̂, r_µ₀(ε,λ)f(x̂)) ⊆ B(x̂, r(ε,λ)f(x̂)) (the ball centred at x̂, as the proof computes r)",
+                 "‖a − x̂‖ ≤ r_µ₀f for a ∈ A_P(x) ⊂ L(x); r_µ₀ ≤ r", run_part2_corrected);
+  c.reference = "Lemma 3.2 (2), corrected centre";
+  return c;
 }
 Check lemma_3_2_part3() {
   return make("3", "L(x) lies in the cone with apex x, axis x̂ − x, half-angle ψ = arcsin(r(ε,λ)/ℓ(ε,λ))",

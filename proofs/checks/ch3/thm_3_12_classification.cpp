@@ -11,10 +11,13 @@
 
 namespace flowcert::checks {
 
-static Verdict run_theorem_3_12(const Check& check, SampleContext& sample) {
+/// `surface_reading`: the corrected statement (c is a *surface* critical point iff both angles
+/// exceed 70°, the pairing Corollaries 3.9 and 3.11 give) instead of the printed one.
+static Verdict run_theorem_3_12(const Check& check, SampleContext& sample, bool surface_reading) {
   Verdict v = pole_verdict(check, sample, Rational(1, 5), "1/5");
   if (!sample.surface()) return needs_surface(v);
-  v.quantity = "instances (c, p) where [c medial] ≠ [both angles > 70°]";
+  v.quantity = surface_reading ? "instances (c, p) where [c surface] ≠ [both angles > 70°]"
+                               : "instances (c, p) where [c medial] ≠ [both angles > 70°]";
   InstanceTally tally(Bound::AtMost);
   std::size_t reading_instances = 0, reading_violations = 0, undecided = 0;
   nlohmann::json reading_witness;
@@ -53,7 +56,7 @@ static Verdict run_theorem_3_12(const Check& check, SampleContext& sample) {
         tally.skip("an angle not separated from 70°");
         continue;
       }
-      const bool holds = is_medial(kind) == *both;
+      const bool holds = (surface_reading ? kind == CriticalClass::Surface : is_medial(kind)) == *both;
       tally.record_decided(holds, holds ? 0 : 1, w);
       ++reading_instances;
       if ((kind == CriticalClass::Surface) != *both) {
@@ -80,7 +83,17 @@ Check theorem_3_12() {
   c.lines = "4061-4068";
   c.statement = "ε ≤ 1/5, p ∈ A_P(c) ⇒ (c is a medial axis critical point ⇔ ∠(c − p, ν⁺_p) > 70° and ∠(c − p, ν⁻_p) > 70°)";
   c.measures = "the equivalence at every critical point of index ≥ 1 and p ∈ A_P(c), ground-truth class";
-  c.run = [c](SampleContext& s) { return run_theorem_3_12(c, s); };
+  c.run = [c](SampleContext& s) { return run_theorem_3_12(c, s, false); };
+  return c;
+}
+
+// The classes swapped (docs/errata.md, thm-3.12): what Corollaries 3.9 and 3.11 imply.
+Check theorem_3_12_corrected() {
+  Check c = theorem_3_12();
+  c.id = "thm-3.12-corrected";
+  c.reference = "Theorem 3.12 (classes swapped, from Corollaries 3.9 and 3.11)";
+  c.statement = "ε ≤ 1/5, p ∈ A_P(c) ⇒ (c is a surface critical point ⇔ ∠(c − p, ν⁺_p) > 70° and ∠(c − p, ν⁻_p) > 70°)";
+  c.run = [c](SampleContext& s) { return run_theorem_3_12(c, s, true); };
   return c;
 }
 

@@ -48,6 +48,11 @@ void tamper_proposition_2_19_planar(std::function<void(PlanarUnstableManifold& m
 /// prop-2.19: the same for the weighted Outflow in R³ (unstable_weighted_3.h).
 void tamper_proposition_2_19_weighted_3(std::function<void(WeightedUnstableManifold3& manifold)> doctor);
 
+// ---- Chapter 2 ----
+/// thm-2.11 and thm-2.11-corrected: doctors the flow line traced from the second point y of each
+/// close pair (e.g. pushed off faster than e^{2t}).
+void tamper_theorem_2_11_line(std::function<void(FlowLine& line)> doctor);
+
 // ---- Chapter 4 ----
 /// lem-4.5: doctors each flow line traced from a probe x (a counterexample to flow-tightness).
 void tamper_lemma_4_5_line(std::function<void(FlowLine& line, const ExactPoint& x)> doctor);

@@ -390,3 +390,63 @@ TEST_CASE("Chapter 2 checks report degenerate on a cocircular grid", "[checks][c
   // statements without critical points still run on degenerate input
   REQUIRE(status_of("lem-2.7", *s) == Status::Holds);
 }
+
+// ---- Corrected statements (docs/errata.md): each encoded beside the printed one -----------------
+
+TEST_CASE("corrected statements hold where the printed ones are violated", "[checks][corrected]") {
+  auto s = sample_of(ellipse(), 0.1);
+  for (const char* id : {"thm-2.11", "lem-3.2-2", "thm-3.12", "lem-5.2"}) {
+    const std::string corrected = std::string(id) + "-corrected";
+    const Check* printed_check = find_check(id);
+    const Check* corrected_check = find_check(corrected);
+    REQUIRE(corrected_check != nullptr);
+    // listed right after the printed statement
+    REQUIRE(corrected_check == printed_check + 1);
+    REQUIRE(corrected_check->lines == printed_check->lines);
+    CHECK(status_of(id, *s) == Status::Violated);
+    const Verdict v = run(corrected, *s);
+    CHECK(v.status == Status::Holds);
+    CHECK(v.hypotheses_met());
+  }
+  // the exact same-piece shortcut is what decides Theorem 2.11's equality cases
+  const Verdict modulus = run("thm-2.11-corrected", *s);
+  CHECK(modulus.worst.value() == 1);
+}
+
+TEST_CASE("corrected statements say violated on constructed counterexamples", "[checks][corrected][violated]") {
+  SECTION("Theorem 3.12, classes swapped: surface critical points passed off as medial") {
+    Doctoring everything_medial;
+    everything_medial.feature_scale = Rational(1, 10);
+    everything_medial.zero_medial_distance = true;
+    REQUIRE(status_of("thm-3.12-corrected", *doctored(everything_medial)) == Status::Violated);
+  }
+  SECTION("Lemma 3.2 (2) centred at x-hat: f shrunk tenfold shrinks the ball") {
+    Doctoring small_f;
+    small_f.feature_scale = Rational(1, 10);
+    REQUIRE(status_of("lem-3.2-2-corrected", *doctored(small_f)) == Status::Violated);
+  }
+  SECTION("Theorem 2.11 with e^{2t}: the second line of each pair pushed off twice as far") {
+    auto s = sample_of(ellipse(), 0.1);
+    tamper_theorem_2_11_line([](FlowLine& line) {
+      if (line.pieces.empty()) return;
+      FlowPiece& first = line.pieces[0];
+      for (std::size_t a = 0; a < first.start.size(); ++a)
+        first.start[a] = first.driver[a] + 2 * (first.start[a] - first.driver[a]);
+    });
+    const Status doctored_status = status_of("thm-2.11-corrected", *s);
+    tamper_theorem_2_11_line({});
+    REQUIRE(doctored_status == Status::Violated);
+    auto clean = sample_of(ellipse(), 0.1);
+    REQUIRE(status_of("thm-2.11-corrected", *clean) == Status::Holds);
+  }
+  SECTION("Lemma 5.2 off the core: a zero of v_P at probes off the core") {
+    auto s = sample_of(ellipse(), 0.1);
+    auto fresh = SampleContext::from_points("doctored field", s->points(), ellipse(), test_options());
+    SampleDoctor::tamper_gradient(*fresh, [&fresh](const ExactPoint& x) {
+      GeneralizedGradient g = fresh->kernel().generalized_gradient(x);
+      for (auto& c : g.vector) c = 0;
+      return g;
+    });
+    REQUIRE(status_of("lem-5.2-corrected", *fresh) == Status::Violated);
+  }
+}

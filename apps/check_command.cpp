@@ -8,7 +8,9 @@
 // files; verdicts per DESIGN.md "Verdicts". Violated statements are results: exit 0.
 #include "flowcert/algorithms/delaunay/delaunay_complex.h"
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
+#include "flowcert/io/decimal.h"
 #include "flowcert/apps/progress.h"
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
@@ -211,16 +213,17 @@ int run_bounds(const BoundsArguments& args) {
   for (const BoundRow& row : rows) {
     const Verdict& v = row.verdict;
     static const char* rel[] = {"<=", "<", ">=", ">"};
-    char line[512];
-    std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%zu,%zu,%.6g,%s,%.6g,%s", row.eps_target, row.epsilon_upper,
-                  row.epsilon_lower, row.points, row.critical_points, v.worst ? *v.worst : NAN,
-                  rel[static_cast<int>(v.direction)], v.bound ? *v.bound : NAN, to_string(v.status).c_str());
-    table << line;
+    // certified numbers rounded outward (6 significant digits); the target as given
+    auto up = [](double x) { return rounded_decimal(x, 6, Rounding::Up); };
+    table << shortest_decimal(row.eps_target) << "," << up(row.epsilon_upper) << ","
+          << rounded_decimal(row.epsilon_lower, 6, Rounding::Down) << "," << row.points << "," << row.critical_points
+          << "," << worst_text(v, 6) << "," << rel[static_cast<int>(v.direction)] << "," << bound_text(v, 6) << ","
+          << to_string(v.status);
     if (separation) {
-      const double eu = row.epsilon_upper;
-      std::snprintf(line, sizeof line, ",%.6g,%.6g,%.6g,%.6g,%zu,%zu", *row.max_s_over_f_surface, eu * eu,
-                    *row.max_m_over_f_medial, 2 * eu * eu, row.surface_points, row.medial_points);
-      table << line;
+      const Rational eu(row.epsilon_upper);
+      table << "," << up(*row.max_s_over_f_surface) << "," << rounded_decimal(eu * eu, 6, Rounding::Up) << ","
+            << up(*row.max_m_over_f_medial) << "," << rounded_decimal(2 * eu * eu, 6, Rounding::Up) << ","
+            << row.surface_points << "," << row.medial_points;
     }
     table << "\n";
   }
@@ -242,18 +245,19 @@ Command register_check(CLI::App& app) {
   sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
   sub->add_option("--suite", args->suite, "built-in suite: quick, full or smoke")->check(CLI::IsMember({"quick", "full", "smoke"}));
   sub->add_option("--surface", args->surface, "surface SPEC (name:key=value,...)");
-  sub->add_option("--eps", args->eps, "sampling densities E1,E2,... (certified samples)")->delimiter(',');
-  sub->add_option("--seeds", args->seeds, "samples per ε (seeds 1..K)");
-  sub->add_option("--delta-ratio", args->delta_ratio, "tight (ε, δ)-samples with δ/ε >= R");
+  sub->add_option("--eps", args->eps, "sampling densities E1,E2,... (certified samples)")->delimiter(',')->check(open_unit_interval());
+  sub->add_option("--seeds", args->seeds, "samples per ε (seeds 1..K)")->check(within(1L, kMaxSeeds));
+  sub->add_option("--delta-ratio", args->delta_ratio, "tight (ε, δ)-samples with δ/ε >= R")->check(open_unit_interval());
   sub->add_option("--points", args->points, "run on an existing point file (with --surface for ground truth)");
   sub->add_flag("--weighted", args->weighted, "with --points: the last column is the weight");
   sub->add_flag("--exact-input", args->exact_input, "with --points: read coordinates as exact rationals");
-  sub->add_option("--probes", args->probes, "random probe points per sample");
+  sub->add_option("--probes", args->probes, "random probe points per sample")->check(within(0L, kMaxProbes));
   sub->add_option("--inflow-budget", args->inflow_budget,
                   "R³ sites up to which prop-2.14/prop-2.20 compute every stable manifold (default 400; cost ≈ N^1.65)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--threads", args->threads, "workers of the streamed Inflow sweep (default: all cores)");
-  sub->add_option("--json", args->json, "write {\"verdicts\": [...]} to FILE ('-' for stdout)");
+      ->check(within(1L, kMaxPoints));
+  sub->add_option("--threads", args->threads, "workers of the streamed Inflow sweep (default: all cores)")
+      ->check(within(1L, kMaxThreads));
+  add_output_option(sub, "--json", args->json, "write {\"verdicts\": [...]} to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_check(*args); };
 }
@@ -263,7 +267,7 @@ Command register_classify(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("classify", "Label every critical point surface / medial-axis by pole angles");
   sub->add_option("FILE", args->file, "sample points")->required();
   sub->add_option("--surface", args->surface, "compare with the ground truth of surface SPEC");
-  sub->add_option("--json", args->json, "write the labels to FILE ('-' for stdout)");
+  add_output_option(sub, "--json", args->json, "write the labels to FILE ('-' for stdout)");
   return [args] { return run_classify(*args); };
 }
 
@@ -273,8 +277,8 @@ Command register_bounds(CLI::App& app) {
   sub->add_option("--theorem", args->theorem, "check id (thm-3.3, cor-3.4, cor-3.9, ...)")->required();
   sub->add_option("--surface", args->surface, "surface SPEC")->required();
   sub->add_option("--eps-range", args->range, "A:B:STEPS")->required();
-  sub->add_option("--seed", args->seed, "sampler seed");
-  sub->add_option("--csv", args->csv, "write the table as CSV to FILE ('-' for stdout)");
+  sub->add_option("--seed", args->seed, "sampler seed")->check(within(0.0, 18446744073709551615.0));
+  add_output_option(sub, "--csv", args->csv, "write the table as CSV to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_bounds(*args); };
 }

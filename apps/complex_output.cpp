@@ -2,6 +2,7 @@
 
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/svg_canvas.h"
+#include "flowcert/io/mesh_io.h"
 #include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
@@ -35,17 +36,13 @@ std::vector<topology::SimplexView> free_edges(const topology::SimplicialComplex&
   return out;
 }
 
-void write_coordinates(std::ostream& out, const ExactPoint& p) {
-  for (std::size_t a = 0; a < 3; ++a) out << (a ? " " : "") << (a < p.size() ? nearest_double(p[a]) : 0.0);
-}
-
-/// The vertex lines (nearest doubles, z = 0 in the plane) and "3 i j k" triangle lines that OFF
-/// and PLY share.
-void write_vertices_and_triangles(std::ostream& out, const topology::SimplicialComplex& k) {
-  for (std::size_t v = 0; v < k.vertex_count(); ++v) {
-    write_coordinates(out, k.position(topology::VertexId(static_cast<std::uint32_t>(v))));
-    out << "\n";
-  }
+/// The vertex lines (shortest round-trip doubles, z = 0 in the plane) and "3 i j k" triangle
+/// lines that OFF and PLY share.
+void write_vertices_and_triangles(std::ostream& out, const topology::SimplicialComplex& k, const std::string& title) {
+  std::vector<ExactPoint> positions;
+  for (std::size_t v = 0; v < k.vertex_count(); ++v)
+    positions.push_back(k.position(topology::VertexId(static_cast<std::uint32_t>(v))));
+  topology::write_double_vertices(out, topology::nearest_doubles(positions), title);
   for (std::size_t t = 0; t < k.count(2); ++t) {
     const auto s = k.simplex(2, t);
     out << "3 " << s[0].value() << " " << s[1].value() << " " << s[2].value() << "\n";
@@ -72,10 +69,11 @@ void write_json(std::ostream& out, const topology::SimplicialComplex& k, const s
   out << doc.dump(1) << "\n";
 }
 
-void write_off(std::ostream& out, const topology::SimplicialComplex& k) {
-  const auto edges = k.count(2) == 0 ? free_edges(k) : std::vector<topology::SimplexView>{};
+// The edges that are no side of a triangle are 2-vertex faces (the 1-dimensional parts).
+void write_off(std::ostream& out, const topology::SimplicialComplex& k, const std::string& title) {
+  const auto edges = free_edges(k);
   out << "OFF\n" << k.vertex_count() << " " << k.count(2) + edges.size() << " 0\n";
-  write_vertices_and_triangles(out, k);
+  write_vertices_and_triangles(out, k, title);
   for (const auto& e : edges) out << "2 " << e[0].value() << " " << e[1].value() << "\n";
 }
 
@@ -85,7 +83,7 @@ void write_ply(std::ostream& out, const topology::SimplicialComplex& k, const st
       << "element vertex " << k.vertex_count() << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "element face " << k.count(2) << "\nproperty list uchar int vertex_indices\n"
       << "element edge " << edges.size() << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
-  write_vertices_and_triangles(out, k);
+  write_vertices_and_triangles(out, k, title);
   for (const auto& e : edges) out << e[0].value() << " " << e[1].value() << "\n";
 }
 
@@ -130,8 +128,11 @@ void write_complex(const std::string& path, const topology::SimplicialComplex& c
   require_complex_extension(path, "output");
   if (ends_with(path, ".svg") && complex.vertex_count() && complex.position(topology::VertexId(0)).size() != 2)
     throw InputError(path + ": SVG output is for planar complexes; write .off, .ply or .json");
+  if ((ends_with(path, ".off") || ends_with(path, ".ply")) && complex.dimension() > 2)
+    throw InputError(path + ": OFF and PLY hold triangles and edges, and this complex has " +
+                     std::to_string(complex.count(3)) + " tetrahedra: write .json (exact, every simplex)");
   write_output(path, [&](std::ostream& out) {
-    if (ends_with(path, ".off")) write_off(out, complex);
+    if (ends_with(path, ".off")) write_off(out, complex, title);
     else if (ends_with(path, ".ply")) write_ply(out, complex, title);
     else if (ends_with(path, ".svg")) write_svg(out, complex, title);
     else write_json(out, complex, title);

@@ -87,8 +87,8 @@ Command register_critical(CLI::App& app) {
   sub->add_flag("--exact-input", args->exact_input,
                 "read every decimal or p/q as the exact rational it denotes (default: nearest double)");
   sub->add_flag("--dedupe", args->dedupe, "merge duplicate points instead of rejecting the input");
-  sub->add_option("--json", args->json, "write the JSON document to FILE ('-' for stdout)");
-  sub->add_option("--list", args->list, "write every critical point exactly to FILE ('-' for stdout)");
+  add_output_option(sub, "--json", args->json, "write the JSON document to FILE ('-' for stdout)");
+  add_output_option(sub, "--list", args->list, "write every critical point exactly to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no human summary on stdout");
   return [args] { return run_critical(*args); };
 }

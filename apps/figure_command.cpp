@@ -7,6 +7,7 @@
 // critical points of planar or spatial samples as ASCII PLY / legacy VTK point sets with index
 // and class attributes, for ParaView and MeshLab.
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/figures.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/sample_input.h"
@@ -35,8 +36,8 @@ struct SampleArguments {
 
   void add_to(CLI::App* sub) {
     sub->add_option("--surface", surface, "surface SPEC: sample it (with --eps) or give --points ground truth");
-    sub->add_option("--eps", eps, "sampling density of the certified adapted sample");
-    sub->add_option("--seed", seed, "sampler seed (default 1)");
+    sub->add_option("--eps", eps, "sampling density of the certified adapted sample")->check(open_unit_interval());
+    sub->add_option("--seed", seed, "sampler seed (default 1)")->check(within(0.0, 18446744073709551615.0));
     sub->add_option("--points", points, "a point file instead of a surface sample");
   }
 
@@ -200,9 +201,9 @@ Command register_figure(CLI::App& app) {
   sub->footer("Kinds:" + kinds);
   sub->add_option("KIND", args->kind, "critical, flow, stable (reconstruct, core, wrap: not yet)")->required();
   args->sample.add_to(sub);
-  sub->add_option("-o,--output", args->out, "FILE.svg ('-' for stdout)")->required();
-  sub->add_option("--grid", args->grid, "flow: a K x K lattice of start points (default 12)");
-  sub->add_option("--random", args->random, "flow: N random start points (seeded by --seed)");
+  add_output_option(sub, "-o,--output", args->out, "FILE.svg ('-' for stdout)")->required();
+  sub->add_option("--grid", args->grid, "flow: a K x K lattice of start points (default 12)")->check(within(1L, 1000L));
+  sub->add_option("--random", args->random, "flow: N random start points (seeded by --seed)")->check(within(0L, 1000000L));
   return [args] { return run_figure(*args); };
 }
 
@@ -211,7 +212,7 @@ Command register_export(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("export", "Export critical points as a PLY or VTK point set for 3D viewers");
   sub->add_option("KIND", args->kind, "critical")->required();
   args->sample.add_to(sub);
-  sub->add_option("-o,--output", args->out, "FILE.ply or FILE.vtk (ASCII)")->required();
+  add_output_option(sub, "-o,--output", args->out, "FILE.ply or FILE.vtk (ASCII)")->required();
   return [args] { return run_export(*args); };
 }
 

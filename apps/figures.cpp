@@ -1,5 +1,7 @@
 #include "flowcert/apps/figures.h"
 
+#include "flowcert/io/decimal.h"
+
 #include "flowcert/algorithms/flow/flow.h"
 #include "flowcert/algorithms/manifolds/stable_manifold_2.h"
 #include "flowcert/apps/svg_canvas.h"
@@ -114,10 +116,8 @@ void draw_sites(SvgCanvas& canvas, SampleContext& sample, double radius) {
 std::string sample_caption(SampleContext& sample) {
   std::string text = std::to_string(sample.points().size()) + " sample points";
   if (sample.epsilon()) {
-    char buffer[96];
-    std::snprintf(buffer, sizeof buffer, ", certified ε in [%.4g, %.4g]", sample.epsilon()->lower,
-                  sample.epsilon()->upper);
-    text += buffer;
+    text += ", certified ε in [" + rounded_decimal(sample.epsilon()->lower, 4, Rounding::Down) + ", " +
+            rounded_decimal(sample.epsilon()->upper, 4, Rounding::Up) + "]";
   }
   return text + "; computed exactly (rational arithmetic), drawn in doubles";
 }

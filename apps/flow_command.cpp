@@ -2,6 +2,7 @@
 #include "flowcert/algorithms/analysis/site_analysis.h"
 #include "flowcert/algorithms/flow/flow.h"
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/io/point_io.h"
 
@@ -139,8 +140,8 @@ Command register_flow(CLI::App& app) {
       ->check(CLI::IsMember({2, 3}));
   sub->add_flag("--weighted", args->weighted, "last column is the weight");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("--max-pieces", args->max_pieces, "stop after this many pieces");
-  sub->add_option("--json", args->json, "write the JSON document to FILE ('-' for stdout)");
+  sub->add_option("--max-pieces", args->max_pieces, "stop after this many pieces")->check(within(1L, 1000000000L));
+  add_output_option(sub, "--json", args->json, "write the JSON document to FILE ('-' for stdout)");
   return [args] { return run_flow(*args); };
 }
 

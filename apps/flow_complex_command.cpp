@@ -9,6 +9,7 @@
 #include "flowcert/algorithms/complex/flow_complex_3.h"
 #include "flowcert/algorithms/manifolds/unstable_manifold_2.h"
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/svg_frame.h"
 #include "flowcert/apps/unstable_3_command.h"
@@ -334,7 +335,7 @@ Command register_complex(CLI::App& app) {
   sub->add_option("FILE", args->file, "planar or 3D sites (the format of flowcert critical)")->required();
   sub->add_flag("--weighted", args->weighted, "last column is the weight");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("--json", args->out, "OUT.json with cells and incidences; '-' = stdout")->required();
+  add_output_option(sub, "--json", args->out, "OUT.json with cells and incidences; '-' = stdout")->required();
   return [args] { return run_complex(*args); };
 }
 
@@ -342,11 +343,12 @@ Command register_unstable(CLI::App& app) {
   auto args = std::make_shared<ComplexArguments>();
   CLI::App* sub = app.add_subcommand("unstable", "Unstable manifolds: exact flow closures of Voronoi faces (Prop. 2.19; 2D and 3D, weighted or not)");
   sub->add_option("FILE", args->file, "sites in R^2 or R^3 (the format of flowcert critical)")->required();
-  auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
-  sub->add_option("--index", args->index, "all critical points of this index (default 1: the saddles)")->excludes(id);
+  auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list")
+                 ->check(within(0L, kMaxCriticalId));
+  sub->add_option("--index", args->index, "all critical points of this index (default 1: the saddles)")->excludes(id)->check(within(0, 3));
   sub->add_flag("--weighted", args->weighted, "last column is the weight (Outflow across transversal power faces, planar and 3D)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("-o,--output", args->out,
+  add_output_option(sub, "-o,--output", args->out,
                   "2D: OUT.svg or OUT.json; 3D: OUT.json (exact), OUT.ply / OUT.off (meshes for viewers); '-' = JSON on stdout")
       ->required();
   return [args] { return run_unstable(*args); };

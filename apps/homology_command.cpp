@@ -36,7 +36,7 @@ Command register_homology(CLI::App& app) {
                   "boundary, orientability, genus");
   sub->add_option("FILE", args->file, "mesh or complex: .off, .ply (ASCII) or .json (docs/cli-homology.md)")
       ->required();
-  sub->add_option("--json", args->json, "write the JSON document to FILE ('-' for stdout)");
+  add_output_option(sub, "--json", args->json, "write the JSON document to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no human summary on stdout");
   return [args] { return run_homology(*args); };
 }

@@ -1,5 +1,6 @@
 // flowcert: the one program (DESIGN.md, "Command-line conventions").
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
 #include "flowcert/io/point_io.h"
 
 #include <iostream>
@@ -41,21 +42,35 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << "flowcert: error: " << e.what() << " (see flowcert --help)\n";
     return 2;
   }
+  // Outputs are staged while the command runs and committed only when it returns (apps/output.h):
+  // an error leaves nothing written.
   try {
+    flowcert::app::check_distinct_outputs();
     for (auto& [subcommand, run] : commands)
-      if (subcommand->parsed()) return run();
+      if (subcommand->parsed()) {
+        const int code = run();
+        flowcert::app::commit_outputs();
+        return code;
+      }
     std::cerr << "flowcert: no subcommand\n";
     return 2;
   } catch (const flowcert::InputError& e) {
+    flowcert::app::discard_outputs();
     std::cerr << "flowcert: error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
+    flowcert::app::discard_outputs();
     std::cerr << "flowcert: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    flowcert::app::discard_outputs();
+    std::cerr << "flowcert: error: out of memory (the input or an option asks for more than this machine has)\n";
+    return 2;
   } catch (const std::exception& e) {
+    flowcert::app::discard_outputs();
     std::cerr << "flowcert: internal error: " << e.what() << "\n";
     return 1;
   }

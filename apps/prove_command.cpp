@@ -4,6 +4,7 @@
 //
 // Certified interval branch and bound on the thesis's numeric claims (proofs/claims/).
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/progress.h"
 #include "flowcert/io/point_io.h"
@@ -87,7 +88,7 @@ int run_recheck(const ProveArguments& args) {
 }
 
 void write_certificate(const std::string& dir, const std::string& name, const nlohmann::json& j) {
-  std::filesystem::create_directories(dir);
+  prepare_output_directory(dir);
   write_output((std::filesystem::path(dir) / name).string(),
                [&](std::ostream& out) { out << j.dump(1) << "\n"; });
 }
@@ -178,9 +179,9 @@ Command register_prove(CLI::App& app) {
   sub->add_option("ID", args->ids, "Claim ids (see --list)");
   sub->add_flag("--all", args->all, "Every claim");
   sub->add_flag("--list", args->list, "List the claims");
-  sub->add_option("--json", args->json, "Write the results as JSON ('-' = stdout)");
-  sub->add_option("--budget", args->budget, "Boxes examined per claim component");
-  sub->add_option("--certificate-dir", args->certificate_dir,
+  add_output_option(sub, "--json", args->json, "Write the results as JSON ('-' = stdout)");
+  sub->add_option("--budget", args->budget, "Boxes examined per claim component")->check(within(1L, 100000000L));
+  add_output_directory_option(sub, "--certificate-dir", args->certificate_dir,
                   "Write a certificate (box list) per certified claim or sub-domain");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   sub->add_option("--recheck", args->recheck, "Re-verify certificate files")->expected(1, -1);

@@ -317,7 +317,7 @@ void add_common(CLI::App* sub, ReconstructArguments& args) {
   sub->add_option("FILE", args.file, "sample points in R² or R³ (the formats of flowcert critical)")->required();
   sub->add_option("--surface", args.surface, "the sampled surface, e.g. ellipse:a=2,b=1 (only certifies ε; Separate never reads it)");
   sub->add_flag("--exact-input", args.exact_input, "read the points as exact rationals");
-  sub->add_option("--json", args.json_out, "machine-readable summary ('-' = stdout)");
+  add_output_option(sub, "--json", args.json_out, "machine-readable summary ('-' = stdout)");
 }
 
 }  // namespace
@@ -326,8 +326,8 @@ Command register_reconstruct(CLI::App& app) {
   auto args = std::make_shared<ReconstructArguments>();
   CLI::App* sub = app.add_subcommand("reconstruct", "Algorithm Reconstruct (thesis Fig. 4.1): the boundary of the union of inner stable manifolds");
   add_common(sub, *args);
-  sub->add_option("-o,--output", args->out, "Σ̃ as OUT.svg / .off / .ply / .json (exact)");
-  sub->add_option("--volume", args->volume, "cl S̃ (the union of inner stable manifolds) as .svg / .off / .ply / .json");
+  add_output_option(sub, "-o,--output", args->out, "Σ̃ as OUT.svg / .off / .ply / .json (exact)");
+  add_output_option(sub, "--volume", args->volume, "cl S̃ (the union of inner stable manifolds) as .svg / .off / .ply / .json");
   return [args] { return run_reconstruct(*args); };
 }
 
@@ -336,7 +336,7 @@ Command register_core(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("core", "The medial-axis core (thesis Ch. 5): the union of inner unstable manifolds");
   add_common(sub, *args);
   sub->add_option("--extend", args->extend, "ratio=R,angle=DEGREES: add the flow closure of the Voronoi edges (R²) or facets (R³) meeting either condition (Dey–Zhao style, Thm 5.4)");
-  sub->add_option("-o,--output", args->out, "the core as OUT.svg / .off / .ply / .json (exact)");
+  add_output_option(sub, "-o,--output", args->out, "the core as OUT.svg / .off / .ply / .json (exact)");
   return [args] { return run_core(*args); };
 }
 

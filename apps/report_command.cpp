@@ -7,6 +7,7 @@
 // plots, the `critical` figure of apps/figures.h. Writes DIR/index.html and DIR/verdicts.json
 // (the document of `flowcert check --json`).
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/figures.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/progress.h"
@@ -103,10 +104,7 @@ int run_report(const ReportArguments& args) {
     validate_eps(args.figure_eps);
   }
   if (args.out.empty()) throw InputError("-o DIR must not be empty");
-  std::error_code error;
-  std::filesystem::create_directories(args.out, error);
-  if (error || !std::filesystem::is_directory(args.out))
-    throw InputError("-o " + args.out + ": cannot create the directory");
+  prepare_output_directory(args.out);
 
   // ---- run: suite, bound sweeps, figure (one progress line over all of them)
   const auto start = Clock::now();
@@ -189,15 +187,15 @@ Command register_report(CLI::App& app) {
   sub->add_option("--suite", args->suite, "built-in suite: quick, full or smoke")
       ->check(CLI::IsMember({"quick", "full", "smoke"}));
   sub->add_option("--surface", args->surface, "instead of a suite: samples of surface SPEC ...");
-  sub->add_option("--eps", args->eps, "... at these densities E1,E2,...")->delimiter(',');
+  sub->add_option("--eps", args->eps, "... at these densities E1,E2,...")->delimiter(',')->check(open_unit_interval());
   sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
-  sub->add_option("--probes", args->probes, "random probe points per sample");
-  sub->add_option("-o,--output", args->out, "directory for index.html and verdicts.json (default flowcert-report)");
+  sub->add_option("--probes", args->probes, "random probe points per sample")->check(within(0L, kMaxProbes));
+  add_output_directory_option(sub, "-o,--output", args->out, "directory for index.html and verdicts.json (default flowcert-report)");
   sub->add_option("--bounds", args->bounds, "checks to reproduce over a range of ε (default cor-3.4; 'none')");
   sub->add_option("--bound-surface", args->bound_surface, "surface of the bound sweeps (default ellipse:a=2,b=1)");
   sub->add_option("--bound-range", args->bound_range, "A:B:STEPS of the bound sweeps (default 0.02:0.3:8)");
   sub->add_option("--figure-surface", args->figure_surface, "planar surface of the critical figure ('none' to omit)");
-  sub->add_option("--figure-eps", args->figure_eps, "ε of the figure's sample (default 0.1)");
+  sub->add_option("--figure-eps", args->figure_eps, "ε of the figure's sample (default 0.1)")->check(open_unit_interval());
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_report(*args); };
 }

@@ -1,5 +1,7 @@
 #include "flowcert/apps/report_html.h"
 
+#include "flowcert/io/decimal.h"
+
 #include "flowcert/apps/svg_canvas.h"
 
 #include <CGAL/version.h>
@@ -27,12 +29,11 @@ namespace {
 #define FLOWCERT_STRINGIFY_(x) #x
 #define FLOWCERT_STRINGIFY(x) FLOWCERT_STRINGIFY_(x)
 
-std::string number(const std::optional<double>& x, const char* format = "%.4g") {
-  if (!x || !std::isfinite(*x)) return "-";
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, *x);
-  return buffer;
+/// A certified upper end (4 significant digits, rounded up); "-" when absent.
+std::string upper_text(const std::optional<double>& x) {
+  return x ? rounded_decimal(*x, 4, Rounding::Up) : std::string("-");
 }
+std::string upper_text(const Rational& x) { return rounded_decimal(x, 4, Rounding::Up); }
 
 std::string status_class(Status s) { return "status-" + to_string(s); }
 
@@ -78,8 +79,8 @@ void verdict_table(std::ostringstream& out, const std::vector<Verdict>& verdicts
     out << "<tr class=\"verdict " << status_class(v.status) << "\" id=\"v-" << i + 1 << "\"><td class=\"num\"><a href=\"#d-"
         << i + 1 << "\">" << i + 1 << "</a></td><td>" << xml_escape(v.id) << "</td><td>" << xml_escape(v.reference)
         << "</td><td>" << xml_escape(v.sample) << "</td><td>" << (v.hypotheses_met() ? "yes" : "no") << "</td><td>"
-        << xml_escape(v.quantity) << "</td><td class=\"num\">" << number(v.worst) << "</td><td>" << relation(v.direction)
-        << "</td><td class=\"num\">" << number(v.bound) << "</td><td class=\"num\">" << number(v.margin())
+        << xml_escape(v.quantity) << "</td><td class=\"num\">" << worst_text(v) << "</td><td>" << relation(v.direction)
+        << "</td><td class=\"num\">" << bound_text(v) << "</td><td class=\"num\">" << margin_text(v)
         << "</td><td class=\"status\">" << to_string(v.status) << "</td></tr>\n";
   }
   out << "</tbody>\n</table>\n";
@@ -109,8 +110,8 @@ void verdict_details(std::ostringstream& out, const std::vector<Verdict>& verdic
       for (const checks::Hypothesis& h : v.hypotheses)
         out << "<tr><td>" << xml_escape(h.name) << "</td><td>" << xml_escape(h.required) << "</td><td>"
             << xml_escape(h.actual) << "</td><td>" << (h.met ? "yes" : "no") << "</td></tr>\n";
-      out << "</tbody></table>\n<p>" << xml_escape(v.quantity) << ": worst " << number(v.worst, "%.8g") << " "
-          << relation(v.direction) << " bound " << number(v.bound, "%.8g") << "</p>\n<h4>measured</h4>\n"
+      out << "</tbody></table>\n<p>" << xml_escape(v.quantity) << ": worst " << worst_text(v, 8) << " "
+          << relation(v.direction) << " bound " << bound_text(v, 8) << "</p>\n<h4>measured</h4>\n"
           << json_block(v.measured) << "\n";
       if (!v.witness.is_null()) out << "<h4>witness</h4>\n" << json_block(v.witness) << "\n";
       out << "</details>\n";
@@ -137,16 +138,16 @@ void bound_section(std::ostringstream& out, const BoundPlot& plot, std::size_t k
   if (separation) out << "<th>max s/f (surface)</th><th>ε²</th><th>max m/f (medial)</th><th>2ε²</th>";
   out << "</tr></thead><tbody>\n";
   for (const BoundRow& r : plot.rows) {
-    out << "<tr class=\"" << status_class(r.verdict.status) << "\"><td class=\"num\">" << number(r.eps_target)
-        << "</td><td class=\"num\">" << number(r.epsilon_upper) << "</td><td class=\"num\">" << r.points
-        << "</td><td class=\"num\">" << r.critical_points << "</td><td class=\"num\">" << number(r.verdict.worst)
-        << "</td><td class=\"num\">" << number(r.verdict.bound) << "</td><td class=\"status\">"
+    out << "<tr class=\"" << status_class(r.verdict.status) << "\"><td class=\"num\">" << shortest_decimal(r.eps_target)
+        << "</td><td class=\"num\">" << upper_text(std::optional<double>(r.epsilon_upper)) << "</td><td class=\"num\">" << r.points
+        << "</td><td class=\"num\">" << r.critical_points << "</td><td class=\"num\">" << worst_text(r.verdict)
+        << "</td><td class=\"num\">" << bound_text(r.verdict) << "</td><td class=\"status\">"
         << to_string(r.verdict.status) << "</td>";
     if (separation) {
       const double e = r.epsilon_upper;
-      out << "<td class=\"num\">" << number(r.max_s_over_f_surface) << "</td><td class=\"num\">" << number(e * e)
-          << "</td><td class=\"num\">" << number(r.max_m_over_f_medial) << "</td><td class=\"num\">"
-          << number(2 * e * e) << "</td>";
+      out << "<td class=\"num\">" << upper_text(r.max_s_over_f_surface) << "</td><td class=\"num\">"
+          << upper_text(Rational(e) * Rational(e)) << "</td><td class=\"num\">" << upper_text(r.max_m_over_f_medial)
+          << "</td><td class=\"num\">" << upper_text(2 * Rational(e) * Rational(e)) << "</td>";
     }
     out << "</tr>\n";
   }

@@ -5,7 +5,9 @@
 #include "flowcert/algorithms/manifolds/stable_manifold_2.h"
 #include "flowcert/algorithms/manifolds/stable_manifold_3.h"
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
+#include "flowcert/io/mesh_io.h"
 #include "flowcert/apps/svg_frame.h"
 #include "flowcert/io/point_io.h"
 
@@ -85,29 +87,30 @@ ManifoldMesh manifold_mesh(const std::vector<StableManifold2>& manifolds) {
   return mesh;
 }
 
-void write_mesh(std::ostream& out, const ManifoldMesh& mesh, bool ply) {
-  char buffer[96];
+/// The mesh as PLY (per-face and per-edge manifold and index) or OFF (segments as 2-vertex
+/// faces); vertices are the shortest decimals of the exact vertices' nearest doubles, so that the
+/// file reads back through flowcert homology (io/mesh_io.h).
+void write_mesh(std::ostream& out, const ManifoldMesh& mesh, bool ply, const std::string& what) {
   if (ply) {
-    out << "ply\nformat ascii 1.0\ncomment flowcert stable: exact stable manifolds (thesis Prop. 2.14), z = 0\n"
+    out << "ply\nformat ascii 1.0\ncomment flowcert stable: " << what << "\n"
         << "element vertex " << mesh.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
         << "element face " << mesh.faces.size() << "\nproperty list uchar int vertex_indices\nproperty int manifold\n"
         << "property int index\nelement edge " << mesh.edges.size()
         << "\nproperty int vertex1\nproperty int vertex2\nproperty int manifold\nproperty int index\nend_header\n";
   } else {
-    out << "OFF\n# flowcert stable: exact stable manifolds (thesis Prop. 2.14), z = 0; faces only\n"
-        << mesh.vertices.size() << " " << mesh.faces.size() << " 0\n";
+    out << "OFF\n# flowcert stable: " << what << "; segments as 2-vertex faces\n"
+        << mesh.vertices.size() << " " << mesh.faces.size() + mesh.edges.size() << " 0\n";
   }
-  for (const ExactPoint& p : mesh.vertices) {
-    std::snprintf(buffer, sizeof buffer, "%.17g %.17g 0\n", nearest_double(p[0]), nearest_double(p[1]));
-    out << buffer;
-  }
+  topology::write_double_vertices(out, topology::nearest_doubles(mesh.vertices), "flowcert stable");
   for (const auto& f : mesh.faces) {
     out << "3 " << f[0] << " " << f[1] << " " << f[2];
     if (ply) out << " " << f[3] << " " << f[4];
     out << "\n";
   }
-  if (ply)
-    for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
+  for (const auto& e : mesh.edges) {
+    if (ply) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
+    else out << "2 " << e[0] << " " << e[1] << "\n";
+  }
 }
 
 /// 3D: the top-dimensional pieces as one mesh (cone facets and patch triangles fanned into
@@ -138,31 +141,6 @@ ManifoldMesh manifold_mesh_3(const std::vector<StableManifold3>& manifolds) {
     }
   }
   return mesh;
-}
-
-void write_mesh_3(std::ostream& out, const ManifoldMesh& mesh, bool ply) {
-  char buffer[96];
-  if (ply) {
-    out << "ply\nformat ascii 1.0\ncomment flowcert stable: exact stable manifolds in R^3 (thesis Prop. 2.14), doubles nearest the exact vertices\n"
-        << "element vertex " << mesh.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
-        << "element face " << mesh.faces.size() << "\nproperty list uchar int vertex_indices\nproperty int manifold\n"
-        << "property int index\nelement edge " << mesh.edges.size()
-        << "\nproperty int vertex1\nproperty int vertex2\nproperty int manifold\nproperty int index\nend_header\n";
-  } else {
-    out << "OFF\n# flowcert stable: exact stable manifolds in R^3 (thesis Prop. 2.14); faces only\n"
-        << mesh.vertices.size() << " " << mesh.faces.size() << " 0\n";
-  }
-  for (const ExactPoint& p : mesh.vertices) {
-    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g\n", nearest_double(p[0]), nearest_double(p[1]), nearest_double(p[2]));
-    out << buffer;
-  }
-  for (const auto& f : mesh.faces) {
-    out << "3 " << f[0] << " " << f[1] << " " << f[2];
-    if (ply) out << " " << f[3] << " " << f[4];
-    out << "\n";
-  }
-  if (ply)
-    for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
 }
 
 std::vector<Simplex> choose(const StableArguments& args, const CriticalAnalysis& critical, int default_index) {
@@ -197,7 +175,7 @@ int run_stable_3(const StableArguments& args, const PointSet& sites) {
   for (const Simplex& s : chosen) manifolds.push_back(stable_manifold_3(kernel, complex, s));
   if (ends_with(args.out, ".ply") || ends_with(args.out, ".off")) {
     const ManifoldMesh mesh = manifold_mesh_3(manifolds);
-    write_output(args.out, [&](std::ostream& out) { write_mesh_3(out, mesh, ends_with(args.out, ".ply")); });
+    write_output(args.out, [&](std::ostream& out) { write_mesh(out, mesh, ends_with(args.out, ".ply"), "exact stable manifolds in R^3 (thesis Prop. 2.14)"); });
   } else {
     nlohmann::json doc;
     doc["input"] = args.file;
@@ -293,7 +271,7 @@ int run_stable(const StableArguments& args) {
     write_output(args.out, [&](std::ostream& out) { write_svg(out, sites, manifolds); });
   } else if (ends_with(args.out, ".ply") || ends_with(args.out, ".off")) {
     const ManifoldMesh mesh = manifold_mesh(manifolds);
-    write_output(args.out, [&](std::ostream& out) { write_mesh(out, mesh, ends_with(args.out, ".ply")); });
+    write_output(args.out, [&](std::ostream& out) { write_mesh(out, mesh, ends_with(args.out, ".ply"), "exact stable manifolds (thesis Prop. 2.14), z = 0"); });
   } else {
     nlohmann::json doc;
     doc["input"] = args.file;
@@ -332,11 +310,12 @@ Command register_stable(CLI::App& app) {
   auto args = std::make_shared<StableArguments>();
   CLI::App* sub = app.add_subcommand("stable", "Stable manifolds by Inflow (planar and 3D sites, weighted or not), exact");
   sub->add_option("FILE", args->file, "planar or 3D sites (the format of flowcert critical)")->required();
-  auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list");
-  sub->add_option("--index", args->index, "all critical points of this index (default: the maxima, 2 in the plane, 3 in R^3)")->excludes(id);
+  auto* id = sub->add_option("--critical", args->critical_id, "one critical point, by its position in flowcert critical --list")
+                 ->check(within(0L, kMaxCriticalId));
+  sub->add_option("--index", args->index, "all critical points of this index (default: the maxima, 2 in the plane, 3 in R^3)")->excludes(id)->check(within(0, 3));
   sub->add_flag("--weighted", args->weighted, "last column is the weight (power distance ‖x − p‖² − w)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("-o,--output", args->out, "OUT.svg (picture), OUT.json (exact coordinates), OUT.ply / OUT.off (mesh for viewers; z = 0 in the plane); '-' = JSON on stdout")
+  add_output_option(sub, "-o,--output", args->out, "OUT.svg (picture), OUT.json (exact coordinates), OUT.ply / OUT.off (mesh for viewers; z = 0 in the plane); '-' = JSON on stdout")
       ->required();
   return [args] { return run_stable(*args); };
 }

@@ -6,7 +6,9 @@
 // Analytic surfaces with certified ground truth, samplers, and certified ε/δ bounds
 // (proofs/surfaces/; thesis Sec. 1.6).
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
+#include "flowcert/io/decimal.h"
 #include "flowcert/apps/progress.h"
 #include "flowcert/io/point_io.h"
 #include "flowcert/proofs/surfaces/epsilon_certificate.h"
@@ -167,12 +169,14 @@ int run_sample(const SampleArguments& args) {
     write_output(args.certificate, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
   if (args.output != "-" && args.certificate != "-") {
     std::cout << "sample: " << points.size() << " points on " << s->spec() << " -> " << args.output
-              << "\n  epsilon in [" << e.lower << ", " << epsilon_upper << "] (certified)";
-    if (want_delta) std::cout << ", delta >= " << d.delta_lower << ", offset <= " << d.offset_upper;
+              << "\n  epsilon in [" << lower_bound_text(e.lower) << ", " << upper_bound_text(epsilon_upper)
+              << "] (certified, rounded outward)";
+    if (want_delta)
+      std::cout << ", delta >= " << lower_bound_text(d.delta_lower) << ", offset <= " << upper_bound_text(d.offset_upper);
     std::cout << "\n  " << j["seconds"].get<double>() << " s\n";
   }
   if (args.delta_ratio > 0 && !j["delta_ratio_met"].get<bool>())
-    std::cerr << "flowcert sample: warning: certified delta " << d.delta_lower
+    std::cerr << "flowcert sample: warning: certified delta " << lower_bound_text(d.delta_lower)
               << " is below the requested " << args.delta_ratio << " * eps\n";
   return 0;
 }
@@ -225,9 +229,11 @@ int run_certify(const CertifyArguments& args) {
   if (!args.json.empty()) write_output(args.json, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
   if (args.json != "-") {
     std::cout << "certify: " << args.file << ": " << points.size() << " points (doubles) on "
-              << s->spec() << "\n  epsilon in [" << e.lower << ", " << e.upper << "] (certified"
+              << s->spec() << "\n  epsilon in [" << lower_bound_text(e.lower) << ", " << upper_bound_text(e.upper)
+              << "] (certified, rounded outward"
               << (e.complete ? "" : "; box budget exhausted, upper bound loose") << ")";
-    if (args.delta) std::cout << ", delta >= " << d.delta_lower << ", offset <= " << d.offset_upper;
+    if (args.delta)
+      std::cout << ", delta >= " << lower_bound_text(d.delta_lower) << ", offset <= " << upper_bound_text(d.offset_upper);
     std::cout << "\n  " << e.boxes << " boxes, " << j["seconds"].get<double>() << " s\n";
   }
   return 0;
@@ -303,14 +309,18 @@ Command register_sample(CLI::App& app) {
   auto args = std::make_shared<SampleArguments>();
   CLI::App* sub = app.add_subcommand("sample", "Sample an analytic surface, with a certified epsilon (and delta)");
   sub->add_option("--surface", args->surface, "name:key=value,... (" + known_surfaces() + ")")->required();
-  sub->add_option("--eps", args->eps, "target epsilon: refine until the certified epsilon(P) <= E");
-  sub->add_option("--delta-ratio", args->delta_ratio, "tight sample: aim for delta/eps >= R (certified delta reported)");
-  sub->add_option("--n", args->n, "n points uniform by area (epsilon reported, not promised)");
+  sub->add_option("--eps", args->eps, "target epsilon: refine until the certified epsilon(P) <= E")
+      ->check(open_unit_interval());
+  sub->add_option("--delta-ratio", args->delta_ratio, "tight sample: aim for delta/eps >= R (certified delta reported)")
+      ->check(open_unit_interval());
+  sub->add_option("--n", args->n, "n points uniform by area (epsilon reported, not promised)")
+      ->check(within(1L, kMaxPoints));
   sub->add_flag("--exact", args->exact, "circle/sphere only: exact rational points on the surface");
-  sub->add_option("--noise", args->noise, "move points off the surface by up to X * f along the normal");
-  sub->add_option("--seed", args->seed, "random seed (default 1)");
-  sub->add_option("-o,--output", args->output, "point file to write ('-' for stdout)")->required();
-  sub->add_option("--certificate", args->certificate, "write the certificate JSON to FILE");
+  sub->add_option("--noise", args->noise, "move points off the surface by up to X * f along the normal")
+      ->check(within(0.0, 1.0));
+  sub->add_option("--seed", args->seed, "random seed (default 1)")->check(within(0.0, 18446744073709551615.0));
+  add_output_option(sub, "-o,--output", args->output, "point file to write ('-' for stdout)")->required();
+  add_output_option(sub, "--certificate", args->certificate, "write the certificate JSON to FILE");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_sample(*args); };
 }
@@ -321,9 +331,10 @@ Command register_certify(CLI::App& app) {
   sub->add_option("FILE", args->file, "points, one per line (read as doubles)")->required();
   sub->add_option("--surface", args->surface, "name:key=value,...")->required();
   sub->add_flag("--delta", args->delta, "also bound delta(P) below and the offset from the surface above");
-  sub->add_option("--relative-gap", args->gap, "refine until upper <= (1 + gap) * best estimate (default 0.02)");
+  sub->add_option("--relative-gap", args->gap, "refine until upper <= (1 + gap) * best estimate (default 0.02)")
+      ->check(within(1e-6, 10.0));
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
-  sub->add_option("--json", args->json, "write the certificate JSON to FILE ('-' for stdout)");
+  add_output_option(sub, "--json", args->json, "write the certificate JSON to FILE ('-' for stdout)");
   return [args] { return run_certify(*args); };
 }
 
@@ -332,7 +343,7 @@ Command register_surface(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("surface", "Certified ground truth of an analytic surface at one point");
   sub->add_option("SPEC", args->spec, "name:key=value,...")->required();
   sub->add_option("--query", args->query, "x,y[,z] (exact decimals or p/q)")->required();
-  sub->add_option("--json", args->json, "write the JSON document to FILE ('-' for stdout)");
+  add_output_option(sub, "--json", args->json, "write the JSON document to FILE ('-' for stdout)");
   return [args] { return run_surface(*args); };
 }
 

@@ -1,5 +1,7 @@
 #include "flowcert/apps/svg_canvas.h"
 
+#include "flowcert/io/decimal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -231,8 +233,9 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
     if (s.markers)
       for (const auto& [px, py] : s.points)
         if (drawable(px, py)) {
-          char data[96];
-          std::snprintf(data, sizeof data, "class=\"data-point\" data-x=\"%.6g\" data-y=\"%.6g\"", px, py);
+          char data[128];
+          std::snprintf(data, sizeof data, "class=\"data-point\" data-x=\"%s\" data-y=\"%s\"",
+                        shortest_decimal(px).c_str(), shortest_decimal(py).c_str());
           out << marker_svg({MarkerShape::Circle, 3.5, s.colour, "white", 1}, X(px), Y(py), data) << "\n";
         }
     out << "</g>\n";

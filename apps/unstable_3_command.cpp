@@ -10,6 +10,7 @@
 #include "flowcert/algorithms/manifolds/unstable_manifold_3.h"
 #include "flowcert/algorithms/manifolds/unstable_weighted_3.h"
 #include "flowcert/apps/output.h"
+#include "flowcert/io/mesh_io.h"
 #include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
@@ -94,7 +95,7 @@ void add_manifold(Mesh& mesh, const UnstableManifold3& um, int m, double radius)
     mesh.vertices.push_back(p);
     return static_cast<int>(mesh.vertices.size() - 1);
   };
-  auto approx = [](const ExactPoint& p) { return std::array<double, 3>{p[0].get_d(), p[1].get_d(), p[2].get_d()}; };
+  auto approx = [](const ExactPoint& p) { return std::array<double, 3>{nearest_double(p[0]), nearest_double(p[1]), nearest_double(p[2])}; };
   // a direction after/before a finite vertex becomes that vertex + radius·(unit direction)
   auto display = [&](const std::vector<HomPoint>& v) {
     std::vector<int> ids;
@@ -183,7 +184,7 @@ std::vector<std::vector<ExactPoint>> hull_faces(const std::vector<ExactPoint>& p
 
 void add_weighted_manifold(Mesh& mesh, const WeightedUnstableManifold3& um, int m) {
   auto vertex = [&](const ExactPoint& p) {
-    mesh.vertices.push_back({p[0].get_d(), p[1].get_d(), p[2].get_d()});
+    mesh.vertices.push_back({nearest_double(p[0]), nearest_double(p[1]), nearest_double(p[2])});
     return static_cast<int>(mesh.vertices.size() - 1);
   };
   for (const WeightedUnstablePiece& piece : um.pieces)
@@ -197,7 +198,6 @@ void add_weighted_manifold(Mesh& mesh, const WeightedUnstableManifold3& um, int 
 }
 
 void write_mesh(std::ostream& out, const Mesh& mesh, bool ply) {
-  char buffer[128];
   if (ply) {
     out << "ply\nformat ascii 1.0\ncomment flowcert unstable: exact unstable manifolds (thesis Prop. 2.19) as doubles; "
            "unbounded pieces cut for display\n"
@@ -206,22 +206,22 @@ void write_mesh(std::ostream& out, const Mesh& mesh, bool ply) {
         << "property int index\nelement edge " << mesh.edges.size()
         << "\nproperty int vertex1\nproperty int vertex2\nproperty int manifold\nproperty int index\nend_header\n";
   } else {
-    out << "OFF\n# flowcert unstable: exact unstable manifolds (thesis Prop. 2.19) as doubles; faces only; unbounded pieces "
-           "cut for display\n"
-        << mesh.vertices.size() << " " << mesh.faces.size() << " 0\n";
+    out << "OFF\n# flowcert unstable: exact unstable manifolds (thesis Prop. 2.19) as doubles; segments as 2-vertex faces; "
+           "unbounded pieces cut for display\n"
+        << mesh.vertices.size() << " " << mesh.faces.size() + mesh.edges.size() << " 0\n";
   }
-  for (const auto& p : mesh.vertices) {
-    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
-    out << buffer;
-  }
+  // a vertex per face and piece: equal ones merge when read back, as they should
+  topology::write_double_vertices(out, mesh.vertices, "flowcert unstable", false);
   for (const auto& [ids, tag] : mesh.faces) {
     out << ids.size();
     for (int id : ids) out << " " << id;
     if (ply) out << " " << tag[0] << " " << tag[1];
     out << "\n";
   }
-  if (ply)
-    for (const auto& e : mesh.edges) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
+  for (const auto& e : mesh.edges) {
+    if (ply) out << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << "\n";
+    else out << "2 " << e[0] << " " << e[1] << "\n";
+  }
 }
 
 /// The output both kinds of sites share: the mesh, or the JSON document (`doc` with its

@@ -8,6 +8,8 @@
 #include "flowcert/algorithms/topology/topology_summary.h"
 #include "flowcert/algorithms/wrap/wrap.h"
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/option_checks.h"
+#include "flowcert/apps/complex_output.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
@@ -31,24 +33,6 @@ struct WrapArguments {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-void write_mesh(std::ostream& out, const PointSet& sites, std::size_t vertex_count, const std::vector<Simplex>& faces,
-                bool ply, const std::string& what) {
-  char buffer[128];
-  if (ply)
-    out << "ply\nformat ascii 1.0\ncomment flowcert wrap: " << what << "\nelement vertex " << vertex_count
-        << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << faces.size()
-        << "\nproperty list uchar int vertex_indices\nend_header\n";
-  else
-    out << "OFF\n# flowcert wrap: " << what << "\n" << vertex_count << " " << faces.size() << " 0\n";
-  for (std::uint32_t i = 0; i < vertex_count; ++i) {
-    const SiteId s(i);
-    std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g\n", sites.approx(s, 0), sites.approx(s, 1),
-                  sites.dimension() == 3 ? sites.approx(s, 2) : 0.0);
-    out << buffer;
-  }
-  for (const Simplex& f : faces) out << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
 }
 
 // Fig. 6.3 style: kept triangles grey, removed ones red, critical simplices marked.
@@ -120,8 +104,9 @@ std::vector<WrapSimplexId> outer_with_sphere(checks::SampleContext& sample, cons
 }
 
 int run_wrap(const WrapArguments& args) {
-  const bool svg = ends_with(args.out, ".svg"), ply = ends_with(args.out, ".ply"), off = ends_with(args.out, ".off");
-  if (!svg && !ply && !off) throw InputError("-o: the output must end in .off, .ply or .svg");
+  const bool svg = ends_with(args.out, ".svg");
+  if (!svg && !ends_with(args.out, ".ply") && !ends_with(args.out, ".off") && !ends_with(args.out, ".json"))
+    throw InputError("-o: the output must end in .off, .ply, .json or .svg");
   const auto surface = load_surface(args.surface);
   checks::SampleOptions sample_options;
   sample_options.probes = 0;
@@ -162,18 +147,32 @@ int run_wrap(const WrapArguments& args) {
   const topology::SimplicialComplex kept = kept_complex(flow, result, keep_below, simulation ? in_p : std::function<bool(SiteId)>());
   const topology::TopologySummary topo = topology::summarize(kept);
 
-  std::vector<Simplex> faces;
-  for (const Simplex& f : kept_boundary(flow, result)) {
-    bool ok = true;
-    for (SiteId v : f) ok = ok && in_p(v);
-    if (ok) faces.push_back(f);
+  // The mesh written: in the plane I itself (triangles, free edges, vertices); in R³ the boundary
+  // triangles of I. Its own Betti numbers are reported beside I's, so that `flowcert homology` on
+  // the file can be compared with what this command printed.
+  topology::ComplexBuilder mesh_builder;
+  auto add_to_mesh = [&](const Simplex& f) {
+    std::vector<ExactPoint> corners;
+    for (SiteId v : f) {
+      if (!in_p(v)) return;
+      corners.push_back(analysed->exact_point(v));
+    }
+    mesh_builder.add_simplex(corners);
+  };
+  if (n == 3) {
+    for (const Simplex& f : kept_boundary(flow, result)) add_to_mesh(f);
+  } else {
+    for (std::uint32_t i = 0; i < flow.size(); ++i)
+      if (!result.removed[i]) add_to_mesh(flow.simplex(WrapSimplexId(i)));
   }
+  const topology::SimplicialComplex mesh = mesh_builder.build();
+  const topology::TopologySummary mesh_topology = topology::summarize(mesh);
   const std::string what = std::string(args.original ? "original" : "modified") + " Wrap of " + args.file +
-                           (n == 3 ? ": boundary triangles of I" : ": triangles of I, z = 0");
+                           (n == 3 ? ": boundary triangles of I" : ": I (triangles, free edges), z = 0");
   if (svg)
     write_output(args.out, [&](std::ostream& o) { write_svg(o, *analysed, flow, result, keep_below); });
   else
-    write_output(args.out, [&](std::ostream& o) { write_mesh(o, *analysed, keep_below, faces, ply, what); });
+    write_complex(args.out, mesh, what);
 
   nlohmann::json doc;
   doc["input"] = args.file;
@@ -234,6 +233,15 @@ int run_wrap(const WrapArguments& args) {
   doc["betti"] = betti;
   doc["euler_characteristic"] = topo.euler_characteristic;
   doc["f_vector"] = topo.f_vector;
+  if (!svg) {
+    nlohmann::json mesh_betti = nlohmann::json::object();
+    for (const topology::FieldBetti& b : mesh_topology.betti) mesh_betti["Z/" + std::to_string(b.prime)] = b.values;
+    doc["output_mesh"] = {{"file", args.out},
+                          {"contents", n == 3 ? "the boundary triangles of I" : "I"},
+                          {"betti", mesh_betti},
+                          {"euler_characteristic", mesh_topology.euler_characteristic},
+                          {"f_vector", mesh_topology.f_vector}};
+  }
   if (!args.json.empty()) write_output(args.json, [&](std::ostream& o) { o << doc.dump(2) << "\n"; });
   if (args.json != "-") {
     std::cout << "flowcert wrap: " << (args.original ? "original" : "modified") << " Wrap of " << args.file << " ("
@@ -243,6 +251,11 @@ int run_wrap(const WrapArguments& args) {
     for (int b : topo.betti_over(2)) std::cout << " " << b;
     std::cout << "; euler characteristic " << topo.euler_characteristic
               << (result.closed ? "" : "; WARNING: I is not closed under faces") << " -> " << args.out << "\n";
+    if (!svg) {
+      std::cout << "  " << args.out << ": " << (n == 3 ? "the boundary triangles of I" : "I") << ", betti(Z/2) =";
+      for (int b : mesh_topology.betti_over(2)) std::cout << " " << b;
+      std::cout << "; euler characteristic " << mesh_topology.euler_characteristic << "\n";
+    }
     if (!flow.general_position())
       std::cout << "  " << flow.degeneracies().size() << " general-position failures of the flow (see --json)\n";
   }
@@ -257,12 +270,13 @@ Command register_wrap(CLI::App& app) {
   sub->add_option("FILE", args->file, "unweighted sites in R² or R³ (the format of flowcert critical)")->required();
   sub->add_flag("--original", args->original, "Edelsbrunner's original Wrap (Fig. 6.2); default: modified Wrap (Fig. 6.5)");
   sub->add_flag("--simulate-infinity", args->simulate, "add a sampled enclosing sphere (Sec. 6.2); report I ∩ Del P");
-  sub->add_option("--sphere-points", args->sphere_points, "points on the enclosing sphere (default 128 in 2D, 600 in 3D)");
+  sub->add_option("--sphere-points", args->sphere_points, "points on the enclosing sphere (default 128 in 2D, 600 in 3D)")
+      ->check(within(4L, 1000000L));
   sub->add_option("--surface", args->surface, "SPEC of the sampled surface: its certified ground truth classifies the outer medial-axis critical points (modified Wrap; without it Separate does, from the sample alone)");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
-  sub->add_option("-o,--output", args->out, "OUT.off / OUT.ply (3D: the boundary triangles of I; 2D: its triangles) or OUT.svg (2D, Fig. 6.3 style)")
+  add_output_option(sub, "-o,--output", args->out, "OUT.off / OUT.ply / OUT.json (exact) (3D: the boundary triangles of I; 2D: I) or OUT.svg (2D, Fig. 6.3 style)")
       ->required();
-  sub->add_option("--json", args->json, "machine-readable result ('-' = stdout): betti, euler_characteristic, counts");
+  add_output_option(sub, "--json", args->json, "machine-readable result ('-' = stdout): betti, euler_characteristic, counts");
   return [args] { return run_wrap(*args); };
 }
 

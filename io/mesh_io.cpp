@@ -1,5 +1,7 @@
 #include "flowcert/io/mesh_io.h"
 
+#include "flowcert/io/decimal.h"
+
 #include "flowcert/kernel/arithmetic.h"
 #include "flowcert/io/point_io.h"
 
@@ -44,8 +46,9 @@ class MeshAssembler {
   void add_face(const std::vector<long long>& indices, const std::string& where, bool polygon) {
     ++result_.file_faces;
     if (indices.empty()) throw InputError(where + ": empty face");
-    if (polygon && indices.size() < 3)
-      throw InputError(where + ": a face needs at least 3 vertices, this one has " + std::to_string(indices.size()));
+    if (polygon && indices.size() < 2)
+      throw InputError(where + ": a face needs at least 2 vertices (2: an edge), this one has " +
+                       std::to_string(indices.size()));
     if (!polygon && indices.size() > kMaxFacetVertices)
       throw InputError(where + ": a simplex has at most " + std::to_string(kMaxFacetVertices) + " vertices, this one " +
                        std::to_string(indices.size()));
@@ -289,7 +292,7 @@ MeshReadResult parse_ply(const std::string& text, const std::string& name) {
   MeshAssembler mesh(MeshFormat::Ply);
   bool vertices_seen = false;
   for (const PlyElement& element : elements) {
-    int x = -1, y = -1, z = -1, indices = -1;
+    int x = -1, y = -1, z = -1, indices = -1, vertex1 = -1, vertex2 = -1;
     for (std::size_t i = 0; i < element.properties.size(); ++i) {
       const PlyProperty& p = element.properties[i];
       const int at_i = static_cast<int>(i);
@@ -299,6 +302,10 @@ MeshReadResult parse_ply(const std::string& text, const std::string& name) {
         if (p.name == "z") z = at_i;
       }
       if (element.name == "face" && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) indices = at_i;
+      if (element.name == "edge" && !p.list) {
+        if (p.name == "vertex1") vertex1 = at_i;
+        if (p.name == "vertex2") vertex2 = at_i;
+      }
     }
     if (element.name == "vertex") {
       if (x < 0 || y < 0 || z < 0)
@@ -309,6 +316,11 @@ MeshReadResult parse_ply(const std::string& text, const std::string& name) {
     if (element.name == "face") {
       if (indices < 0) throw InputError(at(element.line) + ": the face element needs a list property vertex_indices");
       if (!vertices_seen) throw InputError(at(element.line) + ": the face element comes before the vertex element");
+    }
+    if (element.name == "edge") {
+      if (vertex1 < 0 || vertex2 < 0)
+        throw InputError(at(element.line) + ": the edge element needs scalar properties vertex1 and vertex2");
+      if (!vertices_seen) throw InputError(at(element.line) + ": the edge element comes before the vertex element");
     }
     for (long long k = 0; k < element.count; ++k, ++next) {
       if (next == lines.size())
@@ -351,6 +363,15 @@ MeshReadResult parse_ply(const std::string& text, const std::string& name) {
           face.push_back(index);
         }
         mesh.add_face(face, at(line.number), true);
+      } else if (element.name == "edge") {
+        std::vector<long long> edge;
+        for (int end : {vertex1, vertex2}) {
+          const std::string& field_text = values[static_cast<std::size_t>(end)][0];
+          long long index = 0;
+          if (!parse_index(field_text, index)) throw InputError(at(line.number) + ": bad vertex index '" + field_text + "'");
+          edge.push_back(index);
+        }
+        mesh.add_face(edge, at(line.number), true);
       }
     }
   }
@@ -366,18 +387,46 @@ using Json = nlohmann::json;
 
 // nlohmann's DOM parser, except that a floating-point literal is kept as its exact text (a
 // string), so that 0.1 is read as 1/10 and not as the double nearest to it.
+// Nesting is bounded (a complex needs depth 3): deeper input is refused before it is built, so that
+// no adversarial file can exhaust the stack.
 class ExactNumberParser : public nlohmann::detail::json_sax_dom_parser<Json> {
  public:
-  using json_sax_dom_parser::json_sax_dom_parser;
+  static constexpr std::size_t kMaxDepth = 32;
+  ExactNumberParser(Json& root, std::string name) : json_sax_dom_parser(root, true), name_(std::move(name)) {}
   bool number_float(number_float_t, const string_t& text) {
     string_t copy = text;
     return string(copy);
   }
+  bool start_object(std::size_t elements) {
+    enter();
+    return json_sax_dom_parser::start_object(elements);
+  }
+  bool end_object() {
+    --depth_;
+    return json_sax_dom_parser::end_object();
+  }
+  bool start_array(std::size_t elements) {
+    enter();
+    return json_sax_dom_parser::start_array(elements);
+  }
+  bool end_array() {
+    --depth_;
+    return json_sax_dom_parser::end_array();
+  }
+
+ private:
+  void enter() {
+    if (++depth_ > kMaxDepth)
+      throw InputError(name_ + ": JSON nested deeper than " + std::to_string(kMaxDepth) +
+                       " levels (a complex needs 3): refused");
+  }
+  std::string name_;
+  std::size_t depth_ = 0;
 };
 
 Json parse_json_exact(const std::string& text, const std::string& name) {
   Json document;
-  ExactNumberParser parser(document, true);
+  ExactNumberParser parser(document, name);
   try {
     Json::sax_parse(text, &parser);
   } catch (const Json::exception& e) {
@@ -464,6 +513,32 @@ MeshReadResult parse_mesh(const std::string& text, const std::string& name, Mesh
     case MeshFormat::Json: return parse_json_complex(text, name);
   }
   throw std::logic_error("unknown mesh format");
+}
+
+void write_double_vertices(std::ostream& out, const std::vector<std::array<double, 3>>& vertices,
+                           const std::string& what, bool require_distinct) {
+  std::vector<std::size_t> order(require_distinct ? vertices.size() : 0);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return vertices[a] < vertices[b]; });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (vertices[order[k]] == vertices[order[k - 1]])
+      throw InputError(what + ": vertices " + std::to_string(std::min(order[k], order[k - 1])) + " and " +
+                       std::to_string(std::max(order[k], order[k - 1])) +
+                       " are distinct but have the same nearest doubles; read back they would merge. Write .json "
+                       "(exact coordinates) instead");
+  for (const auto& v : vertices)
+    out << shortest_decimal(v[0]) << " " << shortest_decimal(v[1]) << " " << shortest_decimal(v[2]) << "\n";
+}
+
+std::vector<std::array<double, 3>> nearest_doubles(const std::vector<ExactPoint>& vertices) {
+  std::vector<std::array<double, 3>> out;
+  out.reserve(vertices.size());
+  for (const ExactPoint& p : vertices) {
+    std::array<double, 3> v{0, 0, 0};
+    for (std::size_t a = 0; a < p.size() && a < 3; ++a) v[a] = nearest_double(p[a]);
+    out.push_back(v);
+  }
+  return out;
 }
 
 MeshReadResult read_mesh(const std::string& path) {

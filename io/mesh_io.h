@@ -12,6 +12,8 @@
 
 #include "flowcert/algorithms/topology/simplicial_complex.h"
 
+#include <array>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -40,5 +42,19 @@ MeshFormat mesh_format_of(const std::string& path);
 MeshReadResult read_mesh(const std::string& path);
 /// Same, from text in memory; `name` is used in messages.
 MeshReadResult parse_mesh(const std::string& text, const std::string& name, MeshFormat format);
+
+// ---- writing (OFF and PLY vertex sections) -------------------------------------------------------
+// Every mesh FlowCert writes reads back through read_mesh: coordinates are the shortest decimals
+// that read back to the same doubles, 1-dimensional parts are 2-vertex OFF faces or PLY `edge`
+// elements (vertex1, vertex2), which the readers above accept.
+
+/// Writes one "x y z" line per vertex (shortest round-trip decimals). With `require_distinct`,
+/// throws InputError if two vertices have the same three doubles: read back they would merge and
+/// change the topology, so `what` (the output's name) must be written as .json (exact rationals)
+/// instead. (A display mesh that repeats a vertex per face on purpose passes false.)
+void write_double_vertices(std::ostream& out, const std::vector<std::array<double, 3>>& vertices,
+                           const std::string& what, bool require_distinct = true);
+/// The vertices' nearest doubles (z = 0 for planar points).
+std::vector<std::array<double, 3>> nearest_doubles(const std::vector<ExactPoint>& vertices);
 
 }  // namespace flowcert::topology

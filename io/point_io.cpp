@@ -1,5 +1,7 @@
 #include "flowcert/io/point_io.h"
 
+#include "flowcert/io/mesh_io.h"
+
 #include "flowcert/kernel/power_kernel.h"
 
 #include <algorithm>
@@ -172,6 +174,9 @@ PointReadResult parse_points(const std::string& text, const std::string& name,
     fail(name, line_number, "OFF file ends after " + std::to_string(rows.size()) + " vertices, header promised " +
                                 std::to_string(rows.size() + static_cast<std::size_t>(off_vertices_left)));
   if (rows.empty()) throw InputError(name + ": no points in input");
+  // An OFF file's face section is validated too (the mesh reader's rules), so that a file one
+  // FlowCert command accepts is not rejected by another.
+  if (format == "off") topology::parse_mesh(text, name, topology::MeshFormat::Off);
 
   // Duplicates: identical coordinates (and weight, when weighted). Same coordinates with
   // different weights are not duplicates: the lighter site is hidden (reported later).

@@ -8,6 +8,7 @@ add_executable(flowcert_tests
   kernel/test_arithmetic.cpp
   kernel/test_power_kernel.cpp
   io/test_point_io.cpp
+  io/test_decimal.cpp
   kernel/test_nearest_double.cpp
   kernel/test_filtered_geometry_3.cpp
   algorithms/critical/test_critical_points.cpp
@@ -27,6 +28,7 @@ add_executable(flowcert_tests
   algorithms/manifolds/test_unstable_weighted_3.cpp
   algorithms/reconstruct/test_medial_core_3.cpp
   apps/test_cli.cpp
+  apps/test_hostile_usage.cpp
   apps/test_flow_complex_command.cpp
   apps/test_reconstruct_command.cpp
   kernel/certified/test_interval.cpp

@@ -95,13 +95,6 @@ std::map<std::string, std::size_t> status_counts(const std::vector<Verdict>& ver
   return counts;
 }
 
-static std::string number(const std::optional<double>& x) {
-  if (!x) return "-";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", *x);
-  return buffer;
-}
-
 void print_verdict_table(std::ostream& out, const std::vector<Verdict>& verdicts) {
   char line[512];
   std::snprintf(line, sizeof line, "%-19s %-44s %-4s %11s %4s %-9s %10s  %s\n", "statement", "sample", "hyp",
@@ -112,8 +105,8 @@ void print_verdict_table(std::ostream& out, const std::vector<Verdict>& verdicts
     std::string sample = v.sample;
     if (sample.size() > 44) sample = sample.substr(0, 41) + "...";
     std::snprintf(line, sizeof line, "%-19s %-44s %-4s %11s %4s %-9s %10s  %s\n", v.id.c_str(), sample.c_str(),
-                  v.hypotheses_met() ? "yes" : "no", number(v.worst).c_str(),
-                  rel[static_cast<int>(v.direction)], number(v.bound).c_str(), number(v.margin()).c_str(),
+                  v.hypotheses_met() ? "yes" : "no", worst_text(v).c_str(),
+                  rel[static_cast<int>(v.direction)], bound_text(v).c_str(), margin_text(v).c_str(),
                   to_string(v.status).c_str());
     out << line;
   }

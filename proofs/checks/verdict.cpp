@@ -1,6 +1,11 @@
 #include "flowcert/proofs/checks/verdict.h"
 
+#include "flowcert/io/decimal.h"
 #include "flowcert/proofs/surfaces/surface.h"
+
+#include <mpfr.h>
+
+#include <cmath>
 
 namespace flowcert::checks {
 
@@ -34,10 +39,48 @@ bool Verdict::hypotheses_met() const {
   return true;
 }
 
+namespace {
+
+bool is_upper(Bound direction) { return direction == Bound::AtMost || direction == Bound::Below; }
+
+/// The exact room between worst and bound (both finite doubles).
+std::optional<Rational> exact_margin(const Verdict& v) {
+  if (!v.worst || !v.bound || !std::isfinite(*v.worst) || !std::isfinite(*v.bound)) return std::nullopt;
+  const Rational worst(*v.worst), bound(*v.bound);
+  return is_upper(v.direction) ? bound - worst : worst - bound;
+}
+
+double double_below(const Rational& q) {
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDD);
+  const double d = mpfr_get_d(x, MPFR_RNDD);
+  mpfr_clear(x);
+  return d;
+}
+
+}  // namespace
+
 std::optional<double> Verdict::margin() const {
   if (!worst || !bound) return std::nullopt;
-  const bool upper = direction == Bound::AtMost || direction == Bound::Below;
-  return upper ? *bound - *worst : *worst - *bound;
+  if (const auto exact = exact_margin(*this)) return double_below(*exact);
+  return is_upper(direction) ? *bound - *worst : *worst - *bound;  // an infinite end: no rounding
+}
+
+std::string worst_text(const Verdict& v, int digits) {
+  if (!v.worst) return "-";
+  return rounded_decimal(*v.worst, digits, is_upper(v.direction) ? Rounding::Up : Rounding::Down);
+}
+
+std::string bound_text(const Verdict& v, int digits) {
+  if (!v.bound) return "-";
+  return rounded_decimal(*v.bound, digits, is_upper(v.direction) ? Rounding::Down : Rounding::Up);
+}
+
+std::string margin_text(const Verdict& v, int digits) {
+  if (const auto exact = exact_margin(v)) return rounded_decimal(*exact, digits, Rounding::Down);
+  const auto m = v.margin();
+  return m ? shortest_decimal(*m) : "-";
 }
 
 nlohmann::json to_json(const Verdict& v) {

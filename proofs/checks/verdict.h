@@ -54,11 +54,20 @@ struct Verdict {
   nlohmann::json measured = nlohmann::json::object();
   nlohmann::json witness;        ///< null unless violated / inconclusive
   bool hypotheses_met() const;
-  /// bound − worst for upper bounds, worst − bound for lower bounds (positive = room left).
+  /// bound − worst for upper bounds, worst − bound for lower bounds (positive = room left),
+  /// computed exactly and rounded down to a double.
   std::optional<double> margin() const;
 };
 
 nlohmann::json to_json(const Verdict& verdict);
+
+/// A verdict's numbers as FlowCert prints them (text tables, CSV, HTML), `digits` significant
+/// digits: `worst` rounded outward (up when it is held against an upper bound, down against a
+/// lower one), `margin` rounded down (never more room than certified), `bound` rounded towards the
+/// strict side (down for an upper bound, up for a lower one); "-" when absent.
+std::string worst_text(const Verdict& verdict, int digits = 4);
+std::string bound_text(const Verdict& verdict, int digits = 4);
+std::string margin_text(const Verdict& verdict, int digits = 4);
 
 /// A witness built only when it is kept (the worst, first violated or first undecided instance).
 using Witness = std::function<nlohmann::json()>;

@@ -1,6 +1,7 @@
 // `flowcert homology`: through the command's callback and through the installed binary
 // (exit codes, messages, the JSON document, nothing written on failure).
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/output.h"
 #include "flowcert/io/point_io.h"
 
 #include <catch2/catch.hpp>
@@ -45,7 +46,15 @@ int run_homology(std::vector<std::string> args) {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   app.parse(static_cast<int>(argv.size()), argv.data());
-  return command();
+  // as main does: outputs are staged by the command and committed when it returns
+  try {
+    const int code = command();
+    flowcert::app::commit_outputs();
+    return code;
+  } catch (...) {
+    flowcert::app::discard_outputs();
+    throw;
+  }
 }
 
 struct Run {

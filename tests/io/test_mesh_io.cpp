@@ -105,10 +105,42 @@ TEST_CASE("malformed OFF files are rejected naming the line", "[topology][mesh_i
   require_rejected("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", off, "m:6: vertex index -1 out of range");
   require_rejected("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n", off, "m:6: bad vertex index '1.5'");
   require_rejected("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", off, "m:6: face 0 announces 3 vertices but lists 2");
-  require_rejected("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", off, "m:6: a face needs at least 3 vertices");
+  require_rejected("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1 0\n", off, "m:6: a face needs at least 2 vertices");
   require_rejected("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n", off, "m:6: degenerate face: vertex 1 is repeated");
   require_rejected("OFF\n3 1 0\n0 0 0\n1 0 0\n1/1 0 0\n3 0 1 2\n", off,
                    "m:6: degenerate face: vertices 1 (line 4) and 2 (line 5) have identical coordinates");
+}
+
+TEST_CASE("1-dimensional parts: OFF 2-vertex faces and PLY edge elements are edges", "[topology][mesh_io]") {
+  // a triangle with a tail: β = (1, 0), and the tail edge {2, 3} is kept
+  const MeshReadResult off = parse_mesh("OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 2 0\n3 0 1 2\n2 2 3\n", "t.off", MeshFormat::Off);
+  REQUIRE(off.complex.f_vector() == std::vector<std::size_t>{4, 4, 1});
+  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+                          "element face 0\nproperty list uchar int vertex_indices\nelement edge 3\nproperty int vertex1\n"
+                          "property int vertex2\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 1\n1 2\n2 0\n";
+  const MeshReadResult circle = parse_mesh(ply, "c.ply", MeshFormat::Ply);
+  REQUIRE(circle.complex.f_vector() == std::vector<std::size_t>{3, 3});
+  REQUIRE(summarize(circle.complex).betti_over(2) == std::vector<int>{1, 1});
+  require_rejected("ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\nproperty double z\n"
+                   "element edge 1\nproperty int vertex1\nend_header\n0 0 0\n1 0 0\n0\n",
+                   MeshFormat::Ply, "the edge element needs scalar properties vertex1 and vertex2");
+}
+
+TEST_CASE("the vertex writer refuses distinct vertices with equal doubles", "[topology][mesh_io]") {
+  std::ostringstream out;
+  write_double_vertices(out, {{0.1, 0.2, 0.3}, {1, 2, 3}}, "w");
+  REQUIRE(out.str() == "0.1 0.2 0.3\n1 2 3\n");
+  // two exact points 10^-30 apart share their nearest doubles: read back they would merge
+  const std::vector<flowcert::ExactPoint> close = {{Rational(1), Rational(0)}, {Rational(1) + Rational(1, 1000000) * Rational(1, 1000000) * Rational(1, 1000000), Rational(0)}};
+  std::ostringstream refused;
+  REQUIRE_THROWS_WITH(write_double_vertices(refused, nearest_doubles(close), "w.off"),
+                      Catch::Contains("same nearest doubles") && Catch::Contains(".json"));
+}
+
+TEST_CASE("JSON nesting is bounded", "[topology][mesh_io]") {
+  require_rejected(std::string(100, '[') + std::string(100, ']'), MeshFormat::Json, "nested deeper than 32");
+  require_rejected(R"({"vertices": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[0]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]})", MeshFormat::Json,
+                   "nested deeper");
 }
 
 TEST_CASE("ASCII PLY: vertex and face elements, other elements and properties skipped", "[topology][mesh_io]") {

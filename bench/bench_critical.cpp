@@ -8,6 +8,7 @@
 #include "flowcert/algorithms/critical/critical_points.h"
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "bench/bench_clock.h"
+#include "bench/bench_filter.h"
 #include "flowcert/kernel/triangulations.h"
 
 #include <time.h>
@@ -56,6 +57,7 @@ void run(const std::string& name, const PointSet& sites) {
               static_cast<unsigned long long>(analysis.filter.semi_static_misses),
               static_cast<unsigned long long>(analysis.filter.failures), analysis.filter.failure_rate(),
               memory_after_baseline, peak_memory_mib());
+  flowcert::bench::print_filter_stats("critical classification", analysis.filter);
   std::fflush(stdout);
 }
 

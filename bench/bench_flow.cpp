@@ -13,6 +13,7 @@
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "flowcert/algorithms/manifolds/stable_manifold_2.h"
 #include "bench/bench_clock.h"
+#include "bench/bench_filter.h"
 #include "flowcert/kernel/triangulations.h"
 
 #include <time.h>
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
                 "ratio to the Delaunay construction %.2f\n",
                 maxima, triangles, degenerate, inflow, inflow / baseline);
     trace_many("flow", kernel, complex, start_points(sites, traces, 0.5 / std::sqrt(double(n2))), baseline);
+    flowcert::bench::print_filter_stats(kernel);
   }
   {  // the torus
     const PointSet sites = random_torus_points(n3, 2.0, 0.7, 9);
@@ -122,6 +124,7 @@ int main(int argc, char** argv) {
     const double setup = cpu_seconds() - t0;
     std::printf("torus N=%zu: CGAL Delaunay_3 %.3f s; complex %.3f s\n", n3, baseline, setup);
     trace_many("flow", kernel, complex, start_points(sites, traces / 10, 0.2), baseline);
+    flowcert::bench::print_filter_stats(kernel);
   }
   std::printf("peak memory %.0f MiB\n", peak_memory_mib());
   return 0;

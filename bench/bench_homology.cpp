@@ -7,6 +7,7 @@
 // characteristic, components, Betti numbers over Z/2 and Z/3, surface tests). Baseline: GUDHI's
 // Simplex_tree built from the same facets (insert_simplex_and_subfaces), and that plus one
 // persistent cohomology pass over Z/2. Prints times, ratios and peak memory (getrusage).
+#include "bench/bench_filter.h"
 #include "flowcert/algorithms/topology/topology_summary.h"
 
 #include <gudhi/Persistent_cohomology.h>
@@ -151,5 +152,6 @@ int main(int argc, char** argv) {
   const int ring = 60 * n;
   ok = run("solid torus, ring of " + std::to_string(ring) + " cubes", static_cast<std::size_t>(4 * ring),
            solid_torus_facets(ring), {1, 1, 0, 0}, {1, 1, 0, 0}) && ok;
+  flowcert::bench::print_filter_stats("homology (combinatorial, no geometric signs)", flowcert::FilterStats{});
   return ok ? 0 : 1;
 }

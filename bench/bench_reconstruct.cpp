@@ -14,6 +14,7 @@
 #include "flowcert/algorithms/reconstruct/reconstruct.h"
 #include "flowcert/algorithms/topology/topology_summary.h"
 #include "bench/bench_clock.h"
+#include "bench/bench_filter.h"
 #include "flowcert/kernel/triangulations.h"
 #include "flowcert/proofs/checks/separate.h"
 #include "flowcert/proofs/surfaces/samplers.h"
@@ -85,6 +86,7 @@ int bench_torus(std::size_t n) {
               sigma.surface && sigma.surface->genus ? std::to_string(*sigma.surface->genus).c_str() : "-", bs.size() > 0 ? bs[0] : 0,
               bs.size() > 1 ? bs[1] : 0, bs.size() > 2 ? bs[2] : 0, bc.size() > 0 ? bc[0] : 0, bc.size() > 1 ? bc[1] : 0,
               peak_memory_mib());
+  flowcert::bench::print_filter_stats(sample->kernel());
   return 0;
 }
 
@@ -145,5 +147,6 @@ int main(int argc, char** argv) {
               r.surface.count(1), is_closed_curve(r.surface) ? "yes" : "no", sigma.betti[0].values[0],
               sigma.betti[0].values.size() > 1 ? sigma.betti[0].values[1] : 0, volume.betti[0].values[0],
               c.betti[0].values[0], c.betti[0].values.size() > 1 ? c.betti[0].values[1] : 0, peak_memory_mib());
+  flowcert::bench::print_filter_stats(sample->kernel());
   return 0;
 }

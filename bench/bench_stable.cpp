@@ -17,6 +17,7 @@
 #include "flowcert/algorithms/delaunay/delaunay_complex.h"
 #include "flowcert/algorithms/manifolds/stable_manifold_3.h"
 #include "bench/bench_clock.h"
+#include "bench/bench_filter.h"
 #include "flowcert/kernel/filtered_geometry_3.h"
 #include "flowcert/kernel/triangulations.h"
 #include "flowcert/proofs/surfaces/samplers.h"
@@ -130,9 +131,7 @@ int main(int argc, char** argv) {
                 estimate, error, estimate / t_delaunay, std::max(0.0, estimate - 2 * error) / t_delaunay,
                 (estimate + 2 * error) / t_delaunay);
   }
-  const FilterStats& filter = geometry_3_filter_stats();
-  std::printf("  Inflow's filtered signs: %llu, exact fallbacks %llu (%.2f%%)\n", static_cast<unsigned long long>(filter.evaluations),
-              static_cast<unsigned long long>(filter.failures), 100.0 * filter.failure_rate());
+  flowcert::bench::print_filter_stats("Inflow's 3D constructions", geometry_3_filter_stats());
   std::printf("  peak memory %.1f MiB\n", peak_memory_mib());
   return failures == 0 ? 0 : 1;
 }

@@ -7,6 +7,7 @@
 // Baseline: an uncertified double estimate of ε — nearest sample point (same grid index) at as
 // many parameter-grid points as the certificate evaluated boxes. Queries: Surface::ground_truth
 // on 10⁴ random rational points (torus, ellipsoid); baseline: the torus closest point in doubles.
+#include "bench/bench_filter.h"
 #include "flowcert/proofs/surfaces/epsilon_certificate.h"
 #include "flowcert/proofs/surfaces/samplers.h"
 
@@ -91,5 +92,6 @@ int main(int argc, char** argv) {
                 " -> ratio %.0fx (sink %.3g)\n",
                 spec, 1e6 * t_query / queries, medial, 1e6 * t_plain / queries, t_query / t_plain, sink);
   }
+  flowcert::bench::print_filter_stats("ground truth (MPFI intervals, no filtered signs)", flowcert::FilterStats{});
   return 0;
 }

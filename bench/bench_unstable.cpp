@@ -14,6 +14,7 @@
 #include "flowcert/algorithms/manifolds/unstable_manifold_3.h"
 #include "flowcert/algorithms/manifolds/unstable_weighted_3.h"
 #include "bench/bench_clock.h"
+#include "bench/bench_filter.h"
 #include "flowcert/kernel/triangulations.h"
 
 #include <cstdio>
@@ -51,6 +52,7 @@ int time_by_index(const CriticalAnalysis& analysis, std::size_t cap, double base
   }
   std::printf("  all %s (index 0..3): %.1f s CPU, ratio to the Delaunay construction %.1f; peak memory %.0f MiB\n", what,
               total_estimate, total_estimate / baseline, peak_memory_mib());
+  flowcert::bench::print_filter_stats("3D constructions", flowcert::geometry_3_filter_stats());
   return 0;
 }
 

@@ -17,6 +17,7 @@
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "flowcert/algorithms/wrap/wrap.h"
 #include "bench/bench_clock.h"
+#include "bench/bench_filter.h"
 
 #include <CGAL/Alpha_shape_3.h>
 #include <CGAL/Alpha_shape_cell_base_3.h>
@@ -158,6 +159,7 @@ int main(int argc, char** argv) {
     else
       std::printf("  CGAL Alpha_shape_3, exact comparison, GENERAL %5.2f s   ratio %6.2f        peak %7.0f MiB (own process; %zu cells)\n",
                   alpha.seconds, alpha.seconds / t_delaunay, alpha.peak_mib, alpha.cells);
+    flowcert::bench::print_filter_stats(kernel);
   }
   return 0;
 }

@@ -10,6 +10,7 @@
 #include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/figures.h"
 #include "flowcert/apps/output.h"
+#include "flowcert/io/decimal.h"
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
 
@@ -139,10 +140,9 @@ void write_ply(std::ostream& out, const std::vector<ExportRow>& rows, const std:
       << "comment index = Morse index; class (" << source << "): " << code_legend() << "\n"
       << "element vertex " << rows.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "property int index\nproperty int class\nend_header\n";
-  char line[160];
   for (const ExportRow& r : rows) {
-    std::snprintf(line, sizeof line, "%.17g %.17g %.17g %d %d\n", r.x[0], r.x[1], r.x[2], r.index, r.klass);
-    out << line;
+    out << shortest_decimal(r.x[0]) << " " << shortest_decimal(r.x[1]) << " " << shortest_decimal(r.x[2]) << " " << r.index
+        << " " << r.klass << "\n";
   }
 }
 
@@ -150,10 +150,8 @@ void write_vtk(std::ostream& out, const std::vector<ExportRow>& rows, const std:
   std::string title = "flowcert export critical: " + what + "; class (" + source + "): " + code_legend();
   if (title.size() > 250) title = title.substr(0, 250);  // the legacy format's title line limit
   out << "# vtk DataFile Version 3.0\n" << title << "\nASCII\nDATASET POLYDATA\nPOINTS " << rows.size() << " double\n";
-  char line[160];
   for (const ExportRow& r : rows) {
-    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", r.x[0], r.x[1], r.x[2]);
-    out << line;
+    out << shortest_decimal(r.x[0]) << " " << shortest_decimal(r.x[1]) << " " << shortest_decimal(r.x[2]) << "\n";
   }
   out << "VERTICES " << rows.size() << " " << 2 * rows.size() << "\n";
   for (std::size_t i = 0; i < rows.size(); ++i) out << "1 " << i << "\n";

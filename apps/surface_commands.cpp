@@ -48,14 +48,11 @@ void write_double_points(std::ostream& out, const std::vector<SamplePoint>& poin
                          const std::string& what) {
   out << "# flowcert sample: " << what << "\n"
       << "# " << points.size()
-      << " points; each coordinate is an IEEE double written exactly enough to round-trip (%.17g)\n";
-  char buffer[128];
+      << " points; each coordinate is an IEEE double, written as the shortest decimal that reads back to it\n";
   for (const SamplePoint& p : points) {
-    if (n == 2)
-      std::snprintf(buffer, sizeof buffer, "%.17g %.17g\n", p[0], p[1]);
-    else
-      std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
-    out << buffer;
+    out << shortest_decimal(p[0]) << " " << shortest_decimal(p[1]);
+    if (n == 3) out << " " << shortest_decimal(p[2]);
+    out << "\n";
   }
 }
 

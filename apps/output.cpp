@@ -158,11 +158,12 @@ void write_output(const std::string& path, const std::function<void(std::ostream
 
 void commit_outputs() {
   Outputs& state = outputs();
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
   for (const StagedFile& f : state.files) {
-    // the temporary was created with mode 0600; give the result the usual permissions
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::chmod(f.temporary.c_str(), 0666 & ~mask);
+    // mkstemp made the temporary 0600: a replaced file keeps its mode, a new one gets the usual
+    struct stat existing;
+    ::chmod(f.temporary.c_str(), ::stat(f.target.c_str(), &existing) == 0 ? existing.st_mode & 07777 : 0666 & ~mask);
     if (std::rename(f.temporary.c_str(), f.target.c_str()) != 0) {
       const std::string why = std::strerror(errno);
       discard_outputs();

@@ -29,6 +29,12 @@ const std::vector<Check>& registry();
 /// nullptr if unknown.
 const Check* find_check(const std::string& id);
 
+/// The check of a corrected statement (docs/errata.md), listed right after `printed`: the same
+/// thesis lines, id "<printed id>-corrected", `run` measuring the corrected reading; `measures`
+/// empty keeps the printed check's.
+Check corrected_check(const Check& printed, std::string reference, std::string statement,
+                      std::function<Verdict(const Check&, SampleContext&)> run, std::string measures = "");
+
 /// A verdict with the check's identity and the sample's label filled in.
 Verdict start_verdict(const Check& check, SampleContext& sample);
 /// Tally → status; an unmet general-position hypothesis gives `degenerate` with the offending

@@ -46,6 +46,17 @@ const Check* find_check(const std::string& id) {
   return nullptr;
 }
 
+Check corrected_check(const Check& printed, std::string reference, std::string statement,
+                      std::function<Verdict(const Check&, SampleContext&)> run, std::string measures) {
+  Check c = printed;
+  c.id = printed.id + "-corrected";
+  c.reference = std::move(reference);
+  c.statement = std::move(statement);
+  if (!measures.empty()) c.measures = std::move(measures);
+  c.run = [c, run = std::move(run)](SampleContext& s) { return run(c, s); };
+  return c;
+}
+
 Verdict start_verdict(const Check& check, SampleContext& sample) {
   Verdict v;
   v.id = check.id;

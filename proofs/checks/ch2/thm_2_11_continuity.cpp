@@ -137,13 +137,12 @@ Check theorem_2_11() {
 // The corrected modulus (docs/errata.md, thm-2.11): Lemma 2.7 gives dλ/dτ ≤ 4λ for λ = ‖x − y‖²,
 // so the proof's argument yields ‖φ(t, x) − φ(t, y)‖ ≤ e^{2t}‖x − y‖ and δ ≤ ε/e^{2t}.
 Check theorem_2_11_corrected() {
-  Check c = theorem_2_11();
-  c.id = "thm-2.11-corrected";
-  c.reference = "Theorem 2.11 (corrected modulus)";
-  c.statement = "φ_Q is continuous in x, with the modulus the proof's argument gives: ‖φ_Q(t, x) − φ_Q(t, y)‖ ≤ e^{2t}‖x − y‖";
-  c.measures += "; a pair on the first piece of one driver is decided exactly (ratio 1)";
-  c.run = [c](SampleContext& s) { return run_theorem_2_11(c, s, true); };
-  return c;
+  const Check printed = theorem_2_11();
+  return corrected_check(
+      printed, "Theorem 2.11 (corrected modulus)",
+      "φ_Q is continuous in x, with the modulus the proof's argument gives: ‖φ_Q(t, x) − φ_Q(t, y)‖ ≤ e^{2t}‖x − y‖",
+      [](const Check& c, SampleContext& s) { return run_theorem_2_11(c, s, true); },
+      printed.measures + "; a pair on the first piece of one driver is decided exactly (ratio 1)");
 }
 
 }  // namespace flowcert::checks

@@ -93,16 +93,21 @@ Verdict run_part1(const Check& check, SampleContext& sample) {
   return v;
 }
 
-/// Part 2 as printed (ball centred at x) or as the proof computes it (centred at x̂: r is the
-/// distance from x̂ of the farthest point of L(x); docs/errata.md, lem-3.2-2).
-Verdict run_part2_reading(const Check& check, SampleContext& sample, bool centred_at_x_hat) {
-  Verdict v = prepare(check, sample);
-  if (!sample.surface()) return v.status = Status::HypothesisUnmet, v.detail = "needs a surface", v;
-  v.quantity = centred_at_x_hat ? "max ‖a − x̂‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)"
-                                : "max ‖a − x‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)";
+/// Part 2's two readings over the same points, measured once per sample: the ball centred at x
+/// (as printed) and at x̂ (as the proof computes r: the distance from x̂ of the farthest point of
+/// L(x); docs/errata.md, lem-3.2-2), and the nested inclusion both share.
+struct Part2Readings {
+  InstanceTally at_x{Bound::AtMost}, at_x_hat{Bound::AtMost}, nested{Bound::AtMost};
+};
+
+Part2Readings measure_part2(SampleContext& sample) {
+  Part2Readings m;
+  InstanceTally skipped(Bound::AtMost);  // the points lemma_points leaves out, for both readings
+  const std::vector<Site> points = lemma_points(sample, skipped);
+  m.at_x = skipped;
+  m.at_x_hat = skipped;
   const Ival eps = Ival(sample.epsilon_rational());
-  InstanceTally at_x(Bound::AtMost), at_x_hat(Bound::AtMost), nested(Bound::AtMost);
-  for (const Site& x : lemma_points(sample, at_x)) {
+  for (const Site& x : points) {
     const GroundTruth& t = *x.truth;
     const Ival& f = t.feature_size;
     const Ival lambda = t.distance / f, mu0 = t.mu / f;
@@ -121,25 +126,34 @@ Verdict run_part2_reading(const Check& check, SampleContext& sample, bool centre
         w["r_mu0_f"] = interval_json(r_mu0 * f);
         return w;
       };
-      at_x.record(distance / (r_mu0 * f), Ival(1), witness);
-      at_x_hat.record(distance_x_hat / (r_mu0 * f), Ival(1), witness);
+      m.at_x.record(distance / (r_mu0 * f), Ival(1), witness);
+      m.at_x_hat.record(distance_x_hat / (r_mu0 * f), Ival(1), witness);
     }
     const auto below_one = compare(lambda, Bound::Below, Ival(1));
     if (!below_one || !*below_one) {
-      nested.skip("λ ≥ 1: r(ε,λ) undefined");
+      m.nested.skip("λ ≥ 1: r(ε,λ) undefined");
       continue;
     }
     const Ival r = eps * sqrt((Ival(1) + lambda) / (Ival(1) - lambda));
-    nested.record(r_mu0 / r, Ival(1), x.witness);
+    m.nested.record(r_mu0 / r, Ival(1), x.witness);
   }
+  return m;
+}
+
+Verdict run_part2_reading(const Check& check, SampleContext& sample, bool centred_at_x_hat) {
+  Verdict v = prepare(check, sample);
+  if (!sample.surface()) return v.status = Status::HypothesisUnmet, v.detail = "needs a surface", v;
+  v.quantity = centred_at_x_hat ? "max ‖a − x̂‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)"
+                                : "max ‖a − x‖/(r_µ₀(ε,λ)f(x̂)) over a ∈ A_P(x) ⊂ L(x)";
+  const Part2Readings& m = sample.shared_result<Part2Readings>("lem-3.2-2.readings", [&] { return measure_part2(sample); });
   v.bound = 1;
-  finish_verdict(v, centred_at_x_hat ? at_x_hat : at_x, sample);
-  nested.finish_secondary(v, "nested_balls", "r_µ₀(ε,λ)/r(ε,λ) (B(x, r_µ₀f) ⊆ B(x, rf): ≤ 1)");
+  finish_verdict(v, centred_at_x_hat ? m.at_x_hat : m.at_x, sample);
+  m.nested.finish_secondary(v, "nested_balls", "r_µ₀(ε,λ)/r(ε,λ) (B(x, r_µ₀f) ⊆ B(x, rf): ≤ 1)");
   if (!centred_at_x_hat)
     v.measured["proof_reading"] = {
         {"quantity", "max ‖a − x̂‖/(r_µ₀(ε,λ)f(x̂)): the ball centred at x̂, as the proof computes r"},
-        {"worst", at_x_hat.worst() ? nlohmann::json(*at_x_hat.worst()) : nlohmann::json()},
-        {"instances_violated", at_x_hat.violated()},
+        {"worst", m.at_x_hat.worst() ? nlohmann::json(*m.at_x_hat.worst()) : nlohmann::json()},
+        {"instances_violated", m.at_x_hat.violated()},
         {"check", "lem-3.2-2-corrected"}};
   return v;
 }
@@ -209,10 +223,9 @@ Check lemma_3_2_part2() {
 }
 // The ball centred at x̂, as the proof computes r (docs/errata.md, lem-3.2-2).
 Check lemma_3_2_part2_corrected() {
-  Check c = make("2-corrected", "L(x) ⊂ B(x̂, r_µ₀(ε,λ)f(x̂)) ⊆ B(x̂, r(ε,λ)f(x̂)) (the ball centred at x̂, as the proof computes r)",
-                 "‖a − x̂‖ ≤ r_µ₀f for a ∈ A_P(x) ⊂ L(x); r_µ₀ ≤ r", run_part2_corrected);
-  c.reference = "Lemma 3.2 (2), corrected centre";
-  return c;
+  return corrected_check(lemma_3_2_part2(), "Lemma 3.2 (2), corrected centre",
+                         "L(x) ⊂ B(x̂, r_µ₀(ε,λ)f(x̂)) ⊆ B(x̂, r(ε,λ)f(x̂)) (the ball centred at x̂, as the proof computes r)",
+                         run_part2_corrected, "‖a − x̂‖ ≤ r_µ₀f for a ∈ A_P(x) ⊂ L(x); r_µ₀ ≤ r");
 }
 Check lemma_3_2_part3() {
   return make("3", "L(x) lies in the cone with apex x, axis x̂ − x, half-angle ψ = arcsin(r(ε,λ)/ℓ(ε,λ))",

@@ -11,32 +11,37 @@
 
 namespace flowcert::checks {
 
-/// `surface_reading`: the corrected statement (c is a *surface* critical point iff both angles
-/// exceed 70°, the pairing Corollaries 3.9 and 3.11 give) instead of the printed one.
-static Verdict run_theorem_3_12(const Check& check, SampleContext& sample, bool surface_reading) {
-  Verdict v = pole_verdict(check, sample, Rational(1, 5), "1/5");
-  if (!sample.surface()) return needs_surface(v);
-  v.quantity = surface_reading ? "instances (c, p) where [c surface] ≠ [both angles > 70°]"
-                               : "instances (c, p) where [c medial] ≠ [both angles > 70°]";
-  InstanceTally tally(Bound::AtMost);
-  std::size_t reading_instances = 0, reading_violations = 0, undecided = 0;
-  nlohmann::json reading_witness;
+/// Both readings over the same pairs (c, p), measured once per sample: the printed one
+/// (c medial ⇔ both angles > 70°) and the corrected one (c *surface* ⇔ both angles > 70°, the
+/// pairing Corollaries 3.9 and 3.11 give).
+struct ClassificationReadings {
+  InstanceTally printed{Bound::AtMost}, surface{Bound::AtMost};
+  std::size_t undecided = 0;
+  nlohmann::json first_surface_violation;
+};
+
+static ClassificationReadings measure_readings(SampleContext& sample) {
+  ClassificationReadings m;
+  auto skip = [&m](const std::string& why) {
+    m.printed.skip(why);
+    m.surface.skip(why);
+  };
   const auto& critical = sample.critical_points();
   const auto& truth = sample.critical_truth();
   for (std::size_t ci = 0; ci < critical.size(); ++ci) {
     if (critical[ci].index == 0) {
-      tally.skip("minimum: c = p, no angle");
+      skip("minimum: c = p, no angle");
       continue;
     }
     const CriticalClass kind = truth[ci].kind;
     if (kind != CriticalClass::Surface && !is_medial(kind)) {
-      tally.skip("class " + to_string(kind));
+      skip("class " + to_string(kind));
       continue;
     }
     for (SiteId p : critical[ci].simplex) {
       const PoleAngles a = pole_angles(sample, critical[ci], p);
       if (!a.negative) {
-        tally.skip("no negative pole");
+        skip("no negative pole");
         continue;
       }
       const auto pos = compare(a.positive, Bound::Above, Ival(70));
@@ -52,27 +57,37 @@ static Verdict run_theorem_3_12(const Check& check, SampleContext& sample, bool 
       if (pos && neg) both = *pos && *neg;
       else if ((pos && !*pos) || (neg && !*neg)) both = false;
       if (!both) {
-        ++undecided;
-        tally.skip("an angle not separated from 70°");
+        ++m.undecided;
+        skip("an angle not separated from 70°");
         continue;
       }
-      const bool holds = (surface_reading ? kind == CriticalClass::Surface : is_medial(kind)) == *both;
-      tally.record_decided(holds, holds ? 0 : 1, w);
-      ++reading_instances;
-      if ((kind == CriticalClass::Surface) != *both) {
-        ++reading_violations;
-        if (reading_witness.is_null()) reading_witness = w();
-      }
+      const bool printed_holds = is_medial(kind) == *both;
+      const bool surface_holds = (kind == CriticalClass::Surface) == *both;
+      m.printed.record_decided(printed_holds, printed_holds ? 0 : 1, w);
+      m.surface.record_decided(surface_holds, surface_holds ? 0 : 1, w);
+      if (!surface_holds && m.first_surface_violation.is_null()) m.first_surface_violation = w();
     }
   }
+  return m;
+}
+
+/// `surface_reading`: the verdict of the corrected statement instead of the printed one.
+static Verdict run_theorem_3_12(const Check& check, SampleContext& sample, bool surface_reading) {
+  Verdict v = pole_verdict(check, sample, Rational(1, 5), "1/5");
+  if (!sample.surface()) return needs_surface(v);
+  v.quantity = surface_reading ? "instances (c, p) where [c surface] ≠ [both angles > 70°]"
+                               : "instances (c, p) where [c medial] ≠ [both angles > 70°]";
+  const ClassificationReadings& m =
+      sample.shared_result<ClassificationReadings>("thm-3.12.readings", [&] { return measure_readings(sample); });
   v.bound = 0;
-  finish_verdict(v, tally, sample);
-  v.measured["surface_reading"] = {
-      {"statement", "c is a surface critical point iff both angles > 70°"},
-      {"instances", reading_instances},
-      {"violations", reading_violations},
-      {"first_violation", reading_witness}};
-  v.measured["angles_not_separated_from_70"] = undecided;
+  finish_verdict(v, surface_reading ? m.surface : m.printed, sample);
+  if (!surface_reading)
+    v.measured["surface_reading"] = {{"statement", "c is a surface critical point iff both angles > 70°"},
+                                     {"instances", m.surface.instances()},
+                                     {"violations", m.surface.violated()},
+                                     {"first_violation", m.first_surface_violation},
+                                     {"check", "thm-3.12-corrected"}};
+  v.measured["angles_not_separated_from_70"] = m.undecided;
   return v;
 }
 
@@ -89,12 +104,10 @@ Check theorem_3_12() {
 
 // The classes swapped (docs/errata.md, thm-3.12): what Corollaries 3.9 and 3.11 imply.
 Check theorem_3_12_corrected() {
-  Check c = theorem_3_12();
-  c.id = "thm-3.12-corrected";
-  c.reference = "Theorem 3.12 (classes swapped, from Corollaries 3.9 and 3.11)";
-  c.statement = "ε ≤ 1/5, p ∈ A_P(c) ⇒ (c is a surface critical point ⇔ ∠(c − p, ν⁺_p) > 70° and ∠(c − p, ν⁻_p) > 70°)";
-  c.run = [c](SampleContext& s) { return run_theorem_3_12(c, s, true); };
-  return c;
+  return corrected_check(theorem_3_12(), "Theorem 3.12 (classes swapped, from Corollaries 3.9 and 3.11)",
+                         "ε ≤ 1/5, p ∈ A_P(c) ⇒ (c is a surface critical point ⇔ ∠(c − p, ν⁺_p) > 70° and "
+                         "∠(c − p, ν⁻_p) > 70°)",
+                         [](const Check& c, SampleContext& s) { return run_theorem_3_12(c, s, true); });
 }
 
 }  // namespace flowcert::checks

@@ -103,13 +103,11 @@ Check lemma_5_2() {
 }
 
 Check lemma_5_2_corrected() {
-  Check c = lemma_5_2();
-  c.id = "lem-5.2-corrected";
-  c.reference = "Lemma 5.2 (on cl S_δ ∖ C_P, as Theorem 5.3 uses it)";
-  c.statement = "ε ≤ 0.14: ∃ ν > 0 with ‖v_P(x)‖ ≥ ν for all x ∈ cl S_δ ∖ C_P, 2ε² ≤ δ ≤ 10ε²";
-  c.measures = "planar unweighted: exact ‖v_P‖ > 0 at the probes certified in cl S_{2ε²} off the core (the infimum itself is not decidable by finitely many points)";
-  c.run = [c](SampleContext& s) { return run_lemma_5_2_off_core(c, s); };
-  return c;
+  return corrected_check(lemma_5_2(), "Lemma 5.2 (on cl S_δ ∖ C_P, as Theorem 5.3 uses it)",
+                         "ε ≤ 0.14: ∃ ν > 0 with ‖v_P(x)‖ ≥ ν for all x ∈ cl S_δ ∖ C_P, 2ε² ≤ δ ≤ 10ε²",
+                         run_lemma_5_2_off_core,
+                         "planar unweighted: exact ‖v_P‖ > 0 at the probes certified in cl S_{2ε²} off the core (the "
+                         "infimum itself is not decidable by finitely many points)");
 }
 
 }  // namespace flowcert::checks

@@ -27,6 +27,7 @@ template <class Approximate, class Exact>
 CGAL::Sign filtered_sign(Approximate&& approximate, Exact&& exact) {
   FilterStats& stats = geometry_3_filter_stats();
   ++stats.evaluations;
+  ++stats.semi_static_misses;  // no error-bounded-double stage here: intervals first
   {
     RoundingGuard rounding;
     if (const std::optional<CGAL::Sign> s = certified(approximate())) return *s;

@@ -4,6 +4,7 @@
 
 #include <CGAL/Gmpq.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -386,9 +387,78 @@ ExactPoint combine(const PointSet& sites, const Simplex& sigma, const std::vecto
   return point;
 }
 
+// The unweighted circumcenter in closed form on integers, for edges, triangles and tetrahedra
+// in R³ and edges and triangles in R². With u_j = p̃_{j+1} − p̃_0, L the lcm of their
+// denominators and U_j = L·u_j ∈ Zⁿ, z = p̃_0 + M/(E·L) where, for a = U_0, b = U_1, c = U_2,
+//   edge          M = a,                                   E = 2
+//   triangle, R²  M = (‖a‖²b_y − ‖b‖²a_y, ‖b‖²a_x − ‖a‖²b_x), E = 2(a_x b_y − a_y b_x)
+//   triangle, R³  M = (‖a‖²b − ‖b‖²a) × (a × b),           E = 2‖a × b‖²
+//   tetrahedron   M = ‖a‖² b×c + ‖b‖² c×a + ‖c‖² a×b,       E = 2⟨a, b×c⟩
+// (the closed forms are homogeneous of degree one more in the numerator, hence the 1/L). One
+// gcd per coordinate instead of one per operation of the Gram form. False when not applicable.
+bool integer_circumcenter(const PointSet& sites, const Simplex& sigma, ExactPoint& z) {
+  const int n = sites.dimension(), k = sigma.dimension();
+  if (sites.weighted() || k < 1 || k > n || (n != 2 && n != 3)) return false;
+  using Integer = mpz_class;
+  std::array<std::array<Rational, 3>, 3> u;
+  Integer lcm(1);
+  for (int j = 0; j < k; ++j)
+    for (int a = 0; a < n; ++a) {
+      u[j][a] = sites.exact(sigma[j + 1], a) - sites.exact(sigma[0], a);
+      mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), u[j][a].get_den_mpz_t());
+    }
+  std::array<std::array<Integer, 3>, 3> U;
+  for (int j = 0; j < k; ++j)
+    for (int a = 0; a < 3; ++a)
+      U[j][a] = a < n ? Integer(u[j][a].get_num() * (lcm / u[j][a].get_den())) : Integer(0);
+  const auto dot = [](const std::array<Integer, 3>& x, const std::array<Integer, 3>& y) -> Integer {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
+  const auto cross = [](const std::array<Integer, 3>& x, const std::array<Integer, 3>& y) {
+    return std::array<Integer, 3>{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+  };
+  std::array<Integer, 3> M;
+  Integer E;
+  const std::array<Integer, 3>& a = U[0];
+  if (k == 1) {
+    M = a;
+    E = 2;
+  } else if (k == 2) {
+    const std::array<Integer, 3>& b = U[1];
+    const Integer a2 = dot(a, a), b2 = dot(b, b);
+    if (n == 2) {
+      M = {a2 * b[1] - b2 * a[1], b2 * a[0] - a2 * b[0], Integer(0)};
+      E = 2 * (a[0] * b[1] - a[1] * b[0]);
+    } else {
+      std::array<Integer, 3> w;
+      for (int i = 0; i < 3; ++i) w[i] = a2 * b[i] - b2 * a[i];
+      const std::array<Integer, 3> c = cross(a, b);
+      M = cross(w, c);
+      E = 2 * dot(c, c);
+    }
+  } else {
+    const std::array<Integer, 3>&b = U[1], &c = U[2];
+    const std::array<Integer, 3> x = cross(b, c), y = cross(c, a), w = cross(a, b);
+    const Integer a2 = dot(a, a), b2 = dot(b, b), c2 = dot(c, c);
+    for (int i = 0; i < 3; ++i) M[i] = a2 * x[i] + b2 * y[i] + c2 * w[i];
+    E = 2 * dot(a, x);
+  }
+  if (sgn(E) == 0) throw std::invalid_argument("construction on a flat simplex");
+  const Integer denominator = E * lcm;
+  z.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    Rational offset(M[i], denominator);
+    offset.canonicalize();
+    z[i] = sites.exact(sigma[0], i) + offset;
+  }
+  return true;
+}
+
 }  // namespace
 
 ExactPoint Kernel::weighted_circumcenter(const Simplex& sigma) const {
+  ExactPoint z;
+  if (evaluation_ == Evaluation::Filtered && integer_circumcenter(sites_, sigma, z)) return z;
   return combine(sites_, sigma, exact_barycentric(sites_, sigma, nullptr));
 }
 
@@ -533,6 +603,44 @@ Driver Kernel::closest_point_of_hull(const std::vector<SiteId>& hull_sites,
   throw std::logic_error("closest_point_of_hull: no face satisfies the optimality conditions");
 }
 
+Driver Kernel::driver_of_voronoi_face(const std::vector<SiteId>& equidistant) const {
+  const std::size_t m = equidistant.size();
+  if (m == 0) throw std::invalid_argument("driver_of_voronoi_face: empty set");
+  if (m > 16) throw std::invalid_argument("driver_of_voronoi_face: more than 16 sites");
+  const int n = sites_.dimension();
+  for (int size = 1; size <= std::min<int>(static_cast<int>(m), n + 1); ++size) {
+    for (std::uint32_t mask = 1; mask < (1u << m); ++mask) {
+      if (__builtin_popcount(mask) != size) continue;
+      std::vector<SiteId> members;
+      for (std::size_t i = 0; i < m; ++i)
+        if (mask & (1u << i)) members.push_back(equidistant[i]);
+      const Simplex tau(members);
+      if (size > 1 && is_flat(tau)) continue;
+      if (!circumcenter_barycentric_signs(tau).all_positive()) continue;
+      bool optimal = true;
+      for (SiteId s : equidistant) {
+        if (tau.contains(s)) continue;
+        if (side_of_orthogonal_sphere(tau, s) == CGAL::ON_UNBOUNDED_SIDE) {
+          optimal = false;
+          break;
+        }
+      }
+      if (optimal) return Driver{tau, size == 1 ? sites_.exact_point(tau[0]) : weighted_circumcenter(tau)};
+    }
+  }
+  throw std::logic_error("driver_of_voronoi_face: no face satisfies the optimality conditions");
+}
+
+std::vector<SiteId> Kernel::sites_staying_on_flow(const Simplex& driver_face,
+                                                  const std::vector<SiteId>& equidistant) const {
+  std::vector<SiteId> staying;
+  for (SiteId s : equidistant)
+    if (driver_face.contains(s) || side_of_orthogonal_sphere(driver_face, s) == CGAL::ON_BOUNDARY)
+      staying.push_back(s);
+  std::sort(staying.begin(), staying.end());
+  return staying;
+}
+
 Driver Kernel::driver(const Simplex& sigma) const {
   // d(σ) is the closest point of σ to z(σ) (Prop. 2.1 and DESIGN.md).
   return closest_point_of_hull(sigma.vertices(), weighted_circumcenter(sigma));
@@ -582,7 +690,9 @@ GeneralizedGradient Kernel::generalized_gradient(const ExactPoint& x) const {
   result.affinely_independent =
       count <= n + 1 && (count == 1 || !is_flat(Simplex(result.closest_sites)));
   result.voronoi_face_dimension = n + 1 - count;
-  const Driver d = closest_point_of_hull(result.closest_sites, x);
+  // A_Q(x) is exact, so x is on its Voronoi face: filtered, the driver needs no x.
+  const Driver d = evaluation_ == Evaluation::Filtered ? driver_of_voronoi_face(result.closest_sites)
+                                                       : closest_point_of_hull(result.closest_sites, x);
   result.driver_face = d.face;
   result.driver = d.point;
   result.vector.resize(static_cast<std::size_t>(n));

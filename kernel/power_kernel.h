@@ -116,6 +116,19 @@ class Kernel {
   /// smallest face whose relative interior holds it. Exact.
   Driver closest_point_of_hull(const std::vector<SiteId>& sites, const ExactPoint& x) const;
 
+  /// The closest point of conv A to x for every x with equal power to all sites of A (the
+  /// Voronoi face of A, e.g. A = A_Q(x)) — closest_point_of_hull(A, x) without x. For an
+  /// affinely independent T ⊂ A, x − z(T) ⊥ aff T, so the projection of x onto aff T is z(T), and
+  /// 2⟨x − z(T), s̃ − z(T)⟩ = π_s(z(T)) − π_T(z(T)) for s ∈ A; the optimality conditions become
+  /// "z(T) ∈ rel int T and no s ∈ A outside T's orthogonal sphere": filtered predicates on the
+  /// sites alone (semi-static doubles first) and one exact circumcenter. Same subset order, so
+  /// the same face as closest_point_of_hull.
+  Driver driver_of_voronoi_face(const std::vector<SiteId>& equidistant) const;
+  /// The sites of A that stay equidistant when x moves from the Voronoi face of A along v_Q(x):
+  /// argmin over A of ⟨x − q̃, x − d⟩. By the identity above these are the driver face T and the
+  /// sites of A on T's orthogonal sphere (ON_BOUNDARY; none in general position), sorted.
+  std::vector<SiteId> sites_staying_on_flow(const Simplex& driver_face, const std::vector<SiteId>& equidistant) const;
+
   /// v_Q(x) at an exact point x, by exact comparison of the powers of all sites (filtered).
   GeneralizedGradient generalized_gradient(const ExactPoint& x) const;
 

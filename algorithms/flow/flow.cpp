@@ -11,8 +11,11 @@
 #include <functional>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace flowcert {
+
+static_assert(std::is_nothrow_move_constructible_v<FlowPiece>, "a growing vector of pieces must move them");
 
 namespace {
 
@@ -88,6 +91,78 @@ bool complete_closest_sites(const Kernel& kernel, const DelaunayComplex& complex
   return closest.size() > given;
 }
 
+Interval interval_of(const Rational& value) {
+  const std::pair<double, double> range = CGAL::to_interval(value);
+  return Interval(range.first, range.second);
+}
+
+// argmin over A_Q(x) of ⟨x − q̃, u⟩ in exact rationals (the eager reference), sorted.
+std::vector<SiteId> exact_staying_sites(const PointSet& sites, const std::vector<SiteId>& closest, const ExactPoint& x,
+                                        const ExactPoint& u) {
+  std::vector<SiteId> staying;
+  Rational best;
+  for (SiteId q : closest) {
+    const Rational rate = dot(minus(x, sites.exact_point(q)), u);
+    if (staying.empty() || rate < best) {
+      staying.assign(1, q);
+      best = rate;
+    } else if (rate == best) {
+      staying.push_back(q);
+    }
+  }
+  std::sort(staying.begin(), staying.end());
+  return staying;
+}
+
+// Removes from `candidates` the sites that certainly cannot end the piece first: with x(s) =
+// d + s·u and q a staying site, p ends it at s_p = 1 − (π_p(x) − π_q(x)) / 2⟨u, q̃ − p̃⟩ when the
+// slope is negative. Intervals: a p whose slope is certainly ≥ 0 never exits; a p whose s_p is
+// certainly above the smallest certain upper bound exits later than another. What is left holds
+// every exact minimiser (ties overlap), so the exact pass over it gives the eager result.
+void keep_possible_exits(const PointSet& sites, SiteId q, const ExactPoint& x, const ExactPoint& u,
+                         const std::vector<SiteId>& staying, std::vector<SiteId>& candidates) {
+  const int n = sites.dimension();
+  RoundingGuard rounding;
+  std::array<Interval, kMaxDimension> x_interval, u_interval;
+  for (int a = 0; a < n; ++a) {
+    x_interval[a] = interval_of(x[a]);
+    u_interval[a] = interval_of(u[a]);
+  }
+  const auto power = [&](SiteId p) {
+    Interval value = -sites.interval_weight(p);
+    for (int a = 0; a < n; ++a) {
+      const Interval d = x_interval[a] - sites.interval(p, a);
+      value += d * d;
+    }
+    return value;
+  };
+  const Interval power_q = power(q);
+  struct Exit {
+    SiteId site;
+    Interval ratio;
+    bool certain;  ///< the slope is certainly negative
+  };
+  std::vector<Exit> exits;
+  double smallest_upper = std::numeric_limits<double>::infinity();
+  for (SiteId p : candidates) {
+    if (std::find(staying.begin(), staying.end(), p) != staying.end()) continue;
+    Interval slope(0);
+    for (int a = 0; a < n; ++a) slope += u_interval[a] * (sites.interval(q, a) - sites.interval(p, a));
+    slope *= 2;
+    if (slope.inf() >= 0) continue;  // certainly ≥ 0: p never becomes closer
+    if (slope.sup() >= 0) {          // undecided: the exact pass decides
+      exits.push_back({p, Interval::largest(), false});
+      continue;
+    }
+    const Interval ratio = 1 - (power(p) - power_q) / slope;
+    exits.push_back({p, ratio, true});
+    smallest_upper = std::min(smallest_upper, ratio.sup());
+  }
+  candidates.clear();
+  for (const Exit& e : exits)
+    if (!e.certain || !(e.ratio.inf() > smallest_upper)) candidates.push_back(e.site);
+}
+
 }  // namespace
 
 namespace {
@@ -122,7 +197,8 @@ FlowLine trace_flow_from_site(const Kernel& kernel, const DelaunayComplex& compl
   std::vector<std::uint32_t> mark(sites.size(), 0);
   complete_closest_sites(kernel, complex, x0, kernel.power(closest_site, x0), closest, mark,
                          std::numeric_limits<std::uint32_t>::max());
-  const Driver driver = kernel.closest_point_of_hull(closest, x0);
+  const Driver driver = kernel.evaluation() == Evaluation::Filtered ? kernel.driver_of_voronoi_face(closest)
+                                                                    : kernel.closest_point_of_hull(closest, x0);
   return trace_flow_body(kernel, complex, x0, closest, driver, std::move(mark), max_pieces);
 }
 
@@ -131,6 +207,8 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
                          std::vector<SiteId> closest, Driver driver, std::vector<std::uint32_t> mark,
                          std::size_t max_pieces, const StopAt& stop_at) {
   const PointSet& sites = kernel.sites();
+  // Evaluation::ExactOnly keeps the eager-exact reference: every rate and ratio in rationals.
+  const bool filtered = kernel.evaluation() == Evaluation::Filtered;
   FlowLine line;
   CGAL::Interval_nt<true> total(0);
   ExactPoint x = x0;
@@ -142,26 +220,18 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
       line.critical = driver.face;
       break;
     }
-    // The sites that stay closest just after x: argmin over A_Q(x) of ⟨x − q̃, u⟩.
-    std::vector<SiteId> staying;
-    Rational best;
-    for (SiteId q : closest) {
-      const Rational rate = dot(minus(x, sites.exact_point(q)), u);
-      if (staying.empty() || rate < best) {
-        staying.assign(1, q);
-        best = rate;
-      } else if (rate == best) {
-        staying.push_back(q);
-      }
-    }
-    std::sort(staying.begin(), staying.end());
+    // The sites that stay closest just after x: argmin over A_Q(x) of ⟨x − q̃, u⟩ — filtered, the
+    // driver face and the sites on its orthogonal sphere (Kernel::sites_staying_on_flow).
+    const std::vector<SiteId> staying =
+        filtered ? kernel.sites_staying_on_flow(driver.face, closest) : exact_staying_sites(sites, closest, x, u);
     FlowPiece piece;
     piece.start = x;
     piece.driver = driver.point;
     piece.driver_face = driver.face;
     piece.voronoi_face = staying;
     const SiteId q = staying.front();
-    piece.h_start = kernel.power(q, x);
+    // h at a breakpoint is the previous piece's h_end (q ∈ A_Q(x)); the eager path recomputes it
+    piece.h_start = filtered && !line.pieces.empty() ? line.pieces.back().h_end : kernel.power(q, x);
 
     // Candidates that can end the piece: the link of the face (all sites if it is not a
     // simplex of the triangulation — a degenerate configuration).
@@ -178,6 +248,9 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
       for (std::uint32_t i = 0; i < sites.size(); ++i) candidates.emplace_back(i);
     }
     // Along x(s) = d + s·u: π_p − π_q = value(1) + slope·(s − 1) with slope = 2⟨u, q̃ − p̃⟩.
+    // Filtered: intervals discard the candidates whose s is certainly above another's; the
+    // rest (one, in general position) are decided exactly.
+    if (filtered) keep_possible_exits(sites, q, x, u, staying, candidates);
     const ExactPoint q_point = sites.exact_point(q);
     std::optional<Rational> exit_ratio;
     std::vector<SiteId> entering;
@@ -224,7 +297,7 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
                                   " sites are equidistant, more than the triangulation shows (a non-simplicial "
                                   "Delaunay cell, Assumption 1.3)");
     if (stop_at && stop_at(closest)) break;
-    driver = kernel.closest_point_of_hull(closest, x);
+    driver = filtered ? kernel.driver_of_voronoi_face(closest) : kernel.closest_point_of_hull(closest, x);
   }
   line.total_time_lower = total.inf();
   line.total_time_upper = total.sup();

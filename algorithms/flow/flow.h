@@ -22,6 +22,14 @@
 namespace flowcert {
 
 struct FlowPiece {
+  FlowPiece() = default;
+  FlowPiece(const FlowPiece&) = default;
+  FlowPiece& operator=(const FlowPiece&) = default;
+  /// gmpxx's move allocates (so is not noexcept) but cannot fail short of memory, which ends
+  /// the process anyway: noexcept lets a growing vector of pieces move instead of copy.
+  FlowPiece(FlowPiece&&) noexcept = default;
+  FlowPiece& operator=(FlowPiece&&) noexcept = default;
+
   ExactPoint start;
   ExactPoint end;                    ///< empty when the piece goes to infinity
   ExactPoint driver;                 ///< d, constant on the piece

@@ -205,3 +205,52 @@ TEST_CASE("circumcenter power intervals enclose the exact value, and the compari
                                               kernel.circumcenter_power_interval(edge)) == CGAL::LARGER);
   }
 }
+
+TEST_CASE("closed-form integer circumcenters and Voronoi-face drivers equal the Gram and projection forms",
+          "[kernel][driver]") {
+  // The filtered kernel builds unweighted circumcenters in closed form on integers and finds
+  // drivers from site predicates alone (driver_of_voronoi_face); the exact-only kernel keeps the
+  // Gram system and the projection of x. Random simplices, a flat one, and the Voronoi faces of
+  // random points (A_Q(x) of an exact x, and of a circumcenter: a Voronoi vertex).
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  for (int dimension : {2, 3}) {
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<std::vector<Rational>> rows;
+      for (int i = 0; i < 12; ++i) {
+        std::vector<Rational> row;
+        for (int a = 0; a < dimension; ++a) row.push_back(Rational(coordinate(random)));
+        rows.push_back(row);
+      }
+      rows.push_back({Rational(1, 3), Rational(2, 7), Rational(5, 11)});
+      rows.back().resize(static_cast<std::size_t>(dimension));
+      const PointSet sites = exact_points(dimension, rows);
+      const Kernel filtered(sites), exact(sites, Evaluation::ExactOnly);
+      for (int k = 1; k <= dimension; ++k) {
+        std::vector<SiteId> vertices;
+        for (int i = 0; i <= k; ++i) vertices.push_back(SiteId(static_cast<std::uint32_t>((trial + 3 * i) % 13)));
+        const Simplex sigma(vertices);
+        INFO("dimension " << dimension << " trial " << trial << " k " << k);
+        REQUIRE(filtered.weighted_circumcenter(sigma) == exact.weighted_circumcenter(sigma));
+        const ExactPoint z = exact.weighted_circumcenter(sigma);
+        for (const ExactPoint& x : {z, ExactPoint(sites.exact_point(SiteId(0)))}) {
+          ExactPoint y = x;
+          for (Rational& c : y) c += Rational(1, 97);
+          const GeneralizedGradient g = exact.generalized_gradient(y);
+          const Driver by_sites = filtered.driver_of_voronoi_face(g.closest_sites);
+          const Driver by_projection = exact.closest_point_of_hull(g.closest_sites, y);
+          REQUIRE(by_sites.face == by_projection.face);
+          REQUIRE(by_sites.point == by_projection.point);
+        }
+        // z(σ) is equidistant to σ's vertices: the driver of σ's Voronoi face is d(σ)
+        const Driver of_face = filtered.driver_of_voronoi_face(sigma.vertices());
+        const Driver of_simplex = exact.closest_point_of_hull(sigma.vertices(), z);
+        REQUIRE(of_face.face == of_simplex.face);
+        REQUIRE(of_face.point == of_simplex.point);
+      }
+    }
+  }
+  const PointSet collinear = exact_points(3, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}});
+  REQUIRE_THROWS_AS(Kernel(collinear).weighted_circumcenter(Simplex{SiteId(0), SiteId(1), SiteId(2)}),
+                    std::invalid_argument);
+}

@@ -169,3 +169,76 @@ TEST_CASE("flow lines on integer lattices: A_Q and d_Q are exact on every piece"
     REQUIRE(with_degeneracies > 0);  // the lattice does exercise the degenerate breakpoints
   }
 }
+
+namespace {
+// Every field of two traces, to the bit: the filtered tracer (drivers and staying sites from
+// site predicates, exits discarded by intervals) against the eager-exact reference.
+void require_identical(const FlowLine& filtered, const FlowLine& exact) {
+  REQUIRE(filtered.end == exact.end);
+  REQUIRE(filtered.critical == exact.critical);
+  REQUIRE(filtered.degeneracies == exact.degeneracies);
+  REQUIRE(filtered.total_time_lower == exact.total_time_lower);
+  REQUIRE(filtered.total_time_upper == exact.total_time_upper);
+  REQUIRE(filtered.pieces.size() == exact.pieces.size());
+  for (std::size_t i = 0; i < exact.pieces.size(); ++i) {
+    const FlowPiece& f = filtered.pieces[i];
+    const FlowPiece& e = exact.pieces[i];
+    INFO("piece " << i);
+    REQUIRE(f.start == e.start);
+    REQUIRE(f.end == e.end);
+    REQUIRE(f.driver == e.driver);
+    REQUIRE(f.driver_face == e.driver_face);
+    REQUIRE(f.voronoi_face == e.voronoi_face);
+    REQUIRE(f.ratio == e.ratio);
+    REQUIRE(f.time_lower == e.time_lower);
+    REQUIRE(f.time_upper == e.time_upper);
+    REQUIRE(f.h_start == e.h_start);
+    REQUIRE(f.h_end == e.h_end);
+  }
+}
+
+void require_tracers_agree(const PointSet& sites, const std::vector<ExactPoint>& starts) {
+  const DelaunayComplex complex(sites);
+  const Kernel filtered(sites), exact(sites, Evaluation::ExactOnly);
+  for (const ExactPoint& x : starts) {
+    INFO("from " << x[0] << ", " << x[1]);
+    require_identical(trace_flow(filtered, complex, x), trace_flow(exact, complex, x));
+  }
+}
+}  // namespace
+
+TEST_CASE("the filtered tracer equals the eager-exact one on random, degenerate and surface inputs",
+          "[algorithms][flow][degenerate]") {
+  SECTION("random, weighted and unweighted, plane and space") {
+    for (int dimension : {2, 3})
+      for (bool weighted : {false, true})
+        for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+          const PointSet sites = random_cube_points(30, dimension, seed, weighted ? 0.05 : 0.0);
+          SampleRandom random(seed * 17);
+          std::vector<ExactPoint> starts(6);
+          for (ExactPoint& x : starts)
+            for (int a = 0; a < dimension; ++a) x.push_back(Rational(random.uniform(-1.2, 1.2)));
+          require_tracers_agree(sites, starts);
+        }
+  }
+  SECTION("integer lattices (cocircular and cospherical cells, Assumption 1.3 fails everywhere)") {
+    std::vector<std::vector<Rational>> rows;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) rows.push_back({i, j, k});
+    std::vector<ExactPoint> starts;
+    for (int b = -3; b <= 11; ++b) starts.push_back({Rational(b, 7), Rational(b, 5), Rational(2 * b + 1, 9)});
+    require_tracers_agree(exact_points(3, rows), starts);
+  }
+  SECTION("a torus sample: long lines through many Voronoi faces") {
+    const PointSet sites = random_torus_points(400, 2.0, 0.7, 3);
+    SampleRandom random(5);
+    std::vector<ExactPoint> starts;
+    for (int k = 0; k < 6; ++k) {
+      ExactPoint x = sites.exact_point(SiteId(static_cast<std::uint32_t>(random.next() % sites.size())));
+      for (Rational& c : x) c += Rational(0.2 * (2 * random.uniform() - 1));
+      starts.push_back(x);
+    }
+    require_tracers_agree(sites, starts);
+  }
+}

@@ -4,6 +4,7 @@
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "flowcert/apps/commands.h"
 #include "flowcert/apps/critical_report.h"
+#include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/io/point_io.h"
 
@@ -18,6 +19,7 @@ struct CriticalArguments {
   std::string file, builtin, json, list;
   int dimension = 0;
   bool weighted = false, exact_input = false, dedupe = false, quiet = false;
+  unsigned threads = 1;
 };
 
 PointReadResult builtin_sample(const std::string& name) {
@@ -47,7 +49,9 @@ int run_critical(const CriticalArguments& args) {
     options.dedupe = args.dedupe;
     return read_points(args.file, options);
   }();
-  SiteAnalysis pipeline(std::move(input.sites));
+  CriticalOptions critical_options;
+  critical_options.threads = args.threads;
+  SiteAnalysis pipeline(std::move(input.sites), critical_options);
   const PointSet& sites = pipeline.sites();
   const std::string name = args.builtin.empty() ? args.file : "builtin:" + args.builtin;
   const int rank = affine_rank(sites);
@@ -90,6 +94,10 @@ Command register_critical(CLI::App& app) {
   add_output_option(sub, "--json", args->json, "write the JSON document to FILE ('-' for stdout)");
   add_output_option(sub, "--list", args->list, "write every critical point exactly to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no human summary on stdout");
+  sub->add_option("--threads", args->threads,
+                  "workers of the classification passes in R³ (0: all cores; default 1); the result is the same "
+                  "for every count")
+      ->check(within(0L, kMaxThreads));
   return [args] { return run_critical(*args); };
 }
 

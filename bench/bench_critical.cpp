@@ -6,6 +6,7 @@
 // time (Delaunay_triangulation_3 construction alone), the analysis time (construction
 // included), their ratio, the per-phase split, the filter-failure rate and peak memory.
 #include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "bench/bench_clock.h"
 #include "bench/bench_filter.h"
@@ -58,6 +59,22 @@ void run(const std::string& name, const PointSet& sites) {
               static_cast<unsigned long long>(analysis.filter.failures), analysis.filter.failure_rate(),
               memory_after_baseline, peak_memory_mib());
   flowcert::bench::print_filter_stats("critical classification", analysis.filter);
+  // The same analysis with the classification passes on two workers (CriticalOptions::threads),
+  // wall-clock; the result must be the sequential one, to the order of its lists.
+  CriticalOptions parallel;
+  parallel.threads = 2;
+  const double wall_start = flowcert::bench::wall_seconds();
+  const DelaunayComplex complex(sites);
+  const double construction = flowcert::bench::wall_seconds() - wall_start;
+  const CriticalAnalysis two = find_critical_points(sites, complex, parallel);
+  const double wall = flowcert::bench::wall_seconds() - wall_start;
+  const bool same = two.critical == analysis.critical && two.critical_counts == analysis.critical_counts &&
+                    two.degeneracies.size() == analysis.degeneracies.size() &&
+                    two.delaunay_simplices == analysis.delaunay_simplices;
+  std::printf("       2 threads (wall): %.3f s = complex %.3f s + classification %.3f s; ratio to the sequential "
+              "Delaunay_3 %.2f; same result: %s\n",
+              wall, construction, wall - construction, wall / baseline, same ? "yes" : "NO");
+  if (!same) std::abort();
   std::fflush(stdout);
 }
 

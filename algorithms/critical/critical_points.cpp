@@ -83,7 +83,8 @@ CriticalAnalysis find_critical_points(const PointSet& sites, const DelaunayCompl
   a.arithmetic = sites.mode();
   a.critical_counts.assign(static_cast<std::size_t>(n + 1), 0);
   a.delaunay_simplices.assign(static_cast<std::size_t>(n + 1), 0);
-  detail::PhaseTimer timer(a);
+  const unsigned threads = n == 3 ? detail::worker_count(options.threads) : 1;
+  detail::PhaseTimer timer(a, threads != 1);
   const Kernel kernel(sites, options.evaluation);
   detail::CriticalCollector collect(kernel, a);
 
@@ -103,7 +104,7 @@ CriticalAnalysis find_critical_points(const PointSet& sites, const DelaunayCompl
   if (n == 2)
     detail::classify_simplices_2(sites, complex, collect, a, timer);
   else
-    detail::classify_simplices_3(sites, complex, collect, a, timer);
+    detail::classify_simplices_3(sites, complex, collect, a, timer, threads);
   a.filter.merge(kernel.stats());
   retest_against_cospherical_groups(sites, options, a);
   detail::sort_results(a);

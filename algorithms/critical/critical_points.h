@@ -31,6 +31,11 @@ struct Degeneracy {
 
 struct CriticalOptions {
   Evaluation evaluation = Evaluation::Filtered;
+  /// Workers for the classification passes in R³ (0: one per core). Each pass is cut into
+  /// contiguous ranges whose results are merged in range order, so the analysis is the same —
+  /// simplices, degeneracies, their order — for every count; only the phase times change
+  /// (wall-clock when threads ≠ 1, this thread's CPU time otherwise).
+  unsigned threads = 1;
 };
 
 struct CriticalAnalysis {

@@ -8,6 +8,7 @@
 #include <array>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace flowcert::detail {
 
@@ -15,10 +16,13 @@ namespace {
 
 template <class K, bool Weighted>
 void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, const DelaunayComplex& complex,
-             CriticalCollector& collect, CriticalAnalysis& out, PhaseTimer& timer) {
+             CriticalCollector& main_collect, CriticalAnalysis& out, PhaseTimer& timer, unsigned threads) {
   using Point = std::conditional_t<Weighted, typename K::Weighted_point_3, typename K::Point_3>;
   const std::vector<Point> input = triangulation::cgal_points<K, Weighted, 3>(sites);
-  const Kernel& kernel = collect.kernel();
+  const Kernel& kernel = main_collect.kernel();  // the sequential region pass below
+  // Epeck's lazy numbers share their exact DAG between points: the passes read the input
+  // points, so exact-rational input stays on one worker
+  ClassificationWorkers workers(main_collect, out, std::is_same_v<K, triangulation::DoubleKernel> ? threads : 1);
 
   // The flat cells of the complex: site ids (kInfinite for the infinite vertex), neighbours.
   constexpr std::uint32_t kInfinite = DelaunayComplex::kInfinite;
@@ -70,7 +74,8 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
     }
   }
   // Tests σ against the sites of each coplanar hull region holding all of σ's vertices.
-  auto test_hull_regions = [&](const Simplex& sigma, bool& regular, std::optional<SiteId>& on_sphere) {
+  auto test_hull_regions = [&](CriticalCollector& collect, const Simplex& sigma, bool& regular,
+                               std::optional<SiteId>& on_sphere) {
     for (std::uint32_t r : regions_at[sigma[0].value()]) {
       bool all = true;
       for (SiteId s : sigma)
@@ -93,7 +98,7 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
   // finite cell containing edge vw (v < w) names two ring sites of vw, and every finite ring
   // site is named by some finite cell. This avoids CGAL's edge iterator and circulators, the
   // costliest part of the analysis otherwise; a non-Gabriel edge stops at its first conflict.
-  {
+  workers.run(sites.size(), [&](unsigned, CriticalCollector& collect, std::size_t begin, std::size_t end) {
     struct EdgeState {
       std::uint32_t other;
       bool regular, on_boundary;
@@ -102,7 +107,7 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
     std::vector<EdgeState> around;
     // slot_of[w]: position of edge vw in `around` while visiting v (valid iff seen_by[w] == v+1).
     std::vector<std::uint32_t> slot_of(sites.size()), seen_by(sites.size(), 0);
-    for (std::uint32_t v = 0; v < sites.size(); ++v) {
+    for (std::uint32_t v = static_cast<std::uint32_t>(begin); v < end; ++v) {
       around.clear();
       for (std::uint32_t star_cell : complex.star(SiteId(v))) {
         const auto& c = cell(star_cell);
@@ -133,11 +138,11 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
       for (EdgeState& e : around) {
         const Simplex edge{SiteId(v), SiteId(e.other)};
         collect.count_examined(edge);
-        if (!e.regular) test_hull_regions(edge, e.regular, e.on_sphere);
+        if (!e.regular) test_hull_regions(collect, edge, e.regular, e.on_sphere);
         if (!e.regular) collect.record(edge, e.on_boundary, e.on_sphere);
       }
     }
-  }
+  });
   timer.lap("index 1");
 
   // Assumption 1.3: adjacent cells sharing their circumsphere (or orthogonal sphere), and
@@ -145,6 +150,9 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
   // cospherical_neighbour[c] bit i: the mirror vertex across facet i lies on c's circumsphere.
   CosphericalGroups cospherical, coplanar_hull;
   std::vector<std::uint8_t> cospherical_neighbour(cell_count, 0);
+  // per worker: its groups and the (cell, facet bit) marks, applied in range order after the pass
+  std::vector<CosphericalGroups> cospherical_of(workers.size()), coplanar_hull_of(workers.size());
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint8_t>>> marks_of(workers.size());
   auto point_of = [&](std::uint32_t site) -> const Point& { return input[site]; };
   auto finite_sites = [&](std::uint32_t ci) {
     std::vector<SiteId> ids;
@@ -153,7 +161,11 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
     return ids;
   };
   const K traits;
-  for (std::uint32_t ci = 0; ci < cell_count; ++ci) {
+  workers.run(cell_count, [&](unsigned worker, CriticalCollector&, std::size_t begin, std::size_t end) {
+  CosphericalGroups& worker_cospherical = cospherical_of[worker];
+  CosphericalGroups& worker_coplanar_hull = coplanar_hull_of[worker];
+  auto& marks = marks_of[worker];
+  for (std::uint32_t ci = static_cast<std::uint32_t>(begin); ci < end; ++ci) {
     const auto& c = cell(ci);
     const bool finite = is_finite_cell(ci);
     for (int i = 0; i < 4; ++i) {
@@ -171,9 +183,9 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
           side = traits.side_of_oriented_sphere_3_object()(point_of(c[0]), point_of(c[1]), point_of(c[2]),
                                                            point_of(c[3]), point_of(mirror));
         if (side == CGAL::ON_ORIENTED_BOUNDARY) {
-          cospherical.add_pair(finite_sites(ci), finite_sites(ni));
-          cospherical_neighbour[ci] |= static_cast<std::uint8_t>(1u << i);
-          cospherical_neighbour[ni] |= static_cast<std::uint8_t>(1u << j);
+          worker_cospherical.add_pair(finite_sites(ci), finite_sites(ni));
+          marks.emplace_back(ci, static_cast<std::uint8_t>(1u << i));
+          marks.emplace_back(ni, static_cast<std::uint8_t>(1u << j));
         }
       } else if (!finite && !is_finite_cell(ni) && c[i] != kInfinite && mirror != kInfinite) {
         // Two hull facets sharing an edge: coplanar hull sites (a sphere through infinity).
@@ -184,9 +196,15 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
                               triangulation::bare<Weighted>(point_of(others[0])),
                               triangulation::bare<Weighted>(point_of(others[1])),
                               triangulation::bare<Weighted>(point_of(mirror))) == CGAL::COPLANAR)
-          coplanar_hull.add_pair(finite_sites(ci), finite_sites(ni));
+          worker_coplanar_hull.add_pair(finite_sites(ci), finite_sites(ni));
       }
     }
+  }
+  });
+  for (unsigned w = 0; w < workers.size(); ++w) {
+    cospherical.append(cospherical_of[w]);
+    coplanar_hull.append(coplanar_hull_of[w]);
+    for (const auto& [ci, bit] : marks_of[w]) cospherical_neighbour[ci] |= bit;
   }
   cospherical.report(out, Weighted ? "sites with a common orthogonal sphere (a non-simplicial regular cell)"
                                    : "cospherical sites on an empty sphere (a non-simplicial Delaunay cell)");
@@ -199,12 +217,13 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
   // z(σ) over F toward v, since π_F(x) − |x − z(σ)|² + π_σ(z(σ)) is affine and vanishes on
   // aff F). So they are also the link tests of every facet, done once here.
   std::vector<std::array<CGAL::Sign, 4>> circumcenter_signs(cell_count);
-  for (std::uint32_t ci = 0; ci < cell_count; ++ci) {
+  workers.run(cell_count, [&](unsigned, CriticalCollector& collect, std::size_t begin, std::size_t end) {
+  for (std::uint32_t ci = static_cast<std::uint32_t>(begin); ci < end; ++ci) {
     if (!is_finite_cell(ci)) continue;
     const auto& c = cell(ci);
     const Simplex tet{SiteId(c[0]), SiteId(c[1]), SiteId(c[2]), SiteId(c[3])};
     collect.count_examined(tet);
-    const BarycentricSigns sorted = kernel.circumcenter_barycentric_signs(tet);
+    const BarycentricSigns sorted = collect.kernel().circumcenter_barycentric_signs(tet);
     for (int i = 0; i < 4; ++i)  // back from the simplex's sorted order to the cell's order
       circumcenter_signs[ci][i] = sorted.signs[std::find(tet.begin(), tet.end(), SiteId(c[i])) - tet.begin()];
     if (sorted.any_negative()) continue;
@@ -221,11 +240,13 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
     }
     collect.record(tet, sorted.any_zero(), on_sphere);
   }
+  });
   timer.lap("index 3");
 
   // Index 2: V(t) is bounded by the bisectors with the two opposite sites, whose tests are the
   // cached signs above; only then is z(t) ∈ t tested.
-  for (std::uint32_t ci = 0; ci < cell_count; ++ci) {
+  workers.run(cell_count, [&](unsigned, CriticalCollector& collect, std::size_t begin, std::size_t end) {
+  for (std::uint32_t ci = static_cast<std::uint32_t>(begin); ci < end; ++ci) {
     if (!is_finite_cell(ci)) continue;
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t ni = neighbour(ci, i);
@@ -248,18 +269,20 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
       if (near == CGAL::ZERO) on_sphere = SiteId(cell(ci)[i]);
       else if (far == CGAL::ZERO) on_sphere = SiteId(mirror);
       bool regular = false;
-      if (!neighbour_finite) test_hull_regions(facet, regular, on_sphere);
+      if (!neighbour_finite) test_hull_regions(collect, facet, regular, on_sphere);
       if (!regular) collect.record(facet, on_boundary, on_sphere);
     }
   }
+  });
   timer.lap("index 2");
 }
 
 }  // namespace
 
 void classify_simplices_3(const PointSet& sites, const DelaunayComplex& complex, CriticalCollector& collect,
-                         CriticalAnalysis& out, PhaseTimer& timer) {
-  triangulation::with_kernel_of(sites, [&](auto choice) { analyse(choice, sites, complex, collect, out, timer); });
+                         CriticalAnalysis& out, PhaseTimer& timer, unsigned threads) {
+  triangulation::with_kernel_of(sites,
+                                [&](auto choice) { analyse(choice, sites, complex, collect, out, timer, threads); });
 }
 
 }  // namespace flowcert::detail

@@ -6,7 +6,12 @@
 #include "flowcert/kernel/power_kernel.h"
 
 #include <time.h>
+#include <algorithm>
+#include <exception>
+#include <memory>
 #include <optional>
+#include <thread>
+#include <vector>
 
 namespace flowcert::detail {
 
@@ -116,6 +121,8 @@ class CriticalCollector {
 class CosphericalGroups {
  public:
   void add_pair(const std::vector<SiteId>& a, const std::vector<SiteId>& b);
+  /// Appends another collection's pairs (a worker's, in range order).
+  void append(const CosphericalGroups& other) { pairs_.insert(pairs_.end(), other.pairs_.begin(), other.pairs_.end()); }
   /// Emits one Assumption 1.3 degeneracy per group.
   void report(CriticalAnalysis& out, const std::string& detail) const;
 
@@ -127,7 +134,8 @@ class CosphericalGroups {
 /// time, so that other processes on the machine do not distort the split).
 class PhaseTimer {
  public:
-  explicit PhaseTimer(CriticalAnalysis& out) : out_(out), start_(now()) {}
+  /// `wall`: wall-clock time instead (phases run on several threads).
+  explicit PhaseTimer(CriticalAnalysis& out, bool wall = false) : out_(out), wall_(wall), start_(now()) {}
   void lap(const std::string& phase) {
     const double t = now();
     out_.phase_seconds.emplace_back(phase, t - start_);
@@ -135,13 +143,86 @@ class PhaseTimer {
   }
 
  private:
-  static double now() {
+  double now() const {
     timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    clock_gettime(wall_ ? CLOCK_MONOTONIC : CLOCK_THREAD_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
   }
   CriticalAnalysis& out_;
+  bool wall_;
   double start_;
+};
+
+/// CriticalOptions::threads resolved: 0 is one per core.
+inline unsigned worker_count(unsigned requested) {
+  return requested != 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
+}
+
+/// The workers of a parallel classification pass. Each has its own kernel (filter statistics
+/// are per kernel), partial result and collector; run(count, pass) calls
+/// pass(worker, collector, begin, end) on contiguous ranges of [0, count), one per worker, and
+/// appends the partial results to the main one in range order — the order the sequential pass
+/// records in. One worker: the pass runs on the main collector itself.
+class ClassificationWorkers {
+ public:
+  ClassificationWorkers(CriticalCollector& main, CriticalAnalysis& out, unsigned threads) : main_(main), out_(out) {
+    if (threads <= 1) return;
+    for (unsigned k = 0; k < threads; ++k) workers_.push_back(std::make_unique<Worker>(main.kernel(), out));
+  }
+  ~ClassificationWorkers() {
+    for (const auto& w : workers_) out_.filter.merge(w->kernel.stats());
+  }
+  unsigned size() const { return workers_.empty() ? 1u : static_cast<unsigned>(workers_.size()); }
+
+  template <class Pass>
+  void run(std::size_t count, Pass&& pass) {
+    if (workers_.empty()) {
+      pass(0u, main_, std::size_t(0), count);
+      return;
+    }
+    const std::size_t t = workers_.size();
+    std::vector<std::exception_ptr> failures(t);
+    auto work = [&](std::size_t k) {
+      try {
+        pass(static_cast<unsigned>(k), workers_[k]->collect, k * count / t, (k + 1) * count / t);
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t k = 1; k < t; ++k) threads.emplace_back(work, k);
+    work(0);
+    for (std::thread& thread : threads) thread.join();
+    for (const std::exception_ptr& failure : failures)
+      if (failure) std::rethrow_exception(failure);
+    for (const auto& w : workers_) {
+      CriticalAnalysis& part = w->part;
+      for (std::size_t k = 0; k < part.critical_counts.size(); ++k) {
+        out_.critical_counts[k] += part.critical_counts[k];
+        out_.delaunay_simplices[k] += part.delaunay_simplices[k];
+        part.critical_counts[k] = part.delaunay_simplices[k] = 0;
+      }
+      out_.critical.insert(out_.critical.end(), part.critical.begin(), part.critical.end());
+      out_.degeneracies.insert(out_.degeneracies.end(), part.degeneracies.begin(), part.degeneracies.end());
+      part.critical.clear();
+      part.degeneracies.clear();
+    }
+  }
+
+ private:
+  struct Worker {
+    Worker(const Kernel& main, const CriticalAnalysis& out)
+        : kernel(main.sites(), main.evaluation()), collect(kernel, part) {
+      part.critical_counts.assign(out.critical_counts.size(), 0);
+      part.delaunay_simplices.assign(out.delaunay_simplices.size(), 0);
+    }
+    Kernel kernel;
+    CriticalAnalysis part;
+    CriticalCollector collect;
+  };
+  CriticalCollector& main_;
+  CriticalAnalysis& out_;
+  std::vector<std::unique_ptr<Worker>> workers_;
 };
 
 /// Canonical order: critical simplices sorted, degeneracies by assumption then sites.
@@ -151,7 +232,8 @@ void sort_results(CriticalAnalysis& out);
 /// are classified by the caller, the same in every dimension.
 void classify_simplices_2(const PointSet& sites, const DelaunayComplex& complex, CriticalCollector& collect,
                           CriticalAnalysis& out, PhaseTimer& timer);
+/// `threads`: CriticalOptions::threads (the passes in R³ run on that many workers).
 void classify_simplices_3(const PointSet& sites, const DelaunayComplex& complex, CriticalCollector& collect,
-                          CriticalAnalysis& out, PhaseTimer& timer);
+                          CriticalAnalysis& out, PhaseTimer& timer, unsigned threads);
 
 }  // namespace flowcert::detail

@@ -263,3 +263,41 @@ TEST_CASE("collinear and coplanar subsets of larger sets", "[algorithms][critica
     for (const Simplex& s : a.critical) REQUIRE(brute_force_is_critical(kernel, s));
   }
 }
+
+TEST_CASE("the classification passes give the same analysis on any number of workers", "[critical][threads]") {
+  // CriticalOptions::threads cuts each pass into ranges merged in range order: the simplices,
+  // the degeneracies (Assumption 1.3 groups, 2.2 witnesses) and their order must not change.
+  std::vector<std::pair<std::string, PointSet>> inputs;
+  inputs.emplace_back("torus", random_torus_points(3000, 2.0, 0.7, 5));
+  inputs.emplace_back("weighted cube", random_cube_points(1500, 3, 9, 0.05));
+  std::vector<std::vector<double>> lattice;  // every unit cube cospherical, hull faces coplanar
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 4; ++k) lattice.push_back({double(i), double(j), double(k)});
+  PointSet grid(3, false, ArithmeticMode::DoubleInput);
+  for (const auto& p : lattice) grid.add_double(p, 0.0);
+  inputs.emplace_back("lattice", grid);
+  for (const auto& [name, sites] : inputs) {
+    INFO(name);
+    const CriticalAnalysis one = find_critical_points(sites);
+    REQUIRE(one.critical.size() > 0);
+    for (unsigned threads : {2u, 3u, 7u}) {
+      CriticalOptions options;
+      options.threads = threads;
+      const CriticalAnalysis many = find_critical_points(sites, options);
+      INFO("threads " << threads);
+      REQUIRE(many.critical == one.critical);
+      REQUIRE(many.critical_counts == one.critical_counts);
+      REQUIRE(many.delaunay_simplices == one.delaunay_simplices);
+      REQUIRE(many.filter.evaluations == one.filter.evaluations);
+      REQUIRE(many.degeneracies.size() == one.degeneracies.size());
+      for (std::size_t i = 0; i < one.degeneracies.size(); ++i) {
+        REQUIRE(many.degeneracies[i].assumption == one.degeneracies[i].assumption);
+        REQUIRE(many.degeneracies[i].simplex == one.degeneracies[i].simplex);
+        REQUIRE(many.degeneracies[i].detail == one.degeneracies[i].detail);
+        REQUIRE(many.degeneracies[i].witness == one.degeneracies[i].witness);
+      }
+    }
+    if (name == "lattice") REQUIRE(!one.degeneracies.empty());
+  }
+}

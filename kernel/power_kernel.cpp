@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 namespace flowcert {
 
@@ -565,70 +566,62 @@ CGAL::Comparison_result Kernel::compare_circumcenter_power(const Simplex& a, con
   return c < 0 ? CGAL::SMALLER : (c > 0 ? CGAL::LARGER : CGAL::EQUAL);
 }
 
-Driver Kernel::closest_point_of_hull(const std::vector<SiteId>& hull_sites,
-                                     const ExactPoint& x) const {
-  const std::size_t m = hull_sites.size();
-  if (m == 0) throw std::invalid_argument("closest_point_of_hull: empty set");
-  if (m > 16) throw std::invalid_argument("closest_point_of_hull: more than 16 sites");
-  const int n = sites_.dimension();
-  // The closest point y lies in rel int of some affinely independent subset T, is the
-  // projection of x onto aff T, and satisfies ⟨x − y, s − y⟩ ≤ 0 for every other site s (KKT).
-  // Subsets by increasing size, so the face reported is a smallest one.
+namespace {
+
+// The closest point of conv A lies in rel int of an affinely independent T ⊂ A: the first T, by
+// increasing size and then subset mask, for which `optimal_point(T)` gives a point (nullopt:
+// not this T). Both closest-point searches below share this order, so they report one face.
+template <class OptimalPoint>
+Driver first_optimal_face(const Kernel& kernel, const std::vector<SiteId>& sites, const char* what,
+                          OptimalPoint&& optimal_point) {
+  const std::size_t m = sites.size();
+  if (m == 0) throw std::invalid_argument(std::string(what) + ": empty set");
+  if (m > 16) throw std::invalid_argument(std::string(what) + ": more than 16 sites");
+  const int n = kernel.sites().dimension();
   for (int size = 1; size <= std::min<int>(static_cast<int>(m), n + 1); ++size) {
     for (std::uint32_t mask = 1; mask < (1u << m); ++mask) {
       if (__builtin_popcount(mask) != size) continue;
       std::vector<SiteId> members;
       for (std::size_t i = 0; i < m; ++i)
-        if (mask & (1u << i)) members.push_back(hull_sites[i]);
+        if (mask & (1u << i)) members.push_back(sites[i]);
       const Simplex tau(members);
-      if (size > 1 && is_flat(tau)) continue;
-      const std::vector<Rational> lambda = exact_barycentric(sites_, tau, &x);
-      bool interior = true;
-      for (const Rational& l : lambda) interior = interior && l > 0;
-      if (!interior) continue;
-      const ExactPoint y = combine(sites_, tau, lambda);
-      bool optimal = true;
-      for (SiteId s : hull_sites) {
-        if (tau.contains(s)) continue;
-        Rational dot(0);
-        for (int a = 0; a < n; ++a) dot += (x[a] - y[a]) * (sites_.exact(s, a) - y[a]);
-        if (dot > 0) {
-          optimal = false;
-          break;
-        }
-      }
-      if (optimal) return Driver{tau, y};
+      if (size > 1 && kernel.is_flat(tau)) continue;
+      if (std::optional<ExactPoint> y = optimal_point(tau)) return Driver{tau, std::move(*y)};
     }
   }
-  throw std::logic_error("closest_point_of_hull: no face satisfies the optimality conditions");
+  throw std::logic_error(std::string(what) + ": no face satisfies the optimality conditions");
+}
+
+}  // namespace
+
+Driver Kernel::closest_point_of_hull(const std::vector<SiteId>& hull_sites,
+                                     const ExactPoint& x) const {
+  const int n = sites_.dimension();
+  // y, the projection of x onto aff T, is the closest point iff it lies in rel int T and
+  // ⟨x − y, s − y⟩ ≤ 0 for every other site s (KKT).
+  return first_optimal_face(*this, hull_sites, "closest_point_of_hull", [&](const Simplex& tau) -> std::optional<ExactPoint> {
+    const std::vector<Rational> lambda = exact_barycentric(sites_, tau, &x);
+    for (const Rational& l : lambda)
+      if (l <= 0) return std::nullopt;
+    ExactPoint y = combine(sites_, tau, lambda);
+    for (SiteId s : hull_sites) {
+      if (tau.contains(s)) continue;
+      Rational dot(0);
+      for (int a = 0; a < n; ++a) dot += (x[a] - y[a]) * (sites_.exact(s, a) - y[a]);
+      if (dot > 0) return std::nullopt;
+    }
+    return y;
+  });
 }
 
 Driver Kernel::driver_of_voronoi_face(const std::vector<SiteId>& equidistant) const {
-  const std::size_t m = equidistant.size();
-  if (m == 0) throw std::invalid_argument("driver_of_voronoi_face: empty set");
-  if (m > 16) throw std::invalid_argument("driver_of_voronoi_face: more than 16 sites");
-  const int n = sites_.dimension();
-  for (int size = 1; size <= std::min<int>(static_cast<int>(m), n + 1); ++size) {
-    for (std::uint32_t mask = 1; mask < (1u << m); ++mask) {
-      if (__builtin_popcount(mask) != size) continue;
-      std::vector<SiteId> members;
-      for (std::size_t i = 0; i < m; ++i)
-        if (mask & (1u << i)) members.push_back(equidistant[i]);
-      const Simplex tau(members);
-      if (size > 1 && is_flat(tau)) continue;
-      if (!circumcenter_barycentric_signs(tau).all_positive()) continue;
-      bool optimal = true;
-      for (SiteId s : equidistant) {
-        if (tau.contains(s)) continue;
-        if (side_of_orthogonal_sphere(tau, s) == CGAL::ON_UNBOUNDED_SIDE) {
-          optimal = false;
-          break;
-        }
-      }
-      if (optimal) return Driver{tau, size == 1 ? sites_.exact_point(tau[0]) : weighted_circumcenter(tau)};
-    }
-  }
-  throw std::logic_error("driver_of_voronoi_face: no face satisfies the optimality conditions");
+  // the same conditions for any x on the face, as site predicates (power_kernel.h)
+  return first_optimal_face(*this, equidistant, "driver_of_voronoi_face", [&](const Simplex& tau) -> std::optional<ExactPoint> {
+    if (!circumcenter_barycentric_signs(tau).all_positive()) return std::nullopt;
+    for (SiteId s : equidistant)
+      if (!tau.contains(s) && side_of_orthogonal_sphere(tau, s) == CGAL::ON_UNBOUNDED_SIDE) return std::nullopt;
+    return tau.size() == 1 ? sites_.exact_point(tau[0]) : weighted_circumcenter(tau);
+  });
 }
 
 std::vector<SiteId> Kernel::sites_staying_on_flow(const Simplex& driver_face,

@@ -19,6 +19,21 @@ static_assert(std::is_nothrow_move_constructible_v<FlowPiece>, "a growing vector
 
 namespace {
 
+Interval interval_of(const Rational& value) {
+  const std::pair<double, double> range = CGAL::to_interval(value);
+  return Interval(range.first, range.second);
+}
+
+/// An enclosure of π_p(x) from an enclosure of x (rounding set by the caller).
+Interval interval_power(const PointSet& sites, SiteId p, const std::array<Interval, kMaxDimension>& x) {
+  Interval value = -sites.interval_weight(p);
+  for (int a = 0; a < sites.dimension(); ++a) {
+    const Interval d = x[a] - sites.interval(p, a);
+    value += d * d;
+  }
+  return value;
+}
+
 Rational dot(const ExactPoint& a, const ExactPoint& b) {
   Rational sum(0);
   for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
@@ -49,21 +64,13 @@ bool complete_closest_sites(const Kernel& kernel, const DelaunayComplex& complex
   const int n = sites.dimension();
   const bool filtered = kernel.evaluation() == Evaluation::Filtered;
   RoundingGuard rounding;
-  const auto to_interval = [](const Rational& r) {
-    const std::pair<double, double> range = CGAL::to_interval(r);
-    return Interval(range.first, range.second);
-  };
   std::array<Interval, kMaxDimension> x_interval;
-  for (int a = 0; a < n; ++a) x_interval[a] = to_interval(x[a]);
-  const Interval h_interval = to_interval(h);
+  for (int a = 0; a < n; ++a) x_interval[a] = interval_of(x[a]);
+  const Interval h_interval = interval_of(h);
   // π_p(x) = h exactly? Intervals first; exact only when they cannot separate.
   const auto ties = [&](SiteId p) {
     if (!filtered) return kernel.power(p, x) == h;
-    Interval value = -sites.interval_weight(p);
-    for (int a = 0; a < n; ++a) {
-      const Interval d = x_interval[a] - sites.interval(p, a);
-      value += d * d;
-    }
+    const Interval value = interval_power(sites, p, x_interval);
     if (value.inf() > h_interval.sup() || value.sup() < h_interval.inf()) return false;
     return kernel.power(p, x) == h;
   };
@@ -89,11 +96,6 @@ bool complete_closest_sites(const Kernel& kernel, const DelaunayComplex& complex
     if (mark[p.value()] != stamp && ties(p)) closest.push_back(p);
   std::sort(closest.begin(), closest.end());
   return closest.size() > given;
-}
-
-Interval interval_of(const Rational& value) {
-  const std::pair<double, double> range = CGAL::to_interval(value);
-  return Interval(range.first, range.second);
 }
 
 // argmin over A_Q(x) of ⟨x − q̃, u⟩ in exact rationals (the eager reference), sorted.
@@ -128,14 +130,7 @@ void keep_possible_exits(const PointSet& sites, SiteId q, const ExactPoint& x, c
     x_interval[a] = interval_of(x[a]);
     u_interval[a] = interval_of(u[a]);
   }
-  const auto power = [&](SiteId p) {
-    Interval value = -sites.interval_weight(p);
-    for (int a = 0; a < n; ++a) {
-      const Interval d = x_interval[a] - sites.interval(p, a);
-      value += d * d;
-    }
-    return value;
-  };
+  const auto power = [&](SiteId p) { return interval_power(sites, p, x_interval); };
   const Interval power_q = power(q);
   struct Exit {
     SiteId site;

@@ -389,29 +389,56 @@ ExactPoint combine(const PointSet& sites, const Simplex& sigma, const std::vecto
 }
 
 // The unweighted circumcenter in closed form on integers, for edges, triangles and tetrahedra
-// in R³ and edges and triangles in R². With u_j = p̃_{j+1} − p̃_0, L the lcm of their
-// denominators and U_j = L·u_j ∈ Zⁿ, z = p̃_0 + M/(E·L) where, for a = U_0, b = U_1, c = U_2,
+// in R³ and edges and triangles in R². The vertices are written p̃_i = unit·P_i with P_i ∈ Zⁿ
+// (double input: unit = 2^e, the smallest exponent of their coordinates, and no gcd at all;
+// exact-rational input: unit = 1/L, L the lcm of their denominators). With U_j = P_{j+1} − P_0
+// the circumcenter is z = unit·(P_0·E + M)/E where, for a = U_0, b = U_1, c = U_2,
 //   edge          M = a,                                   E = 2
 //   triangle, R²  M = (‖a‖²b_y − ‖b‖²a_y, ‖b‖²a_x − ‖a‖²b_x), E = 2(a_x b_y − a_y b_x)
 //   triangle, R³  M = (‖a‖²b − ‖b‖²a) × (a × b),           E = 2‖a × b‖²
 //   tetrahedron   M = ‖a‖² b×c + ‖b‖² c×a + ‖c‖² a×b,       E = 2⟨a, b×c⟩
-// (the closed forms are homogeneous of degree one more in the numerator, hence the 1/L). One
-// gcd per coordinate instead of one per operation of the Gram form. False when not applicable.
+// (M/E is homogeneous of degree one, so the unit factors out). One gcd per coordinate instead of
+// one per operation of the Gram form. False when not applicable.
 bool integer_circumcenter(const PointSet& sites, const Simplex& sigma, ExactPoint& z) {
   const int n = sites.dimension(), k = sigma.dimension();
   if (sites.weighted() || k < 1 || k > n || (n != 2 && n != 3)) return false;
   using Integer = mpz_class;
-  std::array<std::array<Rational, 3>, 3> u;
-  Integer lcm(1);
-  for (int j = 0; j < k; ++j)
-    for (int a = 0; a < n; ++a) {
-      u[j][a] = sites.exact(sigma[j + 1], a) - sites.exact(sigma[0], a);
-      mpz_lcm(lcm.get_mpz_t(), lcm.get_mpz_t(), u[j][a].get_den_mpz_t());
-    }
+  std::array<std::array<Integer, 3>, 4> P;  // P[i][axis], zero beyond n
+  Integer unit_numerator(1), unit_denominator(1);
+  if (sites.mode() == ArithmeticMode::DoubleInput) {
+    // each coordinate is m·2^e exactly, m the 53-bit integer frexp gives
+    std::array<std::array<long, 3>, 4> exponent{};
+    long smallest = std::numeric_limits<long>::max();
+    for (int i = 0; i <= k; ++i)
+      for (int a = 0; a < n; ++a) {
+        int e = 0;
+        const double mantissa = std::ldexp(std::frexp(sites.approx(sigma[i], a), &e), 53);
+        P[i][a] = Integer(mantissa);
+        exponent[i][a] = mantissa == 0 ? std::numeric_limits<long>::max() : e - 53L;
+        smallest = std::min(smallest, exponent[i][a]);
+      }
+    if (smallest == std::numeric_limits<long>::max()) smallest = 0;  // all zero: flat anyway
+    for (int i = 0; i <= k; ++i)
+      for (int a = 0; a < n; ++a)
+        if (sgn(P[i][a]) != 0)
+          mpz_mul_2exp(P[i][a].get_mpz_t(), P[i][a].get_mpz_t(), static_cast<mp_bitcnt_t>(exponent[i][a] - smallest));
+    if (smallest >= 0)
+      mpz_mul_2exp(unit_numerator.get_mpz_t(), unit_numerator.get_mpz_t(), static_cast<mp_bitcnt_t>(smallest));
+    else
+      mpz_mul_2exp(unit_denominator.get_mpz_t(), unit_denominator.get_mpz_t(), static_cast<mp_bitcnt_t>(-smallest));
+  } else {
+    for (int i = 0; i <= k; ++i)
+      for (int a = 0; a < n; ++a)
+        mpz_lcm(unit_denominator.get_mpz_t(), unit_denominator.get_mpz_t(), sites.exact(sigma[i], a).get_den_mpz_t());
+    for (int i = 0; i <= k; ++i)
+      for (int a = 0; a < n; ++a) {
+        const Rational& c = sites.exact(sigma[i], a);
+        P[i][a] = c.get_num() * (unit_denominator / c.get_den());
+      }
+  }
   std::array<std::array<Integer, 3>, 3> U;
   for (int j = 0; j < k; ++j)
-    for (int a = 0; a < 3; ++a)
-      U[j][a] = a < n ? Integer(u[j][a].get_num() * (lcm / u[j][a].get_den())) : Integer(0);
+    for (int a = 0; a < 3; ++a) U[j][a] = a < n ? Integer(P[j + 1][a] - P[0][a]) : Integer(0);
   const auto dot = [](const std::array<Integer, 3>& x, const std::array<Integer, 3>& y) -> Integer {
     return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
   };
@@ -445,12 +472,11 @@ bool integer_circumcenter(const PointSet& sites, const Simplex& sigma, ExactPoin
     E = 2 * dot(a, x);
   }
   if (sgn(E) == 0) throw std::invalid_argument("construction on a flat simplex");
-  const Integer denominator = E * lcm;
+  const Integer denominator = E * unit_denominator;
   z.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    Rational offset(M[i], denominator);
-    offset.canonicalize();
-    z[i] = sites.exact(sigma[0], i) + offset;
+    z[i] = Rational((P[0][i] * E + M[i]) * unit_numerator, denominator);
+    z[i].canonicalize();
   }
   return true;
 }

@@ -121,7 +121,8 @@ std::vector<SiteId> exact_staying_sites(const PointSet& sites, const std::vector
 // slope is negative. Intervals: a p whose slope is certainly ≥ 0 never exits; a p whose s_p is
 // certainly above the smallest certain upper bound exits later than another. What is left holds
 // every exact minimiser (ties overlap), so the exact pass over it gives the eager result.
-void keep_possible_exits(const PointSet& sites, SiteId q, const ExactPoint& x, const ExactPoint& u,
+// Returns whether one site is left and its slope is certainly negative: it alone ends the piece.
+bool keep_possible_exits(const PointSet& sites, SiteId q, const ExactPoint& x, const ExactPoint& u,
                          const std::vector<SiteId>& staying, std::vector<SiteId>& candidates) {
   const int n = sites.dimension();
   RoundingGuard rounding;
@@ -154,8 +155,13 @@ void keep_possible_exits(const PointSet& sites, SiteId q, const ExactPoint& x, c
     smallest_upper = std::min(smallest_upper, ratio.sup());
   }
   candidates.clear();
+  bool all_certain = true;
   for (const Exit& e : exits)
-    if (!e.certain || !(e.ratio.inf() > smallest_upper)) candidates.push_back(e.site);
+    if (!e.certain || !(e.ratio.inf() > smallest_upper)) {
+      candidates.push_back(e.site);
+      all_certain = all_certain && e.certain;
+    }
+  return candidates.size() == 1 && all_certain;
 }
 
 }  // namespace
@@ -245,10 +251,26 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
     // Along x(s) = d + s·u: π_p − π_q = value(1) + slope·(s − 1) with slope = 2⟨u, q̃ − p̃⟩.
     // Filtered: intervals discard the candidates whose s is certainly above another's; the
     // rest (one, in general position) are decided exactly.
-    if (filtered) keep_possible_exits(sites, q, x, u, staying, candidates);
+    const bool sole_exit = filtered && keep_possible_exits(sites, q, x, u, staying, candidates);
     const ExactPoint q_point = sites.exact_point(q);
     std::optional<Rational> exit_ratio;
     std::vector<SiteId> entering;
+    if (sole_exit) {
+      // The piece ends where candidates[0] becomes equidistant. With the staying sites that makes
+      // n + 1 sites of equal power; affinely independent, their one such point is the Voronoi
+      // vertex z(τ) — built from the sites (small rationals) instead of from x — and
+      // s* = (z − d)_a / u_a on an axis where u_a ≠ 0.
+      std::vector<SiteId> vertex = staying;
+      vertex.push_back(candidates[0]);
+      if (static_cast<int>(vertex.size()) == sites.dimension() + 1 && !kernel.is_flat(Simplex(vertex))) {
+        piece.end = kernel.weighted_circumcenter(Simplex(vertex));
+        const std::size_t axis = static_cast<std::size_t>(
+            std::find_if(u.begin(), u.end(), [](const Rational& c) { return c != 0; }) - u.begin());
+        exit_ratio = (piece.end[axis] - driver.point[axis]) / u[axis];
+        entering.assign(1, candidates[0]);
+        candidates.clear();  // decided
+      }
+    }
     for (SiteId p : candidates) {
       if (std::find(staying.begin(), staying.end(), p) != staying.end()) continue;
       const Rational slope = 2 * dot(u, minus(q_point, sites.exact_point(p)));
@@ -272,8 +294,10 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
     if (*exit_ratio <= 1)
       throw std::logic_error("trace_flow: a site ties with the current Voronoi face at its start (s* <= 1)");
     piece.ratio = *exit_ratio;
-    piece.end.resize(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) piece.end[i] = driver.point[i] + *exit_ratio * u[i];
+    if (piece.end.empty()) {  // not a Voronoi vertex built above: d + s*·u
+      piece.end.resize(x.size());
+      for (std::size_t i = 0; i < x.size(); ++i) piece.end[i] = driver.point[i] + *exit_ratio * u[i];
+    }
     piece.h_end = kernel.power(q, piece.end);
     half_log_enclosure(*exit_ratio, piece.time_lower, piece.time_upper);
     total += CGAL::Interval_nt<true>(piece.time_lower, piece.time_upper);

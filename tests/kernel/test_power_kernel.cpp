@@ -250,6 +250,20 @@ TEST_CASE("closed-form integer circumcenters and Voronoi-face drivers equal the 
       }
     }
   }
+  // double input (the dyadic integer path): zeros, negative and extreme exponents
+  for (double scale : {1.0, 1e-200, 1e200, -3.0e-5}) {
+    PointSet doubles(3, false, ArithmeticMode::DoubleInput);
+    doubles.add_double({0, 0, 0}, 0);
+    doubles.add_double({2 * scale, 0, 0}, 0);
+    doubles.add_double({0, 3 * scale, 0.1 * scale}, 0);
+    doubles.add_double({0.7 * scale, 0, 0.5 * scale}, 0);
+    const Kernel filtered(doubles), exact(doubles, Evaluation::ExactOnly);
+    for (const Simplex& sigma : {Simplex{SiteId(0), SiteId(1)}, Simplex{SiteId(0), SiteId(2), SiteId(3)},
+                                 Simplex{SiteId(0), SiteId(1), SiteId(2), SiteId(3)}}) {
+      INFO("scale " << scale << " simplex of " << sigma.size());
+      REQUIRE(filtered.weighted_circumcenter(sigma) == exact.weighted_circumcenter(sigma));
+    }
+  }
   const PointSet collinear = exact_points(3, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}});
   REQUIRE_THROWS_AS(Kernel(collinear).weighted_circumcenter(Simplex{SiteId(0), SiteId(1), SiteId(2)}),
                     std::invalid_argument);

@@ -30,6 +30,7 @@ struct ComplexArguments {
   long critical_id = -1;
   int index = -1;
   bool weighted = false, exact_input = false;
+  unsigned threads = 0;
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -95,7 +96,7 @@ int run_complex(const ComplexArguments& args) {
   warn_degenerate("complex", critical);
   const DelaunayComplex& complex = pipeline.complex();
   const Kernel& kernel = pipeline.kernel();
-  const FlowComplex fc = sites.dimension() == 3 ? stable_flow_complex_3(kernel, complex, critical.critical)
+  const FlowComplex fc = sites.dimension() == 3 ? stable_flow_complex_3(kernel, complex, critical.critical, args.threads)
                                                 : stable_flow_complex_2(kernel, complex, critical.critical);
   nlohmann::json doc;
   doc["input"] = args.file;
@@ -336,6 +337,10 @@ Command register_complex(CLI::App& app) {
   sub->add_flag("--weighted", args->weighted, "last column is the weight");
   sub->add_flag("--exact-input", args->exact_input, "read the sites as exact rationals");
   add_output_option(sub, "--json", args->out, "OUT.json with cells and incidences; '-' = stdout")->required();
+  sub->add_option("--threads", args->threads,
+                  "workers computing the 3D stable manifolds (0: all cores, the default); the output is the same "
+                  "for every count")
+      ->check(within(0L, kMaxThreads));
   return [args] { return run_complex(*args); };
 }
 

@@ -1,4 +1,5 @@
 #include "flowcert/algorithms/complex/flow_complex_3.h"
+#include "flowcert/algorithms/manifolds/stable_manifold_stream_3.h"
 
 #include "flowcert/algorithms/flow/flow_end_cache.h"
 #include "flowcert/algorithms/complex/saddle_poset_3.h"
@@ -47,13 +48,22 @@ std::vector<FlowCell> flow_cells_3(const Kernel& kernel, const std::vector<Simpl
 }
 
 FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex& complex,
-                                   const std::vector<Simplex>& critical) {
-  std::map<Simplex, StableManifold3> cache;
-  return stable_flow_complex_3(kernel, complex, critical, [&](const Simplex& s) -> const StableManifold3& {
-    auto it = cache.find(s);
-    if (it == cache.end()) it = cache.emplace(s, stable_manifold_3(kernel, complex, s)).first;
-    return it->second;
-  });
+                                   const std::vector<Simplex>& critical, unsigned threads) {
+  require_spatial(kernel, "stable_flow_complex_3");
+  StableComplexBuilder3 builder(kernel, critical);
+  std::vector<Simplex> positive;  // index ≥ 1, with their positions in `critical`
+  std::vector<std::size_t> position;
+  for (std::size_t j = 0; j < critical.size(); ++j)
+    if (critical[j].dimension() > 0) {
+      positive.push_back(critical[j]);
+      position.push_back(j);
+    }
+  std::vector<StableComplexBuilder3::Contribution> parts(positive.size());
+  for_each_stable_manifold_3(
+      kernel.sites(), complex, positive, threads, [](std::size_t, const StableManifold3&) {}, {},
+      [&](std::size_t k, const StableManifold3& sm) { parts[k] = builder.contribution(position[k], sm); });
+  for (std::size_t k = 0; k < positive.size(); ++k) builder.add(position[k], parts[k]);
+  return builder.finish();
 }
 
 FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex&, const std::vector<Simplex>& critical,
@@ -123,13 +133,22 @@ StableComplexBuilder3::Located StableComplexBuilder3::locate(std::size_t j, cons
   return out;
 }
 
+StableComplexBuilder3::Contribution StableComplexBuilder3::contribution(std::size_t j, const StableManifold3& sm) const {
+  return Contribution{locate(j, sm), sm.degeneracies, sm.patch_violations, sm.boundary_drivers};
+}
+
 void StableComplexBuilder3::add(std::size_t j, const StableManifold3& sm, const Located& located) {
+  add(j, Contribution{located, sm.degeneracies, sm.patch_violations, sm.boundary_drivers});
+}
+
+void StableComplexBuilder3::add(std::size_t j, const Contribution& part) {
   if (j + 1 >= out_.cells.size()) throw std::invalid_argument("StableComplexBuilder3::add: no such critical point");
   const FlowCell& coface = out_.cells[j];
   if (coface.index == 0) return;
-  for (const Degeneracy& d : sm.degeneracies) note(out_.degeneracies, describe_degeneracy(d));
-  for (const std::string& v : sm.patch_violations) note(out_.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
-  for (const Simplex& d : sm.boundary_drivers) {
+  const Located& located = part.located;
+  for (const Degeneracy& d : part.degeneracies) note(out_.degeneracies, describe_degeneracy(d));
+  for (const std::string& v : part.patch_violations) note(out_.degeneracies, "Sec. 2.4.1 patch triangles: " + v);
+  for (const Simplex& d : part.boundary_drivers) {
     const auto it = id_.find(d);
     if (it != id_.end()) drivers_.insert({id_of(it->second), id_of(j)});
     else note(out_.degeneracies, "Inflow met a critical driver not in the list of critical points");

@@ -47,8 +47,12 @@ using StableManifold3Source = std::function<const StableManifold3&(const Simplex
 /// (Inflow's by default). Throws std::invalid_argument for sites not in R³.
 FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex& complex,
                                    const std::vector<Simplex>& critical, const StableManifold3Source& manifold);
+/// Inflow's manifolds, streamed: each computed once on one of `threads` workers (0: one per
+/// core), reduced to what the builder keeps (StableComplexBuilder3::Contribution) and dropped, so
+/// memory is one manifold per worker; the contributions are added in list order, so the complex,
+/// the order of its notes included, is the same for every count.
 FlowComplex3 stable_flow_complex_3(const Kernel& kernel, const DelaunayComplex& complex,
-                                   const std::vector<Simplex>& critical);
+                                   const std::vector<Simplex>& critical, unsigned threads = 1);
 
 /// The same complex from the manifolds handed over one at a time, in any order (each critical
 /// point of index ≥ 1 once, by its position in `critical`): it keeps the incidences and the sides
@@ -67,6 +71,16 @@ class StableComplexBuilder3 {
     std::vector<std::pair<std::size_t, int>> covered;  ///< (2-saddle cell, side ±1 of aff t)
   };
   Located locate(std::size_t position, const StableManifold3& manifold) const;
+  /// Everything add() takes from one manifold: its location, and its degeneracies, patch
+  /// violations and boundary drivers. Const and thread-safe, like locate.
+  struct Contribution {
+    Located located;
+    std::vector<Degeneracy> degeneracies;
+    std::vector<std::string> patch_violations;
+    std::vector<Simplex> boundary_drivers;
+  };
+  Contribution contribution(std::size_t position, const StableManifold3& manifold) const;
+  void add(std::size_t position, const Contribution& contribution);
   /// Sm(critical[position]): add(position, manifold, locate(position, manifold)).
   void add(std::size_t position, const StableManifold3& manifold);
   void add(std::size_t position, const StableManifold3& manifold, const Located& located);

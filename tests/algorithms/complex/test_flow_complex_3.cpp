@@ -164,3 +164,27 @@ TEST_CASE("streamed stable manifolds: an error in a worker reaches the caller", 
                                              [&](std::size_t, const StableManifold3&) { throw std::runtime_error("visitor"); }),
                   std::runtime_error);
 }
+
+TEST_CASE("the streamed stable flow complex is the same on any number of workers, notes in order",
+          "[algorithms][stable3][stream][prop-2.20]") {
+  // stable_flow_complex_3 drops each manifold after reducing it to the builder's contribution and
+  // adds the contributions in list order: incidences, drivers and the degeneracy notes (whose
+  // order follows the adds) must not depend on the workers. Weighted sites meet Assumption 2.17
+  // events, so there are notes to order.
+  for (std::uint64_t seed : {5u, 8u}) {
+    const PointSet sites = random_cube_points(40, 3, seed, 0.03);
+    const Kernel kernel(sites);
+    const DelaunayComplex complex(sites);
+    const CriticalAnalysis critical = find_critical_points(sites);
+    const FlowComplex3 one = stable_flow_complex_3(kernel, complex, critical.critical, 1);
+    REQUIRE(!one.incidences.empty());
+    for (unsigned threads : {2u, 3u}) {
+      INFO("seed " << seed << ", " << threads << " workers");
+      const FlowComplex3 many = stable_flow_complex_3(kernel, complex, critical.critical, threads);
+      REQUIRE(many.cells.size() == one.cells.size());
+      REQUIRE(many.incidences == one.incidences);
+      REQUIRE(many.driver_incidences == one.driver_incidences);
+      REQUIRE(many.degeneracies == one.degeneracies);
+    }
+  }
+}

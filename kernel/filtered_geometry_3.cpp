@@ -52,6 +52,11 @@ struct Homogeneous {
   std::array<mpz_class, 3> x;
   mpz_class w;
   explicit Homogeneous(const ExactPoint& p) : w(1) {
+    if (p[0].get_den() == p[1].get_den() && p[0].get_den() == p[2].get_den()) {  // common: no lcm to form
+      w = p[0].get_den();
+      for (std::size_t axis = 0; axis < 3; ++axis) x[axis] = p[axis].get_num();
+      return;
+    }
     for (std::size_t axis = 0; axis < 3; ++axis) mpz_lcm(w.get_mpz_t(), w.get_mpz_t(), p[axis].get_den_mpz_t());
     for (std::size_t axis = 0; axis < 3; ++axis) {
       mpz_divexact(x[axis].get_mpz_t(), w.get_mpz_t(), p[axis].get_den_mpz_t());
@@ -185,6 +190,12 @@ FilteredPlane3::FilteredPlane3(ExactPoint normal, Rational offset) : normal_(std
   if (normal_.size() != 3) throw std::invalid_argument("FilteredPlane3: a normal of R³ needs 3 coordinates");
   for (int a = 0; a < 3; ++a) normal_box_[static_cast<std::size_t>(a)] = enclose_rational(normal_[static_cast<std::size_t>(a)]);
   offset_box_ = enclose_rational(offset_);
+  // (N, O) = ν·(normal, offset) with ν the lcm of their denominators, for crossing()
+  const Homogeneous scaled_normal(normal_);
+  mpz_class scale = scaled_normal.w;
+  mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), offset_.get_den_mpz_t());
+  for (std::size_t axis = 0; axis < 3; ++axis) integer_normal_[axis] = scaled_normal.x[axis] * (scale / scaled_normal.w);
+  integer_offset_ = offset_.get_num() * (scale / offset_.get_den());
 }
 
 FilteredPlane3 FilteredPlane3::through(const FilteredPoint3& a, const FilteredPoint3& b, const FilteredPoint3& c) {
@@ -274,6 +285,31 @@ Rational FilteredPlane3::unoriented_value(const ExactPoint& x) const {
     for (int axis = 0; axis < 3; ++axis) v += normal[static_cast<std::size_t>(axis)] * (x[static_cast<std::size_t>(axis)] - a[axis]);
   }
   return v;
+}
+
+FilteredPoint3 FilteredPlane3::crossing(const FilteredPoint3& a, const FilteredPoint3& b) const {
+  if (!points_.empty()) {  // planes through points: the rational form
+    const Rational va = unoriented_value(a.exact), vb = unoriented_value(b.exact);
+    const Rational t = va / (va - vb);
+    return FilteredPoint3({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
+  }
+  // a = A/α, b = B/β, (N, O) = ν(normal, offset) on integers: with V_a = ⟨N, A⟩ + Oα and V_b
+  // likewise, v(a) = V_a/να, v(b) = V_b/νβ and the crossing a + v(a)/(v(a) − v(b))·(b − a) is
+  // (V_a B − V_b A) / (V_a β − V_b α): integers, one canonicalisation per coordinate.
+  const Homogeneous ha(a.exact), hb(b.exact);
+  const auto value = [&](const Homogeneous& h) -> mpz_class {
+    return integer_normal_[0] * h.x[0] + integer_normal_[1] * h.x[1] + integer_normal_[2] * h.x[2] +
+           integer_offset_ * h.w;
+  };
+  const mpz_class va = value(ha), vb = value(hb);
+  const mpz_class denominator = va * hb.w - vb * ha.w;
+  if (sgn(denominator) == 0) throw std::logic_error("FilteredPlane3::crossing: the segment is parallel to the plane");
+  ExactPoint p(3);
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    p[axis] = Rational(va * hb.x[axis] - vb * ha.x[axis], denominator);
+    p[axis].canonicalize();
+  }
+  return FilteredPoint3(std::move(p));
 }
 
 Interval FilteredPlane3::approximate_value(const FilteredPoint3& x) const {

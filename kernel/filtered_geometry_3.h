@@ -69,6 +69,9 @@ class FilteredPlane3 {
 
   /// Exact value at x.
   Rational value(const ExactPoint& x) const;
+  /// The exact point where the segment ab meets the plane (a, b strictly on opposite sides):
+  /// a + v(a)/(v(a) − v(b))·(b − a), formed on integers for a plane given by coefficients.
+  FilteredPoint3 crossing(const FilteredPoint3& a, const FilteredPoint3& b) const;
   /// Sign of the value, filtered.
   CGAL::Sign side(const FilteredPoint3& x) const;
 
@@ -81,6 +84,8 @@ class FilteredPlane3 {
   // given by coefficients
   ExactPoint normal_;
   Rational offset_;
+  std::array<mpz_class, 3> integer_normal_;  ///< ν·normal_ and ν·offset_ on integers (ν > 0)
+  mpz_class integer_offset_;
   // given by points (points_ nonempty): a, b, c with normal (b − a) × (c − a), or a, b, p, q, r
   // with normal (b − a) × ((q − p) × (r − p)); normal_box_ encloses that normal
   std::vector<FilteredPoint3> points_;

@@ -16,9 +16,6 @@ namespace {
 using Point = FilteredPoint3;
 using Cycle = std::vector<Point>;
 
-Point lerp(const Point& a, const Point& b, const Rational& t) {
-  return Point({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
-}
 Point centroid(const std::vector<Point>& points) {
   ExactPoint g{0, 0, 0};
   for (const Point& p : points)
@@ -136,8 +133,7 @@ Cycle clip_cycle(const Cycle& c, const FilteredPlane3& h, std::vector<Point>* on
     if (s[i] != CGAL::POSITIVE) out.push_back(c[i]);
     if (on_plane && s[i] == CGAL::ZERO) on_plane->push_back(c[i]);
     if ((s[i] == CGAL::NEGATIVE && s[j] == CGAL::POSITIVE) || (s[i] == CGAL::POSITIVE && s[j] == CGAL::NEGATIVE)) {
-      const Rational vi = h.value(c[i].exact), vj = h.value(c[j].exact);
-      out.push_back(lerp(c[i], c[j], vi / (vi - vj)));
+      out.push_back(h.crossing(c[i], c[j]));
       if (on_plane) on_plane->push_back(out.back());
     }
   }

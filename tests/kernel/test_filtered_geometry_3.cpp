@@ -130,3 +130,36 @@ TEST_CASE("plane sides' exact stage agrees with rational values for planes throu
     }
   }
 }
+
+TEST_CASE("a plane's crossing with a segment, on integers, is the rational interpolation", "[kernel][filtered3]") {
+  // crossing() forms (V_a B − V_b A)/(V_a β − V_b α) on integers; the reference is
+  // a + v(a)/(v(a) − v(b))·(b − a) in rationals, for planes given by coefficients (integer path)
+  // and through points (rational path), on points with unrelated denominators.
+  std::mt19937_64 random(3);
+  std::uniform_int_distribution<int> numerator(-50, 50), denominator(1, 40);
+  const auto rational = [&] {
+    flowcert::Rational r(numerator(random), denominator(random));
+    r.canonicalize();
+    return r;
+  };
+  const auto point = [&] { return flowcert::FilteredPoint3({rational(), rational(), rational()}); };
+  int crossed = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const flowcert::FilteredPoint3 p = point(), q = point(), r = point();
+    const flowcert::FilteredPlane3 planes[] = {
+        flowcert::FilteredPlane3({rational(), rational(), rational()}, rational()),
+        flowcert::FilteredPlane3::through(p, q, r).flipped()};
+    for (const flowcert::FilteredPlane3& h : planes) {
+      const flowcert::FilteredPoint3 a = point(), b = point();
+      const flowcert::Rational va = h.value(a.exact), vb = h.value(b.exact);
+      if (sgn(va) * sgn(vb) >= 0) continue;
+      ++crossed;
+      const flowcert::Rational t = va / (va - vb);
+      const flowcert::ExactPoint expected{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+      const flowcert::FilteredPoint3 x = h.crossing(a, b);
+      REQUIRE(x.exact == expected);
+      REQUIRE(h.value(x.exact) == 0);
+    }
+  }
+  REQUIRE(crossed > 100);
+}

@@ -319,7 +319,12 @@ Interval FilteredPlane3::approximate_value(const FilteredPoint3& x) const {
 }
 
 CGAL::Sign FilteredPlane3::exact_unoriented_side(const ExactPoint& x) const {
-  if (points_.empty()) return sign_of(unoriented_value(x));
+  if (points_.empty()) {  // sign(⟨N, X⟩ + O·w) on integers: the scales ν, w are positive
+    const Homogeneous h(x);
+    const mpz_class v = integer_normal_[0] * h.x[0] + integer_normal_[1] * h.x[1] + integer_normal_[2] * h.x[2] +
+                        integer_offset_ * h.w;
+    return CGAL::Sign(sgn(v));
+  }
   const Homogeneous a(points_[0].exact);
   const std::array<mpz_class, 3> ax = scaled_difference(a, Homogeneous(x));
   if (points_.size() == 3)  // det(b − a, c − a, x − a)

@@ -650,6 +650,10 @@ Driver Kernel::driver_of_voronoi_face(const std::vector<SiteId>& equidistant) co
   });
 }
 
+Driver Kernel::driver_given_closest_sites(const std::vector<SiteId>& closest_sites, const ExactPoint& x) const {
+  return evaluation_ == Evaluation::Filtered ? driver_of_voronoi_face(closest_sites) : closest_point_of_hull(closest_sites, x);
+}
+
 std::vector<SiteId> Kernel::sites_staying_on_flow(const Simplex& driver_face,
                                                   const std::vector<SiteId>& equidistant) const {
   std::vector<SiteId> staying;
@@ -709,9 +713,7 @@ GeneralizedGradient Kernel::generalized_gradient(const ExactPoint& x) const {
   result.affinely_independent =
       count <= n + 1 && (count == 1 || !is_flat(Simplex(result.closest_sites)));
   result.voronoi_face_dimension = n + 1 - count;
-  // A_Q(x) is exact, so x is on its Voronoi face: filtered, the driver needs no x.
-  const Driver d = evaluation_ == Evaluation::Filtered ? driver_of_voronoi_face(result.closest_sites)
-                                                       : closest_point_of_hull(result.closest_sites, x);
+  const Driver d = driver_given_closest_sites(result.closest_sites, x);
   result.driver_face = d.face;
   result.driver = d.point;
   result.vector.resize(static_cast<std::size_t>(n));

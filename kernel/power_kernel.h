@@ -124,6 +124,9 @@ class Kernel {
   /// sites alone (semi-static doubles first) and one exact circumcenter. Same subset order, so
   /// the same face as closest_point_of_hull.
   Driver driver_of_voronoi_face(const std::vector<SiteId>& equidistant) const;
+  /// d_Q(x) given A_Q(x) exactly: driver_of_voronoi_face when filtered; Evaluation::ExactOnly keeps
+  /// the projection of x (closest_point_of_hull), the eager reference the tests compare with.
+  Driver driver_given_closest_sites(const std::vector<SiteId>& closest_sites, const ExactPoint& x) const;
   /// The sites of A that stay equidistant when x moves from the Voronoi face of A along v_Q(x):
   /// argmin over A of ⟨x − q̃, x − d⟩. By the identity above these are the driver face T and the
   /// sites of A on T's orthogonal sphere (ON_BOUNDARY; none in general position), sorted.

@@ -198,8 +198,7 @@ FlowLine trace_flow_from_site(const Kernel& kernel, const DelaunayComplex& compl
   std::vector<std::uint32_t> mark(sites.size(), 0);
   complete_closest_sites(kernel, complex, x0, kernel.power(closest_site, x0), closest, mark,
                          std::numeric_limits<std::uint32_t>::max());
-  const Driver driver = kernel.evaluation() == Evaluation::Filtered ? kernel.driver_of_voronoi_face(closest)
-                                                                    : kernel.closest_point_of_hull(closest, x0);
+  const Driver driver = kernel.driver_given_closest_sites(closest, x0);
   return trace_flow_body(kernel, complex, x0, closest, driver, std::move(mark), max_pieces);
 }
 
@@ -316,7 +315,7 @@ FlowLine trace_flow_body(const Kernel& kernel, const DelaunayComplex& complex, c
                                   " sites are equidistant, more than the triangulation shows (a non-simplicial "
                                   "Delaunay cell, Assumption 1.3)");
     if (stop_at && stop_at(closest)) break;
-    driver = filtered ? kernel.driver_of_voronoi_face(closest) : kernel.closest_point_of_hull(closest, x);
+    driver = kernel.driver_given_closest_sites(closest, x);
   }
   line.total_time_lower = total.inf();
   line.total_time_upper = total.sup();

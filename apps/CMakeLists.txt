@@ -21,6 +21,7 @@ add_library(flowcert_apps
   report_command.cpp
   complex_output.cpp
   reconstruct_command.cpp
+  diagnose_command.cpp
   wrap_command.cpp
 )
 # the version the program and its reports print

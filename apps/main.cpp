@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_export);
   add(flowcert::app::register_report);
   add(flowcert::app::register_reconstruct);
+  add(flowcert::app::register_diagnose);
   add(flowcert::app::register_core);
   add(flowcert::app::register_wrap);
 

@@ -18,6 +18,7 @@
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
 #include "flowcert/kernel/certified/interval.h"
+#include "flowcert/proofs/checks/oriented_separation.h"
 #include "flowcert/proofs/checks/separate.h"
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,7 @@ using nlohmann::json;
 
 struct ReconstructArguments {
   std::string file, out, volume, json_out, surface, extend;
+  std::string separate_rule = "poset";  ///< poset (Sec. 3.4) | oriented-poles (outside the guarantees)
   bool exact_input = false;
 };
 
@@ -79,6 +81,25 @@ checks::Separation separate_or_stop(checks::SampleContext& sample, const std::st
   return s;
 }
 
+/// The inner medial-axis critical points by the chosen rule: the thesis's poset components
+/// (Sec. 3.4), or --separate oriented-poles (proofs/checks/oriented_separation.h; outside the
+/// thesis's guarantees, R³ only), whose undecided points are left out and counted in `note`.
+std::vector<bool> inner_by_rule(const ReconstructArguments& args, checks::SampleContext& sample,
+                                const checks::Separation& separation, json& note) {
+  note = {{"rule", args.separate_rule}};
+  if (args.separate_rule == "poset") return separation.inner();
+  if (sample.points().dimension() != 3)
+    throw InputError("--separate oriented-poles: samples in R³ only (the plane has the whole stable flow complex)");
+  const checks::OrientedSeparation oriented = checks::separate_by_oriented_poles(sample, separation);
+  std::vector<bool> inner = oriented.inner();
+  for (std::size_t i = 0; i < inner.size(); ++i) inner[i] = inner[i] && !oriented.undecided[i];
+  note["outside_thesis_guarantees"] = true;
+  note["undecided_left_out"] = oriented.undecided_count;
+  note["unreached_sites"] = oriented.normals.unreached;
+  note["joins_under_poset_rule"] = oriented.joins.size();
+  return inner;
+}
+
 json betti_json(const topology::TopologySummary& t) {
   json j{{"euler_characteristic", t.euler_characteristic}, {"components", t.components}, {"f_vector", t.f_vector}};
   j["betti"] = t.betti.empty() ? std::vector<int>{} : t.betti.front().values;
@@ -121,11 +142,13 @@ int run_reconstruct(const ReconstructArguments& args) {
     throw InputError("--volume: the 3D volume (the maxima's cones) is not triangulated yet; Σ̃ is (-o)");
   const checks::Separation separation = separate_or_stop(*sample, args.file);
   const FlowComplex& fc = separation.poset;
+  json rule;
+  const std::vector<bool> selected = inner_by_rule(args, *sample, separation, rule);
   const Reconstruction r =
       dimension == 2
-          ? reconstruct_2(sample->kernel(), fc, separation.inner(),
+          ? reconstruct_2(sample->kernel(), fc, selected,
                           [&](const Simplex& s) -> const StableManifold2& { return sample->stable_manifold(s); })
-          : reconstruct_3(fc, separation.inner(),
+          : reconstruct_3(fc, selected,
                           [&](const Simplex& s) -> const StableManifold3& { return sample->stable_manifold_3(s); },
                           false);  // the saddle poset: no cells below the 2-saddles
   const topology::TopologySummary surface = topology::summarize(r.surface), volume = topology::summarize(r.volume),
@@ -142,6 +165,7 @@ int run_reconstruct(const ReconstructArguments& args) {
     json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", dimension},
              {"arithmetic", to_string(sample->points().mode())}};
     doc["separation"] = separation_json(separation, fc);
+    doc["separation"]["rule"] = rule;
     doc["inner_critical_points"] = inner;
     doc["boundary_cells"] = boundary;
     doc["surface"] = betti_json(surface);
@@ -171,7 +195,10 @@ int run_reconstruct(const ReconstructArguments& args) {
   if (args.json_out != "-" && args.out != "-" && args.volume != "-") {
     std::cout << "flowcert reconstruct: " << args.file << ": " << sample->points().size() << " points, "
               << fc.cells.size() - 1 << " critical points, " << inner << " inner medial axis (Separate: "
-              << separation.components << " non-surface components)\n";
+              << separation.components << " non-surface components"
+              << (args.separate_rule == "poset" ? std::string()
+                                                : "; inner by --separate " + args.separate_rule + ", OUTSIDE the thesis's guarantees")
+              << ")\n";
     print_general_position(*sample);
     if (dimension == 2) {
       std::cout << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
@@ -231,7 +258,8 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, 
   const FlowComplex& fc = separation.poset;
   std::vector<UnstableManifold3> inner;
   std::vector<Simplex> critical;
-  const std::vector<bool> selected = separation.inner();
+  json rule;
+  const std::vector<bool> selected = inner_by_rule(args, sample, separation, rule);
   for (std::size_t i = 0; i + 1 < fc.cells.size(); ++i) {
     critical.push_back(fc.cells[i].simplex);
     if (selected[i]) inner.push_back(sample.unstable_manifold(fc.cells[i].simplex));
@@ -250,6 +278,7 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, 
   if (!args.json_out.empty()) {
     json doc{{"input", args.file}, {"points", sample.points().size()}, {"dimension", 3}};
     doc["separation"] = separation_json(separation, fc);
+    doc["separation"]["rule"] = rule;
     const json b = betti_json(t);
     for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
     doc["inner_maxima"] = core.maxima;
@@ -284,6 +313,8 @@ int run_core(const ReconstructArguments& args) {
   if (!args.extend.empty()) extension = parse_extension(args.extend);
   auto sample = load_sample(args);
   if (sample->points().dimension() == 3) return run_core_3(args, *sample, extension);
+  if (args.separate_rule != "poset")
+    throw InputError("--separate oriented-poles: samples in R³ only (the plane has the whole stable flow complex)");
   const checks::Separation separation = separate_or_stop(*sample, args.file);
   const FlowComplex2& fc = sample->flow_complex();
   const MedialCore core = medial_core_2(sample->kernel(), sample->complex(), fc, separation.inner(), extension);
@@ -318,6 +349,10 @@ void add_common(CLI::App* sub, ReconstructArguments& args) {
   sub->add_option("--surface", args.surface, "the sampled surface, e.g. ellipse:a=2,b=1 (only certifies ε; Separate never reads it)");
   sub->add_flag("--exact-input", args.exact_input, "read the points as exact rationals");
   add_output_option(sub, "--json", args.json_out, "machine-readable summary ('-' = stdout)");
+  sub->add_option("--separate", args.separate_rule,
+                  "inner vs outer medial axis: poset (thesis Sec. 3.4, default) or oriented-poles (R³; OUTSIDE the thesis's "
+                  "guarantees, for scans the poset rule fails on; docs/scans.md)")
+      ->check(CLI::IsMember({"poset", "oriented-poles"}));
 }
 
 }  // namespace

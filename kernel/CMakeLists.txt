@@ -5,6 +5,7 @@ add_library(flowcert_kernel
   point_set.cpp
   power_kernel.cpp
   filtered_geometry_3.cpp
+  nearest_point_index.cpp
   certified/certified_log.cpp
   certified/interval.cpp
 )

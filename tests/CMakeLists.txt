@@ -31,6 +31,8 @@ add_executable(flowcert_tests
   apps/test_hostile_usage.cpp
   apps/test_flow_complex_command.cpp
   apps/test_reconstruct_command.cpp
+  apps/test_diagnose_command.cpp
+  proofs/checks/test_sampling_diagnosis.cpp
   kernel/certified/test_interval.cpp
   proofs/claims/test_prover.cpp
   proofs/claims/test_thesis_claims.cpp

@@ -19,6 +19,8 @@ add_library(flowcert_checks
   bound_sweep.cpp
   pole_classifier.cpp
   separate.cpp
+  sampling_diagnosis.cpp
+  oriented_separation.cpp
   cone_envelope.cpp
   reconstruction_guarantees.cpp
   wrap_common.cpp

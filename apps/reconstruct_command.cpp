@@ -18,12 +18,16 @@
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
 #include "flowcert/kernel/certified/interval.h"
+#include "flowcert/io/decimal.h"
 #include "flowcert/proofs/checks/oriented_separation.h"
+#include "flowcert/proofs/checks/sampling_diagnosis.h"
 #include "flowcert/proofs/checks/separate.h"
 
 #include <nlohmann/json.hpp>
 
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <map>
 #include <memory>
 
@@ -37,6 +41,7 @@ struct ReconstructArguments {
   std::string file, out, volume, json_out, surface, extend;
   std::string separate_rule = "poset";  ///< poset (Sec. 3.4) | oriented-poles (outside the guarantees)
   bool exact_input = false;
+  bool force = false;  ///< run on a sample the diagnosis calls noisy or unresolved
 };
 
 std::unique_ptr<checks::SampleContext> load_sample(const ReconstructArguments& args) {
@@ -100,6 +105,46 @@ std::vector<bool> inner_by_rule(const ReconstructArguments& args, checks::Sample
   return inner;
 }
 
+/// R³: the sample's own sampling diagnosis (docs/scans.md; the poles it reads are Separate's), run
+/// before Separate. A sample the certified necessary condition calls noisy or unresolved stops
+/// the command with the reason (exit 2) unless --force: the thesis's algorithms do not apply to it,
+/// and their output would be fragments without meaning.
+std::optional<checks::SamplingDiagnosis> diagnose_or_stop(const ReconstructArguments& args, checks::SampleContext& sample) {
+  if (sample.points().dimension() != 3) return std::nullopt;
+  checks::SamplingDiagnosis d = checks::diagnose_sampling(sample);
+  if (d.verdict == checks::SamplingVerdict::NoisyOrUnresolved && !args.force) {
+    std::ostringstream share;
+    share << std::setprecision(3) << 100 * d.certified_share_beyond_fifth;
+    throw InputError(args.file + ": noisy or unresolved sample: at " + share.str() +
+                     "% of the points it is certainly no noise-free ε-sample with ε ≤ 1/5 (no noise-free ε-sample at all "
+                     "for ε < " + rounded_decimal(d.epsilon_necessary, 6, Rounding::Down) +
+                     "), so the thesis's algorithms do not apply; `flowcert diagnose " + args.file +
+                     " --map m.ply` shows where; --force runs anyway");
+  }
+  return d;
+}
+
+json sampling_json(const checks::SamplingDiagnosis& d) {
+  const checks::ThresholdReport& fifth = d.thresholds.front();
+  return {{"verdict", to_string(d.verdict)},
+          {"epsilon_necessary_lower", rounded_decimal(d.epsilon_necessary, 6, Rounding::Down)},
+          {"points_estimated_beyond_one_fifth", fifth.estimated_beyond},
+          {"epsilon_estimate_median", d.estimate_quantiles[0]},
+          {"note", "flowcert diagnose (docs/scans.md)"}};
+}
+
+/// Why Σ̃ is empty when Separate finds no inner component: the estimate's count of points too
+/// sparse for the pole classifier, and what to run next.
+std::string no_inner_reason(const checks::SamplingDiagnosis& d, const std::string& file) {
+  std::ostringstream s;
+  s << "  no inner medial axis component: inner and outer medial axis critical points are joined; the estimated "
+       "sampling ratio exceeds the pole classifier's 1/5 at "
+    << d.thresholds.front().estimated_beyond << " points and the sample is certainly no noise-free ε-sample for ε < "
+    << rounded_decimal(d.epsilon_necessary, 6, Rounding::Down) << " (`flowcert diagnose " << file
+    << "` names the joins; --separate oriented-poles is a rule outside the thesis's guarantees)\n";
+  return s.str();
+}
+
 json betti_json(const topology::TopologySummary& t) {
   json j{{"euler_characteristic", t.euler_characteristic}, {"components", t.components}, {"f_vector", t.f_vector}};
   j["betti"] = t.betti.empty() ? std::vector<int>{} : t.betti.front().values;
@@ -140,6 +185,7 @@ int run_reconstruct(const ReconstructArguments& args) {
   const int dimension = sample->points().dimension();
   if (dimension == 3 && !args.volume.empty())
     throw InputError("--volume: the 3D volume (the maxima's cones) is not triangulated yet; Σ̃ is (-o)");
+  const std::optional<checks::SamplingDiagnosis> sampling = diagnose_or_stop(args, *sample);
   const checks::Separation separation = separate_or_stop(*sample, args.file);
   const FlowComplex& fc = separation.poset;
   json rule;
@@ -166,6 +212,7 @@ int run_reconstruct(const ReconstructArguments& args) {
              {"arithmetic", to_string(sample->points().mode())}};
     doc["separation"] = separation_json(separation, fc);
     doc["separation"]["rule"] = rule;
+    if (sampling) doc["sampling"] = sampling_json(*sampling);
     doc["inner_critical_points"] = inner;
     doc["boundary_cells"] = boundary;
     doc["surface"] = betti_json(surface);
@@ -200,6 +247,7 @@ int run_reconstruct(const ReconstructArguments& args) {
                                                 : "; inner by --separate " + args.separate_rule + ", OUTSIDE the thesis's guarantees")
               << ")\n";
     print_general_position(*sample);
+    if (sampling && inner == 0) std::cout << no_inner_reason(*sampling, args.file);
     if (dimension == 2) {
       std::cout << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
                 << surface.euler_characteristic << ", Betti " << betti_text(surface)
@@ -254,6 +302,7 @@ CoreExtension parse_extension(const std::string& text) {
 int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, const std::optional<CoreExtension>& extension) {
   if (is_svg(args.out))
     throw InputError(args.out + ": SVG output is for planar complexes; write .off, .ply or .json");
+  const std::optional<checks::SamplingDiagnosis> sampling = diagnose_or_stop(args, sample);
   const checks::Separation separation = separate_or_stop(sample, args.file);
   const FlowComplex& fc = separation.poset;
   std::vector<UnstableManifold3> inner;
@@ -279,6 +328,7 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, 
     json doc{{"input", args.file}, {"points", sample.points().size()}, {"dimension", 3}};
     doc["separation"] = separation_json(separation, fc);
     doc["separation"]["rule"] = rule;
+    if (sampling) doc["sampling"] = sampling_json(*sampling);
     const json b = betti_json(t);
     for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
     doc["inner_maxima"] = core.maxima;
@@ -304,6 +354,8 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, 
               << " vertices, " << core.complex.count(1) << " edges, " << core.complex.count(2) << " triangles, χ = "
               << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
   if (args.json_out != "-" && args.out != "-") print_general_position(sample);
+  if (args.json_out != "-" && args.out != "-" && sampling && core.maxima + core.saddles_2 + core.saddles_1 == 0)
+    std::cout << no_inner_reason(*sampling, args.file);
   return 0;
 }
 
@@ -349,6 +401,7 @@ void add_common(CLI::App* sub, ReconstructArguments& args) {
   sub->add_option("--surface", args.surface, "the sampled surface, e.g. ellipse:a=2,b=1 (only certifies ε; Separate never reads it)");
   sub->add_flag("--exact-input", args.exact_input, "read the points as exact rationals");
   add_output_option(sub, "--json", args.json_out, "machine-readable summary ('-' = stdout)");
+  sub->add_flag("--force", args.force, "R³: run even on a sample `flowcert diagnose` calls noisy or unresolved");
   sub->add_option("--separate", args.separate_rule,
                   "inner vs outer medial axis: poset (thesis Sec. 3.4, default) or oriented-poles (R³; OUTSIDE the thesis's "
                   "guarantees, for scans the poset rule fails on; docs/scans.md)")

@@ -7,7 +7,10 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 using namespace flowcert::testing;
 
@@ -88,4 +91,29 @@ TEST_CASE("diagnose refuses planar input and oriented-poles refuses the plane, w
   CHECK(rec.err.find("--separate oriented-poles") != std::string::npos);
   const Run bad = run_flowcert("reconstruct " + planar.string() + " --separate guess");
   CHECK(bad.status == 2);
+}
+
+TEST_CASE("reconstruct stops on a noisy sample with the reason unless --force, writing nothing", "[apps][cli][diagnose]") {
+  // the torus sample moved along the tube's normal by a deterministic ±0.15 (21 % of r = 0.7)
+  std::ifstream in(torus_sample());
+  std::ostringstream noisy;
+  int k = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    double x, y, z;
+    s >> x >> y >> z;
+    const double rho = std::hypot(x, y), nx = x - 2 * x / rho, ny = y - 2 * y / rho, nz = z;
+    const double nn = std::sqrt(nx * nx + ny * ny + nz * nz), t = 0.15 * std::sin(12.9898 * ++k);
+    noisy << std::setprecision(17) << x + t * nx / nn << " " << y + t * ny / nn << " " << z + t * nz / nn << "\n";
+  }
+  const fs::path file = write_file("diagnose-noisy.xyz", noisy.str()), out = scratch_dir() / "noisy-sigma.off";
+  const Run diagnose = run_flowcert("diagnose " + file.string() + " --sampling-only --json -");
+  REQUIRE(diagnose.status == 0);
+  CHECK(nlohmann::json::parse(diagnose.out)["sampling"]["verdict"] == "noisy-or-unresolved");
+  const Run run = run_flowcert("reconstruct " + file.string() + " -o " + out.string());
+  CHECK(run.status == 2);
+  CHECK(run.err.find("noisy or unresolved sample") != std::string::npos);
+  CHECK(run.err.find("--force") != std::string::npos);
+  CHECK(!fs::exists(out));
 }

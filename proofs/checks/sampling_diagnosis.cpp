@@ -173,7 +173,8 @@ SamplingDiagnosis diagnose_sampling(SampleContext& sample) {
     s.nearest_neighbour = approx(nn);
     s.feature_size = nearest_pole.distance_to_nearest(pd);
     s.covering_radius = tangent_covering_radius(pd, neighbours, approx(poles.positive), far);
-    s.epsilon_estimate = s.feature_size > 0 ? s.covering_radius / s.feature_size : kInfinity;
+    // no pole anywhere (f̂ = ∞) or a pole at p: no estimate, reported as ∞ (never as within)
+    s.epsilon_estimate = s.feature_size > 0 && std::isfinite(s.feature_size) ? s.covering_radius / s.feature_size : kInfinity;
     if (poles.negative_pole) s.epsilon_from_poles = epsilon_from_pole_angle(poles);
     if (poles.positive_pole && nn_squared) {
       const Ival pole_distance = certified::sqrt(Ival(squared_distance(pe, *poles.positive_pole)));

@@ -121,6 +121,10 @@ std::optional<checks::SamplingDiagnosis> diagnose_or_stop(const ReconstructArgum
                      "), so the thesis's algorithms do not apply; `flowcert diagnose " + args.file +
                      " --map m.ply` shows where; --force runs anyway");
   }
+  if (d.verdict != checks::SamplingVerdict::WithinEstimate)  // before the long part: Separate's Outflows
+    std::cerr << "flowcert: " << args.file << ": sampling " << to_string(d.verdict) << ": the estimated ε exceeds the pole "
+              << "classifier's 1/5 at " << d.thresholds.front().estimated_beyond << " of " << sample.points().size()
+              << " points; Separate may find no inner component (flowcert diagnose shows where)\n";
   return d;
 }
 

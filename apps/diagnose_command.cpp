@@ -88,7 +88,7 @@ void write_map(const std::string& path, const PointSet& points, const SamplingDi
   });
 }
 
-json regions_json(const PointSet& points, const std::vector<checks::SparseRegion>& regions, long limit) {
+json regions_json(const std::vector<checks::SparseRegion>& regions, long limit) {
   json out = json::array();
   for (const checks::SparseRegion& r : regions) {
     if (static_cast<long>(out.size()) >= limit) break;
@@ -98,7 +98,6 @@ json regions_json(const PointSet& points, const std::vector<checks::SparseRegion
                    {"worst_estimate", std::isinf(r.worst_estimate) ? json("inf") : json(r.worst_estimate)},
                    {"unbounded_tangent_polygons", r.unbounded}, {"site_ids", sites}});
   }
-  (void)points;
   return out;
 }
 
@@ -173,11 +172,11 @@ int run_diagnose(const DiagnoseArguments& args) {
   for (const checks::ThresholdReport& t : d.thresholds)
     thresholds.push_back({{"epsilon", t.threshold.text}, {"needed_by", t.threshold.statements},
                           {"points_estimated_beyond", t.estimated_beyond}, {"points_certainly_beyond", t.certified_beyond},
-                          {"regions", t.regions.size()}, {"largest_regions", regions_json(points, t.regions, args.regions)}});
+                          {"regions", t.regions.size()}, {"largest_regions", regions_json(t.regions, args.regions)}});
   sampling["thresholds"] = thresholds;
   const std::vector<checks::SparseRegion> worst = checks::sparse_regions(*sample, d, args.worst_above);
   sampling["worst_regions"] = {{"epsilon_estimate_above", args.worst_above}, {"regions", worst.size()},
-                               {"largest_regions", regions_json(points, worst, args.regions)}};
+                               {"largest_regions", regions_json(worst, args.regions)}};
   doc["sampling"] = sampling;
   if (sample->epsilon()) {  // --surface: the certificate against the known surface, for comparison
     const auto& e = *sample->epsilon();

@@ -56,6 +56,7 @@ add_executable(flowcert_tests
   apps/test_check_command.cpp
   apps/test_figure_command.cpp
   apps/test_report_command.cpp
+  proofs/checks/test_shards.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(flowcert_tests PRIVATE flowcert_apps Catch2::Catch2 LibXml2::LibXml2 PNG::PNG)

@@ -15,6 +15,7 @@ add_library(flowcert_checks
   sample_context.cpp
   registry.cpp
   suite.cpp
+  shards.cpp
   inflow_sweep.cpp
   bound_sweep.cpp
   pole_classifier.cpp

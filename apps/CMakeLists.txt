@@ -19,6 +19,7 @@ add_library(flowcert_apps
   figure_command.cpp
   report_html.cpp
   report_command.cpp
+  check_document.cpp
   complex_output.cpp
   reconstruct_command.cpp
   wrap_command.cpp

@@ -5,7 +5,10 @@
 // A suite run as a self-contained HTML page (apps/report_html.h): the suite runner of
 // proofs/checks/suite.h for the verdicts, the bound sweep of proofs/checks/bound_sweep.h for the
 // plots, the `critical` figure of apps/figures.h. Writes DIR/index.html and DIR/verdicts.json
-// (the document of `flowcert check --json`).
+// (the document of `flowcert check --json`). The part after the suite (apps/suite_report.h) is
+// shared with `flowcert merge --report`.
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/apps/check_document.h"
 #include "flowcert/apps/commands.h"
 #include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/figures.h"
@@ -13,6 +16,7 @@
 #include "flowcert/apps/progress.h"
 #include "flowcert/apps/report_html.h"
 #include "flowcert/apps/sample_input.h"
+#include "flowcert/apps/suite_report.h"
 #include "flowcert/io/point_io.h"
 
 #include <chrono>
@@ -22,17 +26,15 @@
 
 namespace flowcert::app {
 
-namespace {
-
 using namespace flowcert::checks;
 using Clock = std::chrono::steady_clock;
+
+namespace {
 
 struct ReportArguments {
   std::string suite, surface, theorems, out = "flowcert-report";
   std::vector<double> eps;
-  std::string bounds = "cor-3.4", bound_surface = "ellipse:a=2,b=1", bound_range = "0.02:0.3:8";
-  std::string figure_surface = "ellipse:a=2,b=1";
-  double figure_eps = 0.1;
+  ReportExtras extras;
   std::size_t probes = 0;
   bool quiet = false;
 };
@@ -58,15 +60,7 @@ std::string command_line(const ReportArguments& a) {
   }
   if (!a.theorems.empty()) c += " --theorem " + a.theorems;
   if (a.probes) c += " --probes " + std::to_string(a.probes);
-  c += " --bounds " + a.bounds;
-  if (a.bounds != "none") c += " --bound-surface " + a.bound_surface + " --bound-range " + a.bound_range;
-  c += " --figure-surface " + a.figure_surface;
-  if (a.figure_surface != "none") {
-    char eps[32];
-    std::snprintf(eps, sizeof eps, "%g", a.figure_eps);
-    c += std::string(" --figure-eps ") + eps;
-  }
-  return c;
+  return c + report_extras_command(a.extras);
 }
 
 int run_report(const ReportArguments& args) {
@@ -87,86 +81,124 @@ int run_report(const ReportArguments& args) {
     for (double e : args.eps) suite.samples.push_back({args.surface, e, 1, 0});
   }
   if (args.probes > 0) suite.options.probes = args.probes;
-  std::vector<const Check*> bound_checks;
-  std::shared_ptr<const Surface> bound_surface;
-  EpsRange range;
-  if (args.bounds != "none") {
-    bound_checks = select_checks(args.bounds);
-    bound_surface = load_surface(args.bound_surface);
-    if (!bound_surface) throw InputError("--bound-surface SPEC is required for --bounds");
-    range = parse_eps_range(args.bound_range, "--bound-range");
-  }
-  std::shared_ptr<const Surface> figure_surface;
-  if (args.figure_surface != "none") {
-    figure_surface = load_surface(args.figure_surface);
-    if (!figure_surface || figure_surface->dimension() != 2)
-      throw InputError("--figure-surface must be a planar curve (ellipse:..., circle:...) or 'none'");
-    validate_eps(args.figure_eps);
-  }
+  const ReportExtrasRun extras(args.extras);
   if (args.out.empty()) throw InputError("-o DIR must not be empty");
   prepare_output_directory(args.out);
 
   // ---- run: suite, bound sweeps, figure (one progress line over all of them)
   const auto start = Clock::now();
   const std::size_t suite_steps = suite.samples.size() * (checks.size() + 1);
-  const std::vector<double> targets =
-      bound_checks.empty() ? std::vector<double>{} : eps_targets(range.a, range.b, range.steps);
-  const std::size_t total = suite_steps + bound_checks.size() * targets.size() + (figure_surface ? 1 : 0);
+  const std::size_t total = suite_steps + extras.steps();
   ProgressLine progress(args.quiet);
   ReportContent content;
   content.suite = suite.name;
   content.command = command_line(args);
   content.verdicts = run_suite(suite, checks, progress.phase(0, total));
   const double suite_seconds = seconds_since(start);
-  std::size_t done = suite_steps;
+  const std::size_t triangulations = DelaunayComplex::triangulations_built();  // the suite's, not the sweeps'
+  const std::pair<double, double> extras_seconds = extras.run(content, progress, suite_steps, total);
+  const double seconds = seconds_since(start);
+  progress.clear();
+  content.environment =
+      report_environment(seconds, suite_seconds, "", extras_seconds, suite.samples.size(), suite.options.probes);
+  write_report(args.out, content, check_document(suite.name, suite_seconds, content.verdicts, triangulations), seconds);
+  return 0;
+}
+
+}  // namespace
+
+void add_report_extra_options(CLI::App* sub, ReportExtras& e) {
+  sub->add_option("--bounds", e.bounds, "checks to reproduce over a range of ε (default cor-3.4; 'none')");
+  sub->add_option("--bound-surface", e.bound_surface, "surface of the bound sweeps (default ellipse:a=2,b=1)");
+  sub->add_option("--bound-range", e.bound_range, "A:B:STEPS of the bound sweeps (default 0.02:0.3:8)");
+  sub->add_option("--figure-surface", e.figure_surface, "planar surface of the critical figure ('none' to omit)");
+  sub->add_option("--figure-eps", e.figure_eps, "ε of the figure's sample (default 0.1)")->check(open_unit_interval());
+}
+
+std::string report_extras_command(const ReportExtras& e) {
+  std::string c = " --bounds " + e.bounds;
+  if (e.bounds != "none") c += " --bound-surface " + e.bound_surface + " --bound-range " + e.bound_range;
+  c += " --figure-surface " + e.figure_surface;
+  if (e.figure_surface != "none") {
+    char eps[32];
+    std::snprintf(eps, sizeof eps, "%g", e.figure_eps);
+    c += std::string(" --figure-eps ") + eps;
+  }
+  return c;
+}
+
+ReportExtrasRun::ReportExtrasRun(const ReportExtras& extras) : extras_(extras) {
+  if (extras.bounds != "none") {
+    bound_checks_ = select_checks(extras.bounds);
+    bound_surface_ = load_surface(extras.bound_surface);
+    if (!bound_surface_) throw InputError("--bound-surface SPEC is required for --bounds");
+    const EpsRange range = parse_eps_range(extras.bound_range, "--bound-range");
+    targets_ = eps_targets(range.a, range.b, range.steps);
+  }
+  if (extras.figure_surface != "none") {
+    figure_surface_ = load_surface(extras.figure_surface);
+    if (!figure_surface_ || figure_surface_->dimension() != 2)
+      throw InputError("--figure-surface must be a planar curve (ellipse:..., circle:...) or 'none'");
+    validate_eps(extras.figure_eps);
+  }
+}
+
+std::size_t ReportExtrasRun::steps() const { return bound_checks_.size() * targets_.size() + (figure_surface_ ? 1 : 0); }
+
+std::pair<double, double> ReportExtrasRun::run(ReportContent& content, ProgressLine& progress, std::size_t done,
+                                               std::size_t total) const {
   const auto bounds_start = Clock::now();
-  for (const Check* check : bound_checks) {
+  for (const Check* check : bound_checks_) {
     BoundPlot plot;
     plot.check = check;
-    plot.surface = bound_surface->spec();
-    plot.rows = sweep_bound(*check, bound_surface, targets, sweep_options(1), progress.phase(done, total));
-    done += targets.size();
+    plot.surface = bound_surface_->spec();
+    plot.rows = sweep_bound(*check, bound_surface_, targets_, sweep_options(1), progress.phase(done, total));
+    done += targets_.size();
     content.bounds.push_back(std::move(plot));
   }
   const double bounds_seconds = seconds_since(bounds_start);
   const auto figure_start = Clock::now();
-  if (figure_surface) {
+  if (figure_surface_) {
     progress.update("figure critical", done, total);
     SampleOptions options;
-    auto sample = SampleContext::sample_surface(figure_surface, args.figure_eps, 0, options);
+    auto sample = SampleContext::sample_surface(figure_surface_, extras_.figure_eps, 0, options);
     FigureOptions figure;
     char eps[32];
-    std::snprintf(eps, sizeof eps, "%g", args.figure_eps);
-    figure.subtitle = figure_surface->spec() + ", eps <= " + eps + ", seed 1";
+    std::snprintf(eps, sizeof eps, "%g", extras_.figure_eps);
+    figure.subtitle = figure_surface_->spec() + ", eps <= " + eps + ", seed 1";
     figure.id = "critical";
     std::string svg = critical_figure(*sample, figure);
     svg.erase(0, svg.find("<svg"));  // inline: no XML declaration
     content.figure_svg = svg;
-    content.figure_caption = "flowcert figure critical --surface " + args.figure_surface + " --eps " + eps + ": " +
+    content.figure_caption = "flowcert figure critical --surface " + extras_.figure_surface + " --eps " + eps + ": " +
                              std::to_string(sample->critical_points().size()) +
                              " critical points of " + std::to_string(sample->points().size()) +
                              " sample points, classes by the certified ground truth (thesis Fig. 3.2).";
   }
-  const double figure_seconds = seconds_since(figure_start);
-  const double seconds = seconds_since(start);
-  progress.clear();
+  return {bounds_seconds, seconds_since(figure_start)};
+}
 
-  content.environment = build_environment();
-  content.environment.emplace_back("arithmetic", "double-input: every sample coordinate is an IEEE double, analysed "
-                                                 "exactly; predicates filtered, exact GMP rationals on filter failure; "
-                                                 "enclosures MPFI at 64 bits, rounded outward");
-  content.environment.emplace_back("elapsed", seconds_text(seconds) + " (suite " + seconds_text(suite_seconds) +
-                                                  ", bound sweeps " + seconds_text(bounds_seconds) + ", figure " +
-                                                  seconds_text(figure_seconds) + ")");
-  content.environment.emplace_back("suite samples", std::to_string(suite.samples.size()) + ", probes " +
-                                                        std::to_string(suite.options.probes) + " per sample");
+std::vector<std::pair<std::string, std::string>> report_environment(double seconds, double suite_seconds,
+                                                                    const std::string& suite_note,
+                                                                    std::pair<double, double> extras_seconds,
+                                                                    std::size_t samples, std::size_t probes) {
+  std::vector<std::pair<std::string, std::string>> env = build_environment();
+  env.emplace_back("arithmetic", "double-input: every sample coordinate is an IEEE double, analysed "
+                                 "exactly; predicates filtered, exact GMP rationals on filter failure; "
+                                 "enclosures MPFI at 64 bits, rounded outward");
+  env.emplace_back("elapsed", seconds_text(seconds) + " (suite " + seconds_text(suite_seconds) + suite_note +
+                                  ", bound sweeps " + seconds_text(extras_seconds.first) + ", figure " +
+                                  seconds_text(extras_seconds.second) + ")");
+  env.emplace_back("suite samples", std::to_string(samples) + ", probes " + std::to_string(probes) + " per sample");
+  return env;
+}
+
+void write_report(const std::string& dir, const ReportContent& content, const nlohmann::json& document,
+                  double seconds) {
   const std::string html = report_html(content);
-  nlohmann::json doc{{"suite", suite.name}, {"seconds", suite_seconds}, {"verdicts", nlohmann::json::array()}};
-  for (const Verdict& v : content.verdicts) doc["verdicts"].push_back(to_json(v));
-  doc["status_counts"] = status_counts(content.verdicts);
-  const std::string index = (std::filesystem::path(args.out) / "index.html").string();
-  write_output((std::filesystem::path(args.out) / "verdicts.json").string(),
-               [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  const std::string index = (std::filesystem::path(dir) / "index.html").string();
+  write_output((std::filesystem::path(dir) / "verdicts.json").string(),
+               [&](std::ostream& out) { out << document.dump(2) << "\n"; });
   write_output(index, [&](std::ostream& out) { out << html; });
   std::cout << "report: " << content.verdicts.size() << " verdicts (";
   bool first = true;
@@ -176,10 +208,7 @@ int run_report(const ReportArguments& args) {
   }
   std::cout << "), " << content.bounds.size() << " bound sweeps, in " << seconds_text(seconds) << " -> " << index
             << " (" << html.size() / 1024 << " KiB)\n";
-  return 0;
 }
-
-}  // namespace
 
 Command register_report(CLI::App& app) {
   auto args = std::make_shared<ReportArguments>();
@@ -191,11 +220,7 @@ Command register_report(CLI::App& app) {
   sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
   sub->add_option("--probes", args->probes, "random probe points per sample")->check(within(0L, kMaxProbes));
   add_output_directory_option(sub, "-o,--output", args->out, "directory for index.html and verdicts.json (default flowcert-report)");
-  sub->add_option("--bounds", args->bounds, "checks to reproduce over a range of ε (default cor-3.4; 'none')");
-  sub->add_option("--bound-surface", args->bound_surface, "surface of the bound sweeps (default ellipse:a=2,b=1)");
-  sub->add_option("--bound-range", args->bound_range, "A:B:STEPS of the bound sweeps (default 0.02:0.3:8)");
-  sub->add_option("--figure-surface", args->figure_surface, "planar surface of the critical figure ('none' to omit)");
-  sub->add_option("--figure-eps", args->figure_eps, "ε of the figure's sample (default 0.1)")->check(open_unit_interval());
+  add_report_extra_options(sub, args->extras);
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_report(*args); };
 }

@@ -20,6 +20,8 @@ add_library(flowcert_apps
   report_html.cpp
   report_command.cpp
   check_document.cpp
+  shard_merge.cpp
+  merge_command.cpp
   complex_output.cpp
   reconstruct_command.cpp
   wrap_command.cpp

@@ -1,18 +1,20 @@
 // flowcert check --list
 // flowcert check [--theorem ID,...] (--suite quick|full | --surface SPEC --eps E1,... [--seeds K]
-//                [--delta-ratio R] | --points FILE [--surface SPEC]) [--json FILE] [--quiet]
+//                [--delta-ratio R] | --points FILE [--surface SPEC]) [--shard i/N] [--json FILE] [--quiet]
 // flowcert classify FILE [--surface SPEC] [--json FILE]
 // flowcert bounds --theorem ID --surface SPEC --eps-range A:B:STEPS [--seed S] [--csv FILE]
 //
 // The theorem-check registry (proofs/checks/, issue [ch3-checks]) on surface samples or point
 // files; verdicts per DESIGN.md "Verdicts". Violated statements are results: exit 0.
 #include "flowcert/algorithms/delaunay/delaunay_complex.h"
+#include "flowcert/apps/check_document.h"
 #include "flowcert/apps/commands.h"
 #include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/io/decimal.h"
 #include "flowcert/apps/progress.h"
 #include "flowcert/apps/sample_input.h"
+#include "flowcert/apps/shard_merge.h"
 #include "flowcert/io/point_io.h"
 #include "flowcert/proofs/checks/bound_sweep.h"
 #include "flowcert/proofs/checks/pole_classifier.h"
@@ -36,7 +38,7 @@ using json = nlohmann::json;
 
 struct CheckArguments {
   bool list = false, quiet = false, weighted = false, exact_input = false;
-  std::string theorems, suite, surface, points, json;
+  std::string theorems, suite, surface, points, json, shard;
   std::vector<double> eps;
   std::uint64_t seeds = 1;
   double delta_ratio = 0;
@@ -69,9 +71,13 @@ int run_check(const CheckArguments& args) {
   if (args.probes > 0) suite.options.probes = args.probes;
   if (args.inflow_budget > 0) suite.options.inflow_budget = args.inflow_budget;
   suite.options.threads = args.threads;
+  if (!args.shard.empty() && !args.points.empty())
+    throw InputError("--shard splits a list of samples (--suite, or --surface with --eps), not --points FILE");
   ProgressLine progress(args.quiet);
   if (progress.enabled()) suite.options.activity = [&progress](const std::string& stage) { progress.detail(stage); };
   std::vector<Verdict> verdicts;
+  ShardSpec shard;
+  json run;  // set for a shard
   const auto start = std::chrono::steady_clock::now();
   if (!args.points.empty()) {
     auto sample = load_sample_points(args.points, load_surface(args.surface), suite.options,
@@ -89,29 +95,32 @@ int run_check(const CheckArguments& args) {
     } else if (args.delta_ratio > 0) {
       throw InputError("--delta-ratio applies to --surface/--eps samples, not to a built-in suite");
     }
-    verdicts = run_suite(suite, checks, progress.callback());
+    if (args.shard.empty()) {
+      verdicts = run_suite(suite, checks, progress.callback());
+    } else {
+      // this shard's samples, in suite order (proofs/checks/shards.h)
+      shard = checks::parse_shard(args.shard);
+      run = run_description(suite, checks);
+      SuiteDefinition part = suite;
+      part.samples.clear();
+      for (std::size_t j : shard_jobs(suite.samples, shard.index, shard.count)) part.samples.push_back(suite.samples[j - 1]);
+      verdicts = run_suite(part, checks, progress.callback());
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.clear();
+  const json header = run.is_null() ? json() : shard_header(run, shard);
   if (!args.json.empty()) {
-    json doc{{"suite", suite.name}, {"seconds", seconds}, {"verdicts", json::array()}};
-    for (const Verdict& v : verdicts) doc["verdicts"].push_back(to_json(v));
-    doc["status_counts"] = status_counts(verdicts);
-    // The one-triangulation pipeline, measured: site sets triangulated in this run (the sample's,
-    // and P1 = P ∪ P0 or the weighted dual sites where a Chapter 6 check needs them).
-    doc["triangulations_built"] = DelaunayComplex::triangulations_built();
+    json doc = check_document(suite.name, seconds, verdicts, DelaunayComplex::triangulations_built());
+    if (!header.is_null()) doc["shard"] = header;
     write_output(args.json, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.json != "-") {
-    print_verdict_table(std::cout, verdicts);
-    std::cout << "\n" << verdicts.size() << " verdicts in " << std::fixed;
-    std::cout.precision(1);
-    std::cout << seconds << " s:";
-    for (const auto& [status, count] : status_counts(verdicts)) std::cout << " " << count << " " << status;
-    std::cout << "\n";
-    for (const Verdict& v : verdicts)
-      if (v.status == Status::Violated || v.status == Status::Inconclusive || v.status == Status::Degenerate)
-        std::cout << "  " << v.id << " [" << v.sample << "]: " << to_string(v.status) << " - " << v.detail << "\n";
+    print_check_summary(std::cout, verdicts, seconds);
+    if (!header.is_null())
+      std::cout << "shard " << shard.index << "/" << shard.count << " of run " << header["fingerprint"].get<std::string>()
+                << ": samples " << (header["jobs"].empty() ? "none" : header["jobs"].dump()) << " of "
+                << suite.samples.size() << " (flowcert merge puts the shards together)\n";
   }
   return 0;
 }
@@ -257,6 +266,20 @@ Command register_check(CLI::App& app) {
       ->check(within(1L, kMaxPoints));
   sub->add_option("--threads", args->threads, "workers of the streamed Inflow sweep (default: all cores)")
       ->check(within(1L, kMaxThreads));
+  sub->add_option("--shard", args->shard,
+                  "run shard i of N (1 <= i <= N): a deterministic share of the samples, each with every check "
+                  "(docs/sweeps.md); merge the --json documents with flowcert merge")
+      ->type_name("i/N")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            try {
+              parse_shard(text);
+            } catch (const InputError& e) {
+              return e.what();
+            }
+            return "";
+          },
+          "", "shard"));
   add_output_option(sub, "--json", args->json, "write {\"verdicts\": [...]} to FILE ('-' for stdout)");
   sub->add_flag("--quiet", args->quiet, "no progress on stderr");
   return [args] { return run_check(*args); };

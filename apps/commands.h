@@ -26,6 +26,7 @@ Command register_bounds(CLI::App& app);
 Command register_figure(CLI::App& app);
 Command register_export(CLI::App& app);
 Command register_report(CLI::App& app);
+Command register_merge(CLI::App& app);
 Command register_reconstruct(CLI::App& app);
 Command register_core(CLI::App& app);
 Command register_wrap(CLI::App& app);

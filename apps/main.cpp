@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   add(flowcert::app::register_figure);
   add(flowcert::app::register_export);
   add(flowcert::app::register_report);
+  add(flowcert::app::register_merge);
   add(flowcert::app::register_reconstruct);
   add(flowcert::app::register_core);
   add(flowcert::app::register_wrap);

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs FlowCert's build dependencies from Debian packages. Idempotent: packages already
+# Installs FlowCert's build dependencies from Debian packages (and GNU parallel, which the
+# sharded-sweep test and the recipes of docs/sweeps.md use). Idempotent: packages already
 # present are skipped. Works as root or through sudo.
 set -euo pipefail
 
@@ -9,6 +10,7 @@ packages=(
   catch2 libgudhi-dev libeigen3-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
   libxml2-dev libpng-dev
+  parallel
 )
 # Optional: a headless browser for the report-rendering test (ctest reports it skipped without
 # it). `install-deps.sh --with-chromium` or FLOWCERT_WITH_CHROMIUM=1 (as .ci/run sets).

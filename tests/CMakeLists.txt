@@ -56,6 +56,7 @@ add_executable(flowcert_tests
   apps/test_check_command.cpp
   apps/test_figure_command.cpp
   apps/test_report_command.cpp
+  apps/test_merge_command.cpp
   proofs/checks/test_shards.cpp
 )
 target_include_directories(flowcert_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})

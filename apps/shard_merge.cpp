@@ -114,17 +114,18 @@ Shard read_header(const ShardPart& part) {
   }
 }
 
-/// What differs between two runs, for the message.
+/// What differs between run `a` and run `b`, for the message ("suite quick vs smoke, its checks differ").
 std::string run_difference(const json& a, const json& b) {
   std::string what;
-  for (const char* key : {"flowcert", "suite", "options", "checks", "samples"})
-    if (a.value(key, json()) != b.value(key, json())) {
-      what += what.empty() ? "" : ", ";
-      if (a.value(key, json()).is_string())
-        what += std::string(key) + " " + a[key].get<std::string>() + " vs " + b.value(key, json()).dump();
-      else
-        what += std::string("its ") + key + " differ";
-    }
+  for (const char* key : {"flowcert", "suite", "options", "checks", "samples"}) {
+    const json x = a.value(key, json()), y = b.value(key, json());
+    if (x == y) continue;
+    what += what.empty() ? "" : ", ";
+    if (x.is_string() && y.is_string())
+      what += std::string(key) + " " + x.get<std::string>() + " vs " + y.get<std::string>();
+    else
+      what += std::string("its ") + key + " differ";
+  }
   return what.empty() ? "their run descriptions differ" : what;
 }
 
@@ -138,7 +139,7 @@ MergedRun merge_checked(const std::vector<ShardPart>& parts) {
   for (const Shard& s : shards) {
     if (s.fingerprint != first.fingerprint)
       throw InputError("merge: " + s.part->file + " is a shard of a different run than " + first.part->file + " (" +
-                       run_difference(*first.run, *s.run) + "; fingerprint " + s.fingerprint + " vs " +
+                       run_difference(*s.run, *first.run) + "; fingerprint " + s.fingerprint + " vs " +
                        first.fingerprint + ")");
     if (s.spec.count != count)
       throw InputError("merge: " + s.part->file + " is shard " + shard_name(s.spec.index, s.spec.count) + " but " +

@@ -132,6 +132,8 @@ TEST_CASE("merge refuses missing, duplicate and foreign shards with exit 2, writ
     const fs::path t2 = shard("check --surface ellipse:a=2,b=1 --eps 0.3,0.25,0.2 --theorem lem-3.7 --probes 50 --quiet", 2, 3,
                               "t2.json");
     require_refused({p1, t2, p3}, "(its checks differ");
+    const fs::path s2 = shard("check --suite smoke --theorem lem-3.7,thm-3.3 --probes 50 --quiet", 2, 3, "s2.json");
+    require_refused({p1, s2, p3}, "(suite smoke vs custom, its options differ, its samples differ; fingerprint");
     const fs::path n2 = shard(kRun, 2, 2, "n2.json");
     require_refused({p1, n2, p3}, "shards of one run have the same N");
   }

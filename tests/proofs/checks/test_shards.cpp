@@ -104,7 +104,7 @@ TEST_CASE("the quick suite on 4 shards: the torus at eps 0.12 alone, the rest de
   REQUIRE(sample_weight(quick.samples[0]) == 1 / Rational(0.2));
 }
 
-TEST_CASE("--shard i/N is parsed strictly, shards numbered from 1", "[shards]") {
+TEST_CASE("shard specs i/N are parsed strictly, shards numbered from 1", "[shards]") {
   REQUIRE(parse_shard("1/1").index == 1);
   REQUIRE(parse_shard("3/4").index == 3);
   REQUIRE(parse_shard("3/4").count == 4);

@@ -76,8 +76,7 @@ int run_check(const CheckArguments& args) {
   ProgressLine progress(args.quiet);
   if (progress.enabled()) suite.options.activity = [&progress](const std::string& stage) { progress.detail(stage); };
   std::vector<Verdict> verdicts;
-  ShardSpec shard;
-  json run;  // set for a shard
+  json header;  // a shard's (apps/shard_merge.h); null otherwise
   const auto start = std::chrono::steady_clock::now();
   if (!args.points.empty()) {
     auto sample = load_sample_points(args.points, load_surface(args.surface), suite.options,
@@ -99,17 +98,15 @@ int run_check(const CheckArguments& args) {
       verdicts = run_suite(suite, checks, progress.callback());
     } else {
       // this shard's samples, in suite order (proofs/checks/shards.h)
-      shard = checks::parse_shard(args.shard);
-      run = run_description(suite, checks);
+      header = shard_header(run_description(suite, checks), checks::parse_shard(args.shard));
       SuiteDefinition part = suite;
       part.samples.clear();
-      for (std::size_t j : shard_jobs(suite.samples, shard.index, shard.count)) part.samples.push_back(suite.samples[j - 1]);
+      for (std::size_t j : header.at("jobs").get<std::vector<std::size_t>>()) part.samples.push_back(suite.samples[j - 1]);
       verdicts = run_suite(part, checks, progress.callback());
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.clear();
-  const json header = run.is_null() ? json() : shard_header(run, shard);
   if (!args.json.empty()) {
     json doc = check_document(suite.name, seconds, verdicts, DelaunayComplex::triangulations_built());
     if (!header.is_null()) doc["shard"] = header;
@@ -118,8 +115,9 @@ int run_check(const CheckArguments& args) {
   if (args.json != "-") {
     print_check_summary(std::cout, verdicts, seconds);
     if (!header.is_null())
-      std::cout << "shard " << shard.index << "/" << shard.count << " of run " << header["fingerprint"].get<std::string>()
-                << ": samples " << (header["jobs"].empty() ? "none" : header["jobs"].dump()) << " of "
+      std::cout << "shard " << header["index"] << "/" << header["count"] << " of run "
+                << header["fingerprint"].get<std::string>() << ": samples "
+                << (header["jobs"].empty() ? "none" : header["jobs"].dump()) << " of "
                 << suite.samples.size() << " (flowcert merge puts the shards together)\n";
   }
   return 0;

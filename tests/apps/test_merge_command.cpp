@@ -185,7 +185,8 @@ TEST_CASE("4 shards through GNU parallel merge to the single run's document, tab
   const std::string report = " --bound-range 0.2:0.3:2 --figure-eps 0.2";
   const fs::path dir = scratch_dir() / "parallel";
   fs::create_directories(dir);
-  REQUIRE(std::system("parallel --version >/dev/null 2>&1") == 0);  // scripts/install-deps.sh installs it
+  // GNU parallel (scripts/install-deps.sh installs it), not moreutils' parallel of the same name
+  REQUIRE(std::system("parallel --will-cite --version 2>/dev/null | grep -q 'GNU parallel'") == 0);
   const std::string jobs = "parallel --will-cite --halt now,fail=1 -j2 " + std::string(FLOWCERT_BINARY) + " check " + run +
                            " --quiet --shard {}/4 --json " + (dir / "part-{}.json").string() + " '>' " +
                            (dir / "part-{}.txt").string() + " ::: 1 2 3 4";

@@ -19,6 +19,9 @@ add_library(flowcert_apps
   figure_command.cpp
   report_html.cpp
   report_command.cpp
+  check_document.cpp
+  shard_merge.cpp
+  merge_command.cpp
   complex_output.cpp
   reconstruct_command.cpp
   diagnose_command.cpp

@@ -1,6 +1,7 @@
-#include "flowcert/proofs/checks/verdict.h"
+#include "flowcert/proofs/checks/verdict_from_json.h"
 
 #include "flowcert/io/decimal.h"
+#include "flowcert/io/input_error.h"
 #include "flowcert/proofs/surfaces/surface.h"
 
 #include <mpfr.h>
@@ -103,6 +104,63 @@ nlohmann::json to_json(const Verdict& v) {
   j["measured"] = v.measured;
   j["witness"] = v.witness;
   return j;
+}
+
+namespace {
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(where + ": missing \"" + key + "\"");
+  return j[key];
+}
+
+std::string text_field(const nlohmann::json& j, const char* key, const std::string& where) {
+  const nlohmann::json& v = field(j, key, where);
+  if (!v.is_string()) throw InputError(where + ": \"" + key + "\" must be a string");
+  return v.get<std::string>();
+}
+
+/// null (absent) or a number.
+std::optional<double> number_field(const nlohmann::json& j, const char* key, const std::string& where) {
+  const nlohmann::json& v = field(j, key, where);
+  if (v.is_null()) return std::nullopt;
+  if (!v.is_number()) throw InputError(where + ": \"" + key + "\" must be a number or null");
+  return v.get<double>();
+}
+
+}  // namespace
+
+Verdict verdict_from_json(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw InputError(where + ": a verdict must be a JSON object");
+  Verdict v;
+  v.id = text_field(j, "id", where);
+  v.reference = text_field(j, "reference", where);
+  v.statement = text_field(j, "statement", where);
+  v.sample = text_field(j, "sample", where);
+  v.quantity = text_field(j, "quantity", where);
+  v.detail = text_field(j, "detail", where);
+  const std::string status = text_field(j, "status", where);
+  bool known = false;
+  for (Status s : {Status::Holds, Status::Violated, Status::HypothesisUnmet, Status::Degenerate, Status::Inconclusive})
+    if (to_string(s) == status) v.status = s, known = true;
+  if (!known) throw InputError(where + ": unknown status \"" + status + "\"");
+  const std::string relation = text_field(j, "relation", where);
+  known = false;
+  for (Bound b : {Bound::AtMost, Bound::Below, Bound::AtLeast, Bound::Above})
+    if (relation_text(b) == relation) v.direction = b, known = true;
+  if (!known) throw InputError(where + ": unknown relation \"" + relation + "\"");
+  v.worst = number_field(j, "worst", where);
+  v.bound = number_field(j, "bound", where);
+  const nlohmann::json& hypotheses = field(j, "hypotheses", where);
+  if (!hypotheses.is_array()) throw InputError(where + ": \"hypotheses\" must be an array");
+  for (const nlohmann::json& h : hypotheses) {
+    const nlohmann::json& met = field(h, "met", where);
+    if (!met.is_boolean()) throw InputError(where + ": a hypothesis's \"met\" must be true or false");
+    v.hypotheses.push_back({text_field(h, "name", where), text_field(h, "required", where),
+                            text_field(h, "actual", where), met.get<bool>()});
+  }
+  if (j.contains("measured")) v.measured = j["measured"];
+  if (j.contains("witness")) v.witness = j["witness"];
+  return v;
 }
 
 std::optional<bool> compare(const Ival& value, Bound direction, const Ival& bound) {

@@ -2,8 +2,10 @@
 // claims it, says `violated` on a constructed counterexample (tampered critical points or a
 // doctored ground truth), `hypothesis-unmet` on a sample too sparse or off Σ, and `degenerate`
 // on cocircular input.
+#include "flowcert/io/input_error.h"
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/verdict_from_json.h"
 #include "flowcert/proofs/checks/flow_complex_common.h"
 #include "flowcert/proofs/checks/pole_classifier.h"
 #include "flowcert/proofs/surfaces/samplers.h"
@@ -135,6 +137,39 @@ TEST_CASE("certified comparisons decide only what the enclosures decide", "[chec
   v.hypotheses.push_back({"ε ≤ 1/5", "", "0.3", false});
   t.finish(v);
   REQUIRE(v.status == Status::HypothesisUnmet);
+}
+
+TEST_CASE("a verdict read back from its JSON is the verdict, margin recomputed", "[checks][verdict]") {
+  for (Bound direction : {Bound::AtMost, Bound::Below, Bound::AtLeast, Bound::Above})
+    for (Status status : {Status::Holds, Status::Violated, Status::HypothesisUnmet, Status::Degenerate,
+                          Status::Inconclusive}) {
+      Verdict v;
+      v.id = "thm-3.3", v.reference = "Theorem 3.3", v.statement = "s(c) <= eps^2 f(c^)";
+      v.sample = "ellipse:a=2,b=1 eps<=0.2 seed 1", v.quantity = "max s/f", v.detail = "why";
+      v.hypotheses = {{"ε ≤ 1/5", "epsilon_upper <= 0.2", "0.19", true}, {"P ⊂ Σ", "exact", "no", false}};
+      v.direction = direction, v.status = status;
+      v.worst = 0.1, v.bound = 0.3;
+      v.measured = {{"sample", {{"epsilon_upper", 0.19}}}};
+      v.witness = {{"critical_point", 4}};
+      nlohmann::json j = to_json(v);
+      j["margin"] = 99;  // not read: recomputed from worst and bound
+      const Verdict back = verdict_from_json(nlohmann::json::parse(j.dump()), "test");
+      REQUIRE(to_json(back) == to_json(v));
+      REQUIRE(back.margin() == v.margin());
+    }
+  Verdict absent;
+  absent.id = absent.reference = absent.statement = absent.sample = "x";
+  const Verdict back = verdict_from_json(to_json(absent), "test");
+  REQUIRE(!back.worst);
+  REQUIRE(!back.margin());
+  nlohmann::json bad = to_json(absent);
+  bad["status"] = "fine";
+  REQUIRE_THROWS_AS(verdict_from_json(bad, "test"), InputError);
+  bad = to_json(absent);
+  bad["worst"] = "0.1";
+  REQUIRE_THROWS_AS(verdict_from_json(bad, "test"), InputError);
+  bad.erase("worst");
+  REQUIRE_THROWS_AS(verdict_from_json(bad, "test"), InputError);
 }
 
 TEST_CASE("every check holds on a certified ellipse sample, except the refuted statements", "[checks]") {

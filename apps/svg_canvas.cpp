@@ -18,6 +18,20 @@ std::string num(double v) {
   return buffer;
 }
 
+/// A round tick step for `span`: 1, 2 or 5 times a power of ten, at most `intervals` of them.
+double tick_step(double span, int intervals) {
+  const double unit = std::pow(10, std::floor(std::log10(span / intervals)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (span / (m * unit) <= intervals) return m * unit;
+  return 10 * unit;
+}
+
+std::string tick_label(double v) {
+  char label[32];
+  std::snprintf(label, sizeof label, "%.3g", v);
+  return label;
+}
+
 }  // namespace
 
 std::string xml_escape(const std::string& text) {
@@ -78,6 +92,13 @@ std::string marker_svg(const MarkerStyle& s, double px, double py, const std::st
       const double h = 1.3 * r;
       return "<polygon points=\"" + num(px) + "," + num(py - h) + " " + num(px + h) + "," + num(py) + " " + num(px) +
              "," + num(py + h) + " " + num(px - h) + "," + num(py) + "\"" + paint;
+    }
+    case MarkerShape::Cross: {
+      const double h = 1.2 * r;
+      return "<path d=\"M" + num(px - h) + "," + num(py - h) + " L" + num(px + h) + "," + num(py + h) + " M" +
+             num(px - h) + "," + num(py + h) + " L" + num(px + h) + "," + num(py - h) + "\" fill=\"none\" stroke=\"" +
+             (s.stroke == "none" ? s.fill : s.stroke) + "\" stroke-width=\"" + num(std::max(2.0, s.stroke_width)) +
+             "\"" + (attributes.empty() ? "" : " " + attributes) + "/>";
     }
   }
   return "";
@@ -246,6 +267,64 @@ std::string line_chart_svg(const std::string& title, const std::string& x_label,
     if (s.markers) out << marker_svg({MarkerShape::Circle, 3.5, s.colour, "white", 1}, legend_x + 14, ly);
     out << "<text x=\"" << num(legend_x + 36) << "\" y=\"" << num(ly + 4) << "\" font-size=\"12\">"
         << xml_escape(s.label) << "</text></g>\n";
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+std::string scatter_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
+                              const std::vector<ScatterPoint>& points, double width, double height) {
+  double x_hi = 0, y_lo = 0, y_hi = 0;  // 0 is always on both axes
+  for (const ScatterPoint& p : points)
+    if (std::isfinite(p.x) && std::isfinite(p.y)) {
+      x_hi = std::max(x_hi, p.x);
+      y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+    }
+  if (!(x_hi > 0)) x_hi = 1;
+  if (!(y_hi > y_lo)) y_hi = y_lo + 1;
+  const double x_step = tick_step(x_hi, 4);
+  x_hi = x_step * std::ceil(x_hi / x_step - 1e-9);
+  const double y_step = tick_step(y_hi - y_lo, 4);
+  y_lo = y_step * std::floor(y_lo / y_step + 1e-9), y_hi = y_step * std::ceil(y_hi / y_step - 1e-9);
+  const double left = 58, top = 30, right = 12, bottom = 40;
+  const double w = width - left - right, h = height - top - bottom;
+  auto X = [&](double v) { return left + v / x_hi * w; };
+  auto Y = [&](double v) { return top + (y_hi - v) / (y_hi - y_lo) * h; };
+  std::ostringstream out;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(width) << "\" height=\""
+      << num(height) << "\" viewBox=\"0 0 " << num(width) << " " << num(height)
+      << "\" font-family=\"Helvetica, Arial, sans-serif\">\n<title>" << xml_escape(title) << "</title>\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text class=\"figure-title\" x=\"8\" y=\"18\" font-size=\"13\" font-weight=\"bold\">" << xml_escape(title)
+      << "</text>\n<g class=\"axes\" font-size=\"10\">\n<rect x=\"" << num(left) << "\" y=\"" << num(top)
+      << "\" width=\"" << num(w) << "\" height=\"" << num(h) << "\" fill=\"none\" stroke=\"#888888\"/>\n";
+  const long y_first = std::lround(y_lo / y_step), y_last = std::lround(y_hi / y_step);
+  for (long k = y_first; k <= y_last; ++k) {
+    const double t = static_cast<double>(k) * y_step;  // k = 0 is an exact 0
+    out << "<line x1=\"" << num(left) << "\" y1=\"" << num(Y(t)) << "\" x2=\"" << num(left + w) << "\" y2=\""
+        << num(Y(t)) << "\" stroke=\"#e4e4e4\"/>\n<text x=\"" << num(left - 4) << "\" y=\"" << num(Y(t) + 3.5)
+        << "\" text-anchor=\"end\">" << tick_label(t) << "</text>\n";
+  }
+  const long x_last = std::lround(x_hi / x_step);
+  for (long k = 0; k <= x_last; ++k) {
+    const double v = static_cast<double>(k) * x_step;
+    out << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(top + h) << "\" x2=\"" << num(X(v)) << "\" y2=\""
+        << num(top + h + 4) << "\" stroke=\"#888888\"/>\n<text x=\"" << num(X(v)) << "\" y=\"" << num(top + h + 15)
+        << "\" text-anchor=\"middle\">" << tick_label(v) << "</text>\n";
+  }
+  out << "<text x=\"" << num(left + w / 2) << "\" y=\"" << num(top + h + 32) << "\" text-anchor=\"middle\">"
+      << xml_escape(x_label) << "</text>\n<text transform=\"translate(13," << num(top + h / 2)
+      << ") rotate(-90)\" text-anchor=\"middle\">" << xml_escape(y_label) << "</text>\n</g>\n"
+      << "<line class=\"zero-line\" x1=\"" << num(left) << "\" y1=\"" << num(Y(0)) << "\" x2=\"" << num(left + w)
+      << "\" y2=\"" << num(Y(0)) << "\" stroke=\"#333333\" stroke-width=\"1.2\"/>\n";
+  for (const ScatterPoint& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    out << "<g" << (p.attributes.empty() ? "" : " " + p.attributes) << ">";
+    if (!p.href.empty()) out << "<a href=\"" << xml_escape(p.href) << "\">";
+    if (!p.tooltip.empty()) out << "<title>" << xml_escape(p.tooltip) << "</title>";
+    out << marker_svg(p.style, X(p.x), Y(p.y));
+    if (!p.href.empty()) out << "</a>";
+    out << "</g>\n";
   }
   out << "</svg>\n";
   return out.str();

@@ -26,10 +26,11 @@ struct Frame {
 };
 
 /// Marker shapes: by the index of a critical point (thesis Fig. 3.2 style).
-enum class MarkerShape { Circle, Square, Triangle, Diamond };
+enum class MarkerShape { Circle, Square, Triangle, Diamond, Cross };
 /// Circle for index 0, diamond for 1, triangle for 2, square for 3.
 MarkerShape marker_for_index(int index);
 
+/// A cross is drawn in `stroke` (or `fill` when the stroke is "none"), at least 2 px wide.
 struct MarkerStyle {
   MarkerShape shape = MarkerShape::Circle;
   double size = 3;              ///< radius-like half extent, in pixels
@@ -90,5 +91,18 @@ struct ChartSeries {
 };
 std::string line_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
                           const std::vector<ChartSeries>& series, bool xml_declaration = true);
+
+/// A small scatter chart (the report's margin plots, issue 26): linear axes, x from 0 to the
+/// largest x, y over the points' range and always 0, which is drawn as a solid line; every point
+/// its own marker, tooltip and link; no legend box (the page around it has one).
+struct ScatterPoint {
+  double x = 0, y = 0;      ///< non-finite points are skipped
+  MarkerStyle style;
+  std::string tooltip;      ///< the point's <title> (escaped here)
+  std::string href;         ///< a link around the marker when not empty (escaped here)
+  std::string attributes;   ///< inserted verbatim into the point's <g> (e.g. `class="margin-point"`)
+};
+std::string scatter_chart_svg(const std::string& title, const std::string& x_label, const std::string& y_label,
+                              const std::vector<ScatterPoint>& points, double width, double height);
 
 }  // namespace flowcert::app

@@ -18,6 +18,7 @@ add_library(flowcert_apps
   figures.cpp
   figure_command.cpp
   report_html.cpp
+  report_grid.cpp
   report_command.cpp
   complex_output.cpp
   reconstruct_command.cpp

@@ -1,11 +1,12 @@
-// flowcert report (--suite quick|full|smoke | --surface SPEC --eps E1,...) [--theorem ID,...]
+// flowcert report (--suite quick|full|smoke | --surface SPEC --eps E1,... | --document FILE) [--theorem ID,...]
 //                 [-o DIR] [--bounds ID,...|none] [--bound-surface SPEC] [--bound-range A:B:STEPS]
 //                 [--figure-surface SPEC|none] [--figure-eps E] [--quiet]
 //
 // A suite run as a self-contained HTML page (apps/report_html.h): the suite runner of
 // proofs/checks/suite.h for the verdicts, the bound sweep of proofs/checks/bound_sweep.h for the
 // plots, the `critical` figure of apps/figures.h. Writes DIR/index.html and DIR/verdicts.json
-// (the document of `flowcert check --json`).
+// (the document of `flowcert check --json`). With --document the verdicts are read from a
+// `flowcert check --json` document instead of being computed.
 #include "flowcert/apps/commands.h"
 #include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/figures.h"
@@ -13,8 +14,10 @@
 #include "flowcert/apps/progress.h"
 #include "flowcert/apps/report_html.h"
 #include "flowcert/apps/sample_input.h"
+#include "flowcert/proofs/checks/verdict_from_json.h"
 #include "flowcert/io/point_io.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -28,7 +31,7 @@ using namespace flowcert::checks;
 using Clock = std::chrono::steady_clock;
 
 struct ReportArguments {
-  std::string suite, surface, theorems, out = "flowcert-report";
+  std::string suite, surface, document, theorems, out = "flowcert-report";
   std::vector<double> eps;
   std::string bounds = "cor-3.4", bound_surface = "ellipse:a=2,b=1", bound_range = "0.02:0.3:8";
   std::string figure_surface = "ellipse:a=2,b=1";
@@ -48,6 +51,7 @@ std::string seconds_text(double s) {
 std::string command_line(const ReportArguments& a) {
   std::string c = "flowcert report";
   if (!a.suite.empty()) c += " --suite " + a.suite;
+  if (!a.document.empty()) c += " --document " + a.document;
   if (!a.surface.empty()) {
     c += " --surface " + a.surface + " --eps ";
     for (std::size_t i = 0; i < a.eps.size(); ++i) {
@@ -69,13 +73,55 @@ std::string command_line(const ReportArguments& a) {
   return c;
 }
 
+/// The verdicts of a `flowcert check --json` document (its "suite" name and "seconds" when present).
+struct VerdictDocument {
+  std::string suite = "document";
+  double seconds = 0;
+  std::vector<Verdict> verdicts;
+};
+
+VerdictDocument read_verdict_document(const std::string& path) {
+  constexpr int kMaxDepth = 64;  // a verdict's witness nests a few levels; refuse hostile depth
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(read_text_file(path), [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+      if (depth > kMaxDepth) throw InputError(path + ": JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      return true;
+    });
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": invalid JSON: " + e.what());
+  }
+  if (!doc.is_object() || !doc.contains("verdicts") || !doc["verdicts"].is_array())
+    throw InputError(path + ": expected the document of `flowcert check --json` (an object with \"verdicts\")");
+  VerdictDocument out;
+  if (doc.contains("suite") && doc["suite"].is_string()) out.suite = doc["suite"].get<std::string>();
+  if (doc.contains("seconds") && doc["seconds"].is_number()) out.seconds = doc["seconds"].get<double>();
+  const nlohmann::json& verdicts = doc["verdicts"];
+  for (std::size_t i = 0; i < verdicts.size(); ++i)
+    out.verdicts.push_back(verdict_from_json(verdicts[i], path + ": verdict " + std::to_string(i + 1)));
+  return out;
+}
+
 int run_report(const ReportArguments& args) {
   // ---- validate everything before any work
   const std::vector<const Check*> checks = select_checks(args.theorems);
-  if (args.suite.empty() == args.surface.empty())
-    throw InputError("give one of --suite quick|full|smoke or --surface SPEC --eps E1,...");
+  if (!args.suite.empty() + !args.surface.empty() + !args.document.empty() != 1)
+    throw InputError("give one of --suite quick|full|smoke, --surface SPEC --eps E1,... or --document FILE");
   SuiteDefinition suite;
-  if (!args.suite.empty()) {
+  VerdictDocument document;
+  if (!args.document.empty()) {
+    if (!args.eps.empty()) throw InputError("--eps belongs to --surface, not to --document");
+    if (args.probes > 0) throw InputError("--probes applies to a run, not to --document");
+    document = read_verdict_document(args.document);
+    suite.name = document.suite;
+    if (!args.theorems.empty()) {  // the chosen statements only
+      std::vector<Verdict> chosen;
+      for (Verdict& v : document.verdicts)
+        if (std::any_of(checks.begin(), checks.end(), [&](const Check* c) { return c->id == v.id; }))
+          chosen.push_back(std::move(v));
+      document.verdicts = std::move(chosen);
+    }
+  } else if (!args.suite.empty()) {
     if (!args.eps.empty()) throw InputError("--eps belongs to --surface, not to a built-in suite");
     suite = suite_by_name(args.suite);
   } else {
@@ -116,8 +162,12 @@ int run_report(const ReportArguments& args) {
   ReportContent content;
   content.suite = suite.name;
   content.command = command_line(args);
-  content.verdicts = run_suite(suite, checks, progress.phase(0, total));
-  const double suite_seconds = seconds_since(start);
+  if (args.document.empty()) {
+    content.verdicts = run_suite(suite, checks, progress.phase(0, total));
+  } else {
+    content.verdicts = std::move(document.verdicts);
+  }
+  const double suite_seconds = args.document.empty() ? seconds_since(start) : document.seconds;
   std::size_t done = suite_steps;
   const auto bounds_start = Clock::now();
   for (const Check* check : bound_checks) {
@@ -155,11 +205,18 @@ int run_report(const ReportArguments& args) {
   content.environment.emplace_back("arithmetic", "double-input: every sample coordinate is an IEEE double, analysed "
                                                  "exactly; predicates filtered, exact GMP rationals on filter failure; "
                                                  "enclosures MPFI at 64 bits, rounded outward");
-  content.environment.emplace_back("elapsed", seconds_text(seconds) + " (suite " + seconds_text(suite_seconds) +
+  const std::string suite_time = args.document.empty() ? seconds_text(suite_seconds) : "read from the document";
+  content.environment.emplace_back("elapsed", seconds_text(seconds) + " (suite " + suite_time +
                                                   ", bound sweeps " + seconds_text(bounds_seconds) + ", figure " +
                                                   seconds_text(figure_seconds) + ")");
-  content.environment.emplace_back("suite samples", std::to_string(suite.samples.size()) + ", probes " +
-                                                        std::to_string(suite.options.probes) + " per sample");
+  if (args.document.empty()) {
+    content.environment.emplace_back("suite samples", std::to_string(suite.samples.size()) + ", probes " +
+                                                          std::to_string(suite.options.probes) + " per sample");
+  } else {
+    content.environment.emplace_back("document", args.document + ": " + std::to_string(content.verdicts.size()) +
+                                                     " verdicts, suite " + suite.name + ", run in " +
+                                                     seconds_text(suite_seconds) + " (environment: of this rendering)");
+  }
   const std::string html = report_html(content);
   nlohmann::json doc{{"suite", suite.name}, {"seconds", suite_seconds}, {"verdicts", nlohmann::json::array()}};
   for (const Verdict& v : content.verdicts) doc["verdicts"].push_back(to_json(v));
@@ -187,6 +244,8 @@ Command register_report(CLI::App& app) {
   sub->add_option("--suite", args->suite, "built-in suite: quick, full or smoke")
       ->check(CLI::IsMember({"quick", "full", "smoke"}));
   sub->add_option("--surface", args->surface, "instead of a suite: samples of surface SPEC ...");
+  sub->add_option("--document", args->document, "instead of a run: the verdicts of a `flowcert check --json` document")
+      ->check(CLI::ExistingFile);
   sub->add_option("--eps", args->eps, "... at these densities E1,E2,...")->delimiter(',')->check(open_unit_interval());
   sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
   sub->add_option("--probes", args->probes, "random probe points per sample")->check(within(0L, kMaxProbes));

@@ -2,6 +2,7 @@
 
 #include "flowcert/io/decimal.h"
 
+#include "flowcert/apps/report_grid.h"
 #include "flowcert/apps/svg_canvas.h"
 
 #include <CGAL/version.h>
@@ -76,7 +77,7 @@ void verdict_table(std::ostringstream& out, const std::vector<Verdict>& verdicts
          "<th>status</th></tr></thead>\n<tbody>\n";
   for (std::size_t i = 0; i < verdicts.size(); ++i) {
     const Verdict& v = verdicts[i];
-    out << "<tr class=\"verdict " << status_class(v.status) << "\" id=\"v-" << i + 1 << "\"><td class=\"num\"><a href=\"#d-"
+    out << "<tr class=\"verdict " << status_class(v.status) << "\" id=\"" << verdict_row_id(i) << "\"><td class=\"num\"><a href=\"#d-"
         << i + 1 << "\">" << i + 1 << "</a></td><td>" << xml_escape(v.id) << "</td><td>" << xml_escape(v.reference)
         << "</td><td>" << xml_escape(v.sample) << "</td><td>" << (v.hypotheses_met() ? "yes" : "no") << "</td><td>"
         << xml_escape(v.quantity) << "</td><td class=\"num\">" << worst_text(v) << "</td><td>" << relation(v.direction)
@@ -222,7 +223,7 @@ std::string report_html(const ReportContent& c) {
   const std::map<std::string, std::size_t> counts = checks::status_counts(c.verdicts);
   out << "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
       << "<title>FlowCert report: " << xml_escape(c.suite) << " suite</title>\n<style>" << kStyle
-      << "</style>\n</head>\n<body>\n<h1>FlowCert report: " << xml_escape(c.suite) << " suite</h1>\n"
+      << verdict_grid_css() << "</style>\n</head>\n<body>\n<h1>FlowCert report: " << xml_escape(c.suite) << " suite</h1>\n"
       << "<p class=\"lead\">Theorem checks of the thesis (Chapters 2 and 3) on certified samples: every sign exact, every "
          "transcendental quantity a certified enclosure. <code>"
       << xml_escape(c.command) << "</code></p>\n<p class=\"summary\">" << c.verdicts.size() << " verdicts: ";
@@ -234,14 +235,20 @@ std::string report_html(const ReportContent& c) {
   out << "</p>\n<p class=\"note\">A <b>violated</b> verdict whose hypotheses hold is a finding about the thesis "
          "(with a witness that reproduces it; see docs/errata.md); <b>inconclusive</b> means an enclosure straddles "
          "the bound; <b>hypothesis-unmet</b> that the sample does not satisfy the statement's premises.</p>\n"
-      << "<nav><a href=\"#verdicts\">Verdicts</a><a href=\"#details\">Detail and witnesses</a>"
+      << "<nav><a href=\"#grid\">Grid</a><a href=\"#margins\">Margins</a>"
       << (c.bounds.empty() ? "" : "<a href=\"#bounds\">Bound reproductions</a>")
-      << (c.figure_svg.empty() ? "" : "<a href=\"#figure\">Figure</a>") << "<a href=\"#environment\">Environment</a></nav>\n";
-  out << "<h2 id=\"verdicts\">Verdicts</h2>\n";
-  verdict_table(out, c.verdicts);
-  out << "<h2 id=\"details\">Detail and witnesses</h2>\n<p class=\"note\">Witness coordinates are exact "
-         "(<code>p/q</code>); enclosures are <code>[lo, hi]</code>, rounded outward.</p>\n";
-  verdict_details(out, c.verdicts);
+      << (c.figure_svg.empty() ? "" : "<a href=\"#figure\">Figure</a>")
+      << "<a href=\"#verdicts\">Verdicts</a><a href=\"#details\">Detail and witnesses</a>"
+      << "<a href=\"#environment\">Environment</a></nav>\n";
+  const VerdictGrid grid = verdict_grid(c.verdicts);
+  out << "<h2 id=\"grid\">Statements &#215; samples</h2>\n<p class=\"note\">One row per statement (thesis order), "
+         "one column per sample; each cell links to its verdict's row in the <a href=\"#verdicts\">table</a>.</p>\n"
+      << verdict_grid_html(grid, c.verdicts);
+  out << "<h2 id=\"margins\">Margins against &#949;</h2>\n<p class=\"note\">Per statement, each sample's margin "
+         "(bound &#8722; worst for an upper bound, worst &#8722; bound for a lower one; positive is room left) against "
+         "its certified &#949; (epsilon_upper). Margins are computed exactly from the certified values and rounded "
+         "down; hover a point for its numbers, click it for its row.</p>\n"
+      << margin_plots_html(grid, c.verdicts);
   if (!c.bounds.empty()) {
     out << "<h2 id=\"bounds\">Bound reproductions</h2>\n<p class=\"note\">One certified adapted sample per target "
            "ε; the x axis is each sample's certified ε (epsilon_upper). Measured values are upper ends of certified "
@@ -251,6 +258,11 @@ std::string report_html(const ReportContent& c) {
   if (!c.figure_svg.empty())
     out << "<h2 id=\"figure\">Figure</h2>\n<figure class=\"critical-figure\">\n" << c.figure_svg << "<figcaption>"
         << xml_escape(c.figure_caption) << "</figcaption>\n</figure>\n";
+  out << "<h2 id=\"verdicts\">Verdicts</h2>\n";
+  verdict_table(out, c.verdicts);
+  out << "<h2 id=\"details\">Detail and witnesses</h2>\n<p class=\"note\">Witness coordinates are exact "
+         "(<code>p/q</code>); enclosures are <code>[lo, hi]</code>, rounded outward.</p>\n";
+  verdict_details(out, c.verdicts);
   out << "<h2 id=\"environment\">Environment</h2>\n<table class=\"environment\"><tbody>\n";
   for (const auto& [name, value] : c.environment)
     out << "<tr><th>" << xml_escape(name) << "</th><td>" << xml_escape(value) << "</td></tr>\n";

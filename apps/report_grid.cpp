@@ -110,8 +110,8 @@ std::string verdict_row_id(std::size_t index) { return "v-" + std::to_string(ind
 std::string verdict_grid_css() {
   std::ostringstream css;
   css << "table.grid { border-collapse: collapse; font-size: 0.8em; }\n"
-         "table.grid th.grid-sample { font-weight: normal; white-space: normal; max-width: 8.5em; min-width: 4em; "
-         "text-align: center; vertical-align: bottom; }\n"
+         "table.grid th.grid-sample { font-weight: normal; white-space: normal; overflow-wrap: anywhere; "
+         "max-width: 10em; min-width: 4em; text-align: center; vertical-align: bottom; }\n"
          "table.grid th.grid-statement { white-space: normal; max-width: 24em; font-weight: normal; }\n"
          "table.grid td.grid-cell { text-align: center; padding: 0; min-width: 2.4em; height: 1.6em; "
          "font-size: 1.15em; }\n"

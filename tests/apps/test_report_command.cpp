@@ -166,6 +166,11 @@ TEST_CASE("report --document opens on a statement x sample grid linking each cel
   const std::vector<std::string> statements = {"thm-3.3", "cor-3.4", custom};  // thesis order, unknown last
   const std::vector<std::string> samples = {s1, s2, s3};                       // document order
   REQUIRE(page.values(with_class("th", "grid-statement") + "/*[local-name()='a']") == statements);
+  for (const std::string& id : statements) {  // a row's statement links to its section of details
+    const std::string link = with_class("th", "grid-statement") + "/*[local-name()='a' and .='" + id + "']/@href";
+    REQUIRE(page.values(link) == std::vector<std::string>{"#check-" + id});
+    REQUIRE(page.count("//*[local-name()='section' and @id='check-" + id + "']") == 1);
+  }
   REQUIRE(page.values(with_class("th", "grid-sample")) == samples);
   REQUIRE(page.count(with_class("tr", "grid-row")) == statements.size());
   REQUIRE(page.count(with_class("td", "grid-cell")) == statements.size() * samples.size());

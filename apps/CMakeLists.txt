@@ -18,6 +18,7 @@ add_library(flowcert_apps
   figures.cpp
   figure_command.cpp
   report_html.cpp
+  report_grid.cpp
   report_command.cpp
   check_document.cpp
   shard_merge.cpp

@@ -20,8 +20,4 @@ nlohmann::json check_document(const std::string& suite, double seconds, const st
 /// verdict with its reason.
 void print_check_summary(std::ostream& out, const std::vector<checks::Verdict>& verdicts, double seconds);
 
-/// The inverse of checks::to_json on what the text and HTML show (the hypotheses' kinds are not
-/// written, so they read back as premises). Throws InputError naming `where` on a malformed verdict.
-checks::Verdict verdict_from_json(const nlohmann::json& j, const std::string& where);
-
 }  // namespace flowcert::app

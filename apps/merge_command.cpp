@@ -11,6 +11,7 @@
 #include "flowcert/apps/shard_merge.h"
 #include "flowcert/apps/suite_report.h"
 #include "flowcert/io/input_error.h"
+#include "flowcert/proofs/checks/verdict_from_json.h"
 
 #include <chrono>
 #include <cstdio>
@@ -78,7 +79,7 @@ int run_merge(const MergeArguments& args) {
   std::vector<checks::Verdict> verdicts;
   const json& list = merged.document.at("verdicts");
   for (std::size_t k = 0; k < list.size(); ++k)
-    verdicts.push_back(verdict_from_json(list[k], "merge: verdict " + std::to_string(k + 1)));
+    verdicts.push_back(checks::verdict_from_json(list[k], "merge: verdict " + std::to_string(k + 1)));
   const double suite_seconds = merged.document.at("seconds").get<double>();
   std::string per_shard;
   for (std::size_t n : merged.samples_per_shard) per_shard += (per_shard.empty() ? "" : ", ") + std::to_string(n);

@@ -1,4 +1,4 @@
-// flowcert report (--suite quick|full|smoke | --surface SPEC --eps E1,...) [--theorem ID,...]
+// flowcert report (--suite quick|full|smoke | --surface SPEC --eps E1,... | --document FILE) [--theorem ID,...]
 //                 [-o DIR] [--bounds ID,...|none] [--bound-surface SPEC] [--bound-range A:B:STEPS]
 //                 [--figure-surface SPEC|none] [--figure-eps E] [--quiet]
 //
@@ -6,7 +6,8 @@
 // proofs/checks/suite.h for the verdicts, the bound sweep of proofs/checks/bound_sweep.h for the
 // plots, the `critical` figure of apps/figures.h. Writes DIR/index.html and DIR/verdicts.json
 // (the document of `flowcert check --json`). The part after the suite (apps/suite_report.h) is
-// shared with `flowcert merge --report`.
+// shared with `flowcert merge --report`. With --document the verdicts are read from a
+// `flowcert check --json` document instead of being computed.
 #include "flowcert/algorithms/delaunay/delaunay_complex.h"
 #include "flowcert/apps/check_document.h"
 #include "flowcert/apps/commands.h"
@@ -17,8 +18,10 @@
 #include "flowcert/apps/report_html.h"
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/apps/suite_report.h"
+#include "flowcert/proofs/checks/verdict_from_json.h"
 #include "flowcert/io/point_io.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +35,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct ReportArguments {
-  std::string suite, surface, theorems, out = "flowcert-report";
+  std::string suite, surface, document, theorems, out = "flowcert-report";
   std::vector<double> eps;
   ReportExtras extras;
   std::size_t probes = 0;
@@ -50,6 +53,7 @@ std::string seconds_text(double s) {
 std::string command_line(const ReportArguments& a) {
   std::string c = "flowcert report";
   if (!a.suite.empty()) c += " --suite " + a.suite;
+  if (!a.document.empty()) c += " --document " + a.document;
   if (!a.surface.empty()) {
     c += " --surface " + a.surface + " --eps ";
     for (std::size_t i = 0; i < a.eps.size(); ++i) {
@@ -63,13 +67,58 @@ std::string command_line(const ReportArguments& a) {
   return c + report_extras_command(a.extras);
 }
 
+/// The verdicts of a `flowcert check --json` document (its "suite" name and "seconds" when present).
+struct VerdictDocument {
+  std::string suite = "document";
+  double seconds = 0;
+  std::size_t triangulations_built = 0;
+  std::vector<Verdict> verdicts;
+};
+
+VerdictDocument read_verdict_document(const std::string& path) {
+  constexpr int kMaxDepth = 64;  // a verdict's witness nests a few levels; refuse hostile depth
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(read_text_file(path), [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+      if (depth > kMaxDepth) throw InputError(path + ": JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      return true;
+    });
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": invalid JSON: " + e.what());
+  }
+  if (!doc.is_object() || !doc.contains("verdicts") || !doc["verdicts"].is_array())
+    throw InputError(path + ": expected the document of `flowcert check --json` (an object with \"verdicts\")");
+  VerdictDocument out;
+  if (doc.contains("suite") && doc["suite"].is_string()) out.suite = doc["suite"].get<std::string>();
+  if (doc.contains("seconds") && doc["seconds"].is_number()) out.seconds = doc["seconds"].get<double>();
+  if (doc.contains("triangulations_built") && doc["triangulations_built"].is_number_unsigned())
+    out.triangulations_built = doc["triangulations_built"].get<std::size_t>();
+  const nlohmann::json& verdicts = doc["verdicts"];
+  for (std::size_t i = 0; i < verdicts.size(); ++i)
+    out.verdicts.push_back(verdict_from_json(verdicts[i], path + ": verdict " + std::to_string(i + 1)));
+  return out;
+}
+
 int run_report(const ReportArguments& args) {
   // ---- validate everything before any work
   const std::vector<const Check*> checks = select_checks(args.theorems);
-  if (args.suite.empty() == args.surface.empty())
-    throw InputError("give one of --suite quick|full|smoke or --surface SPEC --eps E1,...");
+  if (!args.suite.empty() + !args.surface.empty() + !args.document.empty() != 1)
+    throw InputError("give one of --suite quick|full|smoke, --surface SPEC --eps E1,... or --document FILE");
   SuiteDefinition suite;
-  if (!args.suite.empty()) {
+  VerdictDocument document;
+  if (!args.document.empty()) {
+    if (!args.eps.empty()) throw InputError("--eps belongs to --surface, not to --document");
+    if (args.probes > 0) throw InputError("--probes applies to a run, not to --document");
+    document = read_verdict_document(args.document);
+    suite.name = document.suite;
+    if (!args.theorems.empty()) {  // the chosen statements only
+      std::vector<Verdict> chosen;
+      for (Verdict& v : document.verdicts)
+        if (std::any_of(checks.begin(), checks.end(), [&](const Check* c) { return c->id == v.id; }))
+          chosen.push_back(std::move(v));
+      document.verdicts = std::move(chosen);
+    }
+  } else if (!args.suite.empty()) {
     if (!args.eps.empty()) throw InputError("--eps belongs to --surface, not to a built-in suite");
     suite = suite_by_name(args.suite);
   } else {
@@ -93,14 +142,26 @@ int run_report(const ReportArguments& args) {
   ReportContent content;
   content.suite = suite.name;
   content.command = command_line(args);
-  content.verdicts = run_suite(suite, checks, progress.phase(0, total));
-  const double suite_seconds = seconds_since(start);
-  const std::size_t triangulations = DelaunayComplex::triangulations_built();  // the suite's, not the sweeps'
+  if (args.document.empty()) {
+    content.verdicts = run_suite(suite, checks, progress.phase(0, total));
+  } else {
+    content.verdicts = std::move(document.verdicts);
+  }
+  const double suite_seconds = args.document.empty() ? seconds_since(start) : document.seconds;
+  // the suite's, not the sweeps' (a document's own count when rendering one)
+  const std::size_t triangulations =
+      args.document.empty() ? DelaunayComplex::triangulations_built() : document.triangulations_built;
   const std::pair<double, double> extras_seconds = extras.run(content, progress, suite_steps, total);
   const double seconds = seconds_since(start);
   progress.clear();
-  content.environment =
-      report_environment(seconds, suite_seconds, "", extras_seconds, suite.samples.size(), suite.options.probes);
+  content.environment = report_environment(seconds, suite_seconds, args.document.empty() ? "" : ", read from the document",
+                                           extras_seconds, suite.samples.size(), suite.options.probes);
+  if (!args.document.empty()) {  // no suite ran: the document's row instead of the samples'
+    content.environment.pop_back();
+    content.environment.emplace_back("document", args.document + ": " + std::to_string(content.verdicts.size()) +
+                                                     " verdicts, suite " + suite.name + ", run in " +
+                                                     seconds_text(suite_seconds) + " (environment: of this rendering)");
+  }
   write_report(args.out, content, check_document(suite.name, suite_seconds, content.verdicts, triangulations), seconds);
   return 0;
 }
@@ -216,6 +277,8 @@ Command register_report(CLI::App& app) {
   sub->add_option("--suite", args->suite, "built-in suite: quick, full or smoke")
       ->check(CLI::IsMember({"quick", "full", "smoke"}));
   sub->add_option("--surface", args->surface, "instead of a suite: samples of surface SPEC ...");
+  sub->add_option("--document", args->document, "instead of a run: the verdicts of a `flowcert check --json` document")
+      ->check(CLI::ExistingFile);
   sub->add_option("--eps", args->eps, "... at these densities E1,E2,...")->delimiter(',')->check(open_unit_interval());
   sub->add_option("--theorem", args->theorems, "check ids, comma-separated (default: all)");
   sub->add_option("--probes", args->probes, "random probe points per sample")->check(within(0L, kMaxProbes));

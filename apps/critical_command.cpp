@@ -54,13 +54,7 @@ int run_critical(const CriticalArguments& args) {
   SiteAnalysis pipeline(std::move(input.sites), critical_options);
   const PointSet& sites = pipeline.sites();
   const std::string name = args.builtin.empty() ? args.file : "builtin:" + args.builtin;
-  const int rank = affine_rank(sites);
-  if (rank < sites.dimension())
-    throw InputError(name + ": the " + std::to_string(sites.size()) + " points span only a " +
-                     std::to_string(rank) + "-dimensional affine subspace; R^" +
-                     std::to_string(sites.dimension()) + " needs at least " +
-                     std::to_string(sites.dimension() + 1) + " affinely independent points");
-
+  require_full_dimensional(sites, name);
   const CriticalAnalysis& analysis = pipeline.critical();
   // All outputs are produced only after the analysis succeeded.
   if (!args.list.empty()) {

@@ -1,5 +1,7 @@
 #include "flowcert/apps/critical_report.h"
 
+#include "flowcert/io/point_io.h"
+
 #include <iomanip>
 
 namespace flowcert::app {
@@ -11,6 +13,15 @@ std::vector<std::uint32_t> ids(const std::vector<SiteId>& sites) {
   return out;
 }
 }  // namespace
+
+void require_full_dimensional(const PointSet& sites, const std::string& name) {
+  const int rank = affine_rank(sites);
+  if (rank < sites.dimension())
+    throw InputError(name + ": the " + std::to_string(sites.size()) + " points span only a " +
+                     std::to_string(rank) + "-dimensional affine subspace; R^" +
+                     std::to_string(sites.dimension()) + " needs at least " +
+                     std::to_string(sites.dimension() + 1) + " affinely independent points");
+}
 
 nlohmann::json critical_to_json(const CriticalAnalysis& a, const std::string& input_name,
                                 std::size_t duplicates_merged) {
@@ -69,14 +80,17 @@ void print_critical_summary(std::ostream& out, const CriticalAnalysis& a, const 
       << " exact fallbacks (rate " << std::setprecision(3) << a.filter.failure_rate() << ")\n";
 }
 
+ExactPoint critical_location(const Kernel& kernel, const Simplex& sigma) {
+  return sigma.dimension() == 0 ? kernel.sites().exact_point(sigma[0]) : kernel.weighted_circumcenter(sigma);
+}
+
 void write_critical_list(std::ostream& out, const Kernel& kernel, const CriticalAnalysis& a) {
   out << "# flowcert critical points: index, simplex vertex ids, exact coordinates, exact h\n";
   out << "# arithmetic: " << to_string(a.arithmetic) << "\n";
   for (const Simplex& sigma : a.critical) {
     out << sigma.dimension() << '\t';
     for (int i = 0; i < sigma.size(); ++i) out << (i ? "," : "") << sigma[i];
-    const ExactPoint z = sigma.dimension() == 0 ? kernel.sites().exact_point(sigma[0])
-                                                : kernel.weighted_circumcenter(sigma);
+    const ExactPoint z = critical_location(kernel, sigma);
     out << '\t';
     for (std::size_t axis = 0; axis < z.size(); ++axis) out << (axis ? " " : "") << to_exact_string(z[axis]);
     out << '\t' << to_exact_string(kernel.power(sigma[0], z)) << '\n';

@@ -10,6 +10,31 @@ std::shared_ptr<const checks::Surface> load_surface(const std::string& spec) {
   return spec.empty() ? nullptr : std::shared_ptr<const checks::Surface>(surfaces::make_surface(spec));
 }
 
+void require_spanning(const PointSet& sites, const std::string& name) {
+  if (sites.size() < static_cast<std::size_t>(sites.dimension() + 1) || affine_rank(sites) < sites.dimension())
+    throw InputError(name + ": the points do not span R^" + std::to_string(sites.dimension()));
+}
+
+checks::SampleOptions construction_options() {
+  checks::SampleOptions options;
+  options.probes = 0;
+  options.boundary_probes = 0;
+  options.traced_lines = 0;
+  return options;
+}
+
+std::unique_ptr<checks::SampleContext> make_sample(const std::string& name, PointSet sites,
+                                                   const std::shared_ptr<const checks::Surface>& surface,
+                                                   const checks::SampleOptions& options) {
+  if (surface && sites.weighted())
+    throw InputError("--weighted points cannot be a sample of a surface (" + surface->spec() + ")");
+  if (surface && sites.dimension() != surface->dimension())
+    throw InputError(name + ": the points lie in R^" + std::to_string(sites.dimension()) + ", the surface " +
+                     surface->spec() + " in R^" + std::to_string(surface->dimension()));
+  require_spanning(sites, name);
+  return checks::SampleContext::from_points(name, std::move(sites), surface, options);
+}
+
 std::unique_ptr<checks::SampleContext> load_sample_points(const std::string& file,
                                                           const std::shared_ptr<const checks::Surface>& surface,
                                                           const checks::SampleOptions& options,
@@ -20,11 +45,7 @@ std::unique_ptr<checks::SampleContext> load_sample_points(const std::string& fil
   read.dimension = surface ? surface->dimension() : 0;
   read.weighted = read_options.weighted;
   read.mode = read_options.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
-  PointReadResult input = read_points(file, read);
-  if (input.sites.size() < static_cast<std::size_t>(input.sites.dimension() + 1) ||
-      affine_rank(input.sites) < input.sites.dimension())
-    throw InputError(file + ": the points do not span R^" + std::to_string(input.sites.dimension()));
-  return checks::SampleContext::from_points(file, std::move(input.sites), surface, options);
+  return make_sample(file, read_points(file, read).sites, surface, options);
 }
 
 EpsRange parse_eps_range(const std::string& text, const std::string& option) {

@@ -18,12 +18,24 @@ struct PointFileOptions {
   bool exact_input = false;  ///< each decimal or p/q is the rational it denotes
 };
 
-/// A point file as a sample (its ε certified when `surface` is given). The points must span
-/// R^n; with a surface, the file's dimension must be the surface's and the points unweighted.
+/// Sites as a sample named `name` (its ε certified when `surface` is given). The points must
+/// span R^n; with a surface, their dimension must be the surface's and they must be unweighted.
+std::unique_ptr<checks::SampleContext> make_sample(const std::string& name, PointSet sites,
+                                                   const std::shared_ptr<const checks::Surface>& surface,
+                                                   const checks::SampleOptions& options);
+
+/// A point file as a sample: read_points with the surface's dimension, then make_sample.
 std::unique_ptr<checks::SampleContext> load_sample_points(const std::string& file,
                                                           const std::shared_ptr<const checks::Surface>& surface,
                                                           const checks::SampleOptions& options,
                                                           const PointFileOptions& read_options = {});
+
+/// InputError "<name>: the points do not span R^n" unless the sites span R^n.
+void require_spanning(const PointSet& sites, const std::string& name);
+
+/// The options of the commands that build complexes from a sample (reconstruct, core, wrap):
+/// no random probes, no traced lines.
+checks::SampleOptions construction_options();
 
 /// --eps-range A:B:STEPS with 0 < A <= B < 1 and 1 <= STEPS <= 200 (InputError otherwise).
 struct EpsRange {

@@ -9,6 +9,7 @@ add_library(flowcert_apps
   prove_command.cpp
   homology_report.cpp
   homology_command.cpp
+  flow_report.cpp
   flow_command.cpp
   stable_command.cpp
   flow_complex_command.cpp

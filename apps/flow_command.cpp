@@ -2,8 +2,10 @@
 #include "flowcert/algorithms/analysis/site_analysis.h"
 #include "flowcert/algorithms/flow/flow.h"
 #include "flowcert/apps/commands.h"
+#include "flowcert/apps/flow_report.h"
 #include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/output.h"
+#include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
 
 #include <nlohmann/json.hpp>
@@ -23,18 +25,6 @@ struct FlowArguments {
   std::size_t max_pieces = 100000;
 };
 
-nlohmann::json exact_json(const ExactPoint& p) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const Rational& c : p) a.push_back(to_exact_string(c));
-  return a;
-}
-
-nlohmann::json ids_json(const std::vector<SiteId>& ids) {
-  nlohmann::json a = nlohmann::json::array();
-  for (SiteId s : ids) a.push_back(s.value());
-  return a;
-}
-
 std::string point_text(const ExactPoint& p) {
   std::string s = "(";
   for (std::size_t i = 0; i < p.size(); ++i) s += (i ? ", " : "") + to_exact_string(p[i]);
@@ -48,61 +38,23 @@ int run_flow(const FlowArguments& args) {
   options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
   const PointReadResult input = read_points(args.file, options);
   const PointSet& sites = input.sites;
-  if (affine_rank(sites) < sites.dimension())
-    throw InputError(args.file + ": the points do not span R^" + std::to_string(sites.dimension()));
+  require_spanning(sites, args.file);
   // The start point is always read exactly: it is a rational point of R^n.
-  ExactPoint start;
+  std::vector<std::string> coordinates;
   {
     std::string field;
     std::istringstream in(args.from);
-    while (std::getline(in, field, ',')) {
-      Rational value;
-      std::string error;
-      if (!parse_exact_rational(field, value, error)) throw InputError("--from: " + error);
-      start.push_back(value);
-    }
+    while (std::getline(in, field, ',')) coordinates.push_back(field);
   }
-  if (static_cast<int>(start.size()) != sites.dimension())
-    throw InputError("--from needs " + std::to_string(sites.dimension()) + " coordinates, got " +
-                     std::to_string(start.size()));
+  const ExactPoint start = parse_start_point(coordinates, sites.dimension());
   SiteAnalysis pipeline(sites);
   const DelaunayComplex& complex = pipeline.complex();
   const Kernel& kernel = pipeline.kernel();
   const FlowLine line = trace_flow(kernel, complex, start, args.max_pieces);
 
-  const char* end_name = line.end == FlowEnd::CriticalPoint ? "critical-point"
-                         : line.end == FlowEnd::Infinity    ? "infinity"
-                                                            : "piece-limit";
+  const std::string end_name = flow_end_name(line.end);
   if (!args.json.empty()) {
-    nlohmann::json doc;
-    doc["input"] = args.file;
-    doc["arithmetic"] = to_string(sites.mode());
-    doc["from"] = exact_json(start);
-    doc["end"] = end_name;
-    if (line.end == FlowEnd::CriticalPoint) {
-      doc["critical_simplex"] = ids_json(line.critical.vertices());
-      doc["critical_index"] = line.critical.dimension();
-    }
-    doc["time"] = {line.total_time_lower, line.total_time_upper};
-    doc["degeneracies"] = line.degeneracies;
-    nlohmann::json pieces = nlohmann::json::array();
-    for (const FlowPiece& p : line.pieces) {
-      nlohmann::json j{{"start", exact_json(p.start)},
-                       {"driver", exact_json(p.driver)},
-                       {"driver_face", ids_json(p.driver_face.vertices())},
-                       {"voronoi_face", ids_json(p.voronoi_face)},
-                       {"h_start", to_exact_string(p.h_start)}};
-      if (p.end.empty()) {
-        j["end"] = nullptr;
-      } else {
-        j["end"] = exact_json(p.end);
-        j["ratio"] = to_exact_string(p.ratio);
-        j["time"] = {p.time_lower, p.time_upper};
-        j["h_end"] = to_exact_string(p.h_end);
-      }
-      pieces.push_back(j);
-    }
-    doc["pieces"] = pieces;
+    const nlohmann::json doc = flow_to_json(line, start, args.file, sites.mode());
     write_output(args.json, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
   }
   if (args.json != "-") {

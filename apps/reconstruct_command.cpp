@@ -14,6 +14,7 @@
 #include "flowcert/algorithms/topology/topology_summary.h"
 #include "flowcert/apps/commands.h"
 #include "flowcert/apps/complex_output.h"
+#include "flowcert/apps/complex_run.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
@@ -25,6 +26,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 namespace flowcert::app {
 
@@ -38,14 +40,9 @@ struct ReconstructArguments {
 };
 
 std::unique_ptr<checks::SampleContext> load_sample(const ReconstructArguments& args) {
-  checks::SampleOptions options;
-  options.probes = 0;
-  options.boundary_probes = 0;
-  options.traced_lines = 0;
   PointFileOptions read;
   read.exact_input = args.exact_input;
-  auto sample = load_sample_points(args.file, load_surface(args.surface), options, read);
-  return sample;
+  return load_sample_points(args.file, load_surface(args.surface), construction_options(), read);
 }
 
 /// The sample's general-position events (Assumptions 1.3, 2.2: non-simplicial Delaunay cells,
@@ -58,10 +55,10 @@ json general_position_json(checks::SampleContext& sample) {
   return {{"holds", analysis.general_position()}, {"events", events}};
 }
 
-void print_general_position(checks::SampleContext& sample) {
+void print_general_position(std::ostream& out, checks::SampleContext& sample) {
   const CriticalAnalysis& analysis = sample.analysis();
   if (analysis.general_position()) return;
-  std::cout << "  general position (Assumptions 1.3, 2.2): NO — " << analysis.degeneracies.size()
+  out << "  general position (Assumptions 1.3, 2.2): NO — " << analysis.degeneracies.size()
             << " events, e.g. " << describe_degeneracy(analysis.degeneracies.front()) << " (all in --json)\n";
 }
 
@@ -109,24 +106,18 @@ json separation_json(const checks::Separation& s, const FlowComplex2& fc) {
   return j;
 }
 
-int run_reconstruct(const ReconstructArguments& args) {
-  if (!args.out.empty()) require_complex_extension(args.out, "-o");
-  if (!args.volume.empty()) require_complex_extension(args.volume, "--volume");
-  auto sample = load_sample(args);
-  for (const std::string* path : {&args.out, &args.volume})
-    if (sample->points().dimension() == 3 && is_svg(*path))
-      throw InputError(*path + ": SVG output is for planar complexes; write .off, .ply or .json");
-  const int dimension = sample->points().dimension();
-  if (dimension == 3 && !args.volume.empty())
-    throw InputError("--volume: the 3D volume (the maxima's cones) is not triangulated yet; Σ̃ is (-o)");
-  const checks::Separation separation = separate_or_stop(*sample, args.file);
+}  // namespace
+
+ComplexRun reconstruct_sample(checks::SampleContext& sample, const std::string& name) {
+  const int dimension = sample.points().dimension();
+  const checks::Separation separation = separate_or_stop(sample, name);
   const FlowComplex& fc = separation.poset;
   const Reconstruction r =
       dimension == 2
-          ? reconstruct_2(sample->kernel(), fc, separation.inner(),
-                          [&](const Simplex& s) -> const StableManifold2& { return sample->stable_manifold(s); })
+          ? reconstruct_2(sample.kernel(), fc, separation.inner(),
+                          [&](const Simplex& s) -> const StableManifold2& { return sample.stable_manifold(s); })
           : reconstruct_3(fc, separation.inner(),
-                          [&](const Simplex& s) -> const StableManifold3& { return sample->stable_manifold_3(s); },
+                          [&](const Simplex& s) -> const StableManifold3& { return sample.stable_manifold_3(s); },
                           false);  // the saddle poset: no cells below the 2-saddles
   const topology::TopologySummary surface = topology::summarize(r.surface), volume = topology::summarize(r.volume),
                                   open_volume = topology::summarize(r.open_volume_model);
@@ -136,66 +127,88 @@ int run_reconstruct(const ReconstructArguments& args) {
     inner += r.cells.selected[i];
     boundary += r.cells.on_boundary[i];
   }
-  if (!args.out.empty()) write_complex(args.out, r.surface, "flowcert reconstruct: the boundary of the union of inner stable manifolds");
-  if (!args.volume.empty()) write_complex(args.volume, r.volume, "flowcert reconstruct: cl of the union of inner stable manifolds");
-  if (!args.json_out.empty()) {
-    json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", dimension},
-             {"arithmetic", to_string(sample->points().mode())}};
-    doc["separation"] = separation_json(separation, fc);
-    doc["inner_critical_points"] = inner;
-    doc["boundary_cells"] = boundary;
-    doc["surface"] = betti_json(surface);
-    doc["surface"]["edges"] = r.surface.count(1);
-    if (dimension == 2) doc["surface"]["closed_curve"] = closed_curve;
+  ComplexRun run;
+  json& doc = run.summary;
+  doc = json{{"input", name}, {"points", sample.points().size()}, {"dimension", dimension},
+             {"arithmetic", to_string(sample.points().mode())}};
+  doc["separation"] = separation_json(separation, fc);
+  doc["inner_critical_points"] = inner;
+  doc["boundary_cells"] = boundary;
+  doc["surface"] = betti_json(surface);
+  doc["surface"]["edges"] = r.surface.count(1);
+  if (dimension == 2) doc["surface"]["closed_curve"] = closed_curve;
+  if (surface.surface) {
+    const topology::SurfaceTopology& st = *surface.surface;
+    doc["surface"]["triangles"] = r.surface.count(2);
+    doc["surface"]["manifold"] = st.is_manifold;
+    doc["surface"]["closed"] = st.is_closed;
+    if (st.orientable) doc["surface"]["orientable"] = *st.orientable;
+    if (st.genus) doc["surface"]["genus"] = *st.genus;
+    doc["surface"]["components_of_manifold"] = st.components.size();
+    if (st.witness) doc["surface"]["non_manifold_witness"] = st.witness->reason;
+  }
+  if (r.volume_computed) {
+    doc["volume_closure"] = betti_json(volume);
+    doc["volume_closure"]["triangles"] = r.volume.count(2);
+    doc["volume"] = betti_json(open_volume);
+    doc["volume"]["note"] = "homology of the union of open stable manifolds itself, through its order-complex model";
+  }
+  doc["inconsistencies"] = r.inconsistencies;
+  doc["degeneracies"] = fc.degeneracies;
+  doc["general_position"] = general_position_json(sample);
+
+  std::ostringstream out;
+  out << "flowcert reconstruct: " << name << ": " << sample.points().size() << " points, "
+      << fc.cells.size() - 1 << " critical points, " << inner << " inner medial axis (Separate: "
+      << separation.components << " non-surface components)\n";
+  print_general_position(out, sample);
+  if (dimension == 2) {
+    out << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
+        << surface.euler_characteristic << ", Betti " << betti_text(surface)
+        << (closed_curve ? ", a closed curve (every vertex in two edges)" : ", NOT a closed curve") << "\n"
+        << "  volume   S̃: " << r.volume.count(2) << " triangles, Betti " << betti_text(open_volume)
+        << " (its closure: " << betti_text(volume) << ")\n";
+  } else {
+    out << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, "
+        << r.surface.count(2) << " patch triangles, χ = " << surface.euler_characteristic << ", Betti "
+        << betti_text(surface);
     if (surface.surface) {
       const topology::SurfaceTopology& st = *surface.surface;
-      doc["surface"]["triangles"] = r.surface.count(2);
-      doc["surface"]["manifold"] = st.is_manifold;
-      doc["surface"]["closed"] = st.is_closed;
-      if (st.orientable) doc["surface"]["orientable"] = *st.orientable;
-      if (st.genus) doc["surface"]["genus"] = *st.genus;
-      doc["surface"]["components_of_manifold"] = st.components.size();
-      if (st.witness) doc["surface"]["non_manifold_witness"] = st.witness->reason;
+      if (st.is_closed) out << ", a closed " << (st.orientable && *st.orientable ? "orientable" : "non-orientable") << " 2-manifold";
+      else if (st.is_manifold) out << ", a 2-manifold with " << st.boundary_components << " boundary circles";
+      else out << ", NOT a 2-manifold (" << (st.witness ? st.witness->reason : std::string("?")) << ")";
+      if (st.genus) out << " of genus " << *st.genus;
     }
-    if (r.volume_computed) {
-      doc["volume_closure"] = betti_json(volume);
-      doc["volume_closure"]["triangles"] = r.volume.count(2);
-      doc["volume"] = betti_json(open_volume);
-      doc["volume"]["note"] = "homology of the union of open stable manifolds itself, through its order-complex model";
-    }
-    doc["inconsistencies"] = r.inconsistencies;
-    doc["degeneracies"] = fc.degeneracies;
-    doc["general_position"] = general_position_json(*sample);
-    write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+    out << "\n";
   }
-  if (args.json_out != "-" && args.out != "-" && args.volume != "-") {
-    std::cout << "flowcert reconstruct: " << args.file << ": " << sample->points().size() << " points, "
-              << fc.cells.size() - 1 << " critical points, " << inner << " inner medial axis (Separate: "
-              << separation.components << " non-surface components)\n";
-    print_general_position(*sample);
-    if (dimension == 2) {
-      std::cout << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, χ = "
-                << surface.euler_characteristic << ", Betti " << betti_text(surface)
-                << (closed_curve ? ", a closed curve (every vertex in two edges)" : ", NOT a closed curve") << "\n"
-                << "  volume   S̃: " << r.volume.count(2) << " triangles, Betti " << betti_text(open_volume)
-                << " (its closure: " << betti_text(volume) << ")\n";
-    } else {
-      std::cout << "  surface  Σ̃: " << r.surface.count(0) << " vertices, " << r.surface.count(1) << " edges, "
-                << r.surface.count(2) << " patch triangles, χ = " << surface.euler_characteristic << ", Betti "
-                << betti_text(surface);
-      if (surface.surface) {
-        const topology::SurfaceTopology& st = *surface.surface;
-        if (st.is_closed) std::cout << ", a closed " << (st.orientable && *st.orientable ? "orientable" : "non-orientable") << " 2-manifold";
-        else if (st.is_manifold) std::cout << ", a 2-manifold with " << st.boundary_components << " boundary circles";
-        else std::cout << ", NOT a 2-manifold (" << (st.witness ? st.witness->reason : std::string("?")) << ")";
-        if (st.genus) std::cout << " of genus " << *st.genus;
-      }
-      std::cout << "\n";
-    }
-    if (!r.inconsistencies.empty()) std::cout << "  " << r.inconsistencies.size() << " inconsistencies (see --json)\n";
-  }
+  if (!r.inconsistencies.empty()) out << "  " << r.inconsistencies.size() << " inconsistencies (see --json)\n";
+  run.human = out.str();
+  run.complex = r.surface;
+  run.volume = r.volume;
+  return run;
+}
+
+namespace {
+
+int run_reconstruct(const ReconstructArguments& args) {
+  if (!args.out.empty()) require_complex_extension(args.out, "-o");
+  if (!args.volume.empty()) require_complex_extension(args.volume, "--volume");
+  auto sample = load_sample(args);
+  for (const std::string* path : {&args.out, &args.volume})
+    if (sample->points().dimension() == 3 && is_svg(*path))
+      throw InputError(*path + ": SVG output is for planar complexes; write .off, .ply or .json");
+  if (sample->points().dimension() == 3 && !args.volume.empty())
+    throw InputError("--volume: the 3D volume (the maxima's cones) is not triangulated yet; Σ̃ is (-o)");
+  const ComplexRun run = reconstruct_sample(*sample, args.file);
+  if (!args.out.empty()) write_complex(args.out, run.complex, "flowcert reconstruct: the boundary of the union of inner stable manifolds");
+  if (!args.volume.empty()) write_complex(args.volume, run.volume, "flowcert reconstruct: cl of the union of inner stable manifolds");
+  if (!args.json_out.empty())
+    write_output(args.json_out, [&](std::ostream& out) { out << run.summary.dump(2) << "\n"; });
+  if (args.json_out != "-" && args.out != "-" && args.volume != "-") std::cout << run.human;
   return 0;
 }
+
+}  // namespace
 
 CoreExtension parse_extension(const std::string& text) {
   CoreExtension e;
@@ -221,13 +234,13 @@ CoreExtension parse_extension(const std::string& text) {
   return e;
 }
 
+namespace {
+
 /// The core in R³: Separate (saddle poset), then the union of the inner unstable manifolds.
 /// With --extend: the flow closures of the selected bounded Voronoi facets are added
 /// (algorithms/reconstruct/medial_core_3.h).
-int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, const std::optional<CoreExtension>& extension) {
-  if (is_svg(args.out))
-    throw InputError(args.out + ": SVG output is for planar complexes; write .off, .ply or .json");
-  const checks::Separation separation = separate_or_stop(sample, args.file);
+ComplexRun core_sample_3(checks::SampleContext& sample, const std::string& name, const std::optional<CoreExtension>& extension) {
+  const checks::Separation separation = separate_or_stop(sample, name);
   const FlowComplex& fc = separation.poset;
   std::vector<UnstableManifold3> inner;
   std::vector<Simplex> critical;
@@ -243,73 +256,89 @@ int run_core_3(const ReconstructArguments& args, checks::SampleContext& sample, 
   }
   const MedialCore3 core = extended ? std::move(extended->core) : medial_core_3(inner);
   if (core.incomplete)
-    throw InputError(args.file + ": the core is incomplete: Outflow stopped at its work limit on " +
+    throw InputError(name + ": the core is incomplete: Outflow stopped at its work limit on " +
                      std::to_string(core.incomplete) + " inner critical points");
   const topology::TopologySummary t = topology::summarize(core.complex);
-  if (!args.out.empty()) write_complex(args.out, core.complex, "flowcert core: the inner medial-axis core");
-  if (!args.json_out.empty()) {
-    json doc{{"input", args.file}, {"points", sample.points().size()}, {"dimension", 3}};
-    doc["separation"] = separation_json(separation, fc);
-    const json b = betti_json(t);
-    for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
-    doc["inner_maxima"] = core.maxima;
-    doc["inner_2_saddles"] = core.saddles_2;
-    doc["inner_1_saddles"] = core.saddles_1;
-    doc["clipped_by_box"] = core.clipped;
-    doc["notes"] = core.notes;
-    if (extended) {
-      doc["extension"] = {{"facets_bounded", extended->facets_bounded}, {"facets", extended->facets_selected},
-                          {"undecided_filters", extended->undecided_filters}, {"outside_inner_flow", extended->outside_filters},
-                          {"incomplete_facets", extended->incomplete_facets}, {"degeneracies", extended->degeneracies}};
-      if (extension->ratio) doc["extension"]["ratio"] = to_exact_string(*extension->ratio);
-    }
-    doc["degeneracies"] = fc.degeneracies;
-    doc["general_position"] = general_position_json(sample);
-    write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
+  ComplexRun run;
+  json& doc = run.summary;
+  doc = json{{"input", name}, {"points", sample.points().size()}, {"dimension", 3}};
+  doc["separation"] = separation_json(separation, fc);
+  const json b = betti_json(t);
+  for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
+  doc["inner_maxima"] = core.maxima;
+  doc["inner_2_saddles"] = core.saddles_2;
+  doc["inner_1_saddles"] = core.saddles_1;
+  doc["clipped_by_box"] = core.clipped;
+  doc["notes"] = core.notes;
+  if (extended) {
+    doc["extension"] = {{"facets_bounded", extended->facets_bounded}, {"facets", extended->facets_selected},
+                        {"undecided_filters", extended->undecided_filters}, {"outside_inner_flow", extended->outside_filters},
+                        {"incomplete_facets", extended->incomplete_facets}, {"degeneracies", extended->degeneracies}};
+    if (extension->ratio) doc["extension"]["ratio"] = to_exact_string(*extension->ratio);
   }
-  if (args.json_out != "-" && args.out != "-")
-    std::cout << "flowcert core: " << args.file << ": " << core.maxima << " inner maxima, " << core.saddles_2
-              << " inner 2-saddles, " << core.saddles_1 << " inner 1-saddles"
-              << (extended ? ", " + std::to_string(extended->facets_selected) + " Voronoi facets in W" : "")
-              << "; the core has " << core.complex.count(0)
-              << " vertices, " << core.complex.count(1) << " edges, " << core.complex.count(2) << " triangles, χ = "
-              << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
-  if (args.json_out != "-" && args.out != "-") print_general_position(sample);
-  return 0;
+  doc["degeneracies"] = fc.degeneracies;
+  doc["general_position"] = general_position_json(sample);
+  std::ostringstream out;
+  out << "flowcert core: " << name << ": " << core.maxima << " inner maxima, " << core.saddles_2
+      << " inner 2-saddles, " << core.saddles_1 << " inner 1-saddles"
+      << (extended ? ", " + std::to_string(extended->facets_selected) + " Voronoi facets in W" : "")
+      << "; the core has " << core.complex.count(0)
+      << " vertices, " << core.complex.count(1) << " edges, " << core.complex.count(2) << " triangles, χ = "
+      << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
+  print_general_position(out, sample);
+  run.human = out.str();
+  run.complex = core.complex;
+  return run;
 }
+
+}  // namespace
+
+ComplexRun core_sample(checks::SampleContext& sample, const std::string& name,
+                       const std::optional<CoreExtension>& extension) {
+  if (sample.points().dimension() == 3) return core_sample_3(sample, name, extension);
+  const checks::Separation separation = separate_or_stop(sample, name);
+  const FlowComplex2& fc = sample.flow_complex();
+  const MedialCore core = medial_core_2(sample.kernel(), sample.complex(), fc, separation.inner(), extension);
+  const topology::TopologySummary t = topology::summarize(core.complex);
+  ComplexRun run;
+  json& doc = run.summary;
+  doc = json{{"input", name}, {"points", sample.points().size()}, {"dimension", 2}};
+  doc["separation"] = separation_json(separation, fc);
+  const json b = betti_json(t);
+  for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
+  doc["unstable_polylines"] = core.polylines.size();
+  doc["maxima"] = core.points.size();
+  doc["extension"] = {{"edges", core.extension_edges.size()}, {"flow_lines", core.extension_lines.size()},
+                      {"undecided_filters", core.undecided_filters}, {"outside_inner_flow", core.outside_filters}};
+  if (extension && extension->ratio) doc["extension"]["ratio"] = to_exact_string(*extension->ratio);
+  doc["truncated_rays"] = core.truncated_rays;
+  doc["degeneracies"] = core.degeneracies;
+  doc["general_position"] = general_position_json(sample);
+  std::ostringstream out;
+  out << "flowcert core: " << name << ": " << core.points.size() << " inner maxima, " << core.polylines.size()
+      << " unstable flow lines of inner saddles" << (extension ? ", " + std::to_string(core.extension_edges.size()) + " Voronoi edges in W" : "")
+      << "; the core has " << core.complex.count(0) << " vertices, " << core.complex.count(1)
+      << " edges, χ = " << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
+  print_general_position(out, sample);
+  run.human = out.str();
+  run.complex = core.complex;
+  return run;
+}
+
+namespace {
 
 int run_core(const ReconstructArguments& args) {
   if (!args.out.empty()) require_complex_extension(args.out, "-o");
   std::optional<CoreExtension> extension;
   if (!args.extend.empty()) extension = parse_extension(args.extend);
   auto sample = load_sample(args);
-  if (sample->points().dimension() == 3) return run_core_3(args, *sample, extension);
-  const checks::Separation separation = separate_or_stop(*sample, args.file);
-  const FlowComplex2& fc = sample->flow_complex();
-  const MedialCore core = medial_core_2(sample->kernel(), sample->complex(), fc, separation.inner(), extension);
-  const topology::TopologySummary t = topology::summarize(core.complex);
-  if (!args.out.empty()) write_complex(args.out, core.complex, "flowcert core: the inner medial-axis core");
-  if (!args.json_out.empty()) {
-    json doc{{"input", args.file}, {"points", sample->points().size()}, {"dimension", 2}};
-    doc["separation"] = separation_json(separation, fc);
-    const json b = betti_json(t);
-    for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
-    doc["unstable_polylines"] = core.polylines.size();
-    doc["maxima"] = core.points.size();
-    doc["extension"] = {{"edges", core.extension_edges.size()}, {"flow_lines", core.extension_lines.size()},
-                        {"undecided_filters", core.undecided_filters}, {"outside_inner_flow", core.outside_filters}};
-    if (extension && extension->ratio) doc["extension"]["ratio"] = to_exact_string(*extension->ratio);
-    doc["truncated_rays"] = core.truncated_rays;
-    doc["degeneracies"] = core.degeneracies;
-    doc["general_position"] = general_position_json(*sample);
-    write_output(args.json_out, [&](std::ostream& out) { out << doc.dump(2) << "\n"; });
-  }
-  if (args.json_out != "-" && args.out != "-")
-    std::cout << "flowcert core: " << args.file << ": " << core.points.size() << " inner maxima, " << core.polylines.size()
-              << " unstable flow lines of inner saddles" << (extension ? ", " + std::to_string(core.extension_edges.size()) + " Voronoi edges in W" : "")
-              << "; the core has " << core.complex.count(0) << " vertices, " << core.complex.count(1)
-              << " edges, χ = " << t.euler_characteristic << ", Betti " << betti_text(t) << "\n";
-  if (args.json_out != "-" && args.out != "-") print_general_position(*sample);
+  if (sample->points().dimension() == 3 && is_svg(args.out))
+    throw InputError(args.out + ": SVG output is for planar complexes; write .off, .ply or .json");
+  const ComplexRun run = core_sample(*sample, args.file, extension);
+  if (!args.out.empty()) write_complex(args.out, run.complex, "flowcert core: the inner medial-axis core");
+  if (!args.json_out.empty())
+    write_output(args.json_out, [&](std::ostream& out) { out << run.summary.dump(2) << "\n"; });
+  if (args.json_out != "-" && args.out != "-") std::cout << run.human;
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include "flowcert/apps/commands.h"
 #include "flowcert/apps/option_checks.h"
 #include "flowcert/apps/complex_output.h"
+#include "flowcert/apps/complex_run.h"
 #include "flowcert/apps/output.h"
 #include "flowcert/apps/sample_input.h"
 #include "flowcert/io/point_io.h"
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace flowcert::app {
 
@@ -103,42 +105,31 @@ std::vector<WrapSimplexId> outer_with_sphere(checks::SampleContext& sample, cons
   return outer;
 }
 
-int run_wrap(const WrapArguments& args) {
-  const bool svg = ends_with(args.out, ".svg");
-  if (!svg && !ends_with(args.out, ".ply") && !ends_with(args.out, ".off") && !ends_with(args.out, ".json"))
-    throw InputError("-o: the output must end in .off, .ply, .json or .svg");
-  const auto surface = load_surface(args.surface);
-  checks::SampleOptions sample_options;
-  sample_options.probes = 0;
-  sample_options.boundary_probes = 0;
-  sample_options.traced_lines = 0;
-  PointFileOptions read;
-  read.exact_input = args.exact_input;
-  auto sample = load_sample_points(args.file, surface, sample_options, read);
-  const PointSet& sites = sample->points();
-  const int n = sites.dimension();
-  if (svg && n != 2) throw InputError("-o " + args.out + ": SVG output is for planar sites; use .off or .ply");
+}  // namespace
 
+ComplexRun wrap_sample(checks::SampleContext& sample, const std::string& name, const WrapRunOptions& options) {
+  const PointSet& sites = sample.points();
+  const int n = sites.dimension();
   std::optional<InfinitySimulation> simulation;
   std::unique_ptr<SiteAnalysis> extended;  // P ∪ the sphere: a site set of its own, its own pipeline
-  if (args.simulate) {
-    const std::size_t count = args.sphere_points > 0 ? args.sphere_points : (n == 2 ? 128 : 600);
-    simulation = simulate_infinity(sites, sample->complex(), count);
+  if (options.simulate_infinity) {
+    const std::size_t count = options.sphere_points > 0 ? options.sphere_points : (n == 2 ? 128 : 600);
+    simulation = simulate_infinity(sites, sample.complex(), count);
     extended = std::make_unique<SiteAnalysis>(simulation->points);
   }
-  const DelaunayComplex& complex = extended ? extended->complex() : sample->complex();
-  const Kernel& kernel = extended ? extended->kernel() : sample->kernel();
+  const DelaunayComplex& complex = extended ? extended->complex() : sample.complex();
+  const Kernel& kernel = extended ? extended->kernel() : sample.kernel();
   const PointSet* analysed = extended ? &extended->sites() : &sites;
   const WrapFlow flow(kernel, complex);
   std::size_t undecided = 0;
   std::vector<WrapSimplexId> outer;
   WrapResult result;
-  if (args.original) {
+  if (options.original) {
     result = wrap_original(flow);
   } else {
-    outer = simulation ? outer_with_sphere(*sample, flow, sites.size(), undecided) : outer_of(*sample, flow, undecided);
-    if (!sample->surface() && undecided)
-      throw InputError(args.file + ": Separate is inconclusive on " + std::to_string(undecided) +
+    outer = simulation ? outer_with_sphere(sample, flow, sites.size(), undecided) : outer_of(sample, flow, undecided);
+    if (!sample.surface() && undecided)
+      throw InputError(name + ": Separate is inconclusive on " + std::to_string(undecided) +
                        " critical points (pole angles or Outflow work limits): modified Wrap's outer set is not decided");
     result = wrap_modified(flow, outer);
   }
@@ -167,22 +158,24 @@ int run_wrap(const WrapArguments& args) {
   }
   const topology::SimplicialComplex mesh = mesh_builder.build();
   const topology::TopologySummary mesh_topology = topology::summarize(mesh);
-  const std::string what = std::string(args.original ? "original" : "modified") + " Wrap of " + args.file +
-                           (n == 3 ? ": boundary triangles of I" : ": I (triangles, free edges), z = 0");
-  if (svg)
-    write_output(args.out, [&](std::ostream& o) { write_svg(o, *analysed, flow, result, keep_below); });
-  else
-    write_complex(args.out, mesh, what);
+  ComplexRun run;
+  run.complex = mesh;
+  if (options.svg) {
+    std::ostringstream o;
+    write_svg(o, *analysed, flow, result, keep_below);
+    run.svg = o.str();
+  }
 
-  nlohmann::json doc;
-  doc["input"] = args.file;
+  nlohmann::json& doc = run.summary;
+  doc["input"] = name;
   doc["arithmetic"] = to_string(sites.mode());
   doc["dimension"] = n;
   doc["points"] = sites.size();
-  doc["variant"] = args.original ? "original" : "modified";
+  doc["variant"] = options.original ? "original" : "modified";
+  const checks::Surface* surface = sample.surface();
   if (surface) doc["surface"] = surface->spec();
-  if (sample->epsilon()) doc["epsilon_upper"] = sample->epsilon()->upper;
-  if (!args.original) {
+  if (sample.epsilon()) doc["epsilon_upper"] = sample.epsilon()->upper;
+  if (!options.original) {
     doc["classification"] = surface ? "certified ground truth of the surface (CriticalClass::OuterMedial)"
                                     : "Separate on the sample alone (pole classifier + poset; R³: the saddle poset)";
     doc["outer_medial_critical_simplices"] = outer.size();
@@ -192,7 +185,7 @@ int run_wrap(const WrapArguments& args) {
     doc["simulate_infinity"] = {{"sphere_points", simulation->points.size() - simulation->original},
                                 {"sphere_radius", simulation->radius},
                                 {"largest_delaunay_radius", simulation->delaunay_radius},
-                                {"delaunay_P_subcomplex_of_delaunay_P1", delaunay_is_subcomplex(sample->complex(), flow)}};
+                                {"delaunay_P_subcomplex_of_delaunay_P1", delaunay_is_subcomplex(sample.complex(), flow)}};
   }
   std::vector<std::size_t> per_dim;
   for (int d = 0; d <= n; ++d) per_dim.push_back(flow.first(d + 1) - flow.first(d));
@@ -227,38 +220,67 @@ int run_wrap(const WrapArguments& args) {
     degeneracies.push_back({{"assumption", to_string(g.assumption)}, {"simplices", simplices}, {"detail", g.detail}});
   }
   doc["degeneracies"] = {{"count", flow.degeneracies().size()}, {"first", degeneracies}};
-  doc["general_position_h_P"] = sample->analysis().general_position();
+  doc["general_position_h_P"] = sample.analysis().general_position();
   nlohmann::json betti = nlohmann::json::object();
   for (const topology::FieldBetti& b : topo.betti) betti["Z/" + std::to_string(b.prime)] = b.values;
   doc["betti"] = betti;
   doc["euler_characteristic"] = topo.euler_characteristic;
   doc["f_vector"] = topo.f_vector;
-  if (!svg) {
+  if (!options.svg) {
     nlohmann::json mesh_betti = nlohmann::json::object();
     for (const topology::FieldBetti& b : mesh_topology.betti) mesh_betti["Z/" + std::to_string(b.prime)] = b.values;
-    doc["output_mesh"] = {{"file", args.out},
+    doc["output_mesh"] = {{"file", options.output_name},
                           {"contents", n == 3 ? "the boundary triangles of I" : "I"},
                           {"betti", mesh_betti},
                           {"euler_characteristic", mesh_topology.euler_characteristic},
                           {"f_vector", mesh_topology.f_vector}};
   }
-  if (!args.json.empty()) write_output(args.json, [&](std::ostream& o) { o << doc.dump(2) << "\n"; });
-  if (args.json != "-") {
-    std::cout << "flowcert wrap: " << (args.original ? "original" : "modified") << " Wrap of " << args.file << " ("
-              << sites.size() << " points" << (simulation ? ", minimum at infinity simulated" : "") << "): I keeps";
-    for (std::size_t k : result.kept_per_dimension) std::cout << " " << k;
-    std::cout << " simplices per dimension; betti(Z/2) =";
-    for (int b : topo.betti_over(2)) std::cout << " " << b;
-    std::cout << "; euler characteristic " << topo.euler_characteristic
-              << (result.closed ? "" : "; WARNING: I is not closed under faces") << " -> " << args.out << "\n";
-    if (!svg) {
-      std::cout << "  " << args.out << ": " << (n == 3 ? "the boundary triangles of I" : "I") << ", betti(Z/2) =";
-      for (int b : mesh_topology.betti_over(2)) std::cout << " " << b;
-      std::cout << "; euler characteristic " << mesh_topology.euler_characteristic << "\n";
-    }
-    if (!flow.general_position())
-      std::cout << "  " << flow.degeneracies().size() << " general-position failures of the flow (see --json)\n";
+  std::ostringstream out;
+  out << "flowcert wrap: " << (options.original ? "original" : "modified") << " Wrap of " << name << " ("
+      << sites.size() << " points" << (simulation ? ", minimum at infinity simulated" : "") << "): I keeps";
+  for (std::size_t k : result.kept_per_dimension) out << " " << k;
+  out << " simplices per dimension; betti(Z/2) =";
+  for (int b : topo.betti_over(2)) out << " " << b;
+  out << "; euler characteristic " << topo.euler_characteristic
+      << (result.closed ? "" : "; WARNING: I is not closed under faces") << " -> " << options.output_name << "\n";
+  if (!options.svg) {
+    out << "  " << options.output_name << ": " << (n == 3 ? "the boundary triangles of I" : "I") << ", betti(Z/2) =";
+    for (int b : mesh_topology.betti_over(2)) out << " " << b;
+    out << "; euler characteristic " << mesh_topology.euler_characteristic << "\n";
   }
+  if (!flow.general_position())
+    out << "  " << flow.degeneracies().size() << " general-position failures of the flow (see --json)\n";
+  run.human = out.str();
+  return run;
+}
+
+namespace {
+
+int run_wrap(const WrapArguments& args) {
+  const bool svg = ends_with(args.out, ".svg");
+  if (!svg && !ends_with(args.out, ".ply") && !ends_with(args.out, ".off") && !ends_with(args.out, ".json"))
+    throw InputError("-o: the output must end in .off, .ply, .json or .svg");
+  const auto surface = load_surface(args.surface);
+  PointFileOptions read;
+  read.exact_input = args.exact_input;
+  auto sample = load_sample_points(args.file, surface, construction_options(), read);
+  const int n = sample->points().dimension();
+  if (svg && n != 2) throw InputError("-o " + args.out + ": SVG output is for planar sites; use .off or .ply");
+  WrapRunOptions options;
+  options.original = args.original;
+  options.simulate_infinity = args.simulate;
+  options.sphere_points = args.sphere_points;
+  options.output_name = args.out;
+  options.svg = svg;
+  const ComplexRun run = wrap_sample(*sample, args.file, options);
+  if (svg)
+    write_output(args.out, [&](std::ostream& o) { o << run.svg; });
+  else
+    write_complex(args.out, run.complex,
+                  std::string(args.original ? "original" : "modified") + " Wrap of " + args.file +
+                      (n == 3 ? ": boundary triangles of I" : ": I (triangles, free edges), z = 0"));
+  if (!args.json.empty()) write_output(args.json, [&](std::ostream& o) { o << run.summary.dump(2) << "\n"; });
+  if (args.json != "-") std::cout << run.human;
   return 0;
 }
 

@@ -9,6 +9,9 @@ packages=(
   catch2 libgudhi-dev libeigen3-dev libboost-dev
   nlohmann-json3-dev libcli11-dev
   libxml2-dev libpng-dev
+  # the Python module (python/, FLOWCERT_PYTHON) and its tests, for Debian's /usr/bin/python3
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-setuptools python3-wheel python3-pip python3-venv
 )
 # Optional: a headless browser for the report-rendering test (ctest reports it skipped without
 # it). `install-deps.sh --with-chromium` or FLOWCERT_WITH_CHROMIUM=1 (as .ci/run sets).

@@ -48,3 +48,12 @@ if(FLOWCERT_BUILD_TESTS)
       TIMEOUT 120 LABELS python)
   endforeach()
 endif()
+
+if(FLOWCERT_BUILD_TESTS)
+  # The notebook-style example runs as a test too (it skips its plot without matplotlib).
+  add_test(NAME python.example_critical_points
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/critical_points.py)
+  set_tests_properties(python.example_critical_points PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MPLBACKEND=Agg"
+    PASS_REGULAR_EXPRESSION "Morse relation holds: True" TIMEOUT 60 LABELS python)
+endif()

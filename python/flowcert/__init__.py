@@ -49,28 +49,31 @@ def read_points(path, *, dim=None, weighted=False, exact_input=False, dedupe=Fal
 def points(data, weights=None, *, dedupe=False, name="array"):
     """The sites given in memory, as a :class:`PointSet`.
 
-    ``data`` is an ``(n, 2)`` or ``(n, 3)`` array of float64 (each double is analysed exactly as
-    the rational it is), or a sequence of rows of ``Fraction``, ``int`` or ``str`` (``"1/3"``,
-    ``"0.1"`` = 1/10), read as exact rationals. ``weights``: ``(n,)`` values, the power distance
-    ``|x - p|^2 - w``. The CLI reader's rules apply (finite values, no duplicate points unless
+    ``data`` is an ``(n, 2)`` or ``(n, 3)`` array (or rows) of floats: each double is analysed
+    exactly as the rational it is (``double-input``); or rows of ``int``, ``Fraction`` or ``str``
+    (``"1/3"``, ``"0.1"`` = 1/10), read as exact rationals (``exact-rational``). ``weights``:
+    ``(n,)`` values, the power distance ``|x - p|^2 - w``. The CLI reader's rules apply (finite values, no duplicate points unless
     ``dedupe``); its messages name row ``r`` (1-based) as ``name:r``.
     """
     if isinstance(data, PointSet):
         return data
-    if isinstance(data, np.ndarray) and data.dtype.kind == "f":
-        array = np.ascontiguousarray(data, dtype=np.float64)
+    def from_doubles(rows):
+        # each double is analysed exactly as the rational it is (double-input mode)
         w = None if weights is None else np.ascontiguousarray(weights, dtype=np.float64)
-        return _flowcert._points_from_array(array, w, dedupe, name)
+        return _flowcert._points_from_array(np.ascontiguousarray(rows, dtype=np.float64), w, dedupe, name)
+
+    if isinstance(data, np.ndarray) and data.dtype.kind == "f":
+        return from_doubles(data)
     rows = [list(row) for row in data]
-    if any(isinstance(value, float) for row in rows for value in row) or (
-            weights is not None and any(isinstance(value, float) for value in weights)):
-        # floats among exact values: each is the rational it is (never its decimal text)
-        rows = [[_exact_text(value) for value in row] for row in rows]
-    if not rows or not all(isinstance(value, (Fraction, int, str, np.integer)) or isinstance(value, float)
-                           for row in rows for value in row):
-        if not rows:
-            return _flowcert._points_from_array(np.empty((0, 2)), None, dedupe, name)
-        raise InputError(f"{name}: coordinates must be numbers, Fractions or strings such as '1/3'")
+    values = [v for row in rows for v in row] + ([] if weights is None else list(weights))
+    if any(isinstance(v, (float, np.floating)) for v in values) and all(
+            isinstance(v, (int, float, np.integer, np.floating)) for v in values):
+        return from_doubles(rows)
+    if len(rows) == 0:
+        return _flowcert._points_from_array(np.empty((0, 2)), None, dedupe, name)
+    if not all(isinstance(v, (Fraction, int, str, np.integer)) for v in values):
+        raise InputError(f"{name}: coordinates must be floats, or ints, Fractions and strings such as '1/3'")
+    # exact values (exact-rational mode): each row a line of the CLI's format, "p/q" fields
     lines = []
     for i, row in enumerate(rows):
         fields = [_exact_text(value) for value in row]

@@ -92,3 +92,6 @@ def test_point_set_reports_what_it_read(write_points):
     assert q.arithmetic == "double-input" and q.dimension == 3
     assert q.exact_coordinates()[0][0] == Fraction(0.1)  # the double, not 1/10
     assert q.coordinates[0, 0] == 0.1
+    # rows of Python floats are doubles too; ints and strings alone are exact
+    assert flowcert.points([[0.1, 0], [1, 0], [0, 1]]).arithmetic == "double-input"
+    assert flowcert.points([[1, 0], [0, 1], [0, 0]]).arithmetic == "exact-rational"

@@ -95,3 +95,20 @@ def test_point_set_reports_what_it_read(write_points):
     # rows of Python floats are doubles too; ints and strings alone are exact
     assert flowcert.points([[0.1, 0], [1, 0], [0, 1]]).arithmetic == "double-input"
     assert flowcert.points([[1, 0], [0, 1], [0, 0]]).arithmetic == "exact-rational"
+
+
+def test_regular_tetrahedron_has_its_center_as_maximum():
+    # (1,1,1), (1,-1,-1), (-1,1,-1), (-1,-1,1): every edge and face is Gabriel, c = (4, 6, 4, 1);
+    # saddles at the edge midpoints (h = 2), the face centroids (h = 8/3), the maximum at 0 (h = 3).
+    sites = [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]]
+    cp = flowcert.critical_points(sites)
+    assert cp.summary["critical_counts"] == [4, 6, 4, 1] and cp.summary["euler_sum"] == 1
+    F = Fraction
+    midpoints = {tuple(F(a + b, 2) for a, b in zip(p, q)) for i, p in enumerate(sites) for q in sites[i + 1:]}
+    assert {cp.exact[i] for i in cp.of_index(1)} == midpoints
+    assert {cp.height[i] for i in cp.of_index(1)} == {F(2)}
+    centroids = {tuple(F(sum(c), 3) for c in zip(*[s for s in sites if s != skip])) for skip in sites}
+    assert {cp.exact[i] for i in cp.of_index(2)} == centroids
+    assert {cp.height[i] for i in cp.of_index(2)} == {F(8, 3)}
+    (maximum,) = cp.of_index(3)
+    assert cp.exact[maximum] == (0, 0, 0) and cp.height[maximum] == 3

@@ -265,18 +265,21 @@ class ComplexResult:
     volume: Mesh = None
 
 
-def reconstruct(data, *, surface=None):
+def reconstruct(data, *, surface=None, separate="poset", force=False):
     """Algorithm Reconstruct (thesis Fig. 4.1): Σ̃, the boundary of the union of the inner
-    stable manifolds (``flowcert reconstruct``). ``surface`` only certifies ε."""
-    raw = _flowcert._reconstruct(_as_points(data), surface or "")
+    stable manifolds (``flowcert reconstruct``). ``surface`` only certifies ε. ``separate`` is
+    ``--separate``: ``"poset"`` (thesis Sec. 3.4) or ``"oriented-poles"`` (R³, outside the
+    thesis's guarantees, docs/scans.md); ``force`` runs on a sample diagnosed noisy."""
+    raw = _flowcert._reconstruct(_as_points(data), surface or "", separate, force)
     volume = Mesh(**raw["volume"]) if "volume" in raw else None
     return ComplexResult(raw["summary"], Mesh(**raw["surface"]), volume)
 
 
-def core(data, *, surface=None, extend=None):
+def core(data, *, surface=None, extend=None, separate="poset", force=False):
     """The medial-axis core (thesis Ch. 5, ``flowcert core``); ``extend`` is the CLI's
-    ``--extend`` text (``"ratio=R,angle=DEGREES"``)."""
-    raw = _flowcert._core(_as_points(data), surface or "", extend or "")
+    ``--extend`` text (``"ratio=R,angle=DEGREES"``); ``separate`` and ``force`` as for
+    reconstruct."""
+    raw = _flowcert._core(_as_points(data), surface or "", extend or "", separate, force)
     return ComplexResult(raw["summary"], Mesh(**raw["core"]))
 
 

@@ -22,9 +22,16 @@ std::unique_ptr<checks::SampleContext> sample_of(const Points& points, const std
   return app::make_sample(points.name, points.sites, app::load_surface(surface), app::construction_options());
 }
 
-py::dict reconstruct(const Points& points, const std::string& surface) {
+app::SeparateOptions separate_options(const std::string& rule, bool force) {
+  app::SeparateOptions options;
+  options.rule = rule;
+  options.force = force;
+  return options;
+}
+
+py::dict reconstruct(const Points& points, const std::string& surface, const std::string& separate, bool force) {
   auto sample = sample_of(points, surface);
-  const app::ComplexRun run = app::reconstruct_sample(*sample, points.name);
+  const app::ComplexRun run = app::reconstruct_sample(*sample, points.name, separate_options(separate, force));
   py::dict out;
   out["summary"] = to_python(run.summary);
   out["surface"] = mesh_dict(run.complex);
@@ -32,11 +39,12 @@ py::dict reconstruct(const Points& points, const std::string& surface) {
   return out;
 }
 
-py::dict core(const Points& points, const std::string& surface, const std::string& extend) {
+py::dict core(const Points& points, const std::string& surface, const std::string& extend, const std::string& separate,
+              bool force) {
   std::optional<CoreExtension> extension;
   if (!extend.empty()) extension = app::parse_extension(extend);
   auto sample = sample_of(points, surface);
-  const app::ComplexRun run = app::core_sample(*sample, points.name, extension);
+  const app::ComplexRun run = app::core_sample(*sample, points.name, extension, separate_options(separate, force));
   py::dict out;
   out["summary"] = to_python(run.summary);
   out["core"] = mesh_dict(run.complex);
@@ -87,8 +95,8 @@ py::object homology_of_arrays(const py::array_t<double, py::array::c_style | py:
 }  // namespace
 
 void bind_complexes(py::module_& m) {
-  m.def("_reconstruct", &reconstruct, py::arg("points"), py::arg("surface"));
-  m.def("_core", &core, py::arg("points"), py::arg("surface"), py::arg("extend"));
+  m.def("_reconstruct", &reconstruct, py::arg("points"), py::arg("surface"), py::arg("separate"), py::arg("force"));
+  m.def("_core", &core, py::arg("points"), py::arg("surface"), py::arg("extend"), py::arg("separate"), py::arg("force"));
   m.def("_wrap", &wrap, py::arg("points"), py::arg("surface"), py::arg("original"), py::arg("simulate_infinity"),
         py::arg("sphere_points"));
   m.def(

@@ -65,3 +65,12 @@ def test_points_given_in_memory_give_the_same_reconstruction(ellipse):
     in_memory = flowcert.reconstruct(array)
     assert in_memory.mesh.vertices_exact == from_file.mesh.vertices_exact
     assert in_memory.summary["surface"] == from_file.summary["surface"]
+
+
+def test_the_oriented_poles_rule_is_refused_in_the_plane_with_the_cli_message(cli, ellipse):
+    with pytest.raises(flowcert.InputError) as error:
+        flowcert.reconstruct(ellipse, separate="oriented-poles")
+    assert "--separate oriented-poles: samples in R³ only" in str(error.value)
+    assert str(error.value) == cli.error("reconstruct", ellipse, "--separate", "oriented-poles")
+    with pytest.raises(flowcert.InputError):
+        flowcert.core(ellipse, separate="guess")

@@ -95,14 +95,14 @@ int run_check(const CheckArguments& args) {
       throw InputError("--delta-ratio applies to --surface/--eps samples, not to a built-in suite");
     }
     if (args.shard.empty()) {
-      verdicts = run_suite(suite, checks, progress.callback());
+      verdicts = run_suite(suite, checks, progress.callback(), args.threads);
     } else {
       // this shard's samples, in suite order (proofs/checks/shards.h)
       header = shard_header(run_description(suite, checks), checks::parse_shard(args.shard));
       SuiteDefinition part = suite;
       part.samples.clear();
       for (std::size_t j : header.at("jobs").get<std::vector<std::size_t>>()) part.samples.push_back(suite.samples[j - 1]);
-      verdicts = run_suite(part, checks, progress.callback());
+      verdicts = run_suite(part, checks, progress.callback(), args.threads);
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -262,7 +262,9 @@ Command register_check(CLI::App& app) {
   sub->add_option("--inflow-budget", args->inflow_budget,
                   "R³ sites up to which prop-2.14/prop-2.20 compute every stable manifold (default 400; cost ≈ N^1.65)")
       ->check(within(1L, kMaxPoints));
-  sub->add_option("--threads", args->threads, "workers of the streamed Inflow sweep (default: all cores)")
+  sub->add_option("--threads", args->threads,
+                  "workers: samples checked side by side (heaviest first; the same verdicts in suite order), and the "
+                  "streamed Inflow sweep's (default: all cores)")
       ->check(within(1L, kMaxThreads));
   sub->add_option("--shard", args->shard,
                   "run shard i of N (1 <= i <= N): a deterministic share of the samples, each with every check "

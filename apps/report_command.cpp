@@ -143,7 +143,7 @@ int run_report(const ReportArguments& args) {
   content.suite = suite.name;
   content.command = command_line(args);
   if (args.document.empty()) {
-    content.verdicts = run_suite(suite, checks, progress.phase(0, total));
+    content.verdicts = run_suite(suite, checks, progress.phase(0, total), 0);  // samples on every core
   } else {
     content.verdicts = std::move(document.verdicts);
   }

@@ -1,8 +1,15 @@
 #include "flowcert/proofs/checks/suite.h"
 
 #include "flowcert/io/point_io.h"
+#include "flowcert/proofs/checks/shards.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <thread>
 #include <cstdio>
 #include <map>
 #include <ostream>
@@ -68,23 +75,73 @@ std::vector<Verdict> run_checks(SampleContext& sample, const std::vector<const C
 }
 
 std::vector<Verdict> run_suite(const SuiteDefinition& suite, const std::vector<const Check*>& checks,
-                               const Progress& progress) {
-  std::vector<Verdict> out;
-  const std::size_t total = suite.samples.size() * (checks.size() + 1);
-  std::size_t done = 0;
-  for (const SuiteSample& s : suite.samples) {
-    SampleOptions options = suite.options;
+                               const Progress& progress, unsigned sample_workers) {
+  const std::size_t samples = suite.samples.size();
+  const std::size_t total = samples * (checks.size() + 1);
+  std::mutex report;  // progress and activity: one thread at a time
+  std::atomic<std::size_t> done{0};
+  auto tell = [&](const std::string& what) {
+    if (!progress) return;
+    const std::lock_guard<std::mutex> lock(report);
+    progress(what, done.load(), total);
+  };
+  SampleOptions base = suite.options;
+  if (base.activity) {
+    const std::function<void(const std::string&)> activity = base.activity;
+    base.activity = [&report, activity](const std::string& stage) {
+      const std::lock_guard<std::mutex> lock(report);
+      activity(stage);
+    };
+  }
+  std::vector<std::vector<Verdict>> by_sample(samples);
+  auto run_sample = [&](std::size_t j) {
+    const SuiteSample& s = suite.samples[j];
+    SampleOptions options = base;
     options.seed = s.seed;
-    if (progress) progress("sampling " + s.surface, done, total);
+    tell("sampling " + s.surface);
     std::shared_ptr<const Surface> surface = surfaces::make_surface(s.surface);
     auto sample = SampleContext::sample_surface(surface, s.eps, s.delta_ratio, options);
     ++done;
-    auto step = [&](const std::string& what, std::size_t i, std::size_t) {
-      if (progress) progress(what, done + i, total);
+    auto step = [&](const std::string& what, std::size_t, std::size_t) {
+      tell(what);
+      ++done;
     };
-    for (Verdict& v : run_checks(*sample, checks, step)) out.push_back(std::move(v));
-    done += checks.size();
+    by_sample[j] = run_checks(*sample, checks, step);
+  };
+
+  unsigned workers = sample_workers ? sample_workers : std::max(1u, std::thread::hardware_concurrency());
+  workers = static_cast<unsigned>(std::min<std::size_t>(workers, samples));
+  if (workers <= 1) {
+    for (std::size_t j = 0; j < samples; ++j) run_sample(j);
+  } else {
+    // heaviest first, so that the last sample to start is a light one (equal weights: suite order)
+    std::vector<std::size_t> order(samples);
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<Rational> weight;
+    for (const SuiteSample& s : suite.samples) weight.push_back(sample_weight(s));
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weight[a] > weight[b]; });
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_lock;
+    auto worker = [&] {
+      for (std::size_t k; (k = next++) < samples;) {
+        try {
+          run_sample(order[k]);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(failure_lock);
+          if (!failure) failure = std::current_exception();
+          next = samples;  // the others stop after their sample
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
   }
+  std::vector<Verdict> out;
+  for (std::vector<Verdict>& verdicts : by_sample)
+    for (Verdict& v : verdicts) out.push_back(std::move(v));
   if (progress) progress("done", total, total);
   return out;
 }

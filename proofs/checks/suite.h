@@ -30,8 +30,13 @@ using Progress = std::function<void(const std::string& what, std::size_t done, s
 
 std::vector<Verdict> run_checks(SampleContext& sample, const std::vector<const Check*>& checks,
                                 const Progress& progress = {});
+/// The suite's samples, each with every check, on `sample_workers` threads (0: the hardware's
+/// count; 1: in turn). Samples are dealt heaviest first (sample_weight, proofs/checks/shards.h) to
+/// the next free worker; the verdicts come back in suite order whatever the count, and are the
+/// same (a sample's checks run in order on one thread, with its own seed). `progress` and the
+/// options' `activity` are called from one thread at a time.
 std::vector<Verdict> run_suite(const SuiteDefinition& suite, const std::vector<const Check*>& checks,
-                               const Progress& progress = {});
+                               const Progress& progress = {}, unsigned sample_workers = 1);
 
 /// The human table: statement, sample, hypotheses met, worst, bound, margin, status.
 void print_verdict_table(std::ostream& out, const std::vector<Verdict>& verdicts);

@@ -2,6 +2,7 @@
 // sample in exactly one shard, the same partition on every call, the loads balanced as the
 // longest-processing-time rule guarantees, and i/N parsed strictly.
 #include "flowcert/io/input_error.h"
+#include "flowcert/proofs/checks/check.h"
 #include "flowcert/proofs/checks/shards.h"
 
 #include <catch2/catch.hpp>
@@ -115,4 +116,33 @@ TEST_CASE("shard specs i/N are parsed strictly, shards numbered from 1", "[shard
     REQUIRE_THROWS_AS(parse_shard(bad), InputError);
   }
   REQUIRE_THROWS_AS(assign_shards(suite_by_name("smoke").samples, 0), InputError);
+}
+
+TEST_CASE("the suite on two workers gives the verdicts of one, in suite order", "[suite][shards]") {
+  // samples of unequal weight, so that the heaviest-first dealing runs them out of suite order
+  SuiteDefinition suite = suite_by_name("smoke");
+  suite.samples = {{"ellipse:a=2,b=1", 0.2, 1}, {"ellipse:a=2,b=1", 0.12, 2}, {"circle:r=1", 0.15, 1}};
+  std::vector<const Check*> checks;
+  for (const char* id : {"prop-2.1", "lem-3.1", "thm-3.3", "cor-3.4", "cor-3.9"}) checks.push_back(find_check(id));
+  auto document = [&](unsigned workers) {
+    std::vector<std::size_t> calls;  // progress: steps done, from one thread at a time
+    const std::vector<Verdict> verdicts =
+        run_suite(suite, checks, [&](const std::string&, std::size_t done, std::size_t) { calls.push_back(done); }, workers);
+    REQUIRE(calls.back() == suite.samples.size() * (checks.size() + 1));
+    nlohmann::json out = nlohmann::json::array();
+    for (const Verdict& v : verdicts) {
+      nlohmann::json j = to_json(v);
+      j["measured"].erase("seconds");  // wall time of the check: differs run to run
+      out.push_back(j);
+    }
+    return out;
+  };
+  const nlohmann::json one = document(1), two = document(2);
+  REQUIRE(one.size() == suite.samples.size() * checks.size());
+  for (std::size_t k = 0; k < one.size(); ++k) {
+    INFO("verdict " << k << ": " << one[k]["id"] << " on " << one[k]["sample"]);
+    REQUIRE(one[k] == two[k]);
+    REQUIRE(one[k]["sample"].get<std::string>().find(k < 5 ? "eps<=0.2 seed 1" : k < 10 ? "seed 2" : "circle") !=
+            std::string::npos);
+  }
 }

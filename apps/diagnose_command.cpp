@@ -135,13 +135,9 @@ std::string cell_text(const FlowComplex& fc, std::size_t i, const SamplingDiagno
 }
 
 int run_diagnose(const DiagnoseArguments& args) {
-  checks::SampleOptions options;
-  options.probes = 0;
-  options.boundary_probes = 0;
-  options.traced_lines = 0;
   PointFileOptions read;
   read.exact_input = args.exact_input;
-  auto sample = load_sample_points(args.file, load_surface(args.surface), options, read);
+  auto sample = load_sample_points(args.file, load_surface(args.surface), construction_options(), read);
   const PointSet& points = sample->points();
   if (points.dimension() != 3)
     throw InputError(args.file + ": flowcert diagnose takes samples in R³ (this file has " +

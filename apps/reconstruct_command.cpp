@@ -380,16 +380,17 @@ ComplexRun core_sample_3(checks::SampleContext& sample, const std::string& name,
 ComplexRun core_sample(checks::SampleContext& sample, const std::string& name,
                        const std::optional<CoreExtension>& extension, const SeparateOptions& options) {
   if (sample.points().dimension() == 3) return core_sample_3(sample, name, extension, options);
-  if (options.rule != "poset")
-    throw InputError("--separate oriented-poles: samples in R³ only (the plane has the whole stable flow complex)");
   const checks::Separation separation = separate_or_stop(sample, name);
   const FlowComplex2& fc = sample.flow_complex();
-  const MedialCore core = medial_core_2(sample.kernel(), sample.complex(), fc, separation.inner(), extension);
+  json rule;
+  const std::vector<bool> selected = inner_by_rule(options, sample, separation, rule);  // the plane: poset only
+  const MedialCore core = medial_core_2(sample.kernel(), sample.complex(), fc, selected, extension);
   const topology::TopologySummary t = topology::summarize(core.complex);
   ComplexRun run;
   json& doc = run.summary;
   doc = json{{"input", name}, {"points", sample.points().size()}, {"dimension", 2}};
   doc["separation"] = separation_json(separation, fc);
+  doc["separation"]["rule"] = rule;
   const json b = betti_json(t);
   for (auto it = b.begin(); it != b.end(); ++it) doc[it.key()] = it.value();
   doc["unstable_polylines"] = core.polylines.size();

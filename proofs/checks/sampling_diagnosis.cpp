@@ -170,7 +170,6 @@ SamplingDiagnosis diagnose_sampling(SampleContext& sample) {
       if (!nn_squared || d < *nn_squared) nn_squared = d;
     }
     const Ival nn = certified::sqrt(Ival(nn_squared.value_or(Rational(0))));
-    s.nearest_neighbour = approx(nn);
     s.feature_size = nearest_pole.distance_to_nearest(pd);
     s.covering_radius = tangent_covering_radius(pd, neighbours, approx(poles.positive), far);
     // no pole anywhere (f̂ = ∞) or a pole at p: no estimate, reported as ∞ (never as within)
@@ -178,7 +177,6 @@ SamplingDiagnosis diagnose_sampling(SampleContext& sample) {
     if (poles.negative_pole) s.epsilon_from_poles = epsilon_from_pole_angle(poles);
     if (poles.positive_pole && nn_squared) {
       const Ival pole_distance = certified::sqrt(Ival(squared_distance(pe, *poles.positive_pole)));
-      s.positive_pole_distance = approx(pole_distance);
       s.epsilon_from_spacing = nn / (nn + Ival(2) * pole_distance);
     }
     for (const auto& bound : {s.epsilon_from_poles, s.epsilon_from_spacing})

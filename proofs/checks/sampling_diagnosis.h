@@ -33,8 +33,6 @@
 namespace flowcert::checks {
 
 struct SiteSampling {
-  double nearest_neighbour = 0;  ///< nn(p), estimate
-  double positive_pole_distance = std::numeric_limits<double>::infinity();  ///< ‖p − p⁺‖ (∞: V_p unbounded)
   double feature_size = 0;       ///< f̂(p)
   double covering_radius = std::numeric_limits<double>::infinity();  ///< r(p)
   double epsilon_estimate = std::numeric_limits<double>::infinity();  ///< ε̂(p) = r(p)/f̂(p)

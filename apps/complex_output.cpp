@@ -126,6 +126,11 @@ void require_complex_extension(const std::string& path, const std::string& what)
 
 void write_complex(const std::string& path, const topology::SimplicialComplex& complex, const std::string& title) {
   require_complex_extension(path, "output");
+  // An empty mesh is no mesh: FlowCert's readers refuse one (an empty input is an error), so a
+  // written one would not read back (fuzz_reconstruct: an empty Σ̃ written as .off).
+  if (complex.vertex_count() == 0 && !ends_with(path, ".svg"))
+    throw InputError(path + ": nothing to write: the complex is empty (" + title +
+                     "); run without this output to see the summary, which reports it");
   if (ends_with(path, ".svg") && complex.vertex_count() && complex.position(topology::VertexId(0)).size() != 2)
     throw InputError(path + ": SVG output is for planar complexes; write .off, .ply or .json");
   if ((ends_with(path, ".off") || ends_with(path, ".ply")) && complex.dimension() > 2)

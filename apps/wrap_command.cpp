@@ -114,7 +114,11 @@ ComplexRun wrap_sample(checks::SampleContext& sample, const std::string& name, c
   std::unique_ptr<SiteAnalysis> extended;  // P ∪ the sphere: a site set of its own, its own pipeline
   if (options.simulate_infinity) {
     const std::size_t count = options.sphere_points > 0 ? options.sphere_points : (n == 2 ? 128 : 600);
-    simulation = simulate_infinity(sites, sample.complex(), count);
+    try {
+      simulation = simulate_infinity(sites, sample.complex(), count);
+    } catch (const std::overflow_error& error) {
+      throw InputError(name + ": --simulate-infinity: " + error.what());
+    }
     extended = std::make_unique<SiteAnalysis>(simulation->points);
   }
   const DelaunayComplex& complex = extended ? extended->complex() : sample.complex();

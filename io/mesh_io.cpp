@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -517,6 +518,13 @@ MeshReadResult parse_mesh(const std::string& text, const std::string& name, Mesh
 
 void write_double_vertices(std::ostream& out, const std::vector<std::array<double, 3>>& vertices,
                            const std::string& what, bool require_distinct) {
+  // A coordinate beyond the double range (exact input near 2^1024) would be written as "inf",
+  // which no reader accepts (fuzz_wrap).
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    for (double c : vertices[i])
+      if (!std::isfinite(c))
+        throw InputError(what + ": vertex " + std::to_string(i) +
+                         " has a coordinate beyond the range of doubles. Write .json (exact coordinates) instead");
   std::vector<std::size_t> order(require_distinct ? vertices.size() : 0);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return vertices[a] < vertices[b]; });

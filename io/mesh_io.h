@@ -51,7 +51,8 @@ MeshReadResult parse_mesh(const std::string& text, const std::string& name, Mesh
 /// Writes one "x y z" line per vertex (shortest round-trip decimals). With `require_distinct`,
 /// throws InputError if two vertices have the same three doubles: read back they would merge and
 /// change the topology, so `what` (the output's name) must be written as .json (exact rationals)
-/// instead. (A display mesh that repeats a vertex per face on purpose passes false.)
+/// instead. (A display mesh that repeats a vertex per face on purpose passes false.) A vertex
+/// with a coordinate beyond the double range is refused the same way.
 void write_double_vertices(std::ostream& out, const std::vector<std::array<double, 3>>& vertices,
                            const std::string& what, bool require_distinct = true);
 /// The vertices' nearest doubles (z = 0 for planar points).

@@ -21,7 +21,9 @@ struct NearestPointIndex3::Tree {
 
 NearestPointIndex3::NearestPointIndex3(const std::vector<std::array<double, 3>>& points) : tree_(new Tree) {
   for (const auto& p : points) tree_->tree.insert(Epick::Point_3(p[0], p[1], p[2]));
-  tree_->tree.build();
+  // CGAL's build() dereferences the first point: an empty tree stays unbuilt (fuzz_reconstruct:
+  // a sample with no pole at all).
+  if (!points.empty()) tree_->tree.build();
 }
 
 NearestPointIndex3::~NearestPointIndex3() = default;

@@ -186,6 +186,13 @@ InfinitySimulation simulate_infinity(const PointSet& sites, const DelaunayComple
   RD *= 1.0 + 1e-6;
   const double F = feature_bound > 0 ? feature_bound : 2 * R;
   const double R0 = std::ceil(2 * R + 2 * std::max(RD, F));
+  // Sites near the double range (fuzz_wrap: coordinates of 1e300) put the sphere beyond it; its
+  // points would be infinite (and GMP cannot read an infinite coordinate).
+  bool finite = std::isfinite(R0);
+  for (int a = 0; a < n; ++a) finite = finite && std::isfinite(std::fabs(centre[a]) + R0);
+  if (!finite)
+    throw std::overflow_error("the enclosing sphere of the simulated minimum at infinity (radius 2R + 2max(R_D, F)) "
+                              "is beyond the range of doubles: the points are too large to simulate infinity");
 
   InfinitySimulation out{PointSet(n, false, sites.mode()), sites.size(), R0, RD};
   auto add = [&](const std::vector<double>& x) {

@@ -77,6 +77,7 @@ struct InfinitySimulation {
   double radius = 0;         ///< R0 (rounded up)
   double delaunay_radius = 0;  ///< R_D (upper bound)
 };
+/// Throws std::overflow_error when the sphere's points would not be finite doubles.
 InfinitySimulation simulate_infinity(const PointSet& sites, const DelaunayComplex& complex, std::size_t count,
                                      double feature_bound = 0);
 

@@ -53,6 +53,20 @@ inline void require_eps_inverse_sqrt3(Verdict& v, SampleContext& sample, bool st
     h.met = strict ? 3 * e * e < 1 : 3 * e * e <= 1;
   }
 }
+/// Adds the premise ε ≤ 1/2 that arcsin(ε/(1−ε)) in the bound of Lemma 3.5 and Corollary 3.6
+/// needs to be defined (implicit in their statements). Returns false, with `v` hypothesis-unmet,
+/// when the certified ε exceeds 1/2 (fuzz_theorem_check: asin of an interval beyond 1).
+inline bool require_arcsin_defined(Verdict& v, SampleContext& sample) {
+  Hypothesis defined{"ε ≤ 1/2 (arcsin(ε/(1−ε)) defined)", "certified epsilon_upper <= 1/2", "", false};
+  for (const Hypothesis& h : v.hypotheses)
+    if (h.name.rfind("ε ", 0) == 0) defined.actual = h.actual;
+  defined.met = sample.epsilon_rational() <= Rational(1, 2);
+  v.hypotheses.push_back(defined);
+  if (defined.met) return true;
+  v.status = Status::HypothesisUnmet;
+  v.detail = "ε > 1/2: the bound's arcsin(ε/(1−ε)) is undefined";
+  return false;
+}
 /// "needs a surface" verdict.
 inline Verdict needs_surface(Verdict v) {
   v.status = Status::HypothesisUnmet;

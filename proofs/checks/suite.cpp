@@ -66,7 +66,16 @@ std::vector<Verdict> run_checks(SampleContext& sample, const std::vector<const C
     const auto start = std::chrono::steady_clock::now();
     // enclosures are rounded outward at any precision; 64 bits leaves them ~1e-19 wide
     const surfaces::PrecisionScope precision(64);
-    Verdict v = check.run(sample);
+    Verdict v;
+    try {
+      v = check.run(sample);
+    } catch (const certified::IntervalDomainError& error) {
+      // A certified operation left its domain (an arcsine beyond 1, a division by an interval
+      // holding 0) on this sample: nothing was decided, so the verdict is inconclusive.
+      v = start_verdict(check, sample);
+      v.status = Status::Inconclusive;
+      v.detail = std::string("a certified interval operation left its domain: ") + error.what();
+    }
     // shared work (critical points, poles, probes) is charged to the first check needing it
     v.measured["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.push_back(std::move(v));

@@ -103,6 +103,24 @@ TEST_CASE("reconstruct / core in R³: a torus sample gives a closed orientable g
   CHECK(bad.err.find("ratio must be positive") != std::string::npos);
 }
 
+TEST_CASE("reconstruct / core: an empty result is refused as a mesh, not written unreadable", "[apps][cli][reconstruct][hostile]") {
+  // Three exact, almost collinear points (fuzz regression reconstruct/empty_complex_written): Σ̃
+  // and the core are empty, and an empty OFF/PLY/JSON mesh is one FlowCert's readers refuse.
+  const fs::path file = write_file("empty-core.xyz", "-2 3\n-1 -3\n-2251799813685249/1125899906842624 3377699720527871/1125899906842624\n");
+  for (const char* command : {"core", "reconstruct"})
+    for (const char* extension : {".ply", ".off", ".json"}) {
+      INFO(command << " " << extension);
+      const fs::path out = scratch_dir() / (std::string("empty-") + command + extension);
+      const Run run = run_flowcert(std::string(command) + " " + file.string() + " --exact-input -o " + out.string());
+      CHECK(run.status == 2);
+      CHECK(run.err.find("the complex is empty") != std::string::npos);
+      CHECK_FALSE(fs::exists(out));
+    }
+  const Run summary = run_flowcert("core " + file.string() + " --exact-input --json -");
+  CHECK(summary.status == 0);
+  CHECK(nlohmann::json::parse(summary.out)["betti"].empty());
+}
+
 TEST_CASE("reconstruct / core: bad input exits 2 with one clear message and writes nothing", "[apps][cli][reconstruct]") {
   const fs::path cube = write_file("reconstruct-3d.xyz", "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n");
   const fs::path out = scratch_dir() / "never-written.svg";

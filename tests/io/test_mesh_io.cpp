@@ -137,6 +137,14 @@ TEST_CASE("the vertex writer refuses distinct vertices with equal doubles", "[to
                       Catch::Contains("same nearest doubles") && Catch::Contains(".json"));
 }
 
+TEST_CASE("the vertex writer refuses a coordinate beyond the range of doubles", "[topology][mesh_io]") {
+  // exact input near 2^1024 has no finite nearest double: written as "inf", no reader takes it back
+  const Rational huge = Rational(mpz_class(1) << 1100);
+  std::ostringstream refused;
+  REQUIRE_THROWS_WITH(write_double_vertices(refused, nearest_doubles({{Rational(0), Rational(0)}, {huge, Rational(1)}}), "w.ply"),
+                      Catch::Contains("vertex 1") && Catch::Contains("beyond the range of doubles") && Catch::Contains(".json"));
+}
+
 TEST_CASE("JSON nesting is bounded", "[topology][mesh_io]") {
   require_rejected(std::string(100, '[') + std::string(100, ']'), MeshFormat::Json, "nested deeper than 32");
   require_rejected(R"({"vertices": [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[0]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]})", MeshFormat::Json,

@@ -13,6 +13,7 @@ static Verdict run_corollary_3_6(const Check& check, SampleContext& sample) {
   Verdict v = pole_verdict(check, sample, Rational(1), "1 (an ε-sample)", true);
   if (!sample.surface()) return needs_surface(v);
   v.quantity = "max acute ∠(n_p, ν±_p), degrees";
+  if (!require_arcsin_defined(v, sample)) return v;
   const Ival eps = Ival(sample.epsilon_rational());
   const Ival bound = Ival(2) * asin(eps / (Ival(1) - eps)) * Ival(180) / certified::pi();
   InstanceTally tally(Bound::AtMost);

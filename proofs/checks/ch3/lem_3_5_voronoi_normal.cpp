@@ -14,6 +14,7 @@ static Verdict run_lemma_3_5(const Check& check, SampleContext& sample) {
   Verdict v = pole_verdict(check, sample, Rational(1), "1 (an ε-sample)", true);
   if (!sample.surface()) return needs_surface(v);
   v.quantity = "max ∠(x − p, n_p) − bound(ε, ξ), degrees, x ∈ V_p";
+  if (!require_arcsin_defined(v, sample)) return v;
   const Ival eps = Ival(sample.epsilon_rational());
   const Ival to_degrees = Ival(180) / certified::pi();
   const Ival first = asin(eps / (Ival(1) - eps));

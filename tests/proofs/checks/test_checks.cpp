@@ -5,6 +5,7 @@
 #include "flowcert/io/input_error.h"
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "flowcert/proofs/checks/check.h"
+#include "flowcert/proofs/checks/suite.h"
 #include "flowcert/proofs/checks/verdict_from_json.h"
 #include "flowcert/proofs/checks/flow_complex_common.h"
 #include "flowcert/proofs/checks/pole_classifier.h"
@@ -335,6 +336,34 @@ TEST_CASE("cocircular input gives degenerate, with the offending simplices", "[c
     REQUIRE(v.witness["degeneracies"].get<std::size_t>() > 0);
     REQUIRE(!v.witness["first"][0]["simplex"].empty());
   }
+}
+
+TEST_CASE("Lemma 3.5 and Corollary 3.6 need eps <= 1/2 for their arcsin bound", "[checks][hostile]") {
+  // Four points of the unit circle: certified ε(P) > 1/2, where arcsin(ε/(1−ε)) is undefined
+  // (fuzz_theorem_check found the check throwing an interval domain error here).
+  PointSet sparse(2, false, ArithmeticMode::DoubleInput);
+  for (const auto& p : std::vector<std::vector<double>>{{1, 0}, {0, 1}, {-1, 0}, {0, -1}}) sparse.add_double(p, 0.0);
+  auto s = SampleContext::from_points("four circle points", sparse, surfaces::make_surface("circle:r=1"), test_options());
+  REQUIRE(s->epsilon_rational() > Rational(1, 2));
+  for (const char* id : {"lem-3.5", "cor-3.6"}) {
+    INFO(id);
+    const Verdict v = run(id, *s);
+    REQUIRE(v.status == Status::HypothesisUnmet);
+    REQUIRE(!v.hypotheses.empty());
+    REQUIRE(v.hypotheses.back().name.find("1/2") != std::string::npos);
+    REQUIRE(!v.hypotheses.back().met);
+  }
+}
+
+TEST_CASE("a check whose certified arithmetic leaves its domain is inconclusive, not a crash", "[checks][hostile]") {
+  Check throwing = *find_check("thm-3.3");
+  throwing.run = [](SampleContext&) -> Verdict { throw certified::IntervalDomainError("asin of an interval leaving [-1, 1]"); };
+  auto s = SampleContext::from_points("eight circle points", surfaces::exact_circle_points(Rational(1), 8, 3),
+                                      surfaces::make_surface("circle:r=1"), test_options());
+  const std::vector<Verdict> verdicts = run_checks(*s, {&throwing});
+  REQUIRE(verdicts.size() == 1);
+  REQUIRE(verdicts[0].status == Status::Inconclusive);
+  REQUIRE(verdicts[0].detail.find("asin") != std::string::npos);
 }
 
 // ---- Chapter 2 ---------------------------------------------------------------------------------

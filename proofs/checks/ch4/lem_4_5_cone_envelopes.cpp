@@ -36,6 +36,8 @@
 // and counts those that leave the bounded component (reported only).
 #include "flowcert/proofs/checks/cone_envelope.h"
 
+#include <tuple>
+
 namespace flowcert::checks {
 
 namespace {
@@ -185,7 +187,10 @@ static Verdict run_lemma_4_5(const Check& check, SampleContext& sample) {
       apply_lemma_4_5_doctor(line, x);
       for (std::size_t k = 0; k < line.pieces.size(); ++k) {
         ++pieces;
-        for (const auto& [z, where] : examined_points(line.pieces[k])) {
+        for (const auto& examined : examined_points(line.pieces[k])) {
+          // not a structured binding: the witness lambda captures them (C++17 forbids that)
+          const auto& z = std::get<0>(examined);
+          const auto& where = std::get<1>(examined);
           const EnvelopePosition at = envelope.locate(z);
           const Witness w = [&, k] {
             nlohmann::json j{{"probe", point_json(x)}, {"piece", k}, {"at", where}, {"z", point_json(z)},

@@ -53,7 +53,10 @@ static Verdict run_lemma_6_10(const Check& check, SampleContext& sample) {
     centre[i] = sample.truth_at(kernel.weighted_circumcenter(flow.simplex(WrapSimplexId(i))));
   const Rational e = sample.epsilon_rational();
   nlohmann::json per_lambda = nlohmann::json::object();
-  for (const auto& [name, lambda] : std::vector<std::pair<std::string, Rational>>{{"eps", e}, {"1/4", Rational(1, 4)}}) {
+  for (const auto& entry : std::vector<std::pair<std::string, Rational>>{{"eps", e}, {"1/4", Rational(1, 4)}}) {
+    // not a structured binding: the witness lambdas capture them (C++17 forbids that)
+    const std::string& name = entry.first;
+    const Rational& lambda = entry.second;
     std::vector<std::optional<bool>> in_d(flow.size());
     for (std::uint32_t i = flow.first(n); i < flow.size(); ++i) in_d[i] = in_outer_reduced_shape(centre[i], Ival(lambda));
     if (cells_doctor()) cells_doctor()(flow, in_d);

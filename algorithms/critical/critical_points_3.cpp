@@ -21,8 +21,11 @@ void analyse(triangulation::KernelChoice<K, Weighted>, const PointSet& sites, co
   const std::vector<Point> input = triangulation::cgal_points<K, Weighted, 3>(sites);
   const Kernel& kernel = main_collect.kernel();  // the sequential region pass below
   // Epeck's lazy numbers share their exact DAG between points: the passes read the input
-  // points, so exact-rational input stays on one worker
-  ClassificationWorkers workers(main_collect, out, std::is_same_v<K, triangulation::DoubleKernel> ? threads : 1);
+  // points, so exact-rational input stays on one worker. A small complex stays on one worker
+  // too: starting the threads and their kernels costs more than its passes (the fuzz targets'
+  // inputs of ≤ 24 sites started two threads each).
+  const bool parallel = std::is_same_v<K, triangulation::DoubleKernel> && complex.cell_count() >= kParallelPassMinimumCells;
+  ClassificationWorkers workers(main_collect, out, parallel ? threads : 1);
 
   // The flat cells of the complex: site ids (kInfinite for the infinite vertex), neighbours.
   constexpr std::uint32_t kInfinite = DelaunayComplex::kInfinite;

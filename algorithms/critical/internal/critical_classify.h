@@ -153,6 +153,9 @@ class PhaseTimer {
   double start_;
 };
 
+/// Cells below which a classification pass in R³ runs on one worker whatever the thread count.
+constexpr std::size_t kParallelPassMinimumCells = 4096;
+
 /// CriticalOptions::threads resolved: 0 is one per core.
 inline unsigned worker_count(unsigned requested) {
   return requested != 0 ? requested : std::max(1u, std::thread::hardware_concurrency());

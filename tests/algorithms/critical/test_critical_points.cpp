@@ -1,6 +1,7 @@
 // Critical points of h_P and h_Q: Morse relation, filter/exact agreement, brute-force
 // completeness, hand-derived cases. Thesis Sec. 2.1; DESIGN.md "Critical simplex".
 #include "flowcert/algorithms/critical/critical_points.h"
+#include "flowcert/algorithms/delaunay/delaunay_complex.h"
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "support/brute_force.h"
 
@@ -270,17 +271,22 @@ TEST_CASE("the classification passes give the same analysis on any number of wor
   std::vector<std::pair<std::string, PointSet>> inputs;
   inputs.emplace_back("torus", random_torus_points(3000, 2.0, 0.7, 5));
   inputs.emplace_back("weighted cube", random_cube_points(1500, 3, 9, 0.05));
-  std::vector<std::vector<double>> lattice;  // every unit cube cospherical, hull faces coplanar
-  for (int i = 0; i < 5; ++i)
-    for (int j = 0; j < 5; ++j)
-      for (int k = 0; k < 4; ++k) lattice.push_back({double(i), double(j), double(k)});
+  // Every unit cube cospherical, hull faces coplanar; large enough (≥ kParallelPassMinimumCells
+  // cells) for the passes to run on several workers at all.
+  std::vector<std::vector<double>> lattice;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j)
+      for (int k = 0; k < 10; ++k) lattice.push_back({double(i), double(j), double(k)});
   PointSet grid(3, false, ArithmeticMode::DoubleInput);
   for (const auto& p : lattice) grid.add_double(p, 0.0);
   inputs.emplace_back("lattice", grid);
   for (const auto& [name, sites] : inputs) {
     INFO(name);
-    const CriticalAnalysis one = find_critical_points(sites);
+    CriticalOptions sequential;
+    sequential.threads = 1;
+    const CriticalAnalysis one = find_critical_points(sites, sequential);
     REQUIRE(one.critical.size() > 0);
+    REQUIRE(DelaunayComplex(sites).cell_count() >= 4096);  // kParallelPassMinimumCells
     for (unsigned threads : {2u, 3u, 7u}) {
       CriticalOptions options;
       options.threads = threads;

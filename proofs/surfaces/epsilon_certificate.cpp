@@ -3,6 +3,9 @@
 #include "flowcert/kernel/arithmetic.h"
 
 #include <algorithm>
+#include <map>
+#include <mutex>
+#include <string>
 #include <queue>
 
 namespace flowcert::surfaces {
@@ -112,8 +115,10 @@ double certified_ratio_at(const Surface& s, const std::vector<SamplePoint>& poin
 
 }  // namespace
 
-double default_cell(const Surface& s, std::size_t n) {
-  // Measure (area or length) by a coarse midpoint rule: a heuristic for the grid only.
+namespace {
+
+// The measure (area or length) of Σ by a coarse midpoint rule: a heuristic for the grid only.
+double surface_measure(const Surface& s) {
   double measure = 0;
   for (const ParamBox& domain : s.parameter_domain()) {
     const int k = s.parameter_dimension();
@@ -130,6 +135,22 @@ double default_cell(const Surface& s, std::size_t n) {
         const auto e = extents(s, b);
         measure += k == 2 ? e[0] * e[1] : e[0];
       }
+  }
+  return measure;
+}
+
+}  // namespace
+
+double default_cell(const Surface& s, std::size_t n) {
+  // The measure depends on the surface alone (its spec names it): computed once per spec, as
+  // 48² parameter boxes cost more than certifying a small sample (fuzz_certify).
+  static std::mutex mutex;
+  static std::map<std::string, double> measures;
+  double measure = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = measures.find(s.spec());
+    measure = it != measures.end() ? it->second : measures.emplace(s.spec(), surface_measure(s)).first->second;
   }
   const double count = static_cast<double>(std::max<std::size_t>(n, 1));
   return s.parameter_dimension() == 2 ? 1.5 * std::sqrt(measure / count) : 1.5 * measure / count;

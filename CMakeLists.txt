@@ -8,6 +8,8 @@ option(FLOWCERT_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(FLOWCERT_USE_CCACHE "Use ccache when it is installed" ON)
 option(FLOWCERT_WERROR "Treat warnings as errors" OFF)
 option(FLOWCERT_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything with ASan+UBSan)" OFF)
+set(FLOWCERT_FUZZ_SANITIZERS "address,undefined" CACHE STRING
+    "Sanitizers of the FLOWCERT_FUZZ build (fuzz/run's campaigns use \"undefined\": see fuzz/README.md)")
 
 # The Python module (python/) needs pybind11 and a Python 3 with its headers; Debian's interpreter
 # (the one with python3-numpy) is preferred over any other python3 on PATH.
@@ -114,9 +116,11 @@ if(FLOWCERT_FUZZ)
     message(FATAL_ERROR "FLOWCERT_FUZZ=ON needs clang (libFuzzer): CC=clang CXX=clang++ cmake ...")
   endif()
   # Coverage feedback and sanitizers for the libraries under test too, not only the harnesses.
-  target_compile_options(flowcert_settings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
-    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(flowcert_settings INTERFACE -fsanitize=address,undefined)
+  # Optimised (-O2) but with assertions (no NDEBUG, so CGAL's and ours stay on) and debug info:
+  # unoptimised GMP-heavy code under ASan ran at 9-23 executions per second.
+  target_compile_options(flowcert_settings INTERFACE -fsanitize=fuzzer-no-link,${FLOWCERT_FUZZ_SANITIZERS}
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O2 -g)
+  target_link_options(flowcert_settings INTERFACE -fsanitize=${FLOWCERT_FUZZ_SANITIZERS})
 endif()
 
 add_subdirectory(kernel)

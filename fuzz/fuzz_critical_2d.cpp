@@ -6,7 +6,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   flowcert::fuzz::ByteReader in(data, size);
-  const flowcert::PointSet sites = flowcert::fuzz::decode_sites(in, 2, 24);
-  flowcert::fuzz::check_critical_points(sites, 12);
+  const flowcert::PointSet sites = flowcert::fuzz::decode_sites(in, 2, 16);
+  flowcert::fuzz::check_critical_points(sites, 8);
   return 0;
 }

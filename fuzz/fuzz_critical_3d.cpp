@@ -6,7 +6,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   flowcert::fuzz::ByteReader in(data, size);
-  const flowcert::PointSet sites = flowcert::fuzz::decode_sites(in, 3, 24);
-  flowcert::fuzz::check_critical_points(sites, 10);
+  const flowcert::PointSet sites = flowcert::fuzz::decode_sites(in, 3, 12);
+  flowcert::fuzz::check_critical_points(sites, 6);
   return 0;
 }

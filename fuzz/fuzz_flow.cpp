@@ -86,7 +86,7 @@ void check_line(const Kernel& kernel, const ExactPoint& x0, const FlowLine& line
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::ByteReader in(data, size);
   const int n = 2 + (in.byte() & 1);
-  const PointSet sites = fuzz::decode_sites(in, n, 12);
+  const PointSet sites = fuzz::decode_sites(in, n, 8);
   if (sites.size() < static_cast<std::size_t>(n + 1) || affine_rank(sites) < n) return 0;
   std::optional<DelaunayComplex> complex;
   try {

@@ -88,7 +88,7 @@ void check_gradient(const Kernel& filtered, const Kernel& exact, const ExactPoin
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::ByteReader in(data, size);
   const int n = 2 + (in.byte() & 1);
-  const PointSet sites = fuzz::decode_sites(in, n, 10);
+  const PointSet sites = fuzz::decode_sites(in, n, 8);
   if (sites.size() < 2) return 0;
   const Kernel filtered(sites, Evaluation::Filtered), exact(sites, Evaluation::ExactOnly);
   const std::uint32_t m = static_cast<std::uint32_t>(sites.size());

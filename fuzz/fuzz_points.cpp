@@ -113,7 +113,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 1; i < result.source_line.size(); ++i)
     FUZZ_CHECK(result.source_line[i - 1] < result.source_line[i], "source lines increase");
   FUZZ_CHECK(options.dedupe || result.duplicates_merged == 0, "nothing merged without dedupe");
-  FUZZ_CHECK(result.format == "xyz" || result.format == "off", "format xyz or off");
+  FUZZ_CHECK(result.format == "xyz" || result.format == "xyz+normals" || result.format == "off", "format xyz, xyz+normals or off");
   FUZZ_CHECK(sites.weighted() == options.weighted, "weighted as asked");
 
   std::set<std::vector<Rational>> seen;

@@ -90,7 +90,7 @@ void fail_with(const PointSet& sites, const StableManifold2& sm, const char* wha
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::ByteReader in(data, size);
-  const PointSet sites = fuzz::decode_sites(in, 2, 12, /*weighted=*/false);
+  const PointSet sites = fuzz::decode_sites(in, 2, 8, /*weighted=*/false);
   if (sites.size() < 3 || affine_rank(sites) < 2) return 0;
   SiteAnalysis pipeline(sites);
   const DelaunayComplex& complex = pipeline.complex();
@@ -188,7 +188,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ExactPoint x(2);  // a rational combination of three sites (on an edge, at a site, ...)
     for (int i = 0; i < 2; ++i) x[i] = (wa * sites.exact(a, i) + wb * sites.exact(b, i) + wc * sites.exact(c, i)) / total;
     const FlowLine line = trace_flow(filtered, complex, x, kMaxPieces);
-    FUZZ_CHECK(line.end != FlowEnd::PieceLimit, "a flow line on ≤ 12 sites ends");
+    FUZZ_CHECK(line.end != FlowEnd::PieceLimit, "a flow line on ≤ 8 sites ends");
     const StableManifold2* target = nullptr;
     if (line.end == FlowEnd::CriticalPoint)
       for (const StableManifold2& sm : manifolds)

@@ -121,3 +121,25 @@ for dim in (2, 3):
 for name, data in family(2).items():
     if "weighted" not in name:
         write("stable", name, data + bytes(rng.randrange(256) for _ in range(27)))
+# stable_3d: unweighted 3D families, then the rejection bytes (a cell, a subset of its sites)
+# and the probe rounds.
+for name, data in family(3).items():
+    if "weighted" not in name:
+        write("stable_3d", name, data + bytes(rng.randrange(256) for _ in range(20)))
+# unstable, reconstruct, wrap: a choice byte (bit 0: R³; reconstruct: bit 1 core, bit 2 --force,
+# bits 3-7 the output format; wrap: bit 1 original, bit 2 simulated infinity, bits 3-7 the
+# format, then the sphere-point count byte), then an unweighted family.
+for dim in (2, 3):
+    for name, data in family(dim).items():
+        if "weighted" in name:
+            continue
+        write("unstable", f"{name}_{dim}d", bytes([dim - 2]) + data + bytes(rng.randrange(256) for _ in range(8)))
+        choice = (dim - 2) | (rng.randrange(4) << 1) | (rng.randrange(3) << 3)
+        write("reconstruct", f"{name}_{dim}d", bytes([choice]) + data)
+        write("wrap", f"{name}_{dim}d", bytes([choice, rng.randrange(256)]) + data)
+# certify: surface byte, count byte, then per point a patch byte, two parameter bytes and the
+# offset bytes; theorem_check: two check bytes, a curve byte, then the same points.
+for k in range(24):
+    write("certify", f"random_{k:02d}", bytes(rng.randrange(256) for _ in range(80)))
+for k in range(80):  # one seed per check of the registry (index k modulo its size)
+    write("theorem_check", f"check_{k:02d}", bytes([0, k]) + bytes(rng.randrange(256) for _ in range(60)))

@@ -1,10 +1,12 @@
 // Replays fuzz inputs without libFuzzer: `TARGET_replay PATH...` feeds every file under each
 // PATH (directories recursively, in sorted order) to LLVMFuzzerTestOneInput once. Built with
 // any compiler, so ctest runs the committed corpora and regressions on every build; a violated
-// invariant aborts with the file name printed just before.
+// invariant aborts with the file name printed just before. At the end it prints the mean time
+// per input and the slowest inputs (the work per input bounds a campaign's executions/s).
 #include "fuzz/fuzz_check.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -28,12 +30,25 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(files.begin(), files.end());
+  std::vector<std::pair<double, std::string>> seconds;  // per input
+  double total = 0;
   for (const fs::path& file : files) {
     std::ifstream in(file, std::ios::binary);
     const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::cerr << "replay: " << file.string() << "\n";
+    const auto start = std::chrono::steady_clock::now();
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    seconds.emplace_back(s, file.string());
+    total += s;
   }
-  std::cout << "replayed " << files.size() << " inputs\n";
+  std::cout << "replayed " << files.size() << " inputs";
+  if (!files.empty()) {
+    std::sort(seconds.rbegin(), seconds.rend());
+    std::cout << " in " << total << " s (mean " << 1e3 * total / static_cast<double>(files.size()) << " ms); slowest:";
+    for (std::size_t i = 0; i < seconds.size() && i < 3; ++i)
+      std::cout << " " << fs::path(seconds[i].second).filename().string() << " " << 1e3 * seconds[i].first << " ms";
+  }
+  std::cout << "\n";
   return files.empty() ? 1 : 0;
 }

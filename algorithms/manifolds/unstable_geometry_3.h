@@ -191,12 +191,32 @@ inline bool polygon_contains(const std::vector<HomPoint>& v, const P3& x) {
   for (std::size_t i = 2; is_zero(normal) && i < lines.size(); ++i) normal = cross(lines[0].second, lines[i].second);
   if (is_zero(normal)) return false;
   if (dot(normal, sub(x, lines[0].first)) != 0) return false;  // off the plane
+  // Each side's line keeps the polygon on the side of an interior point: the centroid of the
+  // finite vertices moved along the sum of the directions (the recession cone). Without it
+  // "no two sides disagree" also accepted the opposite wedge of an unbounded polygon with two
+  // sides (fuzz finding unstable/witness_flows_to_infinity: a Voronoi facet's shadow "held" the
+  // midpoint m(pq) of another facet that lay, by coincidence, in its plane).
+  P3 inside{Rational(0), Rational(0), Rational(0)}, recession{Rational(0), Rational(0), Rational(0)};
+  int finite = 0;
+  for (const HomPoint& vertex : v) {
+    if (vertex.finite) {
+      inside = add(inside, vertex.x);
+      ++finite;
+    } else {
+      recession = add(recession, vertex.x);
+    }
+  }
+  if (finite > 0) inside = add(scale(Rational(1) / finite, inside), recession);
+  bool reference = finite > 0;
+  for (const auto& [origin, dir] : lines) reference = reference && sign_of(line_function(normal, origin, dir)(HomPoint{inside, true})) != 0;
   for (const auto& [origin, dir] : lines) {
-    const CGAL::Sign s = sign_of(line_function(normal, origin, dir)(hx));
+    const Affine f = line_function(normal, origin, dir);
+    const CGAL::Sign s = sign_of(f(hx));
+    if (reference && s != 0 && s != sign_of(f(HomPoint{inside, true}))) return false;
     positive |= s > 0;
     negative |= s < 0;
   }
-  return !(positive && negative);
+  return !(positive && negative);  // (a degenerate polygon without an interior reference point)
 }
 
 inline bool segment_contains(const HomPoint& a_in, const HomPoint& b_in, const P3& x) {

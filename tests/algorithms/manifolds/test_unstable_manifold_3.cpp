@@ -90,6 +90,24 @@ std::size_t require_flow_closed(const Built3& b, const UnstableManifold3& um, Sa
 
 }  // namespace
 
+TEST_CASE("an unbounded polygon with two sides holds its wedge, not the opposite one", "[algorithms][unstable3]") {
+  // fuzz regression unstable/polygon_contains_opposite_wedge: no two sides disagreeing on a point
+  // is also true of the opposite wedge
+  const auto p = [](int x, int y) { return ExactPoint{Rational(x), Rational(y), Rational(0)}; };
+  const UnstablePolygon wedge{Simplex{SiteId(0), SiteId(1)}, {{p(0, 0), true}, {p(1, 0), false}, {p(0, 1), false}}};
+  CHECK(piece_contains(wedge, p(1, 1)));
+  CHECK(piece_contains(wedge, p(5, 0)));  // on a side
+  CHECK(piece_contains(wedge, p(0, 0)));  // the vertex
+  CHECK_FALSE(piece_contains(wedge, p(-1, -1)));  // the opposite wedge
+  CHECK_FALSE(piece_contains(wedge, p(-1, 2)));
+  CHECK_FALSE(piece_contains(wedge, ExactPoint{Rational(1), Rational(1), Rational(1)}));  // off the plane
+  // a bounded triangle, as before
+  const UnstablePolygon triangle{Simplex{SiteId(0), SiteId(1)}, {{p(0, 0), true}, {p(4, 0), true}, {p(0, 4), true}}};
+  CHECK(piece_contains(triangle, p(1, 1)));
+  CHECK_FALSE(piece_contains(triangle, p(-1, -1)));
+  CHECK_FALSE(piece_contains(triangle, p(3, 3)));
+}
+
 TEST_CASE("unstable manifolds of an acute tetrahedron: the poset is the face order plus infinity", "[algorithms][unstable3]") {
   // Acute tetrahedron, all faces acute, circumcenter inside: every face is critical (1+4+6+4).
   const Built3 b(exact_points(3, {{0, 0, 0}, {4, 0, 0}, {2, 4, 0}, {2, 1, 3}}));

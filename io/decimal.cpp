@@ -58,8 +58,11 @@ std::string rounded_decimal(const Rational& value, int significant, Rounding dir
     const Rational magnitude = -value;
     return "-" + rounded_decimal(magnitude, significant, direction == Rounding::Down ? Rounding::Up : Rounding::Down);
   }
-  // e = floor(log10 value), exactly: start from the double estimate and correct it.
-  long e = static_cast<long>(std::floor(std::log10(value.get_d())));
+  // e = floor(log10 value), exactly: start from the binary exponent (the double estimate is ±∞
+  // beyond the double range — undefined in the cast; fuzz_reconstruct) and correct it.
+  const long bits = static_cast<long>(mpz_sizeinbase(value.get_num_mpz_t(), 2)) -
+                    static_cast<long>(mpz_sizeinbase(value.get_den_mpz_t(), 2));
+  long e = static_cast<long>(std::floor(static_cast<double>(bits) * 0.30102999566398120));  // log10(2)
   while (ten_to(e) > value) --e;
   while (ten_to(e + 1) <= value) ++e;
   const Rational scaled = value / ten_to(e - significant + 1);  // in [10^(s−1), 10^s)

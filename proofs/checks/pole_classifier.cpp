@@ -23,20 +23,11 @@ PoleClassification classify_by_poles(SampleContext& sample) {
     const SiteId p = c.simplex[0];
     const Poles& poles = sample.poles(p);
     const auto u = difference(to_ival(c.location), to_ival(sample.points().exact_point(p)));
-    // An angle with a vector whose length encloses 0 (a degenerate pole direction, fuzz_reconstruct)
-    // is any angle: [0°, 180°], which leaves the label undecided.
-    const auto angle = [&](const std::vector<Ival>& pole) {
-      try {
-        return angle_degrees(u, pole);
-      } catch (const certified::IntervalDomainError&) {
-        return Ival(Rational(0), Rational(180));
-      }
-    };
-    const Ival a = angle(poles.positive);
+    const Ival a = angle_degrees(u, poles.positive);  // [0°, 180°] for a degenerate pole vector
     out.angle_positive[i] = a;
     std::optional<bool> above_pos = compare(a, Bound::Above, Ival(70)), above_neg = true;
     if (poles.negative_pole) {
-      const Ival b = angle(poles.negative);
+      const Ival b = angle_degrees(u, poles.negative);
       out.angle_negative[i] = b;
       above_neg = compare(b, Bound::Above, Ival(70));
     }

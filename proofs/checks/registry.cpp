@@ -92,25 +92,26 @@ nlohmann::json site_list(const Simplex& sigma) {
 
 void finish_verdict(Verdict& verdict, const InstanceTally& tally, SampleContext& sample) {
   tally.finish(verdict);
+  // Degenerate when every unmet hypothesis is a general-position one (one or several: prop-6.1
+  // has h_P's and h_P1's; with only the first counted, two failing gave hypothesis-unmet —
+  // fuzz_theorem_check).
+  std::string failing;
   for (const Hypothesis& h : verdict.hypotheses) {
-    if (h.met || h.kind != HypothesisKind::GeneralPosition) continue;
-    bool others_met = true;
-    for (const Hypothesis& o : verdict.hypotheses)
-      if (&o != &h && !o.met) others_met = false;
-    if (!others_met) break;
-    verdict.status = Status::Degenerate;
-    nlohmann::json list = nlohmann::json::array();
-    const auto& degeneracies = sample.analysis().degeneracies;
-    for (std::size_t i = 0; i < degeneracies.size() && i < 10; ++i) {
-      nlohmann::json sites = nlohmann::json::array();  // a cospherical group may exceed n + 1 sites
-      for (SiteId s : degeneracies[i].simplex) sites.push_back(s.value());
-      list.push_back({{"assumption", to_string(degeneracies[i].assumption)}, {"simplex", sites}, {"detail", degeneracies[i].detail}});
-    }
-    verdict.witness = {{"degeneracies", degeneracies.size()}, {"first", list}};
-    verdict.detail = "general position fails (" + std::to_string(degeneracies.size()) +
-                     " degeneracies): the statement assumes it";
-    break;
+    if (h.met) continue;
+    if (h.kind != HypothesisKind::GeneralPosition) return;
+    failing += (failing.empty() ? "" : "; ") + h.name + " (" + h.actual + ")";
   }
+  if (failing.empty()) return;
+  verdict.status = Status::Degenerate;
+  nlohmann::json list = nlohmann::json::array();
+  const auto& degeneracies = sample.analysis().degeneracies;
+  for (std::size_t i = 0; i < degeneracies.size() && i < 10; ++i) {
+    nlohmann::json sites = nlohmann::json::array();  // a cospherical group may exceed n + 1 sites
+    for (SiteId s : degeneracies[i].simplex) sites.push_back(s.value());
+    list.push_back({{"assumption", to_string(degeneracies[i].assumption)}, {"simplex", sites}, {"detail", degeneracies[i].detail}});
+  }
+  verdict.witness = {{"degeneracies", degeneracies.size()}, {"first", list}};
+  verdict.detail = "general position fails: " + failing + "; the statement assumes it";
 }
 
 nlohmann::json critical_witness(SampleContext& sample, std::size_t i) {

@@ -108,7 +108,11 @@ static Ival clamp_cosine(const Ival& c) {
 }
 
 Ival angle_degrees(const std::vector<Ival>& u, const std::vector<Ival>& v) {
-  const Ival c = clamp_cosine(dot(u, v) / sqrt(squared_norm(u) * squared_norm(v)));
+  const Ival norms = squared_norm(u) * squared_norm(v);
+  // A vector whose certified length reaches 0 (a degenerate pole direction; fuzz_reconstruct)
+  // makes any angle possible.
+  if (norms.lower() <= 0) return Ival(Rational(0), Rational(180));
+  const Ival c = clamp_cosine(dot(u, v) / sqrt(norms));
   return acos(c) * Ival(180) / certified::pi();
 }
 

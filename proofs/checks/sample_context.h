@@ -225,7 +225,7 @@ std::vector<Ival> to_ival(const ExactPoint& x);
 std::vector<Ival> difference(const std::vector<Ival>& a, const std::vector<Ival>& b);
 Ival dot(const std::vector<Ival>& a, const std::vector<Ival>& b);
 Ival squared_norm(const std::vector<Ival>& a);
-/// ∠(u, v) in degrees, in [0, 180] (u, v ≠ 0).
+/// ∠(u, v) in degrees, in [0, 180]; all of [0, 180] when the enclosure of ‖u‖‖v‖ reaches 0.
 Ival angle_degrees(const std::vector<Ival>& u, const std::vector<Ival>& v);
 /// The acute angle between the lines through u and v, in degrees, in [0, 90].
 Ival line_angle_degrees(const std::vector<Ival>& u, const std::vector<Ival>& v);

@@ -67,4 +67,14 @@ TEST_CASE("rounded_decimal rounds outward and exactly", "[io][decimal]") {
   REQUIRE(rounded_decimal(Rational(-1, 3), 3, Rounding::Up) == "-0.333");
   REQUIRE(rounded_decimal(Rational(3, 100000), 2, Rounding::Up) == "3e-05");
   REQUIRE(rounded_decimal(Rational(70), 6, Rounding::Down) == "70");
+  // beyond the double range (get_d() is ±∞ or 0 there; fuzz regression reconstruct/decimal_beyond_doubles)
+  const Rational huge = Rational(mpz_class(1) << 1100) * 3, tiny = Rational(mpz_class(1), mpz_class(1) << 1100) * 3;
+  for (const Rational& q : {huge, tiny, -huge}) {
+    const std::string down = rounded_decimal(q, 6, Rounding::Down), up = rounded_decimal(q, 6, Rounding::Up);
+    INFO(down << " " << up);
+    REQUIRE(exact(down) <= q);
+    REQUIRE(exact(up) >= q);
+    REQUIRE(exact(up) - exact(down) <= abs(q) * 10 / Rational(100000));
+  }
+  REQUIRE(rounded_decimal(huge, 3, Rounding::Down) == "4.07e+331");  // 3·2^1100 = 4.0748…·10^331
 }

@@ -3,7 +3,8 @@
 // strictly less than π/2."
 //
 // Measured: (a) no critical point of h_P has µ = ∞ (exact critical points, certified ground
-// truth), minima excluded: they are the sample points, on Σ; (b) at random probe points with µ(x) = ∞ — x̌ at infinity on the ray from x̂ through x,
+// truth), minima excluded: they are the sample points, on Σ; one no farther from Σ than the
+// farthest sample point (P is on Σ up to rounding) is undecided; (b) at random probe points with µ(x) = ∞ — x̌ at infinity on the ray from x̂ through x,
 // so x̌ − x points along x − x̂ — the certified ∠(x − x̂, v_P(x)) with v_P(x) exact, < 90°.
 #include "flowcert/proofs/checks/check.h"
 
@@ -35,11 +36,28 @@ static Verdict run_lemma_3_1(const Check& check, SampleContext& sample) {
     probes.record(angle_degrees(outward, to_ival(p.gradient.vector)), Ival(90), w);
   }
   InstanceTally critical(Bound::AtMost);
+  Rational sample_distance_from_sigma = 0;  // max over p of the certified upper end of s(p)
+  for (std::uint32_t p = 0; p < sample.points().size(); ++p)
+    sample_distance_from_sigma = std::max(sample_distance_from_sigma, sample.site_truth(SiteId(p)).truth.distance.upper());
   const auto& truth = sample.critical_truth();
   const auto& points = sample.critical_points();
   for (std::size_t i = 0; i < truth.size(); ++i) {
     // minima are the sample points, on Σ by hypothesis (off it by rounding only): x ∉ Σ excludes them
     if (points[i].index == 0 || !truth[i].truth.centre_at_infinity) continue;
+    // P is on Σ only up to rounding: a critical point no farther from Σ than the farthest sample
+    // point — the midpoint of two sample points 10⁻¹⁵ apart, both just outside (fuzz_theorem_check)
+    // — may lie on or inside Σ for the exact sample the doubles stand for: undecided.
+    const std::optional<bool> beyond_rounding =
+        compare(truth[i].truth.distance, Bound::Above, Ival(sample_distance_from_sigma));
+    if (beyond_rounding != std::optional<bool>(true)) {
+      // a count of 0 or 1 violations: an enclosure straddling the bound
+      critical.record(Ival(Rational(0), Rational(1)), Ival(Rational(1, 2)), [&] {
+        nlohmann::json w = critical_witness(sample, i);
+        w["within_rounding_of_sigma"] = true;
+        return w;
+      });
+      continue;
+    }
     critical.record_decided(false, 1, [&] { return critical_witness(sample, i); });
   }
   v.bound = 90;

@@ -330,7 +330,9 @@ TEST_CASE("cocircular input gives degenerate, with the offending simplices", "[c
   PointSet circle = surfaces::exact_circle_points(Rational(1), 24, 3);
   auto s = SampleContext::from_points("exact circle", circle, surfaces::make_surface("circle:r=1"), test_options());
   REQUIRE(!s->analysis().general_position());
-  for (const char* id : {"thm-3.3", "lem-3.7"}) {
+  // prop-6.1 has two general-position hypotheses (h_P's and h_P1's), both failing here: still
+  // degenerate (fuzz_theorem_check found it hypothesis-unmet)
+  for (const char* id : {"thm-3.3", "lem-3.7", "prop-6.1"}) {
     const Verdict v = run(id, *s);
     REQUIRE(v.status == Status::Degenerate);
     REQUIRE(v.witness["degeneracies"].get<std::size_t>() > 0);
@@ -353,6 +355,26 @@ TEST_CASE("Lemma 3.5 and Corollary 3.6 need eps <= 1/2 for their arcsin bound", 
     REQUIRE(v.hypotheses.back().name.find("1/2") != std::string::npos);
     REQUIRE(!v.hypotheses.back().met);
   }
+}
+
+TEST_CASE("Lemma 3.1: a saddle no farther from Sigma than the sample's rounding is undecided, not a violation",
+          "[checks][ch3]") {
+  // Two ellipse points 2e-9 apart, pushed 2e-13 and 1e-13 outward (P ⊂ Σ up to 2^-40): the saddle
+  // at their midpoint lies outside S (µ = ∞), 1.5e-13 from Σ — closer than the farthest sample
+  // point, so the exact sample these doubles stand for may have it on Σ (fuzz_theorem_check
+  // found lem-3.1 "violated" by such a pair).
+  const auto on_ellipse = [](double t, double push) {
+    const double x = 2 * std::cos(t), y = std::sin(t), nx = x / 4, ny = y, norm = std::hypot(nx, ny);
+    return std::vector<double>{x + push * nx / norm, y + push * ny / norm};
+  };
+  PointSet points(2, false, ArithmeticMode::DoubleInput);
+  for (const auto& p : {on_ellipse(1.0, 2e-13), on_ellipse(1.0 + 1e-9, 1e-13), on_ellipse(3.0, 0), on_ellipse(4.5, 0)})
+    points.add_double(p, 0.0);
+  auto s = SampleContext::from_points("a close pair just outside", points, ellipse(), test_options());
+  const Verdict v = run("lem-3.1", *s);
+  REQUIRE(v.hypotheses_met());
+  REQUIRE(v.status != Status::Violated);
+  REQUIRE(v.measured["critical_points_with_infinite_mu"]["instances_undecided"].get<int>() >= 1);
 }
 
 TEST_CASE("a check whose certified arithmetic leaves its domain is inconclusive, not a crash", "[checks][hostile]") {

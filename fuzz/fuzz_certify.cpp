@@ -10,7 +10,7 @@
 //  - a spot check at a decoded point x = X(u) of Σ (MPFI): d(x, P) ≤ upper(P)·f(x), i.e. the
 //    certified lower end of d(x, P) is at most upper(P) times the upper end of f(x);
 //  - certify_delta: delta_lower ≥ 0, and 0 when two points coincide; offset_upper ≥ 0, and
-//    > 0 when a point was pushed off Σ by a non-zero offset.
+//    > 0 when a point was pushed off Σ (decided exactly by the implicit equation).
 #include "flowcert/kernel/certified/interval.h"
 #include "flowcert/proofs/surfaces/epsilon_certificate.h"
 #include "flowcert/proofs/surfaces/surface.h"
@@ -59,7 +59,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   bool pushed_off = false;
   for (int k = 0; k < count; ++k) {
     SamplePoint p = fuzz::surface_point(surface, in);
-    if (fuzz::push_off(surface, in, p)) pushed_off = true;
+    if (fuzz::push_off(surface, in, p)) {
+      // moved, but along Σ on a flat side (the stadium) it stays on Σ: decided exactly
+      std::vector<Rational> x;
+      for (int i = 0; i < surface.dimension(); ++i) x.emplace_back(p[static_cast<std::size_t>(i)]);
+      pushed_off = pushed_off || surface.implicit(x) != 0;
+    }
     points.push_back(p);
   }
   const EpsilonBounds e = certify_epsilon(surface, points, small_budget());

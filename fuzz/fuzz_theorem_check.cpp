@@ -8,8 +8,8 @@
 //  - the verdict names the check; holds needs every hypothesis met; hypothesis-unmet needs an
 //    unmet premise; degenerate an unmet general-position hypothesis; violated needs every
 //    hypothesis met and a witness; holds carries no witness;
-//  - measured and bound values are finite; a holding comparison has margin ≥ 0, a violated
-//    one margin ≤ 0 (the margin is certified and rounded down, proofs/checks/verdict.h);
+//  - measured and bound values are finite; a holding verdict has margin ≥ 0 (the margin is
+//    certified and rounded down, proofs/checks/verdict.h);
 //  - the verdict's JSON reads back (verdict_from_json, as `flowcert merge` and `report` read
 //    it) to the same JSON.
 #include "flowcert/io/point_io.h"
@@ -85,10 +85,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (v.worst) complain(std::isfinite(*v.worst), "a finite measured value");
     if (v.bound) complain(std::isfinite(*v.bound), "a finite bound");
-    if (const std::optional<double> margin = v.margin()) {
+    // (violated may come from a secondary family of instances while the headline margin is
+    // positive: lem-3.1's critical points with µ = ∞ beside its probe angles)
+    if (const std::optional<double> margin = v.margin())
       if (v.status == checks::Status::Holds) complain(*margin >= 0, "holds: margin ≥ 0");
-      if (v.status == checks::Status::Violated) complain(*margin <= 0, "violated: margin ≤ 0");
-    }
     nlohmann::json back;
     try {
       back = checks::to_json(checks::verdict_from_json(j, "fuzz"));

@@ -2,7 +2,7 @@
 // PATH (directories recursively, in sorted order) to LLVMFuzzerTestOneInput once. Built with
 // any compiler, so ctest runs the committed corpora and regressions on every build; a violated
 // invariant aborts with the file name printed just before. At the end it prints the mean time
-// per input and the slowest inputs (the work per input bounds a campaign's executions/s).
+// and median per input and the slowest inputs (the work per input bounds a campaign's executions/s).
 #include "fuzz/fuzz_check.h"
 
 #include <algorithm>
@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
   std::cout << "replayed " << files.size() << " inputs";
   if (!files.empty()) {
     std::sort(seconds.rbegin(), seconds.rend());
-    std::cout << " in " << total << " s (mean " << 1e3 * total / static_cast<double>(files.size()) << " ms); slowest:";
+    std::cout << " in " << total << " s (mean " << 1e3 * total / static_cast<double>(files.size()) << " ms, median "
+              << 1e3 * seconds[seconds.size() / 2].first << " ms); slowest:";
     for (std::size_t i = 0; i < seconds.size() && i < 3; ++i)
       std::cout << " " << fs::path(seconds[i].second).filename().string() << " " << 1e3 * seconds[i].first << " ms";
   }

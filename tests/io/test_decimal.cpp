@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <vector>
 
 using namespace flowcert;
 
@@ -69,7 +70,7 @@ TEST_CASE("rounded_decimal rounds outward and exactly", "[io][decimal]") {
   REQUIRE(rounded_decimal(Rational(70), 6, Rounding::Down) == "70");
   // beyond the double range (get_d() is ±∞ or 0 there; fuzz regression reconstruct/decimal_beyond_doubles)
   const Rational huge = Rational(mpz_class(1) << 1100) * 3, tiny = Rational(mpz_class(1), mpz_class(1) << 1100) * 3;
-  for (const Rational& q : {huge, tiny, -huge}) {
+  for (const Rational& q : std::vector<Rational>{huge, tiny, Rational(-huge)}) {
     const std::string down = rounded_decimal(q, 6, Rounding::Down), up = rounded_decimal(q, 6, Rounding::Up);
     INFO(down << " " << up);
     REQUIRE(exact(down) <= q);

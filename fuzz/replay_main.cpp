@@ -1,12 +1,14 @@
 // Replays fuzz inputs without libFuzzer: `TARGET_replay PATH...` feeds every file under each
 // PATH (directories recursively, in sorted order) to LLVMFuzzerTestOneInput once. Built with
 // any compiler, so ctest runs the committed corpora and regressions on every build; a violated
-// invariant aborts with the file name printed just before. At the end it prints the mean time
+// invariant aborts with the file name printed just before. With FLOWCERT_REPLAY_TIMES set it
+// prints "milliseconds path" per input (fuzz/trim_corpus uses it). At the end it prints the mean time
 // and median per input and the slowest inputs (the work per input bounds a campaign's executions/s).
 #include "fuzz/fuzz_check.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
   }
   std::sort(files.begin(), files.end());
   std::vector<std::pair<double, std::string>> seconds;  // per input
+  const bool per_input = std::getenv("FLOWCERT_REPLAY_TIMES") != nullptr;
   double total = 0;
   for (const fs::path& file : files) {
     std::ifstream in(file, std::ios::binary);
@@ -40,6 +43,7 @@ int main(int argc, char** argv) {
     LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     seconds.emplace_back(s, file.string());
+    if (per_input) std::cout << 1e3 * s << " " << file.string() << "\n";
     total += s;
   }
   std::cout << "replayed " << files.size() << " inputs";

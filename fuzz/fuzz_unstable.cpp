@@ -22,8 +22,11 @@
 #include "fuzz/fuzz_check.h"
 #include "flowcert/io/point_io.h"
 
+#include <algorithm>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 using namespace flowcert;

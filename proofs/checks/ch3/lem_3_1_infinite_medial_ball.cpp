@@ -8,6 +8,8 @@
 // so x̌ − x points along x − x̂ — the certified ∠(x − x̂, v_P(x)) with v_P(x) exact, < 90°.
 #include "flowcert/proofs/checks/check.h"
 
+#include <optional>
+
 namespace flowcert::checks {
 
 static Verdict run_lemma_3_1(const Check& check, SampleContext& sample) {
@@ -36,9 +38,17 @@ static Verdict run_lemma_3_1(const Check& check, SampleContext& sample) {
     probes.record(angle_degrees(outward, to_ival(p.gradient.vector)), Ival(90), w);
   }
   InstanceTally critical(Bound::AtMost);
-  Rational sample_distance_from_sigma = 0;  // max over p of the certified upper end of s(p)
-  for (std::uint32_t p = 0; p < sample.points().size(); ++p)
-    sample_distance_from_sigma = std::max(sample_distance_from_sigma, sample.site_truth(SiteId(p)).truth.distance.upper());
+  // max over p of the certified upper end of s(p), computed only if a critical point needs it
+  // (the sites' ground truth is otherwise not needed here)
+  std::optional<Rational> sample_distance_from_sigma;
+  const auto distance_from_sigma = [&]() -> const Rational& {
+    if (!sample_distance_from_sigma) {
+      sample_distance_from_sigma = Rational(0);
+      for (std::uint32_t p = 0; p < sample.points().size(); ++p)
+        sample_distance_from_sigma = std::max(*sample_distance_from_sigma, sample.site_truth(SiteId(p)).truth.distance.upper());
+    }
+    return *sample_distance_from_sigma;
+  };
   const auto& truth = sample.critical_truth();
   const auto& points = sample.critical_points();
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -48,7 +58,7 @@ static Verdict run_lemma_3_1(const Check& check, SampleContext& sample) {
     // point — the midpoint of two sample points 10⁻¹⁵ apart, both just outside (fuzz_theorem_check)
     // — may lie on or inside Σ for the exact sample the doubles stand for: undecided.
     const std::optional<bool> beyond_rounding =
-        compare(truth[i].truth.distance, Bound::Above, Ival(sample_distance_from_sigma));
+        compare(truth[i].truth.distance, Bound::Above, Ival(distance_from_sigma()));
     if (beyond_rounding != std::optional<bool>(true)) {
       // a count of 0 or 1 violations: an enclosure straddling the bound
       critical.record(Ival(Rational(0), Rational(1)), Ival(Rational(1, 2)), [&] {

@@ -37,7 +37,7 @@ using json = nlohmann::json;
 // ---- check -----------------------------------------------------------------------------------
 
 struct CheckArguments {
-  bool list = false, quiet = false, weighted = false, exact_input = false;
+  bool list = false, quiet = false, weighted = false, exact_input = false, exact = false;
   std::string theorems, suite, surface, points, json, shard;
   std::vector<double> eps;
   std::uint64_t seeds = 1;
@@ -58,6 +58,8 @@ int run_check(const CheckArguments& args) {
   const std::vector<const Check*> checks = select_checks(args.theorems);
   if ((args.weighted || args.exact_input) && args.points.empty())
     throw InputError("--weighted and --exact-input apply to --points FILE");
+  if (args.exact && !args.points.empty())
+    throw InputError("--exact makes --surface/--eps samples; a point file's rationals are read with --exact-input");
   const int modes = !args.suite.empty() + !args.points.empty() + (!args.surface.empty() && args.points.empty());
   if (modes != 1)
     throw InputError("give one of --suite quick|full, --surface SPEC --eps E,..., or --points FILE [--surface SPEC]");
@@ -90,9 +92,9 @@ int run_check(const CheckArguments& args) {
       if (args.seeds < 1) throw InputError("--seeds must be at least 1");
       if (args.delta_ratio < 0) throw InputError("--delta-ratio must be non-negative");
       for (std::uint64_t seed = 1; seed <= args.seeds; ++seed)
-        for (double e : args.eps) suite.samples.push_back({args.surface, e, seed, args.delta_ratio});
-    } else if (args.delta_ratio > 0) {
-      throw InputError("--delta-ratio applies to --surface/--eps samples, not to a built-in suite");
+        for (double e : args.eps) suite.samples.push_back({args.surface, e, seed, args.delta_ratio, args.exact});
+    } else if (args.delta_ratio > 0 || args.exact) {
+      throw InputError(std::string(args.exact ? "--exact" : "--delta-ratio") + " applies to --surface/--eps samples, not to a built-in suite");
     }
     if (args.shard.empty()) {
       verdicts = run_suite(suite, checks, progress.callback(), args.threads);
@@ -258,6 +260,9 @@ Command register_check(CLI::App& app) {
   sub->add_option("--points", args->points, "run on an existing point file (with --surface for ground truth)");
   sub->add_flag("--weighted", args->weighted, "with --points: the last column is the weight");
   sub->add_flag("--exact-input", args->exact_input, "with --points: read coordinates as exact rationals");
+  sub->add_flag("--exact", args->exact,
+                "with --surface/--eps: samples of exact rationals on the surface (P ⊂ Σ exactly; circle, ellipse, "
+                "sphere, spheroid, ellipsoid, torus, torus-in-sphere)");
   sub->add_option("--probes", args->probes, "random probe points per sample")->check(within(0L, kMaxProbes));
   sub->add_option("--inflow-budget", args->inflow_budget,
                   "R³ sites up to which prop-2.14/prop-2.20 compute every stable manifold (default 400; cost ≈ N^1.65)")

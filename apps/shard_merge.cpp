@@ -24,7 +24,7 @@ json run_description(const checks::SuiteDefinition& suite, const std::vector<con
   for (const checks::Check* c : checks) run["checks"].push_back(c->id);
   run["samples"] = json::array();
   for (const SuiteSample& s : suite.samples)
-    run["samples"].push_back({{"surface", s.surface}, {"eps", s.eps}, {"seed", s.seed}, {"delta_ratio", s.delta_ratio}});
+    run["samples"].push_back({{"surface", s.surface}, {"eps", s.eps}, {"seed", s.seed}, {"delta_ratio", s.delta_ratio}, {"exact", s.exact}});
   return run;
 }
 
@@ -43,7 +43,7 @@ std::vector<SuiteSample> run_samples(const json& run) {
   std::vector<SuiteSample> samples;
   for (const json& s : run.at("samples"))
     samples.push_back({s.at("surface").get<std::string>(), s.at("eps").get<double>(), s.at("seed").get<std::uint64_t>(),
-                       s.at("delta_ratio").get<double>()});
+                       s.at("delta_ratio").get<double>(), s.value("exact", false)});
   return samples;
 }
 

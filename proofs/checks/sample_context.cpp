@@ -174,12 +174,21 @@ static std::vector<surfaces::SamplePoint> to_samples(const PointSet& points) {
 
 std::unique_ptr<SampleContext> SampleContext::sample_surface(std::shared_ptr<const Surface> surface,
                                                              double eps, double delta_ratio,
-                                                             const SampleOptions& options) {
-  const auto sample = surfaces::sample_epsilon(*surface, eps, options.seed, delta_ratio);
+                                                             const SampleOptions& options, bool exact) {
   std::ostringstream label;
   label << surface->spec() << " eps<=" << eps;
   if (delta_ratio > 0) label << " delta/eps>=" << delta_ratio;
+  if (exact) label << " exact";
   label << " seed " << options.seed;
+  if (exact) {
+    surfaces::ExactSurfaceSample sample = surfaces::sample_epsilon_exact(*surface, eps, options.seed, delta_ratio);
+    std::unique_ptr<SampleContext> context(new SampleContext(label.str(), std::move(sample.points), surface, options));
+    context->target_epsilon = eps;
+    // the cover proved ε(P̃) ≤ sample.target for the rounded points; the rationals are within η
+    context->adopt(surfaces::exact_sample_bounds(*surface, context->points(), sample.target));
+    return context;
+  }
+  const auto sample = surfaces::sample_epsilon(*surface, eps, options.seed, delta_ratio);
   std::unique_ptr<SampleContext> context(
       new SampleContext(label.str(), to_point_set(sample, surface->dimension()), surface, options));
   context->target_epsilon = eps;
@@ -199,11 +208,21 @@ std::unique_ptr<SampleContext> SampleContext::from_points(std::string label, Poi
       throw InputError("the points are " + std::to_string(context->points().dimension()) +
                        "-dimensional but surface " + surface->spec() + " lives in R^" +
                        std::to_string(surface->dimension()));
-    const auto sample = to_samples(context->points());
-    context->epsilon_ = surfaces::certify_epsilon(*surface, sample);
-    context->spacing_ = surfaces::certify_delta(*surface, sample);
+    if (context->points().mode() == ArithmeticMode::ExactRational) {
+      context->adopt(surfaces::exact_sample_bounds(*surface, context->points()));
+    } else {
+      const auto sample = to_samples(context->points());
+      context->epsilon_ = surfaces::certify_epsilon(*surface, sample);
+      context->spacing_ = surfaces::certify_delta(*surface, sample);
+    }
   }
   return context;
+}
+
+void SampleContext::adopt(const surfaces::ExactSampleBounds& bounds) {
+  epsilon_ = bounds.epsilon;
+  spacing_ = bounds.spacing;
+  exactly_on_surface_ = bounds.on_surface;
 }
 
 Rational SampleContext::epsilon_rational() const {
@@ -581,6 +600,13 @@ Hypothesis SampleContext::samples_on_surface() const {
   // The thesis takes P ⊂ Σ. Samples are doubles: X(u) rounded, off Σ by a few ulps. We accept
   // max s(p)/f(p̂) ≤ 2^-40 as "on Σ" (docs/checks.md); noisy samples fail this hypothesis.
   Hypothesis h;
+  if (exactly_on_surface_) {  // exact rationals with F(p) = 0 decided for every p
+    h.name = "P ⊂ Σ (exact rationals)";
+    h.required = "F(p) = 0 for every p";
+    h.actual = "F(p) = 0 for all " + std::to_string(points().size());
+    h.met = true;
+    return h;
+  }
   h.name = "P ⊂ Σ (up to rounding to doubles)";
   h.required = "max s(p)/f(p̂) <= 2^-40";
   if (!spacing_) {

@@ -114,11 +114,14 @@ struct SampleOptions {
 
 class SampleContext {
  public:
-  /// A sample of `surface` by the adapted ε-sampler (certified ε ≤ eps), δ/ε ≥ delta_ratio if > 0.
+  /// A sample of `surface` by the adapted ε-sampler (certified ε ≤ eps), δ/ε ≥ delta_ratio if > 0;
+  /// `exact`: every point a rational exactly on Σ (surfaces::sample_epsilon_exact), so that P ⊂ Σ
+  /// holds exactly.
   static std::unique_ptr<SampleContext> sample_surface(std::shared_ptr<const Surface> surface,
                                                        double eps, double delta_ratio,
-                                                       const SampleOptions& options);
-  /// An existing point set; with a surface the ε certificate is computed.
+                                                       const SampleOptions& options, bool exact = false);
+  /// An existing point set; with a surface the ε certificate is computed (for exact-rational
+  /// points through the nearest doubles, surfaces::exact_sample_bounds).
   static std::unique_ptr<SampleContext> from_points(std::string label, PointSet points,
                                                     std::shared_ptr<const Surface> surface,
                                                     const SampleOptions& options);
@@ -205,6 +208,8 @@ class SampleContext {
   SampleOptions options_;
   std::optional<surfaces::EpsilonBounds> epsilon_;
   std::optional<surfaces::SampleBounds> spacing_;
+  bool exactly_on_surface_ = false;  ///< exact rationals, F(p) = 0 decided for every p
+  void adopt(const surfaces::ExactSampleBounds& bounds);
   std::optional<std::vector<CriticalPoint>> critical_;
   std::optional<std::vector<CriticalTruth>> truth_;
   std::optional<std::vector<Poles>> poles_;

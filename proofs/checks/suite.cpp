@@ -109,7 +109,7 @@ std::vector<Verdict> run_suite(const SuiteDefinition& suite, const std::vector<c
     options.seed = s.seed;
     tell("sampling " + s.surface);
     std::shared_ptr<const Surface> surface = surfaces::make_surface(s.surface);
-    auto sample = SampleContext::sample_surface(surface, s.eps, s.delta_ratio, options);
+    auto sample = SampleContext::sample_surface(surface, s.eps, s.delta_ratio, options, s.exact);
     ++done;
     auto step = [&](const std::string& what, std::size_t, std::size_t) {
       tell(what);

@@ -13,6 +13,7 @@ struct SuiteSample {
   double eps = 0.1;     ///< sampler target; the checks use the certified bound
   std::uint64_t seed = 1;
   double delta_ratio = 0;  ///< > 0: a tight (ε, δ)-sample with δ/ε ≥ this (certified δ reported)
+  bool exact = false;      ///< every point a rational exactly on Σ (surfaces::sample_epsilon_exact)
 };
 
 struct SuiteDefinition {

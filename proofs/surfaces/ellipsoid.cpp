@@ -1,5 +1,7 @@
 #include "flowcert/proofs/surfaces/ellipsoid.h"
 
+#include "flowcert/proofs/surfaces/rational_trig.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -127,6 +129,10 @@ Ellipsoid::Ellipsoid(std::string family, std::string spec, std::vector<Rational>
     in_k_.push_back(e * e == emin2_);
     alpha_.push_back(in_k_.back() ? Rational(0) : (e * e - emin2_) / e);
   }
+}
+
+std::optional<std::vector<Rational>> Ellipsoid::exact_point_near(int patch, const double* u) const {
+  return trigonometric_exact_point(*this, patch, u);
 }
 
 std::vector<ParamBox> Ellipsoid::parameter_domain() const {

@@ -38,6 +38,7 @@ class Ellipsoid : public ParametricSurface<Ellipsoid> {
   std::string spec() const override { return spec_; }
   int dimension() const override { return static_cast<int>(e_.size()); }
   std::vector<ParamBox> parameter_domain() const override;
+  std::optional<std::vector<Rational>> exact_point_near(int patch, const double* u) const override;
   Ival medial_distance(const std::vector<Rational>& z) const override;
   Ival min_feature_size() const override;
   double feature_size_double(int patch, const double* u) const override;

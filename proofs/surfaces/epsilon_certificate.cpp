@@ -198,7 +198,8 @@ EpsilonBounds certify_epsilon(const Surface& s, const std::vector<SamplePoint>& 
   return out;
 }
 
-std::size_t cover_to_target(const Surface& s, SampleIndex& index, double target, double fill) {
+std::size_t cover_to_target(const Surface& s, SampleIndex& index, double target, double fill,
+                            const SamplePlacer& place) {
   const PrecisionScope precision(64);
   std::priority_queue<Node> heap;
   const std::size_t before = index.size();
@@ -220,7 +221,11 @@ std::size_t cover_to_target(const Surface& s, SampleIndex& index, double target,
     const auto e = extents(s, node.box);
     const double diameter = std::hypot(e[0], e[1]);
     if (!node.filled && diameter <= fill * target * s.feature_size_double(node.box.patch, c.data())) {
-      index.insert(s.point_double(node.box.patch, c.data()));
+      if (!place) {
+        index.insert(s.point_double(node.box.patch, c.data()));
+      } else if (const std::optional<SamplePoint> x = place(node.box.patch, c)) {
+        index.insert(*x);
+      }
       Node again = evaluate(s, index, node.box);
       again.filled = true;
       push(std::move(again));
@@ -233,22 +238,34 @@ std::size_t cover_to_target(const Surface& s, SampleIndex& index, double target,
   return index.size() - before;
 }
 
-SampleBounds certify_delta(const Surface& s, const std::vector<SamplePoint>& points) {
+namespace {
+
+// δ(P) and the offsets of P from Σ. `points` are the doubles the grid index works on; `exact`,
+// when given, holds the rationals they stand for (site i ↔ points[i], each within `slack` of
+// it): ground truth and distances are then taken at the rationals, and a point on Σ exactly
+// (F(p) = 0) has offset 0.
+SampleBounds delta_bounds(const Surface& s, const std::vector<SamplePoint>& points, const PointSet* exact,
+                          double slack) {
   SampleBounds out;
   if (points.size() < 2) return out;
   const int n = s.dimension();
   SampleIndex index(n, default_cell(s, points.size()));
   for (const SamplePoint& p : points) index.insert(p);
+  auto coordinate = [&](std::size_t i, int a) {
+    return exact ? exact->interval(SiteId(static_cast<std::uint32_t>(i)), a) : Interval(points[i][static_cast<std::size_t>(a)]);
+  };
   double delta = kInf, offset = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const SamplePoint& p = points[i];
-    const GroundTruth g = s.ground_truth(rational(p, n));
+    const std::vector<Rational> z = exact ? exact->exact_point(SiteId(static_cast<std::uint32_t>(i))) : rational(p, n);
+    const GroundTruth g = s.ground_truth(z);
     const double f_upper = upper_double(g.feature_size);
     const double f_lower = lower_double(g.feature_size);
-    offset = std::max(offset, f_lower > 0 ? upper_double(g.distance / Ival(Rational(f_lower))) : kInf);
+    if (!(exact && s.side(z) == CGAL::ON_ORIENTED_BOUNDARY))
+      offset = std::max(offset, f_lower > 0 ? upper_double(g.distance / Ival(Rational(f_lower))) : kInf);
     const std::size_t q = index.nearest(p, i);
     const double d_est = std::sqrt(SampleIndex::squared(p, points[q], n));
-    const long rings = static_cast<long>(std::ceil(d_est / index.cell())) + 2;
+    const long rings = static_cast<long>(std::ceil((d_est + 2 * slack) / index.cell())) + 2;
     double min_lower = kInf;
     bool duplicate = false;
     {
@@ -256,20 +273,68 @@ SampleBounds certify_delta(const Surface& s, const std::vector<SamplePoint>& poi
       index.for_each_in_rings(p, rings, [&](std::uint32_t j) {
         if (j == i) return;
         Interval d2(0);
-        for (int a = 0; a < n; ++a) d2 += CGAL::square(Interval(p[a]) - Interval(points[j][a]));
+        for (int a = 0; a < n; ++a) d2 += CGAL::square(coordinate(i, a) - coordinate(j, a));
         if (d2.sup() == 0) duplicate = true;
         min_lower = std::min(min_lower, d2.inf());
       });
     }
     if (duplicate) ++out.duplicates;
-    // Unvisited points are farther than (rings − 1)·cell (sample_index.h).
-    const double far = static_cast<double>(rings - 1) * index.cell() * (1 - 1e-12);
+    // Unvisited points are farther than (rings − 1)·cell from p (sample_index.h), so farther
+    // than that less 2·slack from the rational p stands for.
     RoundingGuard guard;
+    const double far = (Interval(static_cast<double>(rings - 1)) * Interval(index.cell()) * Interval(1 - 1e-12) -
+                        Interval(2) * Interval(slack)).inf();
     const double d_lower = std::min(CGAL::sqrt(Interval(min_lower)).inf(), far);
     delta = std::min(delta, (Interval(d_lower) / Interval(f_upper)).inf());
   }
   out.delta_lower = std::max(0.0, delta);
   out.offset_upper = offset;
+  return out;
+}
+
+}  // namespace
+
+SampleBounds certify_delta(const Surface& s, const std::vector<SamplePoint>& points) {
+  return delta_bounds(s, points, nullptr, 0);
+}
+
+double rounding_distance(const PointSet& points) {
+  // max ‖p − p̃‖ over the sites, p̃ the nearest doubles: exact squares, rounded up at the end
+  Rational worst = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const SiteId id(static_cast<std::uint32_t>(i));
+    Rational d2 = 0;
+    for (int a = 0; a < points.dimension(); ++a) {
+      const Rational d = points.exact(id, a) - Rational(points.approx(id, a));
+      d2 += d * d;
+    }
+    worst = std::max(worst, d2);
+  }
+  return upper_double(sqrt(Ival(worst)));
+}
+
+std::vector<SamplePoint> rounded_points(const PointSet& points) {
+  std::vector<SamplePoint> out(points.size(), SamplePoint{0, 0, 0});
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int a = 0; a < points.dimension(); ++a)
+      out[i][static_cast<std::size_t>(a)] = points.approx(SiteId(static_cast<std::uint32_t>(i)), a);
+  return out;
+}
+
+ExactSampleBounds exact_sample_bounds(const Surface& s, const PointSet& points, double rounded_epsilon_proven) {
+  ExactSampleBounds out;
+  const std::vector<SamplePoint> rounded = rounded_points(points);
+  out.rounding = rounding_distance(points);
+  out.epsilon = certify_epsilon(s, rounded);
+  const PrecisionScope precision(64);
+  const Ival shift = Ival(Rational(out.rounding)) / s.min_feature_size();  // η/f₀
+  const double upper = std::min(out.epsilon.upper, rounded_epsilon_proven);
+  out.epsilon.upper = upper_double(Ival(Rational(upper)) + shift);
+  out.epsilon.lower = std::max(0.0, lower_double(Ival(Rational(out.epsilon.lower)) - shift));
+  out.spacing = delta_bounds(s, rounded, &points, out.rounding);
+  out.on_surface = points.size() > 0;
+  for (std::size_t i = 0; i < points.size() && out.on_surface; ++i)
+    out.on_surface = s.side(points.exact_point(SiteId(static_cast<std::uint32_t>(i)))) == CGAL::ON_ORIENTED_BOUNDARY;
   return out;
 }
 

@@ -1,10 +1,12 @@
 #include "flowcert/proofs/surfaces/samplers.h"
 
+#include "flowcert/io/input_error.h"
 #include "flowcert/proofs/surfaces/random_samples.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 namespace flowcert::surfaces {
 
@@ -65,10 +67,9 @@ struct AreaSampler {
   }
 };
 
-}  // namespace
-
-std::vector<SamplePoint> sample_epsilon(const Surface& s, double eps, std::uint64_t seed,
-                                        double delta_ratio) {
+// The dart throwing and cover of sample_epsilon; `place` (SamplePlacer) puts each point.
+std::vector<SamplePoint> place_epsilon_sample(const Surface& s, double eps, std::uint64_t seed,
+                                              double delta_ratio, const SamplePlacer& place) {
   SampleRandom random(seed);
   AreaSampler sampler(s);
   const double f0 = lower_double(s.min_feature_size());
@@ -84,12 +85,46 @@ std::vector<SamplePoint> sample_epsilon(const Surface& s, double eps, std::uint6
     if (index.any_within(x, c * eps * s.feature_size_double(patch, u.data()))) {
       ++misses;
     } else {
-      index.insert(x);
+      if (!place) {
+        index.insert(x);
+      } else if (const std::optional<SamplePoint> placed = place(patch, u)) {
+        index.insert(*placed);
+      }
       misses = 0;
     }
   }
-  cover_to_target(s, index, eps, delta_ratio > 0 ? 0.1 : 0.25);
+  cover_to_target(s, index, eps, delta_ratio > 0 ? 0.1 : 0.25, place);
   return index.points();
+}
+
+}  // namespace
+
+std::vector<SamplePoint> sample_epsilon(const Surface& s, double eps, std::uint64_t seed,
+                                        double delta_ratio) {
+  return place_epsilon_sample(s, eps, seed, delta_ratio, {});
+}
+
+ExactSurfaceSample sample_epsilon_exact(const Surface& s, double eps, std::uint64_t seed,
+                                        double delta_ratio) {
+  const double probe[2] = {0.5, 0.5};
+  if (!s.exact_point_near(s.parameter_domain().front().patch, probe))
+    throw InputError("surface " + s.spec() + " has no rational parametrisation: exact samples exist for " +
+                     "circle, ellipse, sphere, spheroid, ellipsoid, torus and torus-in-sphere");
+  ExactSurfaceSample out{PointSet(s.dimension(), false, ArithmeticMode::ExactRational), {},
+                         eps * (1 - std::ldexp(1.0, -30))};
+  std::set<std::vector<Rational>> seen;
+  const SamplePlacer place = [&](int patch, const std::array<double, 2>& u) -> std::optional<SamplePoint> {
+    std::optional<std::vector<Rational>> p = s.exact_point_near(patch, u.data());
+    if (!p) throw std::logic_error("exact_point_near: no rational point of " + s.spec() + " near a parameter");
+    if (!seen.insert(*p).second) return std::nullopt;
+    out.points.add_exact(*p, 0);
+    const SiteId id(static_cast<std::uint32_t>(out.points.size() - 1));
+    SamplePoint rounded{0, 0, 0};
+    for (int a = 0; a < s.dimension(); ++a) rounded[static_cast<std::size_t>(a)] = out.points.approx(id, a);
+    return rounded;
+  };
+  out.rounded = place_epsilon_sample(s, out.target, seed, delta_ratio, place);
+  return out;
 }
 
 std::vector<SamplePoint> sample_uniform(const Surface& s, std::size_t n, std::uint64_t seed) {

@@ -17,6 +17,19 @@ namespace flowcert::surfaces {
 /// raised to match and holes are filled at their centres only; the caller certifies δ.
 std::vector<SamplePoint> sample_epsilon(const Surface& surface, double eps, std::uint64_t seed,
                                         double delta_ratio = 0);
+/// The same construction with every point exactly on Σ (issue [3d-checks], item 6): each dart
+/// and cover point is the rational point of Σ near its parameter's image
+/// (Surface::exact_point_near; a point already drawn is not added twice). The cover certifies
+/// ε(P̃) ≤ target for the doubles P̃ nearest the rationals (`rounded[i]` ↔ site i of `points`);
+/// exact_sample_bounds (epsilon_certificate.h) carries such bounds over to the rationals.
+/// Throws InputError for a surface without a rational parametrisation.
+struct ExactSurfaceSample {
+  PointSet points;                   ///< exact rationals, F(p) = 0 for every p
+  std::vector<SamplePoint> rounded;  ///< the nearest doubles, coordinate by coordinate
+  double target = 0;                 ///< certified ε(rounded) ≤ target = eps·(1 − 2⁻³⁰)
+};
+ExactSurfaceSample sample_epsilon_exact(const Surface& surface, double eps, std::uint64_t seed,
+                                        double delta_ratio = 0);
 /// n points uniform with respect to area (length); ε is reported, not promised.
 std::vector<SamplePoint> sample_uniform(const Surface& surface, std::size_t n, std::uint64_t seed);
 /// Moves every point along the normal of its closest parameter by relative·f·U(−1, 1).

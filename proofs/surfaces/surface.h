@@ -21,6 +21,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,9 @@ class Surface {
   /// ... and in plain doubles (only for choosing candidates and sample positions).
   virtual std::array<double, 3> point_double(int patch, const double* u) const = 0;
   std::vector<Ival> point(const ParamBox& box) const;
+  /// A rational point exactly on Σ near X(u) (within about 2⁻¹⁶ of u's angles; F = 0 verified
+  /// exactly), for families with a rational parametrisation (rational_trig.h); nullopt otherwise.
+  virtual std::optional<std::vector<Rational>> exact_point_near(int patch, const double* u) const;
 
   /// The implicit function F (exact on a rational point; Ad for the gradient).
   virtual Rational implicit(const std::vector<Rational>& x) const = 0;

@@ -1,11 +1,17 @@
 #include "flowcert/proofs/surfaces/torus.h"
 
+#include "flowcert/proofs/surfaces/rational_trig.h"
+
 namespace flowcert::surfaces {
 
 Torus::Torus(const Rational& R, const Rational& r) : R_(R), r_(r) {}
 
 std::string Torus::spec() const {
   return "torus:R=" + to_exact_string(R_) + ",r=" + to_exact_string(r_);
+}
+
+std::optional<std::vector<Rational>> Torus::exact_point_near(int patch, const double* u) const {
+  return trigonometric_exact_point(*this, patch, u);
 }
 
 std::vector<ParamBox> Torus::parameter_domain() const {

@@ -28,6 +28,7 @@ class Torus : public ParametricSurface<Torus> {
   std::string spec() const override;
   int dimension() const override { return 3; }
   std::vector<ParamBox> parameter_domain() const override;
+  std::optional<std::vector<Rational>> exact_point_near(int patch, const double* u) const override;
   Ival medial_distance(const std::vector<Rational>& z) const override;
   Ival feature_size_over(const ParamBox& box) const override;
   double feature_size_double(int patch, const double* u) const override;

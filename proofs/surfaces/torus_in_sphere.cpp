@@ -1,5 +1,7 @@
 #include "flowcert/proofs/surfaces/torus_in_sphere.h"
 
+#include "flowcert/proofs/surfaces/rational_trig.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -25,6 +27,10 @@ TorusInSphere::TorusInSphere(const Rational& R, const Rational& r, const Rationa
 std::string TorusInSphere::spec() const {
   return "torus-in-sphere:R=" + to_exact_string(R()) + ",r=" + to_exact_string(r()) +
          ",Rs=" + to_exact_string(Rs_);
+}
+
+std::optional<std::vector<Rational>> TorusInSphere::exact_point_near(int patch, const double* u) const {
+  return trigonometric_exact_point(*this, patch, u);
 }
 
 std::vector<ParamBox> TorusInSphere::parameter_domain() const {

@@ -60,6 +60,7 @@ class TorusInSphere : public ParametricSurface<TorusInSphere> {
   /// Patch 0: the torus (θ, φ) as in torus.h; patch 1: the sphere Rs(cos φ cos θ, cos φ sin θ,
   /// sin φ), |φ| ≤ π/2.
   std::vector<ParamBox> parameter_domain() const override;
+  std::optional<std::vector<Rational>> exact_point_near(int patch, const double* u) const override;
   Ival medial_distance(const std::vector<Rational>& z) const override;
   /// The same formula in doubles (sampler density and brute-force estimates only).
   double medial_distance_double(const double* z) const;

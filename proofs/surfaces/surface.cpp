@@ -198,6 +198,12 @@ double Surface::feature_size_double(int patch, const double* u) const {
 
 std::optional<std::vector<Rational>> Surface::exact_point_near(int, const double*) const { return std::nullopt; }
 
+std::optional<CGAL::Sign> Surface::medial_sphere_side(const std::vector<Rational>&, const std::vector<Rational>&) const {
+  return std::nullopt;
+}
+
+std::optional<CGAL::Sign> Surface::medial_radius_excess(const std::vector<Rational>&) const { return std::nullopt; }
+
 std::string known_surfaces() {
   return "torus:R=,r= (R > r > 0); circle:r=; sphere:r=; ellipse:a=,b= (a > b > 0); "
          "spheroid:a=,c= (a ≠ c, axes a,a,c); ellipsoid:a=,b=,c= (a > b > c > 0); "

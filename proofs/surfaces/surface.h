@@ -112,6 +112,15 @@ class Surface {
 
   /// Certified ground truth at a rational point x.
   virtual GroundTruth ground_truth(const std::vector<Rational>& x) const = 0;
+  /// sign(‖a − x̌‖ − µ(x)) decided exactly (0: a on the sphere of x's medial ball), for a rational
+  /// x ∉ Σ ∪ M with x̌ finite; nullopt where the family has no exact decision for x (the default).
+  /// Enclosures cannot decide a sample point on that sphere, e.g. on the circle along which a
+  /// torus's inner medial ball touches Σ.
+  virtual std::optional<CGAL::Sign> medial_sphere_side(const std::vector<Rational>& x,
+                                                       const std::vector<Rational>& a) const;
+  /// sign(µ(x) − f(x̂)) decided exactly (never negative: x̌ ∈ M), for x ∉ Σ ∪ M with x̌ finite;
+  /// nullopt where the family has no exact decision (the default). Zero inside a torus R ≥ 2r.
+  virtual std::optional<CGAL::Sign> medial_radius_excess(const std::vector<Rational>& x) const;
 
   virtual Betti betti_surface() const = 0;
   virtual Betti betti_inner_shape() const = 0;

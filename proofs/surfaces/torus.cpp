@@ -43,6 +43,35 @@ double Torus::feature_size_double(int, const double* u) const {
 
 Ival Torus::min_feature_size() const { return Ival(std::min<Rational>(r_, R_ - r_)); }
 
+namespace {
+
+/// sign(A·√X − C) for rationals A, C and X > 0, exactly.
+CGAL::Sign sign_of_root_difference(const Rational& A, const Rational& X, const Rational& C) {
+  const int a = sgn(A), c = sgn(C);
+  if (a >= 0 && c <= 0) return a == 0 && c == 0 ? CGAL::ZERO : CGAL::POSITIVE;
+  if (a <= 0 && c >= 0) return CGAL::NEGATIVE;
+  const int squares = sgn(A * A * X - C * C);  // same signs: compare the squares
+  return CGAL::Sign(a > 0 ? squares : -squares);
+}
+
+}  // namespace
+
+std::optional<CGAL::Sign> Torus::medial_sphere_side(const std::vector<Rational>& x, const std::vector<Rational>& a) const {
+  if (side(x) != CGAL::ON_NEGATIVE_SIDE) return std::nullopt;
+  const Rational rho2 = x[0] * x[0] + x[1] * x[1];
+  if (sgn(x[2]) == 0 && rho2 == R_ * R_) return std::nullopt;  // x on the core circle: x ∈ M
+  // ‖a − x̌‖² − r² = ‖a‖² + R² − r² − 2R⟨a, (x₁, x₂, 0)⟩/ρ, of the sign of A·ρ − C
+  const Rational A = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + R_ * R_ - r_ * r_;
+  const Rational C = 2 * R_ * (a[0] * x[0] + a[1] * x[1]);
+  return sign_of_root_difference(A, rho2, C);
+}
+
+std::optional<CGAL::Sign> Torus::medial_radius_excess(const std::vector<Rational>& x) const {
+  if (side(x) != CGAL::ON_NEGATIVE_SIDE || R_ < 2 * r_) return std::nullopt;
+  if (sgn(x[2]) == 0 && x[0] * x[0] + x[1] * x[1] == R_ * R_) return std::nullopt;  // x ∈ M
+  return CGAL::ZERO;
+}
+
 GroundTruth Torus::ground_truth(const std::vector<Rational>& x) const {
   GroundTruth g;
   g.x = x;

@@ -34,6 +34,11 @@ class Torus : public ParametricSurface<Torus> {
   double feature_size_double(int patch, const double* u) const override;
   Ival min_feature_size() const override;
   GroundTruth ground_truth(const std::vector<Rational>& x) const override;
+  /// Inside S only: x̌ = R·(x₁, x₂, 0)/ρ(x) on the core circle and µ = r (ρ the distance from the axis).
+  std::optional<CGAL::Sign> medial_sphere_side(const std::vector<Rational>& x,
+                                               const std::vector<Rational>& a) const override;
+  /// Inside S with R ≥ 2r: zero, as µ = r and f(x̂) = min(r, ρ(x̂)) with ρ(x̂) ≥ R − r ≥ r.
+  std::optional<CGAL::Sign> medial_radius_excess(const std::vector<Rational>& x) const override;
   Betti betti_surface() const override { return {1, 2, 1}; }
   Betti betti_inner_shape() const override { return {1, 1, 0}; }
 

@@ -7,7 +7,10 @@
 //   3. L(x) lies in the cone with apex x, axis x̂ − x, half-angle ψ = arcsin(r(ε,λ)/ℓ(ε,λ)).
 // Measured at every critical point of index ≥ 1 and at random probes (µ(x) < ∞, x ∉ Σ ∪ M), on
 // the points a ∈ A_P(x) (exact), which lie in L(x) whenever part 1 holds. Bµ and B_f are taken
-// open (they avoid Σ; their boundaries touch it at x̂). Part 2 as stated centres the ball at x;
+// open (they avoid Σ; their boundaries touch it at x̂). "a ∉ open B_µ" that an enclosure cannot
+// decide is decided exactly where the surface can (Surface::medial_sphere_side): inside a torus,
+// a sample point on the circle along which B_µ touches Σ lies on B_µ's sphere exactly, which only
+// an exact sample (--exact) makes visible. Part 2 as stated centres the ball at x;
 // the proof computes r as the distance from x̂ of the farthest point of L(x): that reading is
 // reported as measured.proof_reading (docs/errata.md).
 #include "flowcert/proofs/checks/check.h"
@@ -47,6 +50,10 @@ std::vector<Site> lemma_points(SampleContext& sample, InstanceTally& tally) {
   return out;
 }
 
+bool exactly_on_surface(SampleContext& sample, SiteId a) {
+  return sample.surface()->side(sample.points().exact_point(a)) == CGAL::ON_ORIENTED_BOUNDARY;
+}
+
 Verdict prepare(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
   v.hypotheses = {sample.has_surface()};
@@ -82,7 +89,18 @@ Verdict run_part1(const Check& check, SampleContext& sample) {
       const auto ai = to_ival(sample.points().exact_point(a));
       const Witness w = [&] { return with_site(x.witness, a, sample); };
       radius.record(sqrt(squared_norm(difference(ai, xi))) / ell_f, Ival(1), w);
-      medial_ball.record(sqrt(squared_norm(difference(ai, t.centre))) / t.mu, Ival(1), w);
+      const Ival to_medial_sphere = sqrt(squared_norm(difference(ai, t.centre))) / t.mu;
+      if (compare(to_medial_sphere, Bound::AtLeast, Ival(1))) {
+        medial_ball.record(to_medial_sphere, Ival(1), w);
+      } else if (const auto exact_side = exactly_on_surface(sample, a)
+                                             ? sample.surface()->medial_sphere_side(x.x, sample.points().exact_point(a))
+                                             : std::nullopt) {
+        // a on (or off) the medial sphere, decided exactly where the enclosure could not; only
+        // for a exactly on Σ (a double a step off Σ would be decided by its rounding)
+        medial_ball.record_decided(*exact_side != CGAL::NEGATIVE, *exact_side == CGAL::ZERO ? 1.0 : surfaces::lower_double(to_medial_sphere), w);
+      } else {
+        medial_ball.record(to_medial_sphere, Ival(1), w);
+      }
       feature_ball.record(sqrt(squared_norm(difference(ai, centre_f))) / f, Ival(1), w);
     }
   }
@@ -135,7 +153,15 @@ Part2Readings measure_part2(SampleContext& sample) {
       continue;
     }
     const Ival r = eps * sqrt((Ival(1) + lambda) / (Ival(1) - lambda));
-    m.nested.record(r_mu0 / r, Ival(1), x.witness);
+    const Ival nested_ratio = r_mu0 / r;  // ≤ 1 ⟺ µ₀ ≥ 1 ⟺ µ(x) ≥ f(x̂)
+    const auto excess = compare(nested_ratio, Bound::AtMost, Ival(1)) ? std::nullopt
+                                                                      : sample.surface()->medial_radius_excess(x.x);
+    if (excess) {  // µ(x) = f(x̂) (or not) decided exactly where the enclosures overlap
+      m.nested.record_decided(*excess != CGAL::NEGATIVE, *excess == CGAL::ZERO ? 1.0 : surfaces::upper_double(nested_ratio),
+                              x.witness);
+    } else {
+      m.nested.record(nested_ratio, Ival(1), x.witness);
+    }
   }
   return m;
 }

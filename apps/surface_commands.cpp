@@ -1,6 +1,6 @@
-// flowcert sample --surface SPEC (--eps E [--delta-ratio R] | --n N [--exact]) [--noise X]
+// flowcert sample --surface SPEC (--eps E [--delta-ratio R] | --n N) [--exact] [--noise X]
 //                 [--seed S] -o FILE [--certificate FILE.json]
-// flowcert certify FILE --surface SPEC [--delta] [--json FILE]
+// flowcert certify FILE --surface SPEC [--delta] [--exact-input] [--json FILE]
 // flowcert surface SPEC --query x,y[,z] [--json FILE]
 //
 // Analytic surfaces with certified ground truth, samplers, and certified ε/δ bounds
@@ -87,25 +87,65 @@ int run_sample(const SampleArguments& args) {
     throw InputError("--delta-ratio must lie in (0, 0.8]");
   if (args.delta_ratio > 0 && args.eps == 0) throw InputError("--delta-ratio needs --eps");
   if (args.noise < 0 || args.noise >= 1) throw InputError("--noise must lie in [0, 1)");
-  if (args.exact) {
-    // Exact degenerate family: rational points exactly on a circle or sphere (cocircular /
-    // cospherical by construction); read them back with `flowcert critical --exact-input`.
-    const auto* e = dynamic_cast<const Ellipsoid*>(s.get());
-    const bool round = s->name() == "circle" || s->name() == "sphere";
-    if (!e || !round || args.n == 0 || args.noise > 0 || !args.certificate.empty())
-      throw InputError("--exact needs circle:r= or sphere:r= with --n N (no --noise, no --certificate)");
-    const Rational r = e->semi_axes()[0];
-    const PointSet points = s->dimension() == 2 ? exact_circle_points(r, args.n, args.seed)
-                                                : exact_sphere_points(r, args.n, args.seed);
+  auto write_exact = [&](const PointSet& points, const std::string& how) {
     write_output(args.output, [&](std::ostream& out) {
-      out << "# flowcert sample: " << s->spec() << " --exact, " << points.size()
-          << " points, every one exactly on the surface (exact rationals p/q)\n";
+      out << "# flowcert sample: " << s->spec() << " " << how << " --exact, " << points.size()
+          << " points, every one exactly on the surface (exact rationals p/q; read with --exact-input)\n";
       for (std::size_t i = 0; i < points.size(); ++i) {
         for (int a = 0; a < points.dimension(); ++a)
           out << (a ? " " : "") << to_exact_string(points.exact(SiteId(static_cast<std::uint32_t>(i)), a));
         out << "\n";
       }
     });
+  };
+  if (args.exact && args.eps > 0) {
+    // An ε-sample of rationals exactly on Σ (the families with a rational parametrisation)
+    if (args.noise > 0) throw InputError("--exact puts every point on the surface: no --noise");
+    ProgressLine progress(args.quiet);
+    progress.update("sampling " + s->spec() + " exactly", 0, 2);
+    ExactSurfaceSample sample = sample_epsilon_exact(*s, args.eps, args.seed, args.delta_ratio);
+    progress.update("certifying " + std::to_string(sample.points.size()) + " exact points", 1, 2);
+    const ExactSampleBounds b = exact_sample_bounds(*s, sample.points, sample.target);
+    progress.clear();
+    if (!b.on_surface) throw std::logic_error("sample --exact: a point off the surface");
+    write_exact(sample.points, "--eps " + shortest_decimal(args.eps));
+    json j = bounds_json(*s, b.epsilon, b.epsilon.upper);
+    j["surface"] = s->spec();
+    j["points"] = sample.points.size();
+    j["points_file"] = args.output;
+    j["coordinates"] = "exact rational";
+    j["on_surface"] = "exactly: F(p) = 0 for every p";
+    j["rounding_distance"] = b.rounding;
+    j["seed"] = args.seed;
+    j["sampler"] = args.delta_ratio > 0 ? "tight-epsilon exact" : "epsilon exact";
+    j["target_epsilon"] = args.eps;
+    j["delta_lower"] = b.spacing.delta_lower;
+    if (args.delta_ratio > 0) {
+      j["delta_ratio_requested"] = args.delta_ratio;
+      j["delta_ratio_met"] = b.spacing.delta_lower >= args.delta_ratio * args.eps;
+    }
+    j["seconds"] = seconds_since(start);
+    if (!args.certificate.empty())
+      write_output(args.certificate, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+    if (args.output != "-" && args.certificate != "-")
+      std::cout << "sample: " << sample.points.size() << " exact points on " << s->spec() << " -> " << args.output
+                << "\n  epsilon in [" << lower_bound_text(b.epsilon.lower) << ", " << upper_bound_text(b.epsilon.upper)
+                << "] (certified, rounded outward), delta >= " << lower_bound_text(b.spacing.delta_lower)
+                << ", every point exactly on the surface\n  " << j["seconds"].get<double>() << " s\n";
+    return 0;
+  }
+  if (args.exact) {
+    // Exact degenerate family: rational points exactly on a circle or sphere (cocircular /
+    // cospherical by construction); read them back with `flowcert critical --exact-input`.
+    const auto* e = dynamic_cast<const Ellipsoid*>(s.get());
+    const bool round = s->name() == "circle" || s->name() == "sphere";
+    if (!e || !round || args.noise > 0 || !args.certificate.empty())
+      throw InputError("--exact with --n needs circle:r= or sphere:r= (no --noise, no --certificate); "
+                       "--exact with --eps E samples any surface with a rational parametrisation");
+    const Rational r = e->semi_axes()[0];
+    const PointSet points = s->dimension() == 2 ? exact_circle_points(r, args.n, args.seed)
+                                                : exact_sphere_points(r, args.n, args.seed);
+    write_exact(points, "--n " + std::to_string(args.n));
     if (args.output != "-")
       std::cout << "sample: " << points.size() << " exact points on " << s->spec() << " -> "
                 << args.output << "\n";
@@ -182,17 +222,53 @@ int run_sample(const SampleArguments& args) {
 
 struct CertifyArguments {
   std::string file, surface, json;
-  bool delta = false, quiet = false;
+  bool delta = false, quiet = false, exact_input = false;
   double gap = CertifyOptions{}.relative_gap;
 };
+
+// The rationals of the file, certified through their nearest doubles (exact_sample_bounds).
+int certify_exact_points(const CertifyArguments& args, const Surface& s, const PointSet& points,
+                         std::chrono::steady_clock::time_point start) {
+  if (points.empty()) throw InputError(args.file + ": no points");
+  if (!(args.gap > 0)) throw InputError("--relative-gap must be positive");
+  CertifyOptions copt;
+  copt.relative_gap = args.gap;
+  ProgressLine progress(args.quiet);
+  progress.update("certifying " + std::to_string(points.size()) + " exact points", 0, 1);
+  const ExactSampleBounds b = exact_sample_bounds(s, points, std::numeric_limits<double>::infinity(), copt);
+  progress.clear();
+  json j = bounds_json(s, b.epsilon, b.epsilon.upper);
+  j["surface"] = s.spec();
+  j["points"] = points.size();
+  j["points_file"] = args.file;
+  j["coordinates"] = "exact rational";
+  j["on_surface"] = b.on_surface;
+  j["rounding_distance"] = b.rounding;
+  j["delta_lower"] = b.spacing.delta_lower;
+  j["offset_upper"] = b.spacing.offset_upper;
+  j["duplicates"] = b.spacing.duplicates;
+  j["seconds"] = seconds_since(start);
+  if (!args.json.empty()) write_output(args.json, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+  if (args.json != "-") {
+    std::cout << "certify: " << args.file << ": " << points.size() << " points (exact rationals) on " << s.spec()
+              << "\n  epsilon in [" << lower_bound_text(b.epsilon.lower) << ", " << upper_bound_text(b.epsilon.upper)
+              << "] (certified, rounded outward" << (b.epsilon.complete ? "" : "; box budget exhausted, upper bound loose")
+              << "), delta >= " << lower_bound_text(b.spacing.delta_lower) << ", "
+              << (b.on_surface ? "every point exactly on the surface"
+                               : "offset <= " + upper_bound_text(b.spacing.offset_upper))
+              << "\n  " << b.epsilon.boxes << " boxes, " << j["seconds"].get<double>() << " s\n";
+  }
+  return 0;
+}
 
 int run_certify(const CertifyArguments& args) {
   const auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<Surface> s = make_surface(args.surface);
   PointReadOptions options;
   options.dimension = s->dimension();
-  options.mode = ArithmeticMode::DoubleInput;
+  options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
   const PointReadResult input = read_points(args.file, options);
+  if (args.exact_input) return certify_exact_points(args, *s, input.sites, start);
   std::vector<SamplePoint> points;
   for (std::size_t i = 0; i < input.sites.size(); ++i) {
     SamplePoint p{0, 0, 0};
@@ -312,7 +388,9 @@ Command register_sample(CLI::App& app) {
       ->check(open_unit_interval());
   sub->add_option("--n", args->n, "n points uniform by area (epsilon reported, not promised)")
       ->check(within(1L, kMaxPoints));
-  sub->add_flag("--exact", args->exact, "circle/sphere only: exact rational points on the surface");
+  sub->add_flag("--exact", args->exact,
+                "exact rational points on the surface: with --eps any of circle, ellipse, sphere, spheroid, ellipsoid, "
+                "torus, torus-in-sphere; with --n circle/sphere");
   sub->add_option("--noise", args->noise, "move points off the surface by up to X * f along the normal")
       ->check(within(0.0, 1.0));
   sub->add_option("--seed", args->seed, "random seed (default 1)")->check(within(0.0, 18446744073709551615.0));
@@ -325,7 +403,10 @@ Command register_sample(CLI::App& app) {
 Command register_certify(CLI::App& app) {
   auto args = std::make_shared<CertifyArguments>();
   CLI::App* sub = app.add_subcommand("certify", "Certified bounds on epsilon(P) (and delta(P)) of a sample");
-  sub->add_option("FILE", args->file, "points, one per line (read as doubles)")->required();
+  sub->add_option("FILE", args->file, "points, one per line (read as doubles, or with --exact-input as rationals)")->required();
+  sub->add_flag("--exact-input", args->exact_input,
+                "read exact rationals (p/q), certified through their nearest doubles; delta and the exact test "
+                "F(p) = 0 always");
   sub->add_option("--surface", args->surface, "name:key=value,...")->required();
   sub->add_flag("--delta", args->delta, "also bound delta(P) below and the offset from the surface above");
   sub->add_option("--relative-gap", args->gap, "refine until upper <= (1 + gap) * best estimate (default 0.02)")

@@ -47,8 +47,10 @@ add_executable(flowcert_tests
   apps/test_homology_command.cpp
   proofs/surfaces/test_ground_truth.cpp
   proofs/surfaces/test_sampling.cpp
+  proofs/surfaces/test_exact_samples.cpp
   apps/test_surface_commands.cpp
   proofs/checks/test_checks.cpp
+  proofs/checks/test_exact_sample_checks.cpp
   proofs/checks/test_flow_complex_checks.cpp
   proofs/checks/test_chapter45_checks.cpp
   proofs/checks/test_cone_envelope_checks.cpp

@@ -321,11 +321,12 @@ std::vector<SamplePoint> rounded_points(const PointSet& points) {
   return out;
 }
 
-ExactSampleBounds exact_sample_bounds(const Surface& s, const PointSet& points, double rounded_epsilon_proven) {
+ExactSampleBounds exact_sample_bounds(const Surface& s, const PointSet& points, double rounded_epsilon_proven,
+                                      const CertifyOptions& options) {
   ExactSampleBounds out;
   const std::vector<SamplePoint> rounded = rounded_points(points);
   out.rounding = rounding_distance(points);
-  out.epsilon = certify_epsilon(s, rounded);
+  out.epsilon = certify_epsilon(s, rounded, options);
   const PrecisionScope precision(64);
   const Ival shift = Ival(Rational(out.rounding)) / s.min_feature_size();  // η/f₀
   const double upper = std::min(out.epsilon.upper, rounded_epsilon_proven);

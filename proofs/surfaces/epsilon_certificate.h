@@ -72,7 +72,8 @@ struct ExactSampleBounds {
   bool on_surface = false; ///< P ⊂ Σ, decided exactly
 };
 ExactSampleBounds exact_sample_bounds(const Surface& surface, const PointSet& points,
-                                      double rounded_epsilon_proven = std::numeric_limits<double>::infinity());
+                                      double rounded_epsilon_proven = std::numeric_limits<double>::infinity(),
+                                      const CertifyOptions& options = {});
 /// max ‖p − p̃‖ over the sites (rounded up), p̃ the nearest doubles; and P̃ itself.
 double rounding_distance(const PointSet& points);
 std::vector<SamplePoint> rounded_points(const PointSet& points);

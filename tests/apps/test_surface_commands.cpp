@@ -64,6 +64,50 @@ TEST_CASE("tight and exact samples", "[apps][surfaces]") {
   REQUIRE(run("critical " + exact.string() + " --exact-input --quiet").status == 0);
 }
 
+TEST_CASE("sample --exact --eps writes rationals on Σ that certify --exact-input reads back to the same bounds",
+          "[apps][surfaces][exact]") {
+  const fs::path points = scratch() / "exact-torus.txt", cert = scratch() / "exact-torus.json",
+                 again = scratch() / "exact-torus-again.json";
+  const Run s = run("sample --surface torus:R=2,r=0.7 --eps 0.3 --exact --seed 4 --quiet -o " + points.string() +
+                    " --certificate " + cert.string());
+  REQUIRE(s.status == 0);
+  REQUIRE(s.out.find("every point exactly on the surface") != std::string::npos);
+  const auto c = nlohmann::json::parse(slurp(cert));
+  REQUIRE(c["coordinates"] == "exact rational");
+  REQUIRE(c["epsilon_upper"].get<double>() <= 0.3);
+  // the file holds p/q rationals, each point exactly on the torus (F decided here, independently)
+  const auto torus = surfaces::make_surface("torus:R=2,r=7/10");
+  std::istringstream lines(slurp(points));
+  std::string line;
+  std::size_t count = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<Rational> p;
+    for (std::string field; fields >> field;) p.emplace_back(field);
+    for (Rational& v : p) v.canonicalize();
+    REQUIRE(p.size() == 3);
+    REQUIRE(torus->implicit(p) == 0);
+    ++count;
+  }
+  REQUIRE(count == c["points"].get<std::size_t>());
+  const Run r = run("certify " + points.string() + " --surface torus:R=2,r=0.7 --exact-input --quiet --json " +
+                    again.string());
+  REQUIRE(r.status == 0);
+  const auto d = nlohmann::json::parse(slurp(again));
+  REQUIRE(d["on_surface"] == true);
+  REQUIRE(d["offset_upper"].get<double>() == 0);
+  REQUIRE(d["points"] == c["points"]);
+  // certify computes ε afresh (no sampler promise), so its upper bound is at least the sampler's
+  REQUIRE(d["epsilon_upper"].get<double>() >= c["epsilon_upper"].get<double>() * (1 - 1e-12));
+  REQUIRE(d["delta_lower"].get<double>() == c["delta_lower"].get<double>());
+  // without a rational parametrisation, and with noise, --exact is refused
+  REQUIRE(run("sample --surface stadium:a=1,r=1 --eps 0.3 --exact -o " + (scratch() / "no.txt").string()).status == 2);
+  REQUIRE(run("sample --surface torus:R=2,r=0.7 --eps 0.3 --exact --noise 0.1 -o " + (scratch() / "no.txt").string())
+              .status == 2);
+  REQUIRE_FALSE(fs::exists(scratch() / "no.txt"));
+}
+
 TEST_CASE("surface --query matches the torus closed form", "[apps][surfaces]") {
   using certified::Ival;
   const Run r = run("surface torus:R=2,r=0.7 --query 1,0.5,0.3 --json -");

@@ -76,6 +76,7 @@ Verdict run_part1(const Check& check, SampleContext& sample) {
   v.quantity = "max ‖a − x‖/(ℓ(ε,λ)f(x̂)) over a ∈ A_P(x)";
   const Ival eps = Ival(sample.epsilon_rational());
   InstanceTally radius(Bound::AtMost), medial_ball(Bound::AtLeast), feature_ball(Bound::AtLeast);
+  std::size_t medial_sphere_exact = 0;  // instances the enclosures left open, decided exactly
   for (const Site& x : lemma_points(sample, radius)) {
     const GroundTruth& t = *x.truth;
     const Ival& f = t.feature_size;
@@ -97,6 +98,7 @@ Verdict run_part1(const Check& check, SampleContext& sample) {
                                              : std::nullopt) {
         // a on (or off) the medial sphere, decided exactly where the enclosure could not; only
         // for a exactly on Σ (a double a step off Σ would be decided by its rounding)
+        ++medial_sphere_exact;
         medial_ball.record_decided(*exact_side != CGAL::NEGATIVE, *exact_side == CGAL::ZERO ? 1.0 : surfaces::lower_double(to_medial_sphere), w);
       } else {
         medial_ball.record(to_medial_sphere, Ival(1), w);
@@ -107,6 +109,7 @@ Verdict run_part1(const Check& check, SampleContext& sample) {
   v.bound = 1;
   finish_verdict(v, radius, sample);
   medial_ball.finish_secondary(v, "outside_medial_ball", "min ‖a − x̌‖/µ(x) (a ∉ open B_µ: ≥ 1)");
+  v.measured["outside_medial_ball"]["decided_exactly"] = medial_sphere_exact;
   feature_ball.finish_secondary(v, "outside_feature_ball", "min ‖a − c_f‖/f(x̂) (a ∉ open B_f: ≥ 1)");
   return v;
 }

@@ -8,17 +8,25 @@
 // so the certified value is 2f(p)|⟨q − p, n_p⟩|/‖q − p‖², which must be < 1 (no transcendental
 // function involved). Pairs with ‖p − q‖ > 2f(p) are outside the statement (arcsin undefined) and
 // are skipped. No ε hypothesis: the statement has none. Any dimension (the proof of [2] is planar).
+//
+// Erratum (docs/errata.md, lem-4.8): the strict inequality fails whenever q lies on the sphere
+// of a ball of radius f(p) tangent at p — the medial ball when µ = f. On a sphere every pair is
+// such a case, on a torus every pair on a common meridian circle: the value is exactly 1 there,
+// which exact samples (--exact) decide. `lem-4.8-corrected` is the non-strict bound "at least",
+// as [2] states it and as Lemmas 4.9 and 4.10 use it.
 #include "flowcert/proofs/checks/chapter4_local.h"
 
 namespace flowcert::checks {
 
-static Verdict run_lemma_4_8(const Check& check, SampleContext& sample) {
+static Verdict run_lemma_4_8(const Check& check, SampleContext& sample, Bound direction) {
   Verdict v = start_verdict(check, sample);
   v.hypotheses = {sample.has_surface()};
   if (missing_surface(v, sample)) return v;
   v.hypotheses.push_back(sample.samples_on_surface());
-  v.quantity = "max 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² over Delaunay edges pq (< 1 ⟺ the angle bound holds)";
-  InstanceTally tally(Bound::Below);
+  v.quantity = direction == Bound::Below
+                   ? "max 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² over Delaunay edges pq (< 1 ⟺ the angle bound holds)"
+                   : "max 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² over Delaunay edges pq (≤ 1 ⟺ the non-strict bound holds)";
+  InstanceTally tally(direction);
   std::optional<double> min_margin_degrees;
   for (const Simplex& e : delaunay_faces(sample, 1)) {
     for (int base = 0; base < 2; ++base) {
@@ -54,8 +62,16 @@ Check lemma_4_8() {
   c.lines = "4834-4846";
   c.statement = "p, q ∈ Σ ⇒ ∠(pq, n±_p) > π/2 − arcsin(‖p − q‖/(2f(p)))";
   c.measures = "every Delaunay edge pq of the sample, both ways, at p̂, q̂ ∈ Σ: 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² < 1";
-  c.run = [c](SampleContext& s) { return run_lemma_4_8(c, s); };
+  c.run = [c](SampleContext& s) { return run_lemma_4_8(c, s, Bound::Below); };
   return c;
+}
+
+Check lemma_4_8_corrected() {
+  return corrected_check(
+      lemma_4_8(), "Lemma 4.8, non-strict (as [2] states it)",
+      "p, q ∈ Σ ⇒ ∠(pq, n±_p) ≥ π/2 − arcsin(‖p − q‖/(2f(p))) (equality: q on the sphere of radius f(p) tangent at p)",
+      [](const Check& c, SampleContext& s) { return run_lemma_4_8(c, s, Bound::AtMost); },
+      "every Delaunay edge pq of the sample, both ways, at p̂, q̂ ∈ Σ: 2f(p)|⟨q − p, n_p⟩|/‖q − p‖² ≤ 1");
 }
 
 }  // namespace flowcert::checks

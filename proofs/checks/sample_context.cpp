@@ -74,6 +74,23 @@ CGAL::Sign distance_order(const ExactPoint& v, const ExactPoint& w, const ExactP
   return sign_of(e);
 }
 
+Ival untagged(const Ival& x) {
+  Ival r = x;
+  certified::IvalAccess::clear_exact(r);
+  return r;
+}
+
+std::vector<Ival> untagged(const std::vector<Ival>& x) {
+  std::vector<Ival> out;
+  out.reserve(x.size());
+  for (const Ival& c : x) out.push_back(untagged(c));
+  return out;
+}
+
+std::vector<Ival> to_exact_ival(const ExactPoint& x) {
+  return std::vector<Ival>(x.begin(), x.end());
+}
+
 std::vector<Ival> to_ival(const ExactPoint& x) {
   std::vector<Ival> v;
   v.reserve(x.size());

@@ -227,6 +227,12 @@ class SampleContext {
 
 // ---- measuring helpers (enclosures of exact or certified vectors) -----------------------------
 std::vector<Ival> to_ival(const ExactPoint& x);
+/// The same with every coordinate tagged exact (slower): expressions of exact operands stay exact.
+std::vector<Ival> to_exact_ival(const ExactPoint& x);
+/// Enclosures without their exact tags (same MPFI intervals): the fast first pass of a check whose
+/// operands may be exact (exact samples), before an exact pass on what it leaves undecided.
+Ival untagged(const Ival& x);
+std::vector<Ival> untagged(const std::vector<Ival>& x);
 std::vector<Ival> difference(const std::vector<Ival>& a, const std::vector<Ival>& b);
 Ival dot(const std::vector<Ival>& a, const std::vector<Ival>& b);
 Ival squared_norm(const std::vector<Ival>& a);

@@ -20,9 +20,11 @@ SuiteDefinition suite_by_name(const std::string& name) {
   SuiteDefinition s;
   s.name = name;
   if (name == "quick") {
+    // the torus at ε ≤ 0.12 exactly on Σ (rational points): P ⊂ Σ holds exactly, and the sample
+    // points on the circles where the inner medial balls touch Σ are decided (docs/checks.md)
     s.samples = {{"ellipse:a=2,b=1", 0.2, 1},   {"ellipse:a=2,b=1", 0.1, 1},
-                 {"ellipse:a=2,b=1", 0.05, 1},  {"torus:R=2,r=0.7", 0.2, 1},
-                 {"torus:R=2,r=0.7", 0.12, 1},  {"ellipsoid:a=2,b=1.5,c=1", 0.2, 1}};
+                 {"ellipse:a=2,b=1", 0.05, 1, 0, true},  {"torus:R=2,r=0.7", 0.2, 1},
+                 {"torus:R=2,r=0.7", 0.12, 1, 0, true},  {"ellipsoid:a=2,b=1.5,c=1", 0.2, 1}};
     s.options.probes = 800;
     s.options.boundary_probes = 200;
     s.options.traced_lines = 25;

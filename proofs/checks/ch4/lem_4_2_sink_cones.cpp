@@ -151,7 +151,11 @@ static Verdict run_lemma_4_2(const Check& check, SampleContext& sample) {
           critical.record_decided(true, *excess, witness);
           continue;
         }
-        critical.record(ball_excess(to_ival(c.location), a, normal, f), Ival(0), witness);
+        Ival excess = ball_excess(to_ival(c.location), a, normal, f);
+        if (!compare(excess, Bound::AtMost, Ival(0)))  // straddles 0: again with c and p tagged exact, so that
+          // c on the ball's sphere (a medial centre of p with µ = f, e.g. on a torus) gives exactly 0
+          excess = ball_excess(to_exact_ival(c.location), to_exact_ival(sample.points().exact_point(p)), normal, f);
+        critical.record(excess, Ival(0), witness);
       }
       std::vector<ExactPoint> ys;
       if (i % placed_stride == 0) ys = ball_points(a, normal, f);

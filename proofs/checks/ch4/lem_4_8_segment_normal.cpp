@@ -31,16 +31,26 @@ static Verdict run_lemma_4_8(const Check& check, SampleContext& sample, Bound di
   for (const Simplex& e : delaunay_faces(sample, 1)) {
     for (int base = 0; base < 2; ++base) {
       const SiteId p = e[base], q = e[1 - base];
-      const auto u = difference(on_surface(sample, q), on_surface(sample, p));
-      const Ival length2 = squared_norm(u);
-      const Ival f = sample.site_truth(p).truth.feature_size;
-      const std::optional<bool> in_domain = compare(length2, Bound::AtMost, Ival(4) * f * f);
+      // first in MPFI alone; then, where that leaves the comparison open, with the exact tags of
+      // an exact sample's p̂, q̂, n_p and f(p) (rational there on spheres and on the tori's
+      // rational points), which decide the equality cases
+      std::vector<Ival> u;
+      Ival length2, f, value;
+      std::optional<bool> in_domain;
+      for (bool exact : {false, true}) {
+        const auto tag = [exact](const auto& x) { return exact ? x : untagged(x); };
+        u = difference(tag(on_surface(sample, q)), tag(on_surface(sample, p)));
+        length2 = squared_norm(u);
+        f = tag(sample.site_truth(p).truth.feature_size);
+        in_domain = compare(length2, Bound::AtMost, Ival(4) * f * f);
+        if (in_domain != std::optional<bool>(true)) continue;
+        value = Ival(2) * f * sqrt(sqr(dot(u, tag(sample.site_truth(p).normal)))) / length2;  // 2f|⟨u, n⟩|/‖u‖²
+        if (compare(value, direction, Ival(1))) break;
+      }
       if (in_domain != std::optional<bool>(true)) {
         tally.skip(in_domain ? "‖p − q‖ > 2f(p): arcsin undefined" : "‖p − q‖ vs 2f(p) undecided");
         continue;
       }
-      const Ival cosine = sqrt(sqr(dot(u, sample.site_truth(p).normal)));  // |⟨u, n⟩|
-      const Ival value = Ival(2) * f * cosine / length2;
       tally.record(value, Ival(1), [&] {
         nlohmann::json w{{"p", site_witness(sample, p)}, {"q", site_witness(sample, q)}};
         w["angle_degrees"] = interval_json(line_angle_degrees(u, sample.site_truth(p).normal));

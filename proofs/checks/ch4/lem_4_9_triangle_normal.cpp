@@ -38,8 +38,10 @@ static Verdict run_lemma_4_9(const Check& check, SampleContext& sample) {
   InstanceTally tally(Bound::AtMost), four_lambda(Bound::AtMost);
   std::size_t measured = 0;
   for (const Simplex& t : delaunay_faces(sample, 2)) {
+    // untagged: β(λ) is transcendental, so exact operands (exact samples) could decide nothing
+    std::vector<Ival> vertex[3];
     const std::vector<Ival>* x[3];
-    for (int i = 0; i < 3; ++i) x[i] = &on_surface(sample, t[i]);
+    for (int i = 0; i < 3; ++i) x[i] = &(vertex[i] = untagged(on_surface(sample, t[i])));
     // squared length of the edge opposite vertex i
     Ival opposite[3];
     for (int i = 0; i < 3; ++i) opposite[i] = squared_norm(difference(*x[(i + 1) % 3], *x[(i + 2) % 3]));
@@ -60,14 +62,14 @@ static Verdict run_lemma_4_9(const Check& check, SampleContext& sample) {
     const auto normal = cross(a, b);
     // circumradius R = ‖a‖‖b‖‖a − b‖ / (2‖a × b‖)
     const Ival radius = sqrt(squared_norm(a) * squared_norm(b) * opposite[largest]) / (Ival(2) * sqrt(squared_norm(normal)));
-    const Ival lambda = radius / sample.site_truth(p).truth.feature_size;
+    const Ival lambda = radius / untagged(sample.site_truth(p).truth.feature_size);
     const std::optional<bool> small = compare(lambda, Bound::AtMost, Ival(Rational(1, 4)));
     if (small != std::optional<bool>(true)) {
       tally.skip(small ? "λ > 1/4" : "λ vs 1/4 undecided");
       continue;
     }
     ++measured;
-    const Ival angle = line_angle_degrees(normal, sample.site_truth(p).normal);
+    const Ival angle = line_angle_degrees(normal, untagged(sample.site_truth(p).normal));
     const Ival bound = beta(lambda) * to_degrees;
     const Witness w = [&] {
       nlohmann::json j{{"triangle", site_list(t)}, {"p", site_witness(sample, p)}};

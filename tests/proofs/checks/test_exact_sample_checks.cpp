@@ -79,7 +79,7 @@ TEST_CASE("an exact torus sample meets P ⊂ Σ exactly and decides Lemma 3.2 (1
   REQUIRE(again->spacing()->delta_lower == exact->spacing()->delta_lower);
 }
 
-TEST_CASE("Lemma 4.8's strict inequality is refuted by exact points of a sphere; the non-strict one holds",
+TEST_CASE("Lemma 4.8's strict inequality is refuted by exact points of a sphere, the non-strict one holds",
           "[checks][exact][errata]") {
   const std::shared_ptr<const Surface> sphere = surfaces::make_surface("sphere:r=1");
   // every pair of points of a sphere is an equality case: f(p) = 1 and the medial ball is the ball

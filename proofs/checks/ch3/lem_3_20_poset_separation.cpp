@@ -3,13 +3,13 @@
 // surface Σ for ε ≤ 0.14. If a critical point c of h_P satisfies c < c_i and c < c_o, then c is
 // a surface critical point."
 //
-// Measured for unweighted planar samples on the incidence poset computed from Inflow's stable
-// manifolds (algorithms/complex/flow_complex_2.h), with the certified ground-truth classes of
-// SampleContext::critical_truth(). The maximum at infinity counts as an outer medial axis critical
+// Measured on the incidence poset of h_P (medial_poset.h: in R² from Inflow's stable manifolds,
+// in R³ the saddle poset, complete above every non-surface critical point), with the certified
+// ground-truth classes of SampleContext::critical_truth(). The maximum at infinity counts as an outer medial axis critical
 // point (Sec. 3.4: the outer component is "the one that contains the critical point at
 // infinity"). Every c below an inner and an outer one is an instance; it holds iff c is a surface
 // critical point. Critical points whose class the enclosures leave undecided are skipped.
-#include "flowcert/proofs/checks/flow_complex_common.h"
+#include "flowcert/proofs/checks/medial_poset.h"
 
 #include <map>
 
@@ -17,8 +17,8 @@ namespace flowcert::checks {
 
 static Verdict run_lemma_3_20(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
-  v.hypotheses = {sample.has_surface(), flow_complex_implemented(sample)};
-  if (!sample.surface() || !planar_unweighted(sample)) {
+  v.hypotheses = {sample.has_surface(), medial_poset_available(sample)};
+  if (!sample.surface() || !v.hypotheses.back().met) {
     InstanceTally none(Bound::AtMost);
     finish_verdict(v, none, sample);
     if (!sample.surface()) v.detail = "needs a surface";
@@ -29,7 +29,8 @@ static Verdict run_lemma_3_20(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(sample.general_position());
   v.quantity = "critical points below an inner and an outer medial axis critical point that are not surface ones (must be 0)";
   InstanceTally tally(Bound::AtMost);
-  const FlowComplex2& fc = sample_flow_complex(sample);
+  const MedialPoset poset = medial_poset(sample);
+  const FlowComplex& fc = *poset.complex;
   const auto& truth = sample.critical_truth();
   auto kind = [&](CriticalId id) {
     return fc.cells[id.value()].at_infinity ? CriticalClass::OuterMedial : truth[id.value()].kind;
@@ -45,6 +46,10 @@ static Verdict run_lemma_3_20(const Check& check, SampleContext& sample) {
     if (!below_outer.count(face)) continue;
     ++instances;
     const CriticalClass k = truth[face].kind;
+    if (poset.incomplete.count(face)) {
+      tally.skip("cofaces cut short by Outflow's work limit");
+      continue;
+    }
     if (k == CriticalClass::Undecided) {
       tally.skip("class of c undecided by the enclosures");
       continue;
@@ -62,6 +67,8 @@ static Verdict run_lemma_3_20(const Check& check, SampleContext& sample) {
   for (const CriticalTruth& t : truth) classes[to_string(t.kind)] += 1;
   v.measured["classes"] = classes;
   v.measured["below_inner_and_outer"] = instances;
+  v.measured["poset"] = fc.dimension == 2 ? "flow complex (Inflow)" : "saddle poset (2-saddles traced, non-surface 1-saddles by Outflow)";
+  v.measured["incidences"] = fc.incidences.size();
   v.bound = 0;
   finish_verdict(v, tally, sample);
   return v;
@@ -73,7 +80,7 @@ Check lemma_3_20() {
   c.reference = "Lemma 3.20";
   c.lines = "4394-4396";
   c.statement = "ε ≤ 0.14: c < c_i (inner medial) and c < c_o (outer medial) ⇒ c is a surface critical point";
-  c.measures = "planar unweighted: on the poset from Inflow (∞ counted outer), ground-truth classes";
+  c.measures = "R² on the poset from Inflow, unweighted R³ on the saddle poset (∞ counted outer); ground-truth classes";
   c.run = [c](SampleContext& s) { return run_lemma_3_20(c, s); };
   return c;
 }

@@ -4,15 +4,16 @@
 // satisfying c < c₁ and c < c₂. The analogous claim with c₁ and c₂ being outer medial axis points
 // for which the boundaries of Sm(c₁) and Sm(c₂) intersect in S*_{ε²} is also valid."
 //
-// Measured for unweighted planar samples on the incidence poset from Inflow's stable manifolds,
-// ground-truth classes (∞ counted outer, as in lem-3.20). For incomparable c₁, c₂ of one class,
+// Measured on the incidence poset of h_P (medial_poset.h: R² from Inflow, unweighted R³ the
+// saddle poset), ground-truth classes (∞ counted outer, as in lem-3.20). For incomparable c₁, c₂ of one class,
 // cl Sm(c₁) ∩ cl Sm(c₂) is the union of the common faces' closures (the cell-complex structure,
 // Prop. 2.20), so the hypothesis is witnessed by exact points of it certified in S_{ε²} (inside,
 // s ≥ ε²f; for outer pairs outside): the location of each common face and, for a saddle, the
-// points at 1/4 and 3/4 of its Delaunay edge. Pairs with such a witness are the instances; each
+// points at 1/4 and 3/4 of its Delaunay edge (in R³ the faces listed are 2-saddles and non-surface
+// 1-saddles: surface 1-saddles witness nothing there). Pairs with such a witness are the instances; each
 // holds iff some common face is a medial axis critical point of the same class. Pairs without a
 // certified witness are skipped (the hypothesis is not shown, not refuted).
-#include "flowcert/proofs/checks/flow_complex_common.h"
+#include "flowcert/proofs/checks/medial_poset.h"
 
 #include <map>
 #include <set>
@@ -21,8 +22,8 @@ namespace flowcert::checks {
 
 static Verdict run_lemma_3_21(const Check& check, SampleContext& sample) {
   Verdict v = start_verdict(check, sample);
-  v.hypotheses = {sample.has_surface(), flow_complex_implemented(sample)};
-  if (!sample.surface() || !planar_unweighted(sample)) {
+  v.hypotheses = {sample.has_surface(), medial_poset_available(sample)};
+  if (!sample.surface() || !v.hypotheses.back().met) {
     InstanceTally none(Bound::AtMost);
     finish_verdict(v, none, sample);
     if (!sample.surface()) v.detail = "needs a surface";
@@ -33,7 +34,8 @@ static Verdict run_lemma_3_21(const Check& check, SampleContext& sample) {
   v.hypotheses.push_back(sample.general_position());
   v.quantity = "pairs of same-side medial critical points meeting in the reduced shape with no common face of their class (must be 0)";
   InstanceTally tally(Bound::AtMost);
-  const FlowComplex2& fc = sample_flow_complex(sample);
+  const MedialPoset poset = medial_poset(sample);
+  const FlowComplex& fc = *poset.complex;
   const auto& truth = sample.critical_truth();
   auto kind = [&](std::uint32_t id) {
     return fc.cells[id].at_infinity ? CriticalClass::OuterMedial : truth[id].kind;
@@ -49,7 +51,11 @@ static Verdict run_lemma_3_21(const Check& check, SampleContext& sample) {
     std::vector<ExactPoint> witnesses{c.location};
     if (c.index == 1) {
       const ExactPoint p = sample.points().exact_point(c.simplex[0]), q = sample.points().exact_point(c.simplex[1]);
-      for (int k : {1, 3}) witnesses.push_back({(k * p[0] + (4 - k) * q[0]) / 4, (k * p[1] + (4 - k) * q[1]) / 4});
+      for (int k : {1, 3}) {
+        ExactPoint y;
+        for (std::size_t a = 0; a < p.size(); ++a) y.push_back((k * p[a] + (4 - k) * q[a]) / 4);
+        witnesses.push_back(std::move(y));
+      }
     }
     std::optional<CGAL::Oriented_side> side;
     for (const ExactPoint& x : witnesses) {
@@ -80,6 +86,10 @@ static Verdict run_lemma_3_21(const Check& check, SampleContext& sample) {
       ++(ka == CriticalClass::InnerMedial ? inner_pairs : outer_pairs);
       bool found = false;
       for (std::uint32_t f : common) found = found || kind(f) == ka;
+      if (!found && !poset.incomplete.empty()) {  // a face whose cofaces were cut short might be the one
+        tally.skip("no common face of the class among complete cofaces (Outflow's work limit)");
+        continue;
+      }
       tally.record_decided(found, found ? 0 : 1, [&] {
         nlohmann::json list = nlohmann::json::array();
         for (std::uint32_t f : common) {
@@ -94,6 +104,7 @@ static Verdict run_lemma_3_21(const Check& check, SampleContext& sample) {
   }
   v.measured["inner_pairs"] = inner_pairs;
   v.measured["outer_pairs"] = outer_pairs;
+  v.measured["poset"] = fc.dimension == 2 ? "flow complex (Inflow)" : "saddle poset (2-saddles traced, non-surface 1-saddles by Outflow)";
   v.bound = 0;
   finish_verdict(v, tally, sample);
   return v;
@@ -105,7 +116,7 @@ Check lemma_3_21() {
   c.reference = "Lemma 3.21";
   c.lines = "4403-4411";
   c.statement = "inner (outer) medial c₁, c₂ with cl Sm(c₁) ∩ cl Sm(c₂) meeting S_{ε²} (S*_{ε²}) have an inner (outer) medial c < c₁, c₂";
-  c.measures = "planar unweighted: Inflow poset, ground-truth classes; pairs with a common-face point certified in the reduced shape";
+  c.measures = "R² Inflow poset, unweighted R³ saddle poset; ground-truth classes; pairs with a common-face point certified in the reduced shape";
   c.run = [c](SampleContext& s) { return run_lemma_3_21(c, s); };
   return c;
 }

@@ -6,6 +6,7 @@
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "flowcert/proofs/checks/check.h"
 #include "flowcert/proofs/checks/flow_complex_common.h"
+#include "flowcert/proofs/checks/medial_poset.h"
 #include "flowcert/proofs/checks/pole_classifier.h"
 #include "flowcert/proofs/surfaces/samplers.h"
 #include "flowcert/proofs/checks/testing/doctors.h"
@@ -208,4 +209,67 @@ TEST_CASE("Lemma 3.21 holds on an ellipse sample and is violated when an inner s
   REQUIRE(relabelled > 0);
   SampleDoctor::tamper_critical_points(*s, std::move(list));
   REQUIRE(status_of("lem-3.21", *s) == Status::Violated);
+}
+
+// ---- Lemmas 3.20 and 3.21 in R³ (issue [3d-checks], item 2) --------------------------------------
+
+TEST_CASE("Lemmas 3.20 and 3.21 in R³ on the saddle poset: hold on a spheroid sample, violated when critical points "
+          "are relabelled",
+          "[checks][poset][violated][3d]") {
+  const auto prolate = [] {
+    return SampleContext::sample_surface(surfaces::make_surface("spheroid:a=1,c=1.5"), 0.14, 0, options());
+  };
+  auto s = prolate();
+  const Check* lem_3_20 = find_check("lem-3.20");
+  const Check* lem_3_21 = find_check("lem-3.21");
+  const Verdict v = lem_3_20->run(*s);
+  INFO(to_string(v.status) << " - " << v.detail);
+  REQUIRE(v.status == Status::Holds);
+  REQUIRE(v.measured.at("below_inner_and_outer").get<std::size_t>() > 0);
+  REQUIRE(v.measured.at("poset").get<std::string>().find("saddle poset") == 0);
+  const Verdict w = lem_3_21->run(*s);
+  INFO(to_string(w.status) << " - " << w.detail);
+  REQUIRE(w.status == Status::Holds);
+  REQUIRE(w.measured.at("inner_pairs").get<std::size_t>() > 0);
+
+  // A point of S certainly neither near Σ nor near M: on the equator's radius, halfway in
+  // (s = 1/2 and m = 1/2 against ε²f ≤ 0.02 and 2ε²f ≤ 0.04).
+  const ExactPoint neither{Rational(1, 2), Rational(0), Rational(0)};
+  const MedialPoset poset = medial_poset(*s);
+  const FlowComplex& fc = *poset.complex;
+  const auto& truth = s->critical_truth();
+  auto kind = [&](CriticalId id) {
+    return fc.cells[id.value()].at_infinity ? CriticalClass::OuterMedial : truth[id.value()].kind;
+  };
+  // Lemma 3.20: a surface 2-saddle below an inner maximum and below ∞, moved to that point
+  std::optional<std::size_t> exposed;
+  for (const Incidence& a : fc.incidences)
+    for (const Incidence& b : fc.incidences)
+      if (a.face == b.face && fc.cells[a.face.value()].index == 2 && truth[a.face.value()].kind == CriticalClass::Surface &&
+          kind(a.coface) == CriticalClass::InnerMedial && kind(b.coface) == CriticalClass::OuterMedial)
+        exposed = a.face.value();
+  REQUIRE(exposed.has_value());
+  {
+    auto t = prolate();
+    std::vector<CriticalPoint> list = t->critical_points();
+    list[*exposed].location = neither;
+    SampleDoctor::tamper_critical_points(*t, std::move(list));
+    REQUIRE(t->critical_truth()[*exposed].kind == CriticalClass::Neither);
+    REQUIRE(status_of("lem-3.20", *t) == Status::Violated);
+  }
+  // Lemma 3.21: every inner medial saddle moved there: the pairs of inner maxima keep their
+  // common faces (the poset comes from the simplices) but none is inner medial any more
+  {
+    auto t = prolate();
+    std::vector<CriticalPoint> list = t->critical_points();
+    std::size_t relabelled = 0;
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if ((list[i].index == 1 || list[i].index == 2) && truth[i].kind == CriticalClass::InnerMedial) {
+        list[i].location = neither;
+        ++relabelled;
+      }
+    REQUIRE(relabelled > 0);
+    SampleDoctor::tamper_critical_points(*t, std::move(list));
+    REQUIRE(status_of("lem-3.21", *t) == Status::Violated);
+  }
 }

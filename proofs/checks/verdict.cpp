@@ -228,8 +228,9 @@ void InstanceTally::record_decided(bool holds, double value, const Witness& witn
   }
 }
 
-void InstanceTally::skip(const std::string& reason) {
-  skipped_[reason] = skipped_.value(reason, 0) + 1;
+void InstanceTally::skip(const std::string& reason, std::size_t count) {
+  if (count == 0) return;
+  skipped_[reason] = skipped_.value(reason, std::size_t(0)) + count;
 }
 
 void InstanceTally::finish(Verdict& verdict) const {

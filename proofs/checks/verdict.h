@@ -88,7 +88,7 @@ class InstanceTally {
     record_decided(holds, value, Witness([&witness] { return witness; }));
   }
   /// An instance the statement does not apply to (its premise fails), counted per reason.
-  void skip(const std::string& reason);
+  void skip(const std::string& reason, std::size_t count = 1);
 
   std::size_t instances() const { return holds_ + violated_ + undecided_; }
   std::size_t violated() const { return violated_; }

@@ -67,41 +67,62 @@ static Verdict run_lemma_3_21(const Check& check, SampleContext& sample) {
     return reduced[face] = side;
   };
   std::size_t inner_pairs = 0, outer_pairs = 0;
-  for (std::uint32_t a = 0; a < fc.cells.size(); ++a) {
-    for (std::uint32_t b = a + 1; b < fc.cells.size(); ++b) {
-      const CriticalClass ka = kind(a), kb = kind(b);
-      if (ka != kb || !is_medial(ka)) continue;
-      if (fc.less(CriticalId(a), CriticalId(b)) || fc.less(CriticalId(b), CriticalId(a))) continue;
-      const CGAL::Oriented_side wanted = ka == CriticalClass::InnerMedial ? CGAL::ON_NEGATIVE_SIDE : CGAL::ON_POSITIVE_SIDE;
-      std::vector<std::uint32_t> common;
-      for (std::uint32_t f : faces[a])
-        if (faces[b].count(f)) common.push_back(f);
-      bool witnessed = false;
-      for (std::uint32_t f : common)
-        if (certified_side(f) == std::optional<CGAL::Oriented_side>(wanted)) witnessed = true;
-      if (!witnessed) {
-        tally.skip(common.empty() ? "closures disjoint" : "no point of the common boundary certified in the reduced shape");
-        continue;
-      }
-      ++(ka == CriticalClass::InnerMedial ? inner_pairs : outer_pairs);
-      bool found = false;
-      for (std::uint32_t f : common) found = found || kind(f) == ka;
-      if (!found && !poset.incomplete.empty()) {  // a face whose cofaces were cut short might be the one
-        tally.skip("no common face of the class among complete cofaces (Outflow's work limit)");
-        continue;
-      }
-      tally.record_decided(found, found ? 0 : 1, [&] {
-        nlohmann::json list = nlohmann::json::array();
-        for (std::uint32_t f : common) {
-          nlohmann::json face = cell_json(fc, CriticalId(f));
-          face["class"] = to_string(kind(f));
-          list.push_back(face);
-        }
-        return nlohmann::json{{"c1", cell_json(fc, CriticalId(a))}, {"c2", cell_json(fc, CriticalId(b))},
-                              {"class", to_string(ka)}, {"common_faces", list}};
-      });
-    }
+  // Only pairs with a common face can meet (the closures are unions of their faces' closures):
+  // the candidates come from each face's medial cofaces; every other same-class pair is counted
+  // as disjoint, or as comparable (a pair c₁ < c₂ is an incidence of the poset).
+  std::map<std::uint32_t, std::vector<std::uint32_t>> medial_cofaces;  // face → its medial cofaces
+  std::map<CriticalClass, std::size_t> per_class;
+  for (std::uint32_t a = 0; a < fc.cells.size(); ++a)
+    if (is_medial(kind(a))) ++per_class[kind(a)];
+  std::size_t comparable = 0;
+  for (const Incidence& i : fc.incidences) {
+    const CriticalClass k = kind(i.coface.value());
+    if (!is_medial(k)) continue;
+    medial_cofaces[i.face.value()].push_back(i.coface.value());
+    if (kind(i.face.value()) == k) ++comparable;
   }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> candidates;
+  for (const auto& [face, above] : medial_cofaces)
+    for (std::size_t x = 0; x < above.size(); ++x)
+      for (std::size_t y = x + 1; y < above.size(); ++y)
+        if (kind(above[x]) == kind(above[y]))
+          candidates.insert({std::min(above[x], above[y]), std::max(above[x], above[y])});
+  std::size_t same_class_pairs = 0, incomparable_candidates = 0;
+  for (const auto& [k, count] : per_class) same_class_pairs += count * (count - 1) / 2;
+  for (const auto& [a, b] : candidates) {
+    const CriticalClass ka = kind(a);
+    if (fc.less(CriticalId(a), CriticalId(b)) || fc.less(CriticalId(b), CriticalId(a))) continue;
+    ++incomparable_candidates;
+    const CGAL::Oriented_side wanted = ka == CriticalClass::InnerMedial ? CGAL::ON_NEGATIVE_SIDE : CGAL::ON_POSITIVE_SIDE;
+    std::vector<std::uint32_t> common;
+    for (std::uint32_t f : faces[a])
+      if (faces[b].count(f)) common.push_back(f);
+    bool witnessed = false;
+    for (std::uint32_t f : common)
+      if (certified_side(f) == std::optional<CGAL::Oriented_side>(wanted)) witnessed = true;
+    if (!witnessed) {
+      tally.skip(common.empty() ? "closures disjoint" : "no point of the common boundary certified in the reduced shape");
+      continue;
+    }
+    ++(ka == CriticalClass::InnerMedial ? inner_pairs : outer_pairs);
+    bool found = false;
+    for (std::uint32_t f : common) found = found || kind(f) == ka;
+    if (!found && !poset.incomplete.empty()) {  // a face whose cofaces were cut short might be the one
+      tally.skip("no common face of the class among complete cofaces (Outflow's work limit)");
+      continue;
+    }
+    tally.record_decided(found, found ? 0 : 1, [&] {
+      nlohmann::json list = nlohmann::json::array();
+      for (std::uint32_t f : common) {
+        nlohmann::json face = cell_json(fc, CriticalId(f));
+        face["class"] = to_string(kind(f));
+        list.push_back(face);
+      }
+      return nlohmann::json{{"c1", cell_json(fc, CriticalId(a))}, {"c2", cell_json(fc, CriticalId(b))},
+                            {"class", to_string(ka)}, {"common_faces", list}};
+    });
+  }
+  tally.skip("closures disjoint", same_class_pairs - comparable - incomparable_candidates);
   v.measured["inner_pairs"] = inner_pairs;
   v.measured["outer_pairs"] = outer_pairs;
   v.measured["poset"] = fc.dimension == 2 ? "flow complex (Inflow)" : "saddle poset (2-saddles traced, non-surface 1-saddles by Outflow)";

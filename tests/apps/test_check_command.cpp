@@ -108,7 +108,10 @@ TEST_CASE("check, classify and bounds reject bad usage with exit 2", "[apps][che
                            "check --points /nonexistent/p.xyz", "check", "classify /nonexistent/p.xyz",
                            "bounds --theorem thm-3.3 --surface ellipse:a=2,b=1 --eps-range 0.3:0.1:3",
                            "bounds --theorem thm-3.3 --surface ellipse:a=2,b=1 --eps-range abc",
-                           "bounds --theorem nope --surface ellipse:a=2,b=1 --eps-range 0.1:0.2:2"}) {
+                           "bounds --theorem nope --surface ellipse:a=2,b=1 --eps-range 0.1:0.2:2",
+                           // --exact: samples of --surface/--eps only, and only on rational families
+                           "check --suite smoke --exact", "check --points /nonexistent/p.xyz --exact",
+                           "check --surface stadium:a=1,r=1 --eps 0.3 --exact --theorem prop-2.1"}) {
     const Run r = run_flowcert(args);
     INFO(args << " -> " << r.err);
     REQUIRE(r.status == 2);

@@ -6,10 +6,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace flowcert {
 
@@ -483,10 +486,64 @@ bool integer_circumcenter(const PointSet& sites, const Simplex& sigma, ExactPoin
 
 }  // namespace
 
+namespace {
+
+// A per-thread memo of the unweighted circumcenters of double-input sites. Such a circumcenter
+// is a function of the sites' coordinates alone (the doubles are the exact values), so the memo
+// is keyed by them and is valid across kernels and point sets. Flow lines merge along Voronoi
+// faces and pass the same Voronoi vertices and drivers again: on the 20k torus bench
+// (bench_flow), 8 219 distinct piece ends among 49 820 pieces. Bounded: emptied when full.
+// The eager-exact reference (Evaluation::ExactOnly) never reads it.
+struct CircumcenterKey {
+  std::array<double, 12> coordinates{};  // up to 4 sites × 3 axes, in the simplex's vertex order
+  int count = 0;
+  int dimension = 0;  // a planar and a spatial simplex can share coordinates (z = 0), not circumcenters
+  bool operator==(const CircumcenterKey& o) const {
+    return count == o.count && dimension == o.dimension && coordinates == o.coordinates;
+  }
+};
+struct CircumcenterKeyHash {
+  std::size_t operator()(const CircumcenterKey& k) const {
+    std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint64_t>(k.count * 8 + k.dimension);
+    for (double c : k.coordinates) {
+      std::uint64_t bits = 0;  // −0 == +0: equal keys hash alike
+      if (c != 0) std::memcpy(&bits, &c, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+      h ^= h >> 29;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+constexpr std::size_t kCircumcenterMemoEntries = 1 << 15;  // about 20 MB per thread
+
+std::unordered_map<CircumcenterKey, ExactPoint, CircumcenterKeyHash>& circumcenter_memo() {
+  thread_local std::unordered_map<CircumcenterKey, ExactPoint, CircumcenterKeyHash> memo;
+  return memo;
+}
+
+}  // namespace
+
 ExactPoint Kernel::weighted_circumcenter(const Simplex& sigma) const {
   ExactPoint z;
-  if (evaluation_ == Evaluation::Filtered && integer_circumcenter(sites_, sigma, z)) return z;
-  return combine(sites_, sigma, exact_barycentric(sites_, sigma, nullptr));
+  if (evaluation_ != Evaluation::Filtered) return combine(sites_, sigma, exact_barycentric(sites_, sigma, nullptr));
+  const int n = sites_.dimension();
+  const bool memo = sites_.mode() == ArithmeticMode::DoubleInput && !sites_.weighted() && sigma.size() <= 4 && n <= 3;
+  CircumcenterKey key;
+  if (memo) {
+    key.count = sigma.size();
+    key.dimension = n;
+    for (int i = 0; i < sigma.size(); ++i)
+      for (int a = 0; a < n; ++a) key.coordinates[static_cast<std::size_t>(i * 3 + a)] = sites_.approx(sigma[i], a);
+    const auto it = circumcenter_memo().find(key);
+    if (it != circumcenter_memo().end()) return it->second;
+  }
+  if (!integer_circumcenter(sites_, sigma, z)) z = combine(sites_, sigma, exact_barycentric(sites_, sigma, nullptr));
+  if (memo) {
+    auto& cache = circumcenter_memo();
+    if (cache.size() >= kCircumcenterMemoEntries) cache.clear();
+    cache.emplace(key, z);
+  }
+  return z;
 }
 
 Rational Kernel::power(SiteId q, const ExactPoint& x) const {

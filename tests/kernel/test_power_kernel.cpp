@@ -5,7 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <iostream>
+#include <vector>
 #include <random>
 
 using namespace flowcert;
@@ -267,4 +269,21 @@ TEST_CASE("closed-form integer circumcenters and Voronoi-face drivers equal the 
   const PointSet collinear = exact_points(3, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}});
   REQUIRE_THROWS_AS(Kernel(collinear).weighted_circumcenter(Simplex{SiteId(0), SiteId(1), SiteId(2)}),
                     std::invalid_argument);
+}
+
+TEST_CASE("the circumcenter memo of double-input sites keeps planar and spatial simplices apart", "[kernel]") {
+  // Kernel::weighted_circumcenter memoizes by coordinates: a triangle of the plane and the same
+  // triangle at z = 0 in R³ share them, not their circumcenter's dimension (by hand: (1/2, 1/2)).
+  PointSet plane(2, false, ArithmeticMode::DoubleInput), space(3, false, ArithmeticMode::DoubleInput);
+  for (const auto& p : std::vector<std::array<double, 2>>{{0, 0}, {1, 0}, {0, 1}}) {
+    plane.add_double({p[0], p[1]}, 0);
+    space.add_double({p[0], p[1], -0.0}, 0);  // −0 equals +0 for the memo as for the coordinates
+  }
+  for (int round = 0; round < 2; ++round) {  // the second round reads the memo
+    REQUIRE(Kernel(plane).weighted_circumcenter(triangle012) == ExactPoint{Rational(1, 2), Rational(1, 2)});
+    REQUIRE(Kernel(space).weighted_circumcenter(triangle012) == ExactPoint{Rational(1, 2), Rational(1, 2), 0});
+    // the eager-exact reference never reads the memo and agrees
+    REQUIRE(Kernel(space, Evaluation::ExactOnly).weighted_circumcenter(triangle012) ==
+            ExactPoint{Rational(1, 2), Rational(1, 2), 0});
+  }
 }

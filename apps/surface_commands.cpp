@@ -269,12 +269,7 @@ int run_certify(const CertifyArguments& args) {
   options.mode = args.exact_input ? ArithmeticMode::ExactRational : ArithmeticMode::DoubleInput;
   const PointReadResult input = read_points(args.file, options);
   if (args.exact_input) return certify_exact_points(args, *s, input.sites, start);
-  std::vector<SamplePoint> points;
-  for (std::size_t i = 0; i < input.sites.size(); ++i) {
-    SamplePoint p{0, 0, 0};
-    for (int a = 0; a < s->dimension(); ++a) p[a] = input.sites.approx(SiteId(static_cast<std::uint32_t>(i)), a);
-    points.push_back(p);
-  }
+  const std::vector<SamplePoint> points = rounded_points(input.sites);
   if (points.empty()) throw InputError(args.file + ": no points");
   if (!(args.gap > 0)) throw InputError("--relative-gap must be positive");
   CertifyOptions copt;

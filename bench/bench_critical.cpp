@@ -9,6 +9,7 @@
 #include "flowcert/algorithms/delaunay/delaunay_complex.h"
 #include "flowcert/proofs/surfaces/random_samples.h"
 #include "bench/bench_clock.h"
+#include "bench/bench_delaunay_baseline.h"
 #include "bench/bench_filter.h"
 #include "flowcert/kernel/triangulations.h"
 
@@ -24,21 +25,8 @@ using flowcert::bench::peak_memory_mib;
 
 namespace {
 
-double baseline_delaunay_seconds(const PointSet& sites) {
-  using K = triangulation::DoubleKernel;
-  std::vector<std::pair<K::Point_3, std::uint32_t>> points;
-  points.reserve(sites.size());
-  for (std::uint32_t i = 0; i < sites.size(); ++i)
-    points.emplace_back(K::Point_3(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1), sites.approx(SiteId(i), 2)), i);
-  const double start = cpu_seconds();
-  triangulation::Delaunay3<K> tr(points.begin(), points.end());
-  const double elapsed = cpu_seconds() - start;
-  if (tr.number_of_vertices() != sites.size()) std::abort();
-  return elapsed;
-}
-
 void run(const std::string& name, const PointSet& sites) {
-  const double baseline = baseline_delaunay_seconds(sites);
+  const double baseline = flowcert::bench::delaunay_3_seconds(sites);
   const double memory_after_baseline = peak_memory_mib();
   const double start = cpu_seconds();
   const CriticalAnalysis analysis = find_critical_points(sites);

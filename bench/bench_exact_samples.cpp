@@ -8,9 +8,9 @@
 // the exact critical-point analysis of each set, with the ratio to CGAL's Delaunay_triangulation_3
 // of the same points' doubles (the usual baseline) and the filter statistics.
 #include "bench/bench_clock.h"
+#include "bench/bench_delaunay_baseline.h"
 #include "bench/bench_filter.h"
 #include "flowcert/algorithms/critical/critical_points.h"
-#include "flowcert/kernel/triangulations.h"
 #include "flowcert/proofs/surfaces/epsilon_certificate.h"
 #include "flowcert/proofs/surfaces/samplers.h"
 
@@ -25,18 +25,6 @@ using flowcert::bench::peak_memory_mib;
 
 namespace {
 
-double delaunay_seconds(const PointSet& sites) {
-  using K = triangulation::DoubleKernel;
-  std::vector<std::pair<K::Point_3, std::uint32_t>> points;
-  for (std::uint32_t i = 0; i < sites.size(); ++i)
-    points.emplace_back(K::Point_3(sites.approx(SiteId(i), 0), sites.approx(SiteId(i), 1), sites.approx(SiteId(i), 2)), i);
-  const double start = cpu_seconds();
-  triangulation::Delaunay3<K> tr(points.begin(), points.end());
-  const double elapsed = cpu_seconds() - start;
-  if (tr.number_of_vertices() != sites.size()) std::abort();
-  return elapsed;
-}
-
 struct Row {
   double sample = 0, certify = 0, delaunay = 0, critical = 0;
   std::size_t points = 0, critical_points = 0;
@@ -44,7 +32,7 @@ struct Row {
 };
 
 Row analyse(const char* name, const PointSet& sites, double sample_seconds, double certify_seconds, double eps_upper) {
-  Row r{sample_seconds, certify_seconds, delaunay_seconds(sites), 0, sites.size(), 0, eps_upper};
+  Row r{sample_seconds, certify_seconds, flowcert::bench::delaunay_3_seconds(sites), 0, sites.size(), 0, eps_upper};
   const double start = cpu_seconds();
   const CriticalAnalysis analysis = find_critical_points(sites);
   r.critical = cpu_seconds() - start;

@@ -179,16 +179,6 @@ static PointSet to_point_set(const std::vector<surfaces::SamplePoint>& sample, i
   return points;
 }
 
-static std::vector<surfaces::SamplePoint> to_samples(const PointSet& points) {
-  std::vector<surfaces::SamplePoint> out;
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
-    surfaces::SamplePoint p{0, 0, 0};
-    for (int a = 0; a < points.dimension(); ++a) p[a] = points.approx(SiteId(i), a);
-    out.push_back(p);
-  }
-  return out;
-}
-
 std::unique_ptr<SampleContext> SampleContext::sample_surface(std::shared_ptr<const Surface> surface,
                                                              double eps, double delta_ratio,
                                                              const SampleOptions& options, bool exact) {
@@ -228,7 +218,7 @@ std::unique_ptr<SampleContext> SampleContext::from_points(std::string label, Poi
     if (context->points().mode() == ArithmeticMode::ExactRational) {
       context->adopt(surfaces::exact_sample_bounds(*surface, context->points()));
     } else {
-      const auto sample = to_samples(context->points());
+      const auto sample = surfaces::rounded_points(context->points());
       context->epsilon_ = surfaces::certify_epsilon(*surface, sample);
       context->spacing_ = surfaces::certify_delta(*surface, sample);
     }

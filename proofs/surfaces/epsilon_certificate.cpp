@@ -245,9 +245,15 @@ namespace {
 // it): ground truth and distances are then taken at the rationals, and a point on Σ exactly
 // (F(p) = 0) has offset 0.
 SampleBounds delta_bounds(const Surface& s, const std::vector<SamplePoint>& points, const PointSet* exact,
-                          double slack) {
+                          double slack, std::size_t* exactly_on_surface = nullptr) {
   SampleBounds out;
-  if (points.size() < 2) return out;
+  if (exactly_on_surface) *exactly_on_surface = 0;
+  if (points.size() < 2) {
+    if (exactly_on_surface && exact)
+      for (std::size_t i = 0; i < exact->size(); ++i)
+        *exactly_on_surface += s.side(exact->exact_point(SiteId(static_cast<std::uint32_t>(i)))) == CGAL::ON_ORIENTED_BOUNDARY;
+    return out;
+  }
   const int n = s.dimension();
   SampleIndex index(n, default_cell(s, points.size()));
   for (const SamplePoint& p : points) index.insert(p);
@@ -261,8 +267,11 @@ SampleBounds delta_bounds(const Surface& s, const std::vector<SamplePoint>& poin
     const GroundTruth g = s.ground_truth(z);
     const double f_upper = upper_double(g.feature_size);
     const double f_lower = lower_double(g.feature_size);
-    if (!(exact && s.side(z) == CGAL::ON_ORIENTED_BOUNDARY))
+    if (exact && s.side(z) == CGAL::ON_ORIENTED_BOUNDARY) {
+      if (exactly_on_surface) ++*exactly_on_surface;
+    } else {
       offset = std::max(offset, f_lower > 0 ? upper_double(g.distance / Ival(Rational(f_lower))) : kInf);
+    }
     const std::size_t q = index.nearest(p, i);
     const double d_est = std::sqrt(SampleIndex::squared(p, points[q], n));
     const long rings = static_cast<long>(std::ceil((d_est + 2 * slack) / index.cell())) + 2;
@@ -332,10 +341,9 @@ ExactSampleBounds exact_sample_bounds(const Surface& s, const PointSet& points, 
   const double upper = std::min(out.epsilon.upper, rounded_epsilon_proven);
   out.epsilon.upper = upper_double(Ival(Rational(upper)) + shift);
   out.epsilon.lower = std::max(0.0, lower_double(Ival(Rational(out.epsilon.lower)) - shift));
-  out.spacing = delta_bounds(s, rounded, &points, out.rounding);
-  out.on_surface = points.size() > 0;
-  for (std::size_t i = 0; i < points.size() && out.on_surface; ++i)
-    out.on_surface = s.side(points.exact_point(SiteId(static_cast<std::uint32_t>(i)))) == CGAL::ON_ORIENTED_BOUNDARY;
+  std::size_t on_surface = 0;
+  out.spacing = delta_bounds(s, rounded, &points, out.rounding, &on_surface);
+  out.on_surface = points.size() > 0 && on_surface == points.size();
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "flowcert/proofs/surfaces/rational_fibres.h"
 #include "flowcert/proofs/surfaces/surface_impl.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -20,13 +21,20 @@
 
 namespace flowcert::surfaces {
 
-/// A rational value; a parameter also remembers its angle (NaN for computed values).
+/// A rational value; a parameter also carries the rational point (cos, sin) of the circle near
+/// its angle, computed once (NaN angle for computed values).
 struct TrigRational {
   Rational value;
   double angle = std::numeric_limits<double>::quiet_NaN();
+  std::array<Rational, 2> circle_point{};
   TrigRational() = default;
   explicit TrigRational(int v) : value(v) {}
   TrigRational(Rational v, double a) : value(std::move(v)), angle(a) {}
+  static TrigRational parameter(double u) {
+    TrigRational t(Rational(u), u);
+    t.circle_point = rational_unit_circle_point(u);
+    return t;
+  }
 };
 
 inline TrigRational operator+(const TrigRational& a, const TrigRational& b) {
@@ -40,15 +48,15 @@ inline TrigRational operator*(const TrigRational& a, const TrigRational& b) {
   return {a.value * b.value, std::numeric_limits<double>::quiet_NaN()};
 }
 
-inline const double& parameter_angle(const TrigRational& a) {
+inline const std::array<Rational, 2>& parameter_circle_point(const TrigRational& a) {
   if (std::isnan(a.angle)) throw std::logic_error("TrigRational: cos/sin of a computed value");
-  return a.angle;
+  return a.circle_point;
 }
 inline TrigRational cos(const TrigRational& a) {
-  return {rational_unit_circle_point(parameter_angle(a))[0], std::numeric_limits<double>::quiet_NaN()};
+  return {parameter_circle_point(a)[0], std::numeric_limits<double>::quiet_NaN()};
 }
 inline TrigRational sin(const TrigRational& a) {
-  return {rational_unit_circle_point(parameter_angle(a))[1], std::numeric_limits<double>::quiet_NaN()};
+  return {parameter_circle_point(a)[1], std::numeric_limits<double>::quiet_NaN()};
 }
 
 template <>
@@ -61,7 +69,7 @@ inline TrigRational constant<TrigRational>(const Rational& q) {
 template <class Family>
 std::optional<std::vector<Rational>> trigonometric_exact_point(const Family& surface, int patch, const double* u) {
   TrigRational parameters[2];
-  for (int i = 0; i < surface.parameter_dimension(); ++i) parameters[i] = {Rational(u[i]), u[i]};
+  for (int i = 0; i < surface.parameter_dimension(); ++i) parameters[i] = TrigRational::parameter(u[i]);
   const auto X = surface.template eval<TrigRational>(patch, parameters);
   std::vector<Rational> point;
   for (int i = 0; i < surface.dimension(); ++i) point.push_back(X[static_cast<std::size_t>(i)].value);
